@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(ggk VERSION 0.1.0 LANGUAGES CXX
+  DESCRIPTION "Geodesic Gaussian kernels for value-function approximation on graphs")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(_ggk_top OFF)
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  set(_ggk_top ON)
+endif()
+option(GGK_BUILD_TESTS "Build the GoogleTest suite" ${_ggk_top})
+option(GGK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${_ggk_top})
+option(GGK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(cmake/GgkDependencies.cmake)
+include(cmake/GgkTargets.cmake)
+
+add_subdirectory(core)
+add_subdirectory(graph)
+add_subdirectory(bases)
+add_subdirectory(solvers)
+add_subdirectory(validation)
+
+add_library(ggk INTERFACE)
+add_library(ggk::ggk ALIAS ggk)
+target_link_libraries(ggk INTERFACE ggk_core ggk_graph ggk_bases ggk_solvers ggk_validation)
+
+add_subdirectory(apps)
+
+if(GGK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GGK_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,11 @@
+#pragma once
+// Registration of the ggk subcommands: one file per subcommand, each adding itself to the app.
+
+#include <CLI/CLI.hpp>
+
+namespace ggk::cli {
+
+void AddSolveCommand(CLI::App& app);
+void AddSampleCommand(CLI::App& app);
+
+}  // namespace ggk::cli

@@ -1,0 +1,75 @@
+// ggk sample: random-walk samples of a domain, written as CSV.
+
+#include <iostream>
+#include <memory>
+#include <set>
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "domain_flags.h"
+#include "ggk/core/random_walk_sampler.h"
+
+namespace ggk::cli {
+namespace {
+
+struct SampleFlags {
+  DomainFlags domain;
+  int walks = 20;
+  int length = 300;
+  std::uint64_t seed = 1;
+  std::string out;
+  bool json = false;
+};
+
+void Run(const SampleFlags& flags) {
+  const std::unique_ptr<Domain> domain = flags.domain.Load();
+  RandomWalkSampler::Options options;
+  options.num_walks = flags.walks;
+  options.walk_length = flags.length;
+  Rng rng = Rng::ForStream(flags.seed, 0, StreamPurpose::kSampling);
+  const SampleSet samples = RandomWalkSampler(options).Sample(*domain, rng);
+  samples.WriteCsv(flags.out);
+  std::set<StateId> visited;
+  int absorbing = 0;
+  for (const Sample& x : samples) {
+    visited.insert(x.s);
+    visited.insert(x.s_next);
+    absorbing += x.absorbing ? 1 : 0;
+  }
+  if (flags.json) {
+    std::cout << nlohmann::json{{"domain", domain->name()},     {"samples", samples.size()},
+                                {"absorbing", absorbing},       {"visited_states", visited.size()},
+                                {"states", domain->num_states()}, {"seed", flags.seed},
+                                {"out", flags.out}}
+                     .dump()
+              << '\n';
+  } else {
+    std::cout << fmt::format("{}: {} samples ({} walks x {}), {} absorbing, {} of {} states visited\n"
+                             "wrote {}\n",
+                             domain->name(), samples.size(), flags.walks, flags.length, absorbing,
+                             visited.size(), domain->num_states(), flags.out);
+  }
+}
+
+}  // namespace
+
+void AddSampleCommand(CLI::App& app) {
+  auto flags = std::make_shared<SampleFlags>();
+  CLI::App* command = app.add_subcommand("sample", "Draw random-walk samples (s,a,r,s_next,absorbing)");
+  flags->domain.Add(command);
+  command->add_option("--walks", flags->walks, "Number of random-walk series N")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_option("--length", flags->length, "Transitions per series L")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_option("--seed", flags->seed, "Seed; one seed gives one sample set")->capture_default_str();
+  command->add_option("--out", flags->out, "Output CSV file")->required();
+  command->add_flag("--json", flags->json, "Print the summary as one JSON object");
+  command->callback([flags] { Run(*flags); });
+}
+
+}  // namespace ggk::cli

@@ -1,0 +1,1 @@
+ggk_add_module(bases DEPENDS ggk::graph)

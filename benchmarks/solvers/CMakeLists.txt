@@ -1,0 +1,2 @@
+add_executable(exact_solver_benchmark exact_solver_benchmark.cc)
+target_link_libraries(exact_solver_benchmark PRIVATE ggk::ggk benchmark::benchmark ggk_build_flags)

@@ -1,0 +1,37 @@
+# Finds every dependency through find_package and imported targets. A missing dependency does not
+# stop configure at the first failure: all are collected and configure fails once, printing the
+# exact apt-get line (scripts/bootstrap installs the same list).
+
+set(_ggk_missing_packages "")
+macro(ggk_find name debian_packages)
+  find_package(${name} ${ARGN} QUIET)
+  if(NOT ${name}_FOUND)
+    list(APPEND _ggk_missing_packages ${debian_packages})
+  endif()
+endmacro()
+
+ggk_find(Eigen3 libeigen3-dev 3.4 NO_MODULE)
+if(Eigen3_FOUND)
+  ggk_find(Spectra libspectra-dev 1.0)
+endif()
+ggk_find(Ceres libceres-dev 2.1)
+ggk_find(SuiteSparse libsuitesparse-dev)
+ggk_find(CLI11 libcli11-dev 2.1)
+ggk_find(nlohmann_json nlohmann-json3-dev 3.10)
+ggk_find(fmt libfmt-dev)
+find_package(Threads REQUIRED)
+if(GGK_BUILD_TESTS)
+  ggk_find(GTest "libgtest-dev;libgmock-dev")
+endif()
+if(GGK_BUILD_BENCHMARKS)
+  ggk_find(benchmark libbenchmark-dev)
+endif()
+
+if(_ggk_missing_packages)
+  list(REMOVE_DUPLICATES _ggk_missing_packages)
+  list(JOIN _ggk_missing_packages " " _ggk_line)
+  message(FATAL_ERROR
+    "ggk: missing build dependencies. Install them with\n"
+    "  apt-get install -y --no-install-recommends ${_ggk_line}\n"
+    "or run scripts/bootstrap, then configure again.")
+endif()

@@ -1,0 +1,32 @@
+# Helpers shared by every module. Warnings and sanitizers apply to ggk's own targets only
+# (no global compiler flags).
+
+add_library(ggk_build_flags INTERFACE)
+target_compile_options(ggk_build_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+if(GGK_SANITIZE)
+  target_compile_options(ggk_build_flags INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(ggk_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+# ggk_add_module(<name> SOURCES ... DEPENDS ...): the static library ggk_<name>, aliased
+# ggk::<name>, with public headers in <name>/include/ggk/<name>/.
+function(ggk_add_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;PRIVATE_DEPENDS" ${ARGN})
+  if(NOT ARG_SOURCES)
+    # A module whose issue has not landed yet: headers only, same name and links.
+    add_library(ggk_${name} INTERFACE)
+    add_library(ggk::${name} ALIAS ggk_${name})
+    target_include_directories(ggk_${name} INTERFACE
+      $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+    target_link_libraries(ggk_${name} INTERFACE ${ARG_DEPENDS})
+    return()
+  endif()
+  add_library(ggk_${name} STATIC ${ARG_SOURCES})
+  add_library(ggk::${name} ALIAS ggk_${name})
+  target_include_directories(ggk_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  target_link_libraries(ggk_${name} PUBLIC ${ARG_DEPENDS} PRIVATE ${ARG_PRIVATE_DEPENDS}
+    $<BUILD_INTERFACE:ggk_build_flags>)
+  set_target_properties(ggk_${name} PROPERTIES OUTPUT_NAME ggk_${name})
+endfunction()

@@ -1,0 +1,14 @@
+ggk_add_module(core
+  SOURCES
+    src/atomic_file.cc
+    src/csv_reader.cc
+    src/domain.cc
+    src/error.cc
+    src/goal_convention.cc
+    src/grid_world.cc
+    src/mdp.cc
+    src/random.cc
+    src/random_maze.cc
+    src/random_walk_sampler.cc
+    src/sample_set.cc
+  DEPENDS Eigen3::Eigen fmt::fmt)

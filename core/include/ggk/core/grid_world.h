@@ -1,0 +1,99 @@
+#pragma once
+/// \file
+/// Deterministic grid-world mazes read from text files (docs/notation.md, "Maze files").
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ggk/core/domain.h"
+
+namespace ggk {
+
+/// A maze of free cells and walls with four deterministic moves.
+///
+/// File format: one row per line, top row first; `.` free, `#` wall, `G` goal (free, one or more),
+/// `S` optional start (free, at most one); all rows of equal length; lines whose first character is
+/// `;` are comments. Coordinates: x = column (1-based, left to right), y = row counted from the
+/// bottom (1-based). Outside the grid is wall.
+///
+/// States are the free cells numbered in reading order (top row first, left to right). Actions are
+/// up (0), down (1), left (2), right (3); an action that would enter a wall or leave the grid is
+/// disallowed. Entering a goal gives reward 1; under GoalConvention::kAbsorbing the step is
+/// absorbing and goals have no allowed actions.
+class GridWorld : public Domain {
+ public:
+  static constexpr ActionId kUp = 0;
+  static constexpr ActionId kDown = 1;
+  static constexpr ActionId kLeft = 2;
+  static constexpr ActionId kRight = 3;
+  static constexpr int kNumActions = 4;
+
+  struct Options {
+    /// How goals are modelled; kAbsorbing is the reconstruction that matches the paper (RECON).
+    GoalConvention goal_convention = GoalConvention::kAbsorbing;
+  };
+
+  /// Reads a maze file.
+  /// \throws ParseError naming file, line and column for: a missing or unreadable file (line 0),
+  ///   an empty maze, ragged rows, an unknown character, more than one `S`, no free cell, no goal.
+  static GridWorld FromFile(const std::string& path, const Options& options);
+  static GridWorld FromFile(const std::string& path) { return FromFile(path, Options()); }
+  /// Parses maze text; `source` names it in error messages.
+  static GridWorld FromString(std::string_view text, const std::string& source,
+                              const Options& options);
+  static GridWorld FromString(std::string_view text, const std::string& source) {
+    return FromString(text, source, Options());
+  }
+
+  // Domain interface.
+  std::string name() const override { return name_; }
+  int num_states() const override { return static_cast<int>(cell_x_.size()); }
+  int num_actions() const override { return kNumActions; }
+  std::string ActionName(ActionId a) const override;
+  int coordinate_dimension() const override { return 2; }
+  Eigen::VectorXd Coordinates(StateId s) const override;
+  bool IsAllowed(StateId s, ActionId a) const override;
+  bool IsGoal(StateId s) const override { return is_goal_[s] != 0; }
+  std::span<const StateId> goals() const override { return goals_; }
+  GoalConvention goal_convention() const override { return options_.goal_convention; }
+  Transition Step(StateId s, ActionId a, Rng& rng) const override;
+  Mdp TrueMdp(double gamma) const override;
+  std::span<const int> DistanceToGoal() const override { return distance_to_goal_; }
+
+  /// Grid size in cells.
+  int width() const { return width_; }
+  int height() const { return height_; }
+  /// Column x (1-based) and row-from-bottom y (1-based) of state s.
+  int x(StateId s) const { return cell_x_[s]; }
+  int y(StateId s) const { return cell_y_[s]; }
+  /// The state at (x, y), or -1 for a wall or a position outside the grid.
+  StateId StateAt(int x, int y) const;
+  /// The cell reached by a from s, or -1 when a is disallowed there (ignores goal absorption).
+  StateId Neighbor(StateId s, ActionId a) const { return neighbor_[4 * static_cast<size_t>(s) + a]; }
+  /// The `S` cell, if the file marks one.
+  std::optional<StateId> start() const { return start_; }
+  /// The maze in file format (without comments).
+  std::string ToText() const;
+
+ private:
+  GridWorld() = default;
+  void Finish();
+
+  std::string name_;
+  Options options_;
+  int width_ = 0;
+  int height_ = 0;
+  std::vector<StateId> state_at_;  // (height - y) * width + (x - 1) -> state or -1
+  std::vector<int> cell_x_;
+  std::vector<int> cell_y_;
+  std::vector<std::uint8_t> is_goal_;
+  std::vector<StateId> goals_;
+  std::vector<StateId> neighbor_;  // 4 per state: geometric neighbour or -1
+  std::vector<int> distance_to_goal_;
+  std::optional<StateId> start_;
+};
+
+}  // namespace ggk

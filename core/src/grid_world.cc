@@ -1,0 +1,211 @@
+#include "ggk/core/grid_world.h"
+
+#include <deque>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "ggk/core/error.h"
+
+namespace ggk {
+namespace {
+
+constexpr int kDx[4] = {0, 0, -1, 1};  // up, down, left, right in (x, y-from-bottom)
+constexpr int kDy[4] = {1, -1, 0, 0};
+constexpr const char* kActionNames[4] = {"up", "down", "left", "right"};
+
+}  // namespace
+
+GridWorld GridWorld::FromFile(const std::string& path, const Options& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path, 0, 0, "cannot open maze file (does it exist?)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ParseError(path, 0, 0, "cannot read maze file");
+  return FromString(text.str(), path, options);
+}
+
+GridWorld GridWorld::FromString(std::string_view text, const std::string& source,
+                                const Options& options) {
+  struct Row {
+    std::string cells;
+    int line;
+  };
+  std::vector<Row> rows;
+  int line = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view content = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line;
+    if (!content.empty() && content.back() == '\r') content.remove_suffix(1);
+    if (!content.empty() && content.front() == ';') continue;
+    rows.push_back({std::string(content), line});
+  }
+  // Blank lines at the end of the file are tolerated; anywhere else they are ragged rows.
+  while (!rows.empty() && rows.back().cells.empty()) rows.pop_back();
+  if (rows.empty()) {
+    throw ParseError(source, 1, 1,
+                     "maze is empty: expected rows of '.', '#', 'G' and 'S' (top row first)");
+  }
+
+  GridWorld world;
+  world.name_ = source;
+  world.options_ = options;
+  world.height_ = static_cast<int>(rows.size());
+  world.width_ = static_cast<int>(rows.front().cells.size());
+  world.state_at_.assign(static_cast<std::size_t>(world.width_) * world.height_, -1);
+  bool any_free = false;
+  for (int r = 0; r < world.height_; ++r) {
+    const Row& row = rows[r];
+    if (static_cast<int>(row.cells.size()) != world.width_) {
+      const int column = std::min<int>(static_cast<int>(row.cells.size()), world.width_) + 1;
+      throw ParseError(source, row.line, column,
+                       fmt::format("row has {} cells but the first row (line {}) has {}; all rows "
+                                   "of a maze must have equal length",
+                                   row.cells.size(), rows.front().line, world.width_));
+    }
+    for (int c = 0; c < world.width_; ++c) {
+      const char ch = row.cells[c];
+      if (ch == '#') continue;
+      if (ch != '.' && ch != 'G' && ch != 'S') {
+        const std::string shown = ch == ' ' ? "' ' (space)" : ch == '\t' ? "'\\t' (tab)"
+                                                                         : fmt::format("'{}'", ch);
+        throw ParseError(source, row.line, c + 1,
+                         fmt::format("unknown maze character {}; allowed are '.' free, '#' wall, "
+                                     "'G' goal, 'S' start",
+                                     shown));
+      }
+      any_free = true;
+      const StateId s = static_cast<StateId>(world.cell_x_.size());
+      world.state_at_[static_cast<std::size_t>(r) * world.width_ + c] = s;
+      world.cell_x_.push_back(c + 1);
+      world.cell_y_.push_back(world.height_ - r);
+      world.is_goal_.push_back(ch == 'G' ? 1 : 0);
+      if (ch == 'G') world.goals_.push_back(s);
+      if (ch == 'S') {
+        if (world.start_) {
+          throw ParseError(source, row.line, c + 1,
+                           "second start cell 'S'; a maze marks at most one start");
+        }
+        world.start_ = s;
+      }
+    }
+  }
+  if (!any_free) {
+    throw ParseError(source, rows.front().line, 1,
+                     "maze has no free cell; mark free cells with '.' and at least one goal 'G'");
+  }
+  if (world.goals_.empty()) {
+    throw ParseError(source, rows.front().line, 1,
+                     "maze has no goal cell; mark at least one free cell with 'G'");
+  }
+  world.Finish();
+  return world;
+}
+
+void GridWorld::Finish() {
+  const int n = num_states();
+  neighbor_.assign(4 * static_cast<std::size_t>(n), -1);
+  for (StateId s = 0; s < n; ++s) {
+    for (ActionId a = 0; a < 4; ++a) {
+      neighbor_[4 * static_cast<std::size_t>(s) + a] = StateAt(cell_x_[s] + kDx[a], cell_y_[s] + kDy[a]);
+    }
+  }
+  // BFS from all goals; moves are symmetric, so distances to the nearest goal equal distances from
+  // it. Under the absorbing convention a path may not pass through another goal, which BFS from
+  // the goal set already respects (a goal has distance 0 and is never expanded past).
+  distance_to_goal_.assign(n, -1);
+  std::deque<StateId> queue;
+  for (StateId g : goals_) {
+    distance_to_goal_[g] = 0;
+    queue.push_back(g);
+  }
+  while (!queue.empty()) {
+    const StateId u = queue.front();
+    queue.pop_front();
+    for (ActionId a = 0; a < 4; ++a) {
+      const StateId v = Neighbor(u, a);
+      if (v >= 0 && distance_to_goal_[v] < 0) {
+        distance_to_goal_[v] = distance_to_goal_[u] + 1;
+        queue.push_back(v);
+      }
+    }
+  }
+}
+
+StateId GridWorld::StateAt(int x, int y) const {
+  if (x < 1 || x > width_ || y < 1 || y > height_) return -1;
+  return state_at_[static_cast<std::size_t>(height_ - y) * width_ + (x - 1)];
+}
+
+std::string GridWorld::ActionName(ActionId a) const {
+  if (a < 0 || a >= kNumActions) {
+    throw InvalidArgument(fmt::format("grid world: action {} is out of range [0, 4)", a));
+  }
+  return kActionNames[a];
+}
+
+Eigen::VectorXd GridWorld::Coordinates(StateId s) const {
+  Eigen::VectorXd c(2);
+  c << cell_x_[s], cell_y_[s];
+  return c;
+}
+
+bool GridWorld::IsAllowed(StateId s, ActionId a) const {
+  if (options_.goal_convention == GoalConvention::kAbsorbing && is_goal_[s]) return false;
+  return Neighbor(s, a) >= 0;
+}
+
+Transition GridWorld::Step(StateId s, ActionId a, Rng& /*rng*/) const {
+  if (s < 0 || s >= num_states() || a < 0 || a >= kNumActions || !IsAllowed(s, a)) {
+    throw InvalidArgument(fmt::format("{}: action {} is not allowed in state {}", name_, a, s));
+  }
+  const StateId next = Neighbor(s, a);
+  Transition t;
+  t.next = next;
+  t.reward = is_goal_[next] ? 1.0 : 0.0;
+  t.absorbing = options_.goal_convention == GoalConvention::kAbsorbing && is_goal_[next];
+  return t;
+}
+
+Mdp GridWorld::TrueMdp(double gamma) const {
+  const int n = num_states();
+  std::vector<Mdp::TransitionMatrix> transitions;
+  Eigen::MatrixXd reward = Eigen::MatrixXd::Zero(n, kNumActions);
+  std::vector<std::uint8_t> allowed(static_cast<std::size_t>(n) * kNumActions, 0);
+  for (ActionId a = 0; a < kNumActions; ++a) {
+    // Build the compressed row-major arrays directly: one entry per allowed row.
+    Mdp::TransitionMatrix p(n, n);
+    std::vector<Eigen::Triplet<double, std::int32_t>> entries;
+    entries.reserve(n);
+    for (StateId s = 0; s < n; ++s) {
+      if (!IsAllowed(s, a)) continue;
+      const StateId next = Neighbor(s, a);
+      entries.emplace_back(s, next, 1.0);
+      allowed[static_cast<std::size_t>(s) * kNumActions + a] = 1;
+      reward(s, a) = is_goal_[next] ? 1.0 : 0.0;
+    }
+    p.setFromTriplets(entries.begin(), entries.end());
+    transitions.push_back(std::move(p));
+  }
+  return Mdp(std::move(transitions), std::move(reward), std::move(allowed), gamma);
+}
+
+std::string GridWorld::ToText() const {
+  std::string text;
+  text.reserve(static_cast<std::size_t>(width_ + 1) * height_);
+  for (int y = height_; y >= 1; --y) {
+    for (int x = 1; x <= width_; ++x) {
+      const StateId s = StateAt(x, y);
+      text += s < 0 ? '#' : is_goal_[s] ? 'G' : (start_ && *start_ == s) ? 'S' : '.';
+    }
+    text += '\n';
+  }
+  return text;
+}
+
+}  // namespace ggk

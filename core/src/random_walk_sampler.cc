@@ -1,0 +1,51 @@
+#include "ggk/core/random_walk_sampler.h"
+
+#include <fmt/format.h>
+
+#include "ggk/core/error.h"
+
+namespace ggk {
+
+void RandomWalkSampler::Options::Validate() const {
+  if (num_walks < 1) {
+    throw InvalidArgument(fmt::format("RandomWalkSampler: num_walks = {} must be >= 1", num_walks));
+  }
+  if (walk_length < 1) {
+    throw InvalidArgument(
+        fmt::format("RandomWalkSampler: walk_length = {} must be >= 1", walk_length));
+  }
+}
+
+RandomWalkSampler::RandomWalkSampler(const Options& options) : options_(options) {
+  options_.Validate();
+}
+
+SampleSet RandomWalkSampler::Sample(const Domain& domain, Rng& rng) const {
+  const int n = domain.num_states();
+  std::vector<StateId> starts;
+  std::vector<std::vector<ActionId>> allowed(n);
+  for (StateId s = 0; s < n; ++s) {
+    allowed[s] = domain.AllowedActions(s);
+    if (!domain.IsGoal(s) && !allowed[s].empty()) starts.push_back(s);
+  }
+  if (starts.empty()) {
+    throw InvalidArgument(fmt::format(
+        "{}: no start state for random walks (every state is a goal or has no allowed action)",
+        domain.name()));
+  }
+  SampleSet samples;
+  samples.reserve(static_cast<std::size_t>(options_.num_walks) * options_.walk_length);
+  for (int walk = 0; walk < options_.num_walks; ++walk) {
+    StateId s = starts[rng.UniformInt(starts.size())];
+    for (int step = 0; step < options_.walk_length; ++step) {
+      if (allowed[s].empty()) s = starts[rng.UniformInt(starts.size())];
+      const ActionId a = allowed[s][rng.UniformInt(allowed[s].size())];
+      const Transition t = domain.Step(s, a, rng);
+      samples.push_back({s, a, t.reward, t.next, t.absorbing});
+      s = t.absorbing ? starts[rng.UniformInt(starts.size())] : t.next;
+    }
+  }
+  return samples;
+}
+
+}  // namespace ggk

@@ -1,0 +1,4 @@
+add_executable(solve_maze solve_maze.cc)
+target_link_libraries(solve_maze PRIVATE ggk::ggk ggk_build_flags)
+add_test(NAME docs_example_solve_maze
+  COMMAND solve_maze ${PROJECT_SOURCE_DIR}/data/mazes/sutton.txt)

@@ -1,0 +1,1 @@
+ggk_add_module(graph DEPENDS ggk::core)

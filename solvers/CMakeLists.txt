@@ -1,0 +1,8 @@
+ggk_add_module(solvers
+  SOURCES
+    src/exact_solution.cc
+    src/exact_solver.cc
+    src/policy_iteration.cc
+    src/value_iteration.cc
+  DEPENDS ggk::bases
+  PRIVATE_DEPENDS SuiteSparse::UMFPACK)

@@ -1,0 +1,31 @@
+include(GoogleTest)
+
+add_library(ggk_testing INTERFACE)
+target_include_directories(ggk_testing INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(ggk_testing INTERFACE
+  GGK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GGK_BINARY="$<TARGET_FILE:ggk_cli>")
+target_link_libraries(ggk_testing INTERFACE ggk::ggk GTest::gtest_main GTest::gmock fmt::fmt
+  ggk_build_flags)
+
+# ggk_add_test(<module> <name>): tests/<module>/<name>_test.cc as its own executable.
+function(ggk_add_test module name)
+  add_executable(${module}_${name}_test ${module}/${name}_test.cc)
+  target_link_libraries(${module}_${name}_test PRIVATE ggk_testing ${ARGN})
+  gtest_discover_tests(${module}_${name}_test TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60)
+endfunction()
+
+ggk_add_test(core random)
+ggk_add_test(core mdp)
+ggk_add_test(core grid_world)
+ggk_add_test(core random_maze)
+ggk_add_test(core sample_set)
+ggk_add_test(core random_walk_sampler)
+ggk_add_test(solvers exact_solution)
+ggk_add_test(solvers value_iteration)
+ggk_add_test(solvers policy_iteration)
+ggk_add_test(apps cli nlohmann_json::nlohmann_json)
+add_dependencies(apps_cli_test ggk_cli)
+
+# Examples shown in the docs are built and run here.
+add_subdirectory(${PROJECT_SOURCE_DIR}/docs/examples ${PROJECT_BINARY_DIR}/docs/examples)
