@@ -1,1 +1,13 @@
-ggk_add_module(graph DEPENDS ggk::core)
+ggk_add_module(graph
+  SOURCES
+    src/dimacs.cc
+    src/fibonacci_heap.cc
+    src/graph.cc
+    src/graph_file.cc
+    src/grid_graph.cc
+    src/knn_graph.cc
+    src/landmark_index.cc
+    src/matrix_market.cc
+    src/sample_graph.cc
+    src/shortest_path_engine.cc
+  DEPENDS ggk::core Threads::Threads)

@@ -1,0 +1,90 @@
+#pragma once
+/// \file
+/// Interchangeable shortest-path engines behind one interface.
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "ggk/graph/distance_table.h"
+#include "ggk/graph/graph.h"
+#include "ggk/graph/landmark_index.h"
+#include "ggk/graph/query_stats.h"
+
+namespace ggk {
+
+/// The engines.
+/// - kNaive: Dijkstra with an array scan for the minimum, O(n^2).
+/// - kBinaryHeap: Dijkstra with an indexed binary heap and decrease-key, O((n + m) log n).
+/// - kBinaryHeapLazy: Dijkstra with a plain binary heap and re-insertion instead of decrease-key.
+/// - kFibonacciHeap: Dijkstra with ggk's Fibonacci heap, O(n log n + m).
+/// - kAlt: A* with landmarks for point-to-point queries (exact); one-to-all runs kBinaryHeap.
+/// - kBfs: breadth-first search; only for graphs whose weights are all exactly 1.
+/// All engines return bit-identical distances (the floating-point shortest-path fixed point).
+enum class ShortestPathAlgorithm { kNaive, kBinaryHeap, kBinaryHeapLazy, kFibonacciHeap, kAlt, kBfs };
+
+/// "naive", "binary", "binary-lazy", "fibonacci", "alt", "bfs".
+std::string ToString(ShortestPathAlgorithm algorithm);
+ShortestPathAlgorithm ShortestPathAlgorithmFromString(std::string_view text);
+
+/// A per-thread query object: owns the workspace (distance labels, heap) sized once for the
+/// graph and reused by every query; never allocates per query. Not thread-safe: one per thread.
+class ShortestPathQuery {
+ public:
+  virtual ~ShortestPathQuery() = default;
+  /// Distances from `source` to every node into `distances` (size num_nodes).
+  virtual void OneToAll(NodeId source, std::span<double> distances) = 0;
+  /// Distance from s to t (+infinity when unreachable); stops as soon as t is settled.
+  virtual double PointToPoint(NodeId s, NodeId t) = 0;
+  /// Counters accumulated since construction or the last ResetStats().
+  const QueryStats& stats() const { return stats_; }
+  void ResetStats() { stats_ = QueryStats(); }
+
+ protected:
+  QueryStats stats_;
+};
+
+/// Preprocessed, immutable state of one engine on one graph (shape of Ceres' linear solvers:
+/// enum, validated Options, factory). Preprocess once, then create one query object per thread.
+class ShortestPathEngine {
+ public:
+  struct Options {
+    ShortestPathAlgorithm algorithm = ShortestPathAlgorithm::kBinaryHeap;
+    /// ALT only: landmark count, strategy and seed.
+    LandmarkIndex::Options landmarks;
+    /// Threads of ManyToAll; 0 = all hardware threads. Results do not depend on it.
+    int num_threads = 0;
+    /// Throws InvalidArgument naming the field, value and rule.
+    void Validate() const;
+  };
+
+  virtual ~ShortestPathEngine() = default;
+  /// Validates options and creates an engine; call Preprocess before querying.
+  static std::unique_ptr<ShortestPathEngine> Create(const Options& options);
+
+  /// Prepares for queries on `graph` (which must outlive the engine): ALT selects landmarks; BFS
+  /// throws InvalidArgument when a weight is not 1, naming the arc.
+  virtual void Preprocess(const Graph& graph) = 0;
+  /// A new query object with its own workspace. Thread-safe.
+  virtual std::unique_ptr<ShortestPathQuery> CreateQuery() const = 0;
+
+  /// One-to-all from every source, sources spread over num_threads threads, each with one query
+  /// object. Row i of the result depends only on sources[i]. Adds the work to *stats if given.
+  /// \throws InvalidArgument when a source id is out of range.
+  DistanceTable ManyToAll(std::span<const NodeId> sources, QueryStats* stats = nullptr) const;
+
+  const Options& options() const { return options_; }
+  /// The graph passed to Preprocess (nullptr before).
+  const Graph* graph() const { return graph_; }
+  /// ALT: the landmark index (nullptr for other engines).
+  virtual const LandmarkIndex* landmark_index() const { return nullptr; }
+
+ protected:
+  explicit ShortestPathEngine(const Options& options) : options_(options) {}
+  Options options_;
+  const Graph* graph_ = nullptr;
+};
+
+}  // namespace ggk

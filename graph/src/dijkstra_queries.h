@@ -1,0 +1,333 @@
+#pragma once
+// Private: the query loops of every engine. Hot loops are templates over the heap; the virtual
+// call happens once per query, never per arc.
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "ggk/graph/binary_heap.h"
+#include "ggk/graph/fibonacci_heap.h"
+#include "ggk/graph/graph.h"
+#include "ggk/graph/landmark_index.h"
+#include "ggk/graph/shortest_path_engine.h"
+
+namespace ggk::internal {
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Dijkstra (or, with landmarks, A*) over an indexed heap with decrease-key.
+template <class Heap>
+class HeapQuery final : public ShortestPathQuery {
+ public:
+  explicit HeapQuery(const Graph& graph, const LandmarkIndex* landmarks = nullptr)
+      : graph_(graph),
+        landmarks_(landmarks),
+        heap_(graph.num_nodes()),
+        dist_(graph.num_nodes(), kInf),
+        potential_(landmarks != nullptr ? graph.num_nodes() : 0, 0.0) {
+    touched_.reserve(1024);
+  }
+
+  void OneToAll(NodeId source, std::span<double> distances) override {
+    std::fill(distances.begin(), distances.end(), kInf);
+    distances[source] = 0.0;
+    heap_.Push(source, 0.0);
+    ++stats_.pushes;
+    ++stats_.queries;
+    const auto& offsets = graph_.offsets();
+    const NodeId* heads = graph_.heads().data();
+    const double* weights = graph_.weights().data();
+    double* dist = distances.data();
+    while (!heap_.empty()) {
+      const NodeId u = heap_.Pop();
+      ++stats_.settled;
+      const double du = dist[u];
+      const std::uint32_t end = offsets[u + 1];
+      stats_.relaxed += end - offsets[u];
+      for (std::uint32_t k = offsets[u]; k < end; ++k) {
+        const NodeId w = heads[k];
+        const double nd = du + weights[k];
+        if (nd < dist[w]) {
+          if (dist[w] == kInf) {
+            heap_.Push(w, nd);
+            ++stats_.pushes;
+          } else {
+            heap_.DecreaseKey(w, nd);
+            ++stats_.decrease_keys;
+          }
+          dist[w] = nd;
+        }
+      }
+    }
+  }
+
+  double PointToPoint(NodeId s, NodeId t) override {
+    ++stats_.queries;
+    const bool astar = landmarks_ != nullptr;
+    double result = kInf;
+    const auto& offsets = graph_.offsets();
+    const NodeId* heads = graph_.heads().data();
+    const double* weights = graph_.weights().data();
+    const auto reach = [&](NodeId v, double d) {
+      // First time v gets a label: record it for the reset and compute its potential.
+      touched_.push_back(v);
+      dist_[v] = d;
+      if (astar) potential_[v] = landmarks_->LowerBound(v, t);
+    };
+    reach(s, 0.0);
+    if (!astar || potential_[s] < kInf) {
+      heap_.Push(s, astar ? potential_[s] : 0.0);
+      ++stats_.pushes;
+    }
+    while (!heap_.empty()) {
+      const NodeId u = heap_.Pop();
+      ++stats_.settled;
+      if (u == t) {
+        result = dist_[t];
+        break;
+      }
+      const double du = dist_[u];
+      const std::uint32_t end = offsets[u + 1];
+      stats_.relaxed += end - offsets[u];
+      for (std::uint32_t k = offsets[u]; k < end; ++k) {
+        const NodeId w = heads[k];
+        const double nd = du + weights[k];
+        if (!(nd < dist_[w])) continue;
+        if (dist_[w] == kInf) {
+          reach(w, nd);
+        } else {
+          dist_[w] = nd;
+        }
+        const double key = astar ? nd + potential_[w] : nd;
+        if (key == kInf) continue;  // the landmarks prove that t is unreachable from w
+        if (heap_.Contains(w)) {
+          heap_.DecreaseKey(w, key);
+          ++stats_.decrease_keys;
+        } else {
+          // A new node, or (A* with rounding in the potential only) a re-opened one.
+          heap_.Push(w, key);
+          ++stats_.pushes;
+        }
+      }
+    }
+    heap_.Clear();
+    for (NodeId v : touched_) dist_[v] = kInf;
+    touched_.clear();
+    return result;
+  }
+
+ private:
+  const Graph& graph_;
+  const LandmarkIndex* landmarks_;
+  Heap heap_;
+  std::vector<double> dist_;
+  std::vector<double> potential_;
+  std::vector<NodeId> touched_;
+};
+
+/// Dijkstra over a plain binary heap of (key, node) with lazy deletion: a relaxation pushes a new
+/// entry instead of decreasing a key, and stale entries are skipped when popped.
+class LazyHeapQuery final : public ShortestPathQuery {
+ public:
+  explicit LazyHeapQuery(const Graph& graph)
+      : graph_(graph), dist_(graph.num_nodes(), kInf), settled_(graph.num_nodes(), 0) {}
+
+  void OneToAll(NodeId source, std::span<double> distances) override {
+    std::fill(distances.begin(), distances.end(), kInf);
+    Run(source, kNoNode, distances.data());
+    for (NodeId v : touched_) settled_[v] = 0;
+    touched_.clear();
+  }
+  double PointToPoint(NodeId s, NodeId t) override {
+    const double d = Run(s, t, dist_.data());
+    for (NodeId v : touched_) {
+      settled_[v] = 0;
+      dist_[v] = kInf;
+    }
+    touched_.clear();
+    return d;
+  }
+
+ private:
+  struct Entry {
+    double key;
+    NodeId node;
+    bool operator<(const Entry& o) const { return key > o.key; }  // min-heap via std::*_heap
+  };
+
+  double Run(NodeId s, NodeId t, double* dist) {
+    ++stats_.queries;
+    const auto& offsets = graph_.offsets();
+    const NodeId* heads = graph_.heads().data();
+    const double* weights = graph_.weights().data();
+    heap_.clear();
+    dist[s] = 0.0;
+    touched_.push_back(s);
+    heap_.push_back({0.0, s});
+    ++stats_.pushes;
+    double result = kInf;
+    while (!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end());
+      const Entry e = heap_.back();
+      heap_.pop_back();
+      if (settled_[e.node]) continue;  // stale entry
+      settled_[e.node] = 1;
+      ++stats_.settled;
+      const NodeId u = e.node;
+      if (u == t) {
+        result = dist[t];
+        break;
+      }
+      const double du = dist[u];
+      const std::uint32_t end = offsets[u + 1];
+      stats_.relaxed += end - offsets[u];
+      for (std::uint32_t k = offsets[u]; k < end; ++k) {
+        const NodeId w = heads[k];
+        const double nd = du + weights[k];
+        if (nd < dist[w]) {
+          if (dist[w] == kInf) {
+            touched_.push_back(w);
+          } else {
+            ++stats_.decrease_keys;
+          }
+          dist[w] = nd;
+          heap_.push_back({nd, w});
+          std::push_heap(heap_.begin(), heap_.end());
+          ++stats_.pushes;
+        }
+      }
+    }
+    return result;
+  }
+
+  const Graph& graph_;
+  std::vector<double> dist_;
+  std::vector<std::uint8_t> settled_;
+  std::vector<Entry> heap_;
+  std::vector<NodeId> touched_;
+};
+
+/// Dijkstra with an array scan for the minimum: O(n) per settled node, O(n^2) per query.
+class NaiveQuery final : public ShortestPathQuery {
+ public:
+  explicit NaiveQuery(const Graph& graph)
+      : graph_(graph), dist_(graph.num_nodes(), kInf), settled_(graph.num_nodes(), 0) {}
+
+  void OneToAll(NodeId source, std::span<double> distances) override {
+    std::fill(distances.begin(), distances.end(), kInf);
+    Run(source, kNoNode, distances.data());
+  }
+  double PointToPoint(NodeId s, NodeId t) override {
+    std::fill(dist_.begin(), dist_.end(), kInf);
+    return Run(s, t, dist_.data());
+  }
+
+ private:
+  double Run(NodeId s, NodeId t, double* dist) {
+    ++stats_.queries;
+    const NodeId n = graph_.num_nodes();
+    std::fill(settled_.begin(), settled_.end(), 0);
+    dist[s] = 0.0;
+    ++stats_.pushes;
+    while (true) {
+      NodeId u = kNoNode;
+      double best = kInf;
+      for (NodeId v = 0; v < n; ++v) {
+        if (!settled_[v] && dist[v] < best) {
+          best = dist[v];
+          u = v;
+        }
+      }
+      if (u == kNoNode) return kInf;
+      settled_[u] = 1;
+      ++stats_.settled;
+      if (u == t) return dist[t];
+      const auto heads = graph_.Neighbors(u);
+      const auto weights = graph_.Weights(u);
+      stats_.relaxed += heads.size();
+      for (std::size_t k = 0; k < heads.size(); ++k) {
+        const double nd = best + weights[k];
+        if (nd < dist[heads[k]]) {
+          if (dist[heads[k]] == kInf) {
+            ++stats_.pushes;
+          } else {
+            ++stats_.decrease_keys;
+          }
+          dist[heads[k]] = nd;
+        }
+      }
+    }
+  }
+
+  const Graph& graph_;
+  std::vector<double> dist_;
+  std::vector<std::uint8_t> settled_;
+};
+
+/// Breadth-first search for unit weights; a FIFO queue replaces the heap.
+class BfsQuery final : public ShortestPathQuery {
+ public:
+  explicit BfsQuery(const Graph& graph) : graph_(graph), dist_(graph.num_nodes(), kInf) {
+    queue_.resize(graph.num_nodes());
+  }
+
+  void OneToAll(NodeId source, std::span<double> distances) override {
+    std::fill(distances.begin(), distances.end(), kInf);
+    Run(source, kNoNode, distances.data(), nullptr);
+  }
+  double PointToPoint(NodeId s, NodeId t) override {
+    std::size_t visited = 0;
+    const double d = Run(s, t, dist_.data(), &visited);
+    // Every labelled node is in queue_[0, visited): reset exactly those.
+    for (std::size_t i = 0; i < visited; ++i) dist_[queue_[i]] = kInf;
+    return d;
+  }
+
+ private:
+  double Run(NodeId s, NodeId t, double* dist, std::size_t* visited) {
+    ++stats_.queries;
+    const auto& offsets = graph_.offsets();
+    const NodeId* heads = graph_.heads().data();
+    std::size_t head = 0;
+    std::size_t tail = 0;
+    dist[s] = 0.0;
+    queue_[tail++] = s;
+    ++stats_.pushes;
+    double result = kInf;
+    while (head < tail) {
+      const NodeId u = queue_[head++];
+      ++stats_.settled;
+      if (u == t) {
+        result = dist[t];
+        break;
+      }
+      const double next = dist[u] + 1.0;
+      const std::uint32_t end = offsets[u + 1];
+      stats_.relaxed += end - offsets[u];
+      for (std::uint32_t k = offsets[u]; k < end; ++k) {
+        const NodeId w = heads[k];
+        if (dist[w] == kInf) {
+          dist[w] = next;
+          queue_[tail++] = w;
+          ++stats_.pushes;
+        }
+      }
+    }
+    if (visited != nullptr) *visited = tail;
+    return result;
+  }
+
+  const Graph& graph_;
+  std::vector<double> dist_;
+  std::vector<NodeId> queue_;
+};
+
+/// Shortest-path tree from `root` with a binary heap: distances, parents (kNoNode for the root and
+/// unreachable nodes) and the settle order. Used by landmark selection.
+void ShortestPathTree(const Graph& graph, NodeId root, std::vector<double>& dist,
+                      std::vector<NodeId>& parent, std::vector<NodeId>& order);
+
+}  // namespace ggk::internal

@@ -1,0 +1,178 @@
+#include "ggk/graph/shortest_path_engine.h"
+
+#include <atomic>
+#include <thread>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "dijkstra_queries.h"
+#include "ggk/core/error.h"
+
+namespace ggk {
+namespace {
+
+template <class Query>
+class PlainEngine final : public ShortestPathEngine {
+ public:
+  explicit PlainEngine(const Options& options) : ShortestPathEngine(options) {}
+  void Preprocess(const Graph& graph) override { graph_ = &graph; }
+  std::unique_ptr<ShortestPathQuery> CreateQuery() const override {
+    GGK_CHECK(graph_ != nullptr);
+    return std::make_unique<Query>(*graph_);
+  }
+};
+
+class BfsEngine final : public ShortestPathEngine {
+ public:
+  explicit BfsEngine(const Options& options) : ShortestPathEngine(options) {}
+  void Preprocess(const Graph& graph) override {
+    if (!graph.has_unit_weights()) {
+      for (NodeId u = 0; u < graph.num_nodes(); ++u) {
+        const auto weights = graph.Weights(u);
+        for (std::size_t k = 0; k < weights.size(); ++k) {
+          if (weights[k] != 1.0) {
+            throw InvalidArgument(fmt::format(
+                "engine bfs needs unit weights, but arc {} -> {} has weight {}; use the binary "
+                "engine for weighted graphs",
+                u, graph.Neighbors(u)[k], weights[k]));
+          }
+        }
+      }
+    }
+    graph_ = &graph;
+  }
+  std::unique_ptr<ShortestPathQuery> CreateQuery() const override {
+    GGK_CHECK(graph_ != nullptr);
+    return std::make_unique<internal::BfsQuery>(*graph_);
+  }
+};
+
+class AltEngine final : public ShortestPathEngine {
+ public:
+  explicit AltEngine(const Options& options) : ShortestPathEngine(options) {}
+  void Preprocess(const Graph& graph) override {
+    index_ = LandmarkIndex::Build(graph, options_.landmarks);
+    graph_ = &graph;
+  }
+  std::unique_ptr<ShortestPathQuery> CreateQuery() const override {
+    GGK_CHECK(graph_ != nullptr);
+    return std::make_unique<AltQuery>(*graph_, index_);
+  }
+  const LandmarkIndex* landmark_index() const override { return &index_; }
+
+ private:
+  // One-to-all queries gain nothing from a target-directed potential: they run plain Dijkstra.
+  class AltQuery final : public ShortestPathQuery {
+   public:
+    AltQuery(const Graph& graph, const LandmarkIndex& index) : dijkstra_(graph), astar_(graph, &index) {}
+    void OneToAll(NodeId source, std::span<double> distances) override {
+      dijkstra_.OneToAll(source, distances);
+      Collect(dijkstra_);
+    }
+    double PointToPoint(NodeId s, NodeId t) override {
+      const double d = astar_.PointToPoint(s, t);
+      Collect(astar_);
+      return d;
+    }
+
+   private:
+    void Collect(ShortestPathQuery& inner) {
+      stats_ += inner.stats();
+      inner.ResetStats();
+    }
+    internal::HeapQuery<BinaryHeap> dijkstra_;
+    internal::HeapQuery<BinaryHeap> astar_;
+  };
+
+  LandmarkIndex index_;
+};
+
+}  // namespace
+
+std::string ToString(ShortestPathAlgorithm algorithm) {
+  switch (algorithm) {
+    case ShortestPathAlgorithm::kNaive: return "naive";
+    case ShortestPathAlgorithm::kBinaryHeap: return "binary";
+    case ShortestPathAlgorithm::kBinaryHeapLazy: return "binary-lazy";
+    case ShortestPathAlgorithm::kFibonacciHeap: return "fibonacci";
+    case ShortestPathAlgorithm::kAlt: return "alt";
+    case ShortestPathAlgorithm::kBfs: return "bfs";
+  }
+  return "unknown";
+}
+
+ShortestPathAlgorithm ShortestPathAlgorithmFromString(std::string_view text) {
+  for (auto a : {ShortestPathAlgorithm::kNaive, ShortestPathAlgorithm::kBinaryHeap,
+                 ShortestPathAlgorithm::kBinaryHeapLazy, ShortestPathAlgorithm::kFibonacciHeap,
+                 ShortestPathAlgorithm::kAlt, ShortestPathAlgorithm::kBfs}) {
+    if (text == ToString(a)) return a;
+  }
+  throw InvalidArgument(fmt::format(
+      "engine '{}' is unknown: use naive, binary, binary-lazy, fibonacci, alt or bfs", text));
+}
+
+void ShortestPathEngine::Options::Validate() const {
+  if (num_threads < 0) {
+    throw InvalidArgument(fmt::format(
+        "ShortestPathEngine: num_threads = {} must be >= 0 (0 = all hardware threads)", num_threads));
+  }
+  if (algorithm == ShortestPathAlgorithm::kAlt) landmarks.Validate();
+}
+
+std::unique_ptr<ShortestPathEngine> ShortestPathEngine::Create(const Options& options) {
+  options.Validate();
+  switch (options.algorithm) {
+    case ShortestPathAlgorithm::kNaive:
+      return std::make_unique<PlainEngine<internal::NaiveQuery>>(options);
+    case ShortestPathAlgorithm::kBinaryHeap:
+      return std::make_unique<PlainEngine<internal::HeapQuery<BinaryHeap>>>(options);
+    case ShortestPathAlgorithm::kBinaryHeapLazy:
+      return std::make_unique<PlainEngine<internal::LazyHeapQuery>>(options);
+    case ShortestPathAlgorithm::kFibonacciHeap:
+      return std::make_unique<PlainEngine<internal::HeapQuery<FibonacciHeap>>>(options);
+    case ShortestPathAlgorithm::kAlt:
+      return std::make_unique<AltEngine>(options);
+    case ShortestPathAlgorithm::kBfs:
+      return std::make_unique<BfsEngine>(options);
+  }
+  GGK_CHECK(false);
+  return nullptr;
+}
+
+DistanceTable ShortestPathEngine::ManyToAll(std::span<const NodeId> sources, QueryStats* stats) const {
+  GGK_CHECK(graph_ != nullptr);
+  const NodeId n = graph_->num_nodes();
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    if (sources[i] >= n) {
+      throw InvalidArgument(fmt::format("source {} (position {}) is outside [0, {})", sources[i], i, n));
+    }
+  }
+  DistanceTable table(std::vector<NodeId>(sources.begin(), sources.end()), n);
+  if (sources.empty()) return table;
+  std::size_t threads = options_.num_threads > 0 ? static_cast<std::size_t>(options_.num_threads)
+                                                 : std::max(1u, std::thread::hardware_concurrency());
+  threads = std::min(threads, sources.size());
+  std::atomic<std::size_t> next{0};
+  std::vector<QueryStats> per_thread(threads);
+  const auto work = [&](std::size_t worker) {
+    const std::unique_ptr<ShortestPathQuery> query = CreateQuery();
+    for (std::size_t i = next.fetch_add(1); i < sources.size(); i = next.fetch_add(1)) {
+      query->OneToAll(sources[i], table.MutableRow(i));
+    }
+    per_thread[worker] = query->stats();
+  };
+  if (threads == 1) {
+    work(0);
+  } else {
+    std::vector<std::thread> pool;
+    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(work, t);
+    for (auto& th : pool) th.join();
+  }
+  if (stats != nullptr) {
+    for (const QueryStats& s : per_thread) *stats += s;
+  }
+  return table;
+}
+
+}  // namespace ggk

@@ -1,0 +1,157 @@
+#include "ggk/graph/shortest_path_engine.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "ggk/core/error.h"
+#include "ggk/graph/grid_graph.h"
+#include "testing/graph_oracles.h"
+
+namespace ggk {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::unique_ptr<ShortestPathEngine> Engine(ShortestPathAlgorithm algorithm, const Graph& graph,
+                                           int threads = 1) {
+  ShortestPathEngine::Options options;
+  options.algorithm = algorithm;
+  options.num_threads = threads;
+  options.landmarks.num_landmarks = 4;
+  auto engine = ShortestPathEngine::Create(options);
+  engine->Preprocess(graph);
+  return engine;
+}
+
+class EveryEngine : public ::testing::TestWithParam<ShortestPathAlgorithm> {};
+
+// 500 seeded random graphs: 1 to 60 nodes, sparse to dense, zero weights, duplicate arcs,
+// self-loops, disconnected parts, directed and undirected. BFS gets unit weights.
+TEST_P(EveryEngine, EqualsFloydWarshallOnRandomGraphs) {
+  const ShortestPathAlgorithm algorithm = GetParam();
+  Rng rng(2024);
+  for (int trial = 0; trial < 500; ++trial) {
+    testing::RandomGraphSpec spec;
+    spec.num_nodes = 1 + static_cast<NodeId>(rng.UniformInt(60));
+    spec.num_arcs = rng.UniformInt(4 * spec.num_nodes + 1);
+    spec.directed = rng.UniformInt(2) == 0;
+    spec.max_weight = static_cast<int>(rng.UniformInt(30));
+    spec.unit = algorithm == ShortestPathAlgorithm::kBfs;
+    const std::vector<Arc> arcs = testing::RandomArcs(spec, rng);
+    const Graph graph = spec.directed ? Graph::Directed(spec.num_nodes, arcs) : Graph::Undirected(spec.num_nodes, arcs);
+    const std::vector<double> oracle = testing::FloydWarshall(spec.num_nodes, arcs, spec.directed);
+    const auto engine = Engine(algorithm, graph);
+    const auto query = engine->CreateQuery();
+    std::vector<double> dist(spec.num_nodes);
+    const NodeId n = spec.num_nodes;
+    for (NodeId s = 0; s < n; ++s) {
+      query->OneToAll(s, dist);
+      for (NodeId t = 0; t < n; ++t) {
+        ASSERT_EQ(dist[t], oracle[static_cast<std::size_t>(s) * n + t]) << "trial " << trial << " " << s << "->" << t;
+      }
+    }
+    // Point-to-point on a few pairs, sharing the query object (workspace reuse).
+    for (int k = 0; k < 10; ++k) {
+      const auto s = static_cast<NodeId>(rng.UniformInt(n));
+      const auto t = static_cast<NodeId>(rng.UniformInt(n));
+      ASSERT_EQ(query->PointToPoint(s, t), oracle[static_cast<std::size_t>(s) * n + t])
+          << "trial " << trial << " pair " << s << "->" << t;
+    }
+  }
+}
+
+TEST_P(EveryEngine, ManyToAllDoesNotDependOnTheThreadCount) {
+  RandomGridGraphOptions options;
+  options.maze.width = 40;
+  options.maze.height = 40;
+  options.weights = GetParam() == ShortestPathAlgorithm::kBfs ? GridWeights::kUnit : GridWeights::kRandomInteger;
+  const Graph graph = GenerateRandomGridGraph(options);
+  std::vector<NodeId> sources;
+  for (NodeId k = 0; k < 9; ++k) sources.push_back(k * graph.num_nodes() / 9);
+  QueryStats one_stats;
+  QueryStats three_stats;
+  const DistanceTable one = Engine(GetParam(), graph, 1)->ManyToAll(sources, &one_stats);
+  const DistanceTable three = Engine(GetParam(), graph, 3)->ManyToAll(sources, &three_stats);
+  EXPECT_EQ(one, three);
+  EXPECT_EQ(one_stats.settled, three_stats.settled);
+  EXPECT_EQ(one_stats.queries, 9u);
+  // The binary-heap engine is the reference for every other engine: bit-identical rows.
+  EXPECT_EQ(one, Engine(ShortestPathAlgorithm::kBinaryHeap, graph)->ManyToAll(sources));
+}
+
+TEST_P(EveryEngine, UnreachableNodesAreInfiniteAndStatsCountTheWork) {
+  const Graph graph = Graph::Directed(4, {{0, 1, 1.0}, {1, 2, 1.0}});
+  const auto engine = Engine(GetParam(), graph);
+  const auto query = engine->CreateQuery();
+  std::vector<double> dist(4);
+  query->OneToAll(0, dist);
+  EXPECT_EQ(dist, (std::vector<double>{0.0, 1.0, 2.0, kUnreachable}));
+  EXPECT_EQ(query->PointToPoint(2, 0), kUnreachable);
+  EXPECT_EQ(query->PointToPoint(0, 3), kUnreachable);
+  EXPECT_EQ(query->stats().queries, 3u);
+  EXPECT_GE(query->stats().settled, 3u);
+  EXPECT_GE(query->stats().relaxed, 2u);
+  EXPECT_GE(query->stats().pushes, 3u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Engines, EveryEngine,
+                         ::testing::Values(ShortestPathAlgorithm::kNaive, ShortestPathAlgorithm::kBinaryHeap,
+                                           ShortestPathAlgorithm::kBinaryHeapLazy,
+                                           ShortestPathAlgorithm::kFibonacciHeap, ShortestPathAlgorithm::kAlt,
+                                           ShortestPathAlgorithm::kBfs),
+                         [](const auto& param_info) {
+                           std::string name = ToString(param_info.param);
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
+TEST(BfsEngine, EqualsDijkstraOnUnitGraphs) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    RandomGridGraphOptions options;
+    options.maze.width = 60;
+    options.maze.height = 50;
+    options.maze.seed = seed;
+    const Graph graph = GenerateRandomGridGraph(options);
+    const std::vector<NodeId> sources = {0, graph.num_nodes() / 2, graph.num_nodes() - 1};
+    EXPECT_EQ(Engine(ShortestPathAlgorithm::kBfs, graph)->ManyToAll(sources),
+              Engine(ShortestPathAlgorithm::kBinaryHeap, graph)->ManyToAll(sources));
+  }
+}
+
+TEST(BfsEngine, RefusesWeightedGraphsNamingTheArc) {
+  const Graph graph = Graph::Directed(3, {{0, 1, 1.0}, {1, 2, 2.5}});
+  auto engine = ShortestPathEngine::Create({ShortestPathAlgorithm::kBfs, {}, 1});
+  try {
+    engine->Preprocess(graph);
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("arc 1 -> 2 has weight 2.5"));
+    EXPECT_THAT(e.what(), HasSubstr("binary"));
+  }
+  const Graph zero = Graph::Directed(2, {{0, 1, 0.0}});
+  EXPECT_THROW(engine->Preprocess(zero), InvalidArgument);
+}
+
+TEST(ShortestPathEngine, RejectsInvalidOptionsAndSources) {
+  ShortestPathEngine::Options options;
+  options.num_threads = -1;
+  EXPECT_THROW(ShortestPathEngine::Create(options), InvalidArgument);
+  options.num_threads = 1;
+  options.algorithm = ShortestPathAlgorithm::kAlt;
+  options.landmarks.num_landmarks = 0;
+  EXPECT_THROW(ShortestPathEngine::Create(options), InvalidArgument);
+  EXPECT_THROW(ShortestPathAlgorithmFromString("dial"), InvalidArgument);
+  EXPECT_EQ(ShortestPathAlgorithmFromString("fibonacci"), ShortestPathAlgorithm::kFibonacciHeap);
+  const Graph graph = Graph::Directed(2, {{0, 1, 1.0}});
+  const auto engine = Engine(ShortestPathAlgorithm::kBinaryHeap, graph);
+  const std::vector<NodeId> bad = {0, 5};
+  try {
+    engine->ManyToAll(bad);
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("source 5 (position 1) is outside [0, 2)"));
+  }
+}
+
+}  // namespace
+}  // namespace ggk
