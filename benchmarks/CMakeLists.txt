@@ -1,1 +1,2 @@
 add_subdirectory(solvers)
+add_subdirectory(graph)

@@ -25,6 +25,8 @@ if(GGK_BUILD_TESTS)
 endif()
 if(GGK_BUILD_BENCHMARKS)
   ggk_find(benchmark libbenchmark-dev)
+  # Boost.Graph: the side-by-side anchor of the shortest-path benchmarks (and nothing else).
+  ggk_find(Boost libboost-graph-dev 1.74)
 endif()
 
 if(_ggk_missing_packages)

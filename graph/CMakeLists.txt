@@ -8,6 +8,7 @@ ggk_add_module(graph
     src/knn_graph.cc
     src/landmark_index.cc
     src/matrix_market.cc
+    src/node_pairs.cc
     src/sample_graph.cc
     src/shortest_path_engine.cc
   DEPENDS ggk::core Threads::Threads)

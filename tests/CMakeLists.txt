@@ -35,3 +35,5 @@ add_dependencies(apps_cli_test ggk_cli)
 
 # Examples shown in the docs are built and run here.
 add_subdirectory(${PROJECT_SOURCE_DIR}/docs/examples ${PROJECT_BINARY_DIR}/docs/examples)
+ggk_add_test(apps sp_cli nlohmann_json::nlohmann_json)
+add_dependencies(apps_sp_cli_test ggk_cli)

@@ -7,5 +7,7 @@ namespace ggk::cli {
 
 void AddSolveCommand(CLI::App& app);
 void AddSampleCommand(CLI::App& app);
+void AddGraphCommand(CLI::App& app);
+void AddSpCommand(CLI::App& app);
 
 }  // namespace ggk::cli

@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "ggk 0.1.0");
   ggk::cli::AddSolveCommand(app);
   ggk::cli::AddSampleCommand(app);
+  ggk::cli::AddGraphCommand(app);
+  ggk::cli::AddSpCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

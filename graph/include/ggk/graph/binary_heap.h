@@ -38,17 +38,25 @@ class BinaryHeap {
   /// Id with the smallest key; the heap must not be empty.
   std::uint32_t TopId() const { return items_.front().id; }
   double TopKey() const { return items_.front().key; }
-  /// Removes the top item and returns its id.
+  /// Removes the top item and returns its id. Bottom-up deletion (Wegener): the hole at the root
+  /// moves down along the smaller children to a leaf, then the last item is sifted up from there;
+  /// one comparison per level instead of two, which Dijkstra's pop-heavy load rewards.
   std::uint32_t Pop() {
     const std::uint32_t top = items_.front().id;
     position_[top] = kAbsent;
     const Item last = items_.back();
     items_.pop_back();
-    if (!items_.empty()) {
-      items_.front() = last;
-      position_[last.id] = 0;
-      SiftDown(0);
+    const std::size_t n = items_.size();
+    if (n == 0) return top;
+    std::size_t hole = 0;
+    for (std::size_t child = 1; child < n; child = 2 * hole + 1) {
+      if (child + 1 < n && items_[child + 1].key < items_[child].key) ++child;
+      items_[hole] = items_[child];
+      position_[items_[hole].id] = static_cast<std::uint32_t>(hole);
+      hole = child;
     }
+    items_[hole] = last;
+    SiftUp(hole);
     return top;
   }
   /// Lowers the key of a contained id; `key` must not exceed its current key.

@@ -1,0 +1,149 @@
+// End-to-end tests of `ggk graph` and `ggk sp`.
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "ggk/graph/graph_file.h"
+#include "ggk/graph/shortest_path_engine.h"
+#include <fmt/format.h>
+
+#include "testing/test_support.h"
+
+namespace ggk {
+namespace {
+
+using ::testing::HasSubstr;
+
+struct CommandResult {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+CommandResult Ggk(const std::string& arguments) {
+  testing::TemporaryFolder folder;
+  const std::string command = std::string(GGK_BINARY) + " " + arguments + " >" + folder.File("out") + " 2>" + folder.File("err");
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ReadAll(folder.File("out")), ReadAll(folder.File("err"))};
+}
+
+class GgkSp : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string maze = " --domain maze:" + testing::MazePath("three_room");
+    ASSERT_EQ(Ggk("sample" + maze + " --walks 10 --length 200 --seed 4 --out " + folder_.File("s.csv")).status, 0);
+    const CommandResult run = Ggk("graph" + maze + " --samples " + folder_.File("s.csv") + " --out " + folder_.File("g.mtx"));
+    ASSERT_EQ(run.status, 0) << run.err;
+    ASSERT_EQ(Ggk("graph" + maze + " --samples " + folder_.File("s.csv") + " --out " + folder_.File("g.gr")).status, 0);
+  }
+  testing::TemporaryFolder folder_;
+};
+
+TEST_F(GgkSp, EveryEngineReportsTheSameChecksumAsTheLibrary) {
+  const Graph graph = ReadGraphFile(folder_.File("g.mtx"));
+  EXPECT_EQ(graph, ReadGraphFile(folder_.File("g.gr")));
+  auto engine = ShortestPathEngine::Create(ShortestPathEngine::Options());
+  engine->Preprocess(graph);
+  std::vector<NodeId> sources;
+  for (NodeId k = 0; k < 5; ++k) sources.push_back(k * graph.num_nodes() / 5);
+  const DistanceTable table = engine->ManyToAll(sources);
+  double expected = 0.0;
+  for (std::size_t i = 0; i < 5; ++i) {
+    for (double d : table.Row(i)) expected += std::isfinite(d) ? d : 0.0;
+  }
+  for (const char* e : {"naive", "binary", "binary-lazy", "fibonacci", "alt", "bfs"}) {
+    for (const char* file : {"g.mtx", "g.gr"}) {
+      const CommandResult run = Ggk(std::string("sp --graph ") + folder_.File(file) + " --engine " + e + " --num-sources 5 --threads 2 --json");
+      ASSERT_EQ(run.status, 0) << run.err;
+      const nlohmann::json j = nlohmann::json::parse(run.out);
+      EXPECT_EQ(j["checksum"].get<double>(), expected) << e;
+      EXPECT_EQ(j["queries"], 5);
+      EXPECT_EQ(j["engine"], e);
+      EXPECT_EQ(j["nodes"], graph.num_nodes());
+      for (const char* key : {"arcs", "load_ms", "preprocess_ms", "mean_query_ms", "mean_settled"}) {
+        EXPECT_TRUE(j.contains(key)) << key;
+      }
+    }
+  }
+}
+
+TEST_F(GgkSp, WritesDistanceTablesAndPairDistances) {
+  const Graph graph = ReadGraphFile(folder_.File("g.gr"));
+  auto engine = ShortestPathEngine::Create(ShortestPathEngine::Options());
+  engine->Preprocess(graph);
+  const auto query = engine->CreateQuery();
+  ASSERT_EQ(Ggk("sp --graph " + folder_.File("g.gr") + " --sources 3,10 --out " + folder_.File("d.csv")).status, 0);
+  std::istringstream table(ReadAll(folder_.File("d.csv")));
+  std::string line;
+  std::getline(table, line);
+  EXPECT_EQ(line, "node,d_3,d_10");
+  std::vector<double> from3(graph.num_nodes());
+  query->OneToAll(3, from3);
+  for (NodeId v = 0; std::getline(table, line); ++v) {
+    const std::string field = line.substr(line.find(',') + 1, line.rfind(',') - line.find(',') - 1);
+    EXPECT_EQ(field == "inf" ? kUnreachable : std::stod(field), from3[v]) << line;
+  }
+  const std::string pairs = folder_.Write("pairs.txt", "# source target\n0 5\n\n7 2\n3 3\n");
+  ASSERT_EQ(Ggk("sp --graph " + folder_.File("g.gr") + " --engine alt --pairs " + pairs + " --out " + folder_.File("p.csv")).status, 0);
+  std::istringstream rows(ReadAll(folder_.File("p.csv")));
+  std::getline(rows, line);
+  EXPECT_EQ(line, "source,target,distance");
+  for (const auto& [s, t] : std::vector<std::pair<NodeId, NodeId>>{{0, 5}, {7, 2}, {3, 3}}) {
+    ASSERT_TRUE(std::getline(rows, line));
+    EXPECT_EQ(line, fmt::format("{},{},{}", s, t, query->PointToPoint(s, t)));
+  }
+}
+
+TEST_F(GgkSp, BadInputExitsWithStatusTwo) {
+  const std::string g = " --graph " + folder_.File("g.gr");
+  CommandResult run = Ggk("sp" + g + " --sources 0 --random-pairs 5");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr("at most one of"));
+  run = Ggk("sp" + g + " --sources 0,100000");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr("node 100000 is outside"));
+  run = Ggk("sp" + g + " --engine dial");
+  EXPECT_EQ(run.status, 2);
+  const std::string bad = folder_.Write("bad.gr", "p sp 3 1\na 1 4 1\n");
+  run = Ggk("sp --graph " + bad);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr(bad + ":2:5: head 4 is outside [1, 3]"));
+  const std::string weighted = folder_.Write("w.gr", "p sp 2 1\na 1 2 3\n");
+  run = Ggk("sp --graph " + weighted + " --engine bfs");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr("needs unit weights"));
+  const std::string pairs = folder_.Write("pairs.txt", "0 1\n1 99999\n");
+  run = Ggk("sp" + g + " --pairs " + pairs);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr(pairs + ":2:3: target 99999 is outside"));
+  run = Ggk("graph --random-grid 10by10 --out " + folder_.File("x.gr"));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr("WIDTHxHEIGHT"));
+}
+
+TEST(GgkGraph, GeneratesBenchmarkGraphs) {
+  testing::TemporaryFolder folder;
+  ASSERT_EQ(Ggk("graph --random-grid 30x20 --grid-weights random --seed 3 --out " + folder.File("g.mtx")).status, 0);
+  const Graph g = ReadGraphFile(folder.File("g.mtx"));
+  EXPECT_TRUE(g.is_symmetric());
+  EXPECT_FALSE(g.has_unit_weights());
+  ASSERT_EQ(Ggk("graph --knn 200 --dimension 3 --k 4 --out " + folder.File("k.gr")).status, 0);
+  EXPECT_EQ(ReadGraphFile(folder.File("k.gr")).num_nodes(), 200u);
+}
+
+}  // namespace
+}  // namespace ggk
