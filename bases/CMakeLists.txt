@@ -1,1 +1,14 @@
-ggk_add_module(bases DEPENDS ggk::graph)
+ggk_add_module(bases
+  SOURCES
+    src/center_selection.cc
+    src/diffusion_wavelet_basis.cc
+    src/geodesic_gaussian_basis.cc
+    src/graph_operators.cc
+    src/laplacian_eigen_basis.cc
+    src/ordinary_gaussian_basis.cc
+    src/spectra_eigensolver.cc
+    src/state_action_basis.cc
+    src/state_basis.cc
+    src/state_basis_factory.cc
+  DEPENDS ggk::graph
+  PRIVATE_DEPENDS Spectra::Spectra)

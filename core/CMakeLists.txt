@@ -4,6 +4,7 @@ ggk_add_module(core
     src/csv_reader.cc
     src/domain.cc
     src/error.cc
+    src/estimated_model.cc
     src/goal_convention.cc
     src/grid_world.cc
     src/mdp.cc

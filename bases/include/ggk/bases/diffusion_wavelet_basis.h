@@ -1,0 +1,85 @@
+#pragma once
+/// \file
+/// Diffusion wavelets (Coifman & Maggioni 2006; paper section 4.4; REFERENCE section 3).
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ggk/bases/state_basis.h"
+#include "ggk/graph/graph.h"
+
+namespace ggk {
+
+/// Order in which the dictionary's functions are taken into the basis.
+/// kGlobalFirst (default, RECON reading of "the most global p"): the coarsest scaling functions
+/// Phi_J, then wavelets Psi_J, Psi_{J-1}, ..., Psi_1. kLocalFirst: Psi_1, Psi_2, ..., Psi_J, Phi_J.
+enum class DiffusionWaveletOrder { kGlobalFirst, kLocalFirst };
+std::string ToString(DiffusionWaveletOrder order);
+/// "global-first" or "local-first".
+DiffusionWaveletOrder DiffusionWaveletOrderFromString(std::string_view text);
+
+/// The diffusion wavelet tree of T = D^-1/2 W D^-1/2 (W symmetrised as in LaplacianEigenBasis).
+/// With M_1 = T on the delta basis, each level j = 1..J: pivoted modified Gram-Schmidt (two
+/// passes, largest remaining residual first, stop below the absolute precision) on M_j's columns
+/// gives Q_j (orthonormal, K_{j-1} x K_j); the scaling functions on the states are
+/// ExtPhi_j = ExtPhi_{j-1} Q_j; the next operator is M_{j+1} = R_j R_j^T with R_j = Q_j^T M_j,
+/// symmetrised, entries below the precision dropped; the wavelets are the same Gram-Schmidt on
+/// I - Q_j Q_j^T taking exactly K_{j-1} - K_j vectors, mapped by ExtPhi_{j-1}. The tree stops
+/// early when a level keeps at most one function. {Psi_1 .. Psi_J, Phi_J} is an orthonormal basis
+/// of R^n. Dense linear algebra: about O(J n^3) time and O(n^2) memory.
+class DiffusionWaveletBasis final : public StateBasis {
+ public:
+  struct Options {
+    /// Number of functions p taken from the dictionary, in [1, n].
+    int num_features = 20;
+    /// Levels J, >= 1 (the paper ran the authors' code with 10).
+    int levels = 10;
+    /// Absolute Gram-Schmidt and sparsification threshold, > 0 (the paper: 1e-10).
+    double precision = 1e-10;
+    DiffusionWaveletOrder order = DiffusionWaveletOrder::kGlobalFirst;
+    /// Keep each level's operator M_j and Q_j (for tests and studies; O(J n^2) memory).
+    bool keep_levels = false;
+    void Validate() const;
+  };
+
+  /// One level of the tree.
+  struct Level {
+    /// K_j: scaling functions of this level.
+    int num_scaling = 0;
+    /// K_{j-1} - K_j: wavelets of this level.
+    int num_wavelets = 0;
+    /// Scaling functions and wavelets on the states (n x K_j and n x (K_{j-1} - K_j)).
+    Eigen::MatrixXd scaling;
+    Eigen::MatrixXd wavelets;
+    /// Only with keep_levels: M_j (K_{j-1} x K_{j-1}) and Q_j (K_{j-1} x K_j).
+    Eigen::MatrixXd operator_matrix;
+    Eigen::MatrixXd q;
+  };
+
+  /// Kind of a dictionary function.
+  enum class Kind { kScaling, kWavelet };
+  struct FunctionInfo {
+    int level;  // 1-based
+    Kind kind;
+  };
+
+  DiffusionWaveletBasis(const Graph& graph, const Options& options);
+  BasisType type() const override { return BasisType::kDiffusionWavelet; }
+
+  const std::vector<Level>& levels() const { return levels_; }
+  /// K_1 .. K_J.
+  std::vector<int> level_sizes() const;
+  /// Size of the whole dictionary, sum over levels of K_{j-1}.
+  int dictionary_size() const;
+  /// Level and kind of each selected function, in feature order.
+  const std::vector<FunctionInfo>& selected() const { return selected_; }
+
+ private:
+  std::vector<Level> levels_;
+  std::vector<FunctionInfo> selected_;
+};
+
+}  // namespace ggk

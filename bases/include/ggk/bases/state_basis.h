@@ -1,0 +1,48 @@
+#pragma once
+/// \file
+/// State bases: p functions on the n states of a discrete domain (paper sections 3-4).
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ggk/core/types.h"
+
+namespace ggk {
+
+/// The four families the paper compares (Figure 2).
+/// - kOrdinaryGaussian (OGK, Eq. 12): Gaussians of the Euclidean distance between coordinates.
+/// - kGeodesicGaussian (GGK, Eq. 16): Gaussians of the shortest-path distance on the graph.
+/// - kLaplacianEigen (GLE): the smoothest eigenvectors of the graph Laplacian.
+/// - kDiffusionWavelet (DW): Coifman-Maggioni diffusion wavelets, the most global first.
+enum class BasisType { kOrdinaryGaussian, kGeodesicGaussian, kLaplacianEigen, kDiffusionWavelet };
+
+/// "ogk", "ggk", "gle", "dw".
+std::string ToString(BasisType type);
+BasisType BasisTypeFromString(std::string_view text);
+
+/// A basis evaluated on every state: values()(s, j) = f_j(s), an n x p matrix computed once at
+/// construction and never recomputed (LSPI reuses it across iterations). Immutable; safe to share
+/// between threads.
+class StateBasis {
+ public:
+  virtual ~StateBasis() = default;
+  virtual BasisType type() const = 0;
+
+  int num_states() const { return static_cast<int>(values_.rows()); }
+  /// p.
+  int num_features() const { return static_cast<int>(values_.cols()); }
+  /// n x p values.
+  const Eigen::MatrixXd& values() const { return values_; }
+  /// Kernel centers (OGK, GGK), in feature order; empty for GLE and DW.
+  const std::vector<StateId>& centers() const { return centers_; }
+
+ protected:
+  StateBasis() = default;
+  Eigen::MatrixXd values_;
+  std::vector<StateId> centers_;
+};
+
+}  // namespace ggk

@@ -1,0 +1,41 @@
+#pragma once
+/// \file
+/// One entry point that builds any basis family from options (used by the CLI and experiments).
+
+#include <memory>
+
+#include "ggk/bases/center_selection.h"
+#include "ggk/bases/diffusion_wavelet_basis.h"
+#include "ggk/bases/geodesic_gaussian_basis.h"
+#include "ggk/bases/laplacian_eigen_basis.h"
+#include "ggk/bases/state_basis.h"
+#include "ggk/core/domain.h"
+#include "ggk/core/random.h"
+#include "ggk/graph/graph.h"
+
+namespace ggk {
+
+struct BasisOptions {
+  BasisType type = BasisType::kGeodesicGaussian;
+  /// p: kernels (OGK, GGK) or eigenvectors / wavelets (GLE, DW), >= 1.
+  int num_features = 10;
+  /// Kernel width of OGK and GGK, finite and > 0.
+  double sigma = 5.0;
+  /// Kernel centers (OGK, GGK); num_centers is taken from num_features.
+  CenterOptions centers;
+  /// GGK engine and threads (sigma above wins over ggk.sigma).
+  GeodesicGaussianBasis::Options ggk;
+  /// GLE options (num_features above wins).
+  LaplacianEigenBasis::Options gle;
+  /// DW options (num_features above wins).
+  DiffusionWaveletBasis::Options dw;
+  /// Throws InvalidArgument naming the field, value and rule.
+  void Validate() const;
+};
+
+/// Builds the basis of `options.type` on `graph` (one node per state of `domain`). Random center
+/// choices draw from `rng`.
+std::unique_ptr<StateBasis> CreateStateBasis(const BasisOptions& options, const Domain& domain,
+                                             const Graph& graph, Rng& rng);
+
+}  // namespace ggk

@@ -1,0 +1,28 @@
+#pragma once
+// Private: the symmetrised adjacency of a graph and the operators built on it.
+
+#include <string>
+
+#include <Eigen/SparseCore>
+
+#include "ggk/graph/graph.h"
+
+namespace ggk::internal {
+
+/// W: the 0/1 adjacency of the symmetrised graph (an arc in either direction links both nodes).
+Eigen::SparseMatrix<double> SymmetrizedAdjacency(const Graph& graph);
+
+/// D - W, or with `normalized` I - D^-1/2 W D^-1/2 (L_ii = 0 for isolated nodes).
+Eigen::SparseMatrix<double> Laplacian(const Graph& graph, bool normalized);
+
+/// T = D^-1/2 W D^-1/2 (rows and columns of isolated nodes are zero).
+Eigen::SparseMatrix<double> NormalizedAdjacency(const Graph& graph);
+
+/// The smallest eigenpairs of a sparse symmetric positive semi-definite L by Spectra's
+/// shift-invert Lanczos around `shift` (< 0). Returns false with a message when Spectra fails.
+/// Kept in its own translation unit: one Spectra instantiation costs about 11 s of compile time.
+bool SpectraSmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int count, double shift,
+                               double tolerance, int max_iterations, Eigen::VectorXd* values,
+                               Eigen::MatrixXd* vectors, std::string* message);
+
+}  // namespace ggk::internal

@@ -1,0 +1,118 @@
+// The Spectra instantiations of ggk (see graph_operators.h), kept in one translation unit.
+//
+// Single-vector Lanczos finds, in exact arithmetic, one vector per distinct eigenvalue; grids have
+// many repeated eigenvalues, so a plain run can return lambda_{p+1} in place of a second copy of
+// lambda_p (seen on the three-room maze). The first pass is Spectra's SymEigsShiftSolver in
+// shift-invert mode; then deflation passes run Lanczos on the shift-inverted operator projected
+// onto the orthogonal complement of the vectors found so far. When the complement's smallest
+// eigenvalue is not below the current p-th value, nothing below it was missed.
+
+#include <algorithm>
+#include <numeric>
+
+#include <Eigen/SparseCholesky>
+#include <Spectra/MatOp/SparseSymShiftSolve.h>
+#include <Spectra/SymEigsShiftSolver.h>
+#include <Spectra/SymEigsSolver.h>
+#include <fmt/format.h>
+
+#include "graph_operators.h"
+
+namespace ggk::internal {
+namespace {
+
+// y = P (L - shift I)^-1 P x with P = I - V V^T.
+class ProjectedShiftInvert {
+ public:
+  using Scalar = double;
+  ProjectedShiftInvert(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& factor, const Eigen::MatrixXd& v)
+      : factor_(factor), v_(v) {}
+  Eigen::Index rows() const { return v_.rows(); }
+  Eigen::Index cols() const { return v_.rows(); }
+  void perform_op(const double* x_in, double* y_out) const {
+    Eigen::Map<const Eigen::VectorXd> x(x_in, rows());
+    Eigen::VectorXd t = x - v_ * (v_.transpose() * x);
+    t = factor_.solve(t);
+    t -= v_ * (v_.transpose() * t);
+    Eigen::Map<Eigen::VectorXd>(y_out, rows()) = t;
+  }
+
+ private:
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& factor_;
+  const Eigen::MatrixXd& v_;
+};
+
+}  // namespace
+
+bool SpectraSmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int count, double shift,
+                               double tolerance, int max_iterations, Eigen::VectorXd* values,
+                               Eigen::MatrixXd* vectors, std::string* message) {
+  const auto n = static_cast<int>(laplacian.rows());
+  const int extra = std::max(5, count / 4);
+  // Pass 1: shift-invert Lanczos for a few more pairs than asked.
+  const int first = std::min(count + extra, n - 2);
+  Spectra::SparseSymShiftSolve<double> op(laplacian);
+  const int ncv = std::min(n, std::max(2 * first + 1, first + 20));
+  Spectra::SymEigsShiftSolver<Spectra::SparseSymShiftSolve<double>> eigs(op, first, ncv, shift);
+  eigs.init();
+  eigs.compute(Spectra::SortRule::LargestMagn, max_iterations, tolerance, Spectra::SortRule::SmallestAlge);
+  if (eigs.info() != Spectra::CompInfo::Successful) {
+    *message = fmt::format("Spectra shift-invert Lanczos did not converge ({} pairs, ncv {}, shift {}, {} restarts)",
+                           first, ncv, shift, max_iterations);
+    return false;
+  }
+  Eigen::VectorXd found_values = eigs.eigenvalues();
+  Eigen::MatrixXd found = eigs.eigenvectors();
+
+  Eigen::SparseMatrix<double> shifted = laplacian;
+  for (int i = 0; i < n; ++i) shifted.coeffRef(i, i) -= shift;
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor(shifted);
+  if (factor.info() != Eigen::Success) {
+    *message = "the sparse LDLT factorisation of L - shift I failed";
+    return false;
+  }
+  for (int pass = 0; pass < 20; ++pass) {
+    std::vector<double> sorted(found_values.data(), found_values.data() + found_values.size());
+    std::sort(sorted.begin(), sorted.end());
+    const double pth = sorted[std::min<std::size_t>(count, sorted.size()) - 1];
+    const int complement = n - static_cast<int>(found.cols());
+    if (complement < 3) break;  // nothing left worth a Lanczos run: the dense check catches the rest
+    const int want = std::min(extra, complement - 2);
+    ProjectedShiftInvert projected(factor, found);
+    const int pass_ncv = std::min(complement, std::max(2 * want + 1, want + 20));
+    Spectra::SymEigsSolver<ProjectedShiftInvert> deflated(projected, want, pass_ncv);
+    deflated.init();
+    deflated.compute(Spectra::SortRule::LargestAlge, max_iterations, tolerance, Spectra::SortRule::LargestAlge);
+    if (deflated.info() != Spectra::CompInfo::Successful) {
+      *message = fmt::format("Spectra deflation pass {} did not converge", pass + 1);
+      return false;
+    }
+    // mu = 1 / (lambda - shift) on the complement.
+    const Eigen::VectorXd mu = deflated.eigenvalues();
+    std::vector<int> missed;
+    for (int k = 0; k < mu.size(); ++k) {
+      const double lambda = shift + 1.0 / mu[k];
+      if (lambda < pth - 1e-9 * std::max(1.0, std::abs(pth))) missed.push_back(k);
+    }
+    if (missed.empty()) break;
+    const Eigen::Index old = found.cols();
+    found.conservativeResize(Eigen::NoChange, old + static_cast<Eigen::Index>(missed.size()));
+    found_values.conservativeResize(old + static_cast<Eigen::Index>(missed.size()));
+    for (std::size_t i = 0; i < missed.size(); ++i) {
+      found.col(old + static_cast<Eigen::Index>(i)) = deflated.eigenvectors().col(missed[i]);
+      found_values[old + static_cast<Eigen::Index>(i)] = shift + 1.0 / mu[missed[i]];
+    }
+  }
+  std::vector<int> order(found_values.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return found_values[a] < found_values[b]; });
+  values->resize(count);
+  vectors->resize(n, count);
+  for (int j = 0; j < count; ++j) {
+    (*values)[j] = found_values[order[j]];
+    vectors->col(j) = found.col(order[j]);
+  }
+  return true;
+}
+
+}  // namespace ggk::internal

@@ -1,0 +1,27 @@
+#include "ggk/bases/state_basis.h"
+
+#include <fmt/format.h>
+
+#include "ggk/core/error.h"
+
+namespace ggk {
+
+std::string ToString(BasisType type) {
+  switch (type) {
+    case BasisType::kOrdinaryGaussian: return "ogk";
+    case BasisType::kGeodesicGaussian: return "ggk";
+    case BasisType::kLaplacianEigen: return "gle";
+    case BasisType::kDiffusionWavelet: return "dw";
+  }
+  return "unknown";
+}
+
+BasisType BasisTypeFromString(std::string_view text) {
+  for (auto t : {BasisType::kOrdinaryGaussian, BasisType::kGeodesicGaussian, BasisType::kLaplacianEigen,
+                 BasisType::kDiffusionWavelet}) {
+    if (text == ToString(t)) return t;
+  }
+  throw InvalidArgument(fmt::format("basis '{}' is unknown: use ogk, ggk, gle or dw", text));
+}
+
+}  // namespace ggk

@@ -1,0 +1,51 @@
+#include "ggk/bases/state_basis_factory.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "ggk/bases/ordinary_gaussian_basis.h"
+#include "ggk/core/error.h"
+
+namespace ggk {
+
+void BasisOptions::Validate() const {
+  if (num_features < 1) throw InvalidArgument(fmt::format("basis: number of functions p = {} must be >= 1", num_features));
+  if ((type == BasisType::kOrdinaryGaussian || type == BasisType::kGeodesicGaussian) &&
+      (!(sigma > 0.0) || !std::isfinite(sigma))) {
+    throw InvalidArgument(fmt::format("basis: sigma = {} must be finite and > 0", sigma));
+  }
+}
+
+std::unique_ptr<StateBasis> CreateStateBasis(const BasisOptions& options, const Domain& domain, const Graph& graph,
+                                             Rng& rng) {
+  options.Validate();
+  switch (options.type) {
+    case BasisType::kOrdinaryGaussian:
+    case BasisType::kGeodesicGaussian: {
+      CenterOptions centers = options.centers;
+      centers.num_centers = options.num_features;
+      std::vector<StateId> chosen = SelectCenters(centers, domain, graph, rng);
+      if (options.type == BasisType::kOrdinaryGaussian) {
+        return std::make_unique<OrdinaryGaussianBasis>(domain, std::move(chosen), options.sigma);
+      }
+      GeodesicGaussianBasis::Options ggk = options.ggk;
+      ggk.sigma = options.sigma;
+      return std::make_unique<GeodesicGaussianBasis>(graph, std::move(chosen), ggk);
+    }
+    case BasisType::kLaplacianEigen: {
+      LaplacianEigenBasis::Options gle = options.gle;
+      gle.num_features = options.num_features;
+      return std::make_unique<LaplacianEigenBasis>(graph, gle);
+    }
+    case BasisType::kDiffusionWavelet: {
+      DiffusionWaveletBasis::Options dw = options.dw;
+      dw.num_features = options.num_features;
+      return std::make_unique<DiffusionWaveletBasis>(graph, dw);
+    }
+  }
+  GGK_CHECK(false);
+  return nullptr;
+}
+
+}  // namespace ggk

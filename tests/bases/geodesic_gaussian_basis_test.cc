@@ -1,0 +1,119 @@
+#include "ggk/bases/geodesic_gaussian_basis.h"
+
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "ggk/bases/ordinary_gaussian_basis.h"
+#include "ggk/core/error.h"
+#include "ggk/core/random_walk_sampler.h"
+#include "ggk/graph/grid_graph.h"
+#include "ggk/graph/sample_graph.h"
+#include "testing/test_support.h"
+
+namespace ggk {
+namespace {
+
+TEST(GeodesicGaussianBasis, EqualsTheGaussianOfPathDistanceExactly) {
+  // Path 0 - 1 - ... - 9 plus the isolated node 10; weights 1.5 so BFS is not used.
+  std::vector<Arc> edges;
+  for (NodeId v = 0; v + 1 < 10; ++v) edges.push_back({v, v + 1, 1.5});
+  const Graph path = Graph::Undirected(11, edges);
+  GeodesicGaussianBasis::Options options;
+  options.sigma = 2.0;
+  const GeodesicGaussianBasis basis(path, {3, 9}, options);
+  ASSERT_EQ(basis.num_features(), 2);
+  for (int s = 0; s < 10; ++s) {
+    for (int j = 0; j < 2; ++j) {
+      const double d = 1.5 * std::abs(s - basis.centers()[j]);
+      EXPECT_EQ(basis.values()(s, j), std::exp(-(d * d) / (2.0 * 2.0 * 2.0))) << s << " " << j;
+    }
+  }
+  EXPECT_EQ(basis.values()(10, 0), 0.0);  // unreachable: exactly 0
+  EXPECT_EQ(basis.values()(10, 1), 0.0);
+  EXPECT_EQ(basis.values()(3, 0), 1.0);
+}
+
+TEST(GeodesicGaussianBasis, MeasuresTheDistanceTowardTheCenterOnDirectedGraphs) {
+  const Graph chain = Graph::Directed(3, {{0, 1, 1.0}, {1, 2, 1.0}});
+  GeodesicGaussianBasis::Options options;
+  options.sigma = 1.0;
+  const GeodesicGaussianBasis basis(chain, {2}, options);
+  EXPECT_EQ(basis.values()(0, 0), std::exp(-2.0));  // SP(0, 2) = 2
+  EXPECT_EQ(basis.values()(1, 0), std::exp(-0.5));
+}
+
+// The paper's point (Figure 2): a GGK next to the partition does not leak across the wall.
+TEST(GeodesicGaussianBasis, DoesNotLeakAcrossTheWallWhileTheOrdinaryKernelDoes) {
+  const GridWorld maze = GridWorld::FromFile(testing::MazePath("two_room"));
+  Rng rng = Rng::ForStream(1, 0, StreamPurpose::kSampling);
+  RandomWalkSampler::Options protocol;
+  protocol.num_walks = 20;
+  protocol.walk_length = 500;
+  const SampleSet samples = RandomWalkSampler(protocol).Sample(maze, rng);
+  const Graph graph = BuildSampleGraph(samples, maze);
+  const StateId center = maze.StateAt(10, 8);  // left of the partition at x = 11
+  GeodesicGaussianBasis::Options options;
+  options.sigma = 1.0;
+  const GeodesicGaussianBasis ggk(graph, {center}, options);
+  const OrdinaryGaussianBasis ogk(maze, {center}, 1.0);
+  double ggk_far_side = 0.0;
+  double ogk_far_side = 0.0;
+  for (StateId s = 0; s < maze.num_states(); ++s) {
+    if (maze.x(s) >= 12 && maze.y(s) <= 14) {
+      ggk_far_side = std::max(ggk_far_side, ggk.values()(s, 0));
+      ogk_far_side = std::max(ogk_far_side, ogk.values()(s, 0));
+    }
+  }
+  EXPECT_LT(ggk_far_side, 1e-6);
+  EXPECT_GT(ogk_far_side, 0.1);  // exp(-4 / 2) at (12, 8)
+  // Along the maze the GGK is a smooth function of the distance: 1 step away it is exp(-1/2).
+  EXPECT_EQ(ggk.values()(maze.StateAt(9, 8), 0), std::exp(-0.5));
+}
+
+TEST(GeodesicGaussianBasis, EveryEngineGivesTheSameValues) {
+  const GridWorld maze = GridWorld::FromFile(testing::MazePath("three_room"));
+  const Graph graph = BuildGridGraph(maze);
+  GeodesicGaussianBasis::Options options;
+  options.sigma = 3.0;
+  const GeodesicGaussianBasis reference(graph, {0, 40, 91}, options);
+  for (auto engine : {ShortestPathAlgorithm::kNaive, ShortestPathAlgorithm::kFibonacciHeap,
+                      ShortestPathAlgorithm::kBinaryHeapLazy, ShortestPathAlgorithm::kAlt}) {
+    options.automatic_engine = false;
+    options.engine = engine;
+    EXPECT_EQ(GeodesicGaussianBasis(graph, {0, 40, 91}, options).values(), reference.values()) << ToString(engine);
+  }
+}
+
+TEST(GeodesicGaussianBasis, RejectsBadArguments) {
+  const Graph graph = Graph::Undirected(3, {{0, 1, 1.0}});
+  GeodesicGaussianBasis::Options options;
+  options.sigma = 0.0;
+  EXPECT_THROW(GeodesicGaussianBasis(graph, {0}, options), InvalidArgument);
+  options.sigma = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(GeodesicGaussianBasis(graph, {0}, options), InvalidArgument);
+  options.sigma = 1.0;
+  EXPECT_THROW(GeodesicGaussianBasis(graph, {}, options), InvalidArgument);
+  try {
+    GeodesicGaussianBasis(graph, {5}, options);
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("center 5 is outside [0, 3)"));
+  }
+  const GridWorld maze = GridWorld::FromString("..G\n", "corridor");
+  EXPECT_THROW(OrdinaryGaussianBasis(maze, {0}, -1.0), InvalidArgument);
+}
+
+TEST(OrdinaryGaussianBasis, IsTheGaussianOfEuclideanDistance) {
+  const GridWorld maze = GridWorld::FromString("...\n.#.\n..G\n", "ring");
+  const OrdinaryGaussianBasis ogk(maze, {maze.StateAt(1, 1)}, 1.5);
+  for (StateId s = 0; s < maze.num_states(); ++s) {
+    const double dx = maze.x(s) - 1.0;
+    const double dy = maze.y(s) - 1.0;
+    EXPECT_DOUBLE_EQ(ogk.values()(s, 0), std::exp(-(dx * dx + dy * dy) / (2 * 1.5 * 1.5)));
+  }
+}
+
+}  // namespace
+}  // namespace ggk
