@@ -1,5 +1,6 @@
 add_executable(ggk_cli
   main.cc
+  basis_command.cc
   domain_flags.cc
   graph_command.cc
   sample_command.cc

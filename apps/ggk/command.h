@@ -9,5 +9,6 @@ void AddSolveCommand(CLI::App& app);
 void AddSampleCommand(CLI::App& app);
 void AddGraphCommand(CLI::App& app);
 void AddSpCommand(CLI::App& app);
+void AddBasisCommand(CLI::App& app);
 
 }  // namespace ggk::cli

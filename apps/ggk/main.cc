@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   ggk::cli::AddSampleCommand(app);
   ggk::cli::AddGraphCommand(app);
   ggk::cli::AddSpCommand(app);
+  ggk::cli::AddBasisCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,131 @@
+// End-to-end tests of `ggk basis` and of scripts/plot on its output.
+
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "ggk/bases/state_basis_factory.h"
+#include "ggk/graph/sample_graph.h"
+#include "testing/test_support.h"
+
+namespace ggk {
+namespace {
+
+using ::testing::HasSubstr;
+
+struct CommandResult {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+CommandResult Shell(const std::string& command_line) {
+  testing::TemporaryFolder folder;
+  const std::string command = command_line + " >" + folder.File("out") + " 2>" + folder.File("err");
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ReadAll(folder.File("out")), ReadAll(folder.File("err"))};
+}
+
+CommandResult Ggk(const std::string& arguments) { return Shell(std::string(GGK_BINARY) + " " + arguments); }
+
+class GgkBasis : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_EQ(Ggk("sample" + maze_flag_ + " --walks 20 --length 300 --seed 2 --out " + samples_).status, 0);
+  }
+  testing::TemporaryFolder folder_;
+  std::string maze_path_ = testing::MazePath("sutton");
+  std::string maze_flag_ = " --domain maze:" + testing::MazePath("sutton");
+  std::string samples_ = folder_.File("s.csv");
+};
+
+TEST_F(GgkBasis, CsvEqualsTheLibraryForEveryFamily) {
+  const GridWorld maze = GridWorld::FromFile(maze_path_);
+  const SampleSet samples = SampleSet::ReadCsv(samples_, &maze);
+  const Graph graph = BuildSampleGraph(samples, maze);
+  for (const char* family : {"ogk", "ggk", "gle", "dw"}) {
+    const std::string csv = folder_.File(std::string(family) + ".csv");
+    const CommandResult run = Ggk("basis" + maze_flag_ + " --samples " + samples_ + " --basis " + family +
+                                  " --kernels 8 --sigma 3 --seed 5 --out " + csv + " --json");
+    ASSERT_EQ(run.status, 0) << run.err;
+    const nlohmann::json j = nlohmann::json::parse(run.out);
+    EXPECT_EQ(j["n"], 47);
+    EXPECT_EQ(j["p"], 8);
+    BasisOptions options;
+    options.type = BasisTypeFromString(family);
+    options.num_features = 8;
+    options.sigma = 3.0;
+    Rng rng = Rng::ForStream(5, 0, StreamPurpose::kCenters);
+    const auto basis = CreateStateBasis(options, maze, graph, rng);
+    if (!basis->centers().empty()) {
+      EXPECT_EQ(j["centers"].get<std::vector<StateId>>(), basis->centers());
+    }
+    if (options.type == BasisType::kLaplacianEigen) {
+      EXPECT_EQ(j["eigenvalues"].size(), 8u);
+    }
+    if (options.type == BasisType::kDiffusionWavelet) {
+      EXPECT_FALSE(j["level_sizes"].empty());
+    }
+    std::istringstream in(ReadAll(csv));
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "state,x,y,f0,f1,f2,f3,f4,f5,f6,f7");
+    for (StateId s = 0; std::getline(in, line); ++s) {
+      std::vector<double> fields;
+      std::stringstream row(line);
+      for (std::string field; std::getline(row, field, ',');) fields.push_back(std::stod(field));
+      ASSERT_EQ(fields.size(), 11u);
+      EXPECT_EQ(fields[1], maze.x(s));
+      EXPECT_EQ(fields[2], maze.y(s));
+      for (int k = 0; k < 8; ++k) EXPECT_EQ(fields[3 + k], basis->values()(s, k)) << family << " " << s << " " << k;
+    }
+  }
+}
+
+TEST_F(GgkBasis, PlotDrawsTheBasisOverTheMaze) {
+  const std::string csv = folder_.File("ggk.csv");
+  ASSERT_EQ(Ggk("basis" + maze_flag_ + " --samples " + samples_ + " --kernels 4 --out " + csv).status, 0);
+  const std::string png = folder_.File("ggk.png");
+  const CommandResult run = Shell(testing::SourcePath("scripts/plot") + " basis " + csv + " --maze " + maze_path_ +
+                                  " --features 0,1,2,3 --out " + png);
+  ASSERT_EQ(run.status, 0) << run.err;
+  ASSERT_TRUE(std::filesystem::exists(png));
+  EXPECT_EQ(ReadAll(png).substr(1, 3), "PNG");
+  const CommandResult bad = Shell(testing::SourcePath("scripts/plot") + " basis " + csv + " --maze " + maze_path_ +
+                                  " --features 9 --out " + png);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_THAT(bad.err, HasSubstr("no column f9"));
+}
+
+TEST_F(GgkBasis, BadRequestsExitWithStatusTwo) {
+  const std::string base = "basis" + maze_flag_ + " --samples " + samples_;
+  CommandResult run = Ggk(base + " --kernels 48");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr("p = 48 exceeds the 47 states"));
+  run = Ggk(base + " --center-strategy explicit --centers 1,2,2 --kernels 3");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr("appears twice"));
+  run = Ggk(base + " --centers 1,2");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr("--centers needs --center-strategy explicit"));
+  run = Ggk(base + " --basis gle --kernels 60");
+  EXPECT_EQ(run.status, 2);
+  run = Ggk(base + " --sigma -1");
+  EXPECT_EQ(run.status, 2);
+}
+
+}  // namespace
+}  // namespace ggk
