@@ -11,7 +11,6 @@
 #include <numeric>
 
 #include <Eigen/SparseCholesky>
-#include <Spectra/MatOp/SparseSymShiftSolve.h>
 #include <Spectra/SymEigsShiftSolver.h>
 #include <Spectra/SymEigsSolver.h>
 #include <fmt/format.h>
@@ -20,6 +19,34 @@
 
 namespace ggk::internal {
 namespace {
+
+// Shift-invert operator for SymEigsShiftSolver: y = (L - sigma I)^-1 x by a sparse LDLT
+// factorisation. L - sigma I is symmetric positive definite for sigma < 0, so LDLT (without
+// pivoting) is stable, and on maze Laplacians it is several times faster than the SparseLU of
+// Spectra's SparseSymShiftSolve.
+class LdltShiftSolve {
+ public:
+  using Scalar = double;
+  explicit LdltShiftSolve(const Eigen::SparseMatrix<double>& matrix) : matrix_(matrix) {}
+  Eigen::Index rows() const { return matrix_.rows(); }
+  Eigen::Index cols() const { return matrix_.cols(); }
+  void set_shift(double sigma) {
+    Eigen::SparseMatrix<double> shifted = matrix_;
+    for (Eigen::Index i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= sigma;
+    factor_.compute(shifted);
+    ok_ = factor_.info() == Eigen::Success;
+  }
+  void perform_op(const double* x_in, double* y_out) const {
+    Eigen::Map<Eigen::VectorXd>(y_out, rows()) = factor_.solve(Eigen::Map<const Eigen::VectorXd>(x_in, rows()));
+  }
+  bool ok() const { return ok_; }
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& factor() const { return factor_; }
+
+ private:
+  const Eigen::SparseMatrix<double>& matrix_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor_;
+  bool ok_ = false;
+};
 
 // y = P (L - shift I)^-1 P x with P = I - V V^T.
 class ProjectedShiftInvert {
@@ -51,9 +78,13 @@ bool SpectraSmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int
   const int extra = std::max(5, count / 4);
   // Pass 1: shift-invert Lanczos for a few more pairs than asked.
   const int first = std::min(count + extra, n - 2);
-  Spectra::SparseSymShiftSolve<double> op(laplacian);
+  LdltShiftSolve op(laplacian);
   const int ncv = std::min(n, std::max(2 * first + 1, first + 20));
-  Spectra::SymEigsShiftSolver<Spectra::SparseSymShiftSolve<double>> eigs(op, first, ncv, shift);
+  Spectra::SymEigsShiftSolver<LdltShiftSolve> eigs(op, first, ncv, shift);  // factorises L - shift I
+  if (!op.ok()) {
+    *message = "the sparse LDLT factorisation of L - shift I failed";
+    return false;
+  }
   eigs.init();
   eigs.compute(Spectra::SortRule::LargestMagn, max_iterations, tolerance, Spectra::SortRule::SmallestAlge);
   if (eigs.info() != Spectra::CompInfo::Successful) {
@@ -64,13 +95,7 @@ bool SpectraSmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int
   Eigen::VectorXd found_values = eigs.eigenvalues();
   Eigen::MatrixXd found = eigs.eigenvectors();
 
-  Eigen::SparseMatrix<double> shifted = laplacian;
-  for (int i = 0; i < n; ++i) shifted.coeffRef(i, i) -= shift;
-  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor(shifted);
-  if (factor.info() != Eigen::Success) {
-    *message = "the sparse LDLT factorisation of L - shift I failed";
-    return false;
-  }
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& factor = op.factor();
   for (int pass = 0; pass < 20; ++pass) {
     std::vector<double> sorted(found_values.data(), found_values.data() + found_values.size());
     std::sort(sorted.begin(), sorted.end());

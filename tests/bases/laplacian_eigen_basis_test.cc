@@ -86,8 +86,8 @@ TEST_P(LaplacianOnMazes, MatchesTheDenseSolverUpToEigenspaces) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, LaplacianOnMazes,
-                         ::testing::Values(Case{"dense", false, 1500}, Case{"spectra", false, 0},
-                                           Case{"dense_normalized", true, 1500},
+                         ::testing::Values(Case{"dense", false, 1 << 30}, Case{"spectra", false, 0},
+                                           Case{"dense_normalized", true, 1 << 30},
                                            Case{"spectra_normalized", true, 0}),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
 

@@ -18,9 +18,10 @@ namespace ggk {
 /// eigenvector of eigenvalue 0 (normalized: L_ii = 0 for isolated nodes, Chung's convention), so
 /// sparse sampling spends the first eigenvectors on isolated states.
 ///
-/// Solver: below dense_threshold states the dense SelfAdjointEigenSolver; otherwise Spectra's
+/// Solver: below dense_threshold states (default 200, near the measured crossover) the dense
+/// SelfAdjointEigenSolver; otherwise Spectra's
 /// SymEigsShiftSolver in shift-invert mode around a small negative shift (L is singular, so a
-/// zero shift breaks the factorisation), followed by deflation passes (Lanczos on the
+/// zero shift breaks the factorisation; the shifted matrix is factorised by sparse LDLT), followed by deflation passes (Lanczos on the
 /// shift-inverted operator projected off the vectors found) until no eigenvalue below the p-th
 /// is missing: single-vector Lanczos alone can drop copies of the repeated eigenvalues that grids
 /// have. Every returned pair is checked: ||L v - lambda v||
@@ -33,7 +34,7 @@ class LaplacianEigenBasis final : public StateBasis {
     /// Use I - D^-1/2 W D^-1/2 instead of D - W.
     bool normalized = false;
     /// States below which the dense solver is used; 0 forces Spectra.
-    int dense_threshold = 1500;
+    int dense_threshold = 200;
     /// Spectra: shift of the shift-invert transformation, < 0.
     double shift = -1e-3;
     /// Spectra: convergence tolerance of the Ritz values.
