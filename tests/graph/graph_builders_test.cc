@@ -89,7 +89,8 @@ TEST(GenerateRandomGridGraph, IsConnectedSymmetricAndDeterministic) {
   auto engine = ShortestPathEngine::Create(ShortestPathEngine::Options());
   engine->Preprocess(g);
   const std::vector<NodeId> source = {0};
-  for (double d : engine->ManyToAll(source).Row(0)) EXPECT_LT(d, kUnreachable);
+  const DistanceTable table = engine->ManyToAll(source);
+  for (double d : table.Row(0)) EXPECT_LT(d, kUnreachable);
 }
 
 TEST(GenerateKnnGraph, MatchesBruteForceNeighbours) {
