@@ -10,5 +10,6 @@ ggk_add_module(bases
     src/state_action_basis.cc
     src/state_basis.cc
     src/state_basis_factory.cc
+    src/tabular_basis.cc
   DEPENDS ggk::graph
   PRIVATE_DEPENDS Spectra::Spectra)

@@ -2,7 +2,9 @@ ggk_add_module(solvers
   SOURCES
     src/exact_solution.cc
     src/exact_solver.cc
+    src/lspi.cc
+    src/lstdq.cc
     src/policy_iteration.cc
     src/value_iteration.cc
   DEPENDS ggk::bases
-  PRIVATE_DEPENDS SuiteSparse::UMFPACK)
+  PRIVATE_DEPENDS SuiteSparse::UMFPACK SuiteSparse::SPQR)

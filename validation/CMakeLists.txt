@@ -1,1 +1,5 @@
-ggk_add_module(validation DEPENDS ggk::solvers)
+ggk_add_module(validation
+  SOURCES
+    src/policy_metrics.cc
+    src/trial.cc
+  DEPENDS ggk::solvers)

@@ -10,5 +10,6 @@ void AddSampleCommand(CLI::App& app);
 void AddGraphCommand(CLI::App& app);
 void AddSpCommand(CLI::App& app);
 void AddBasisCommand(CLI::App& app);
+void AddLspiCommand(CLI::App& app);
 
 }  // namespace ggk::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   ggk::cli::AddGraphCommand(app);
   ggk::cli::AddSpCommand(app);
   ggk::cli::AddBasisCommand(app);
+  ggk::cli::AddLspiCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -12,16 +12,17 @@ std::string ToString(BasisType type) {
     case BasisType::kGeodesicGaussian: return "ggk";
     case BasisType::kLaplacianEigen: return "gle";
     case BasisType::kDiffusionWavelet: return "dw";
+    case BasisType::kTabular: return "tabular";
   }
   return "unknown";
 }
 
 BasisType BasisTypeFromString(std::string_view text) {
   for (auto t : {BasisType::kOrdinaryGaussian, BasisType::kGeodesicGaussian, BasisType::kLaplacianEigen,
-                 BasisType::kDiffusionWavelet}) {
+                 BasisType::kDiffusionWavelet, BasisType::kTabular}) {
     if (text == ToString(t)) return t;
   }
-  throw InvalidArgument(fmt::format("basis '{}' is unknown: use ogk, ggk, gle or dw", text));
+  throw InvalidArgument(fmt::format("basis '{}' is unknown: use ogk, ggk, gle, dw or tabular", text));
 }
 
 }  // namespace ggk

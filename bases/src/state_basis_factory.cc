@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "ggk/bases/ordinary_gaussian_basis.h"
+#include "ggk/bases/tabular_basis.h"
 #include "ggk/core/error.h"
 
 namespace ggk {
@@ -38,6 +39,8 @@ std::unique_ptr<StateBasis> CreateStateBasis(const BasisOptions& options, const 
       gle.num_features = options.num_features;
       return std::make_unique<LaplacianEigenBasis>(graph, gle);
     }
+    case BasisType::kTabular:
+      return std::make_unique<TabularBasis>(domain.num_states());
     case BasisType::kDiffusionWavelet: {
       DiffusionWaveletBasis::Options dw = options.dw;
       dw.num_features = options.num_features;

@@ -17,9 +17,10 @@ namespace ggk {
 /// - kGeodesicGaussian (GGK, Eq. 16): Gaussians of the shortest-path distance on the graph.
 /// - kLaplacianEigen (GLE): the smoothest eigenvectors of the graph Laplacian.
 /// - kDiffusionWavelet (DW): Coifman-Maggioni diffusion wavelets, the most global first.
-enum class BasisType { kOrdinaryGaussian, kGeodesicGaussian, kLaplacianEigen, kDiffusionWavelet };
+/// - kTabular: one indicator per state (p = n), the exact-representation baseline.
+enum class BasisType { kOrdinaryGaussian, kGeodesicGaussian, kLaplacianEigen, kDiffusionWavelet, kTabular };
 
-/// "ogk", "ggk", "gle", "dw".
+/// "ogk", "ggk", "gle", "dw", "tabular".
 std::string ToString(BasisType type);
 BasisType BasisTypeFromString(std::string_view text);
 

@@ -1,0 +1,173 @@
+// ggk lspi: learn a policy from samples with one basis and score it against the exact solution.
+
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "domain_flags.h"
+#include "ggk/core/atomic_file.h"
+#include "ggk/core/error.h"
+#include "ggk/core/random_walk_sampler.h"
+#include "ggk/solvers/exact_solver.h"
+#include "ggk/validation/trial.h"
+
+namespace ggk::cli {
+namespace {
+
+struct LspiFlags {
+  DomainFlags domain;
+  std::string samples;
+  int walks = 20;
+  int length = 300;
+  std::uint64_t seed = 1;
+  double gamma = 0.9;
+  std::string basis = "ggk";
+  int kernels = 10;
+  double sigma = 5.0;
+  std::string center_strategy;
+  std::string extension;
+  std::string solver = "dense-qr";
+  double ridge = 0.0;
+  std::string form = "fixed-point";
+  int max_iterations = 20;
+  std::string out;
+  bool json = false;
+  bool history = false;
+};
+
+void Run(const LspiFlags& flags) {
+  const std::unique_ptr<Domain> domain = flags.domain.Load();
+  SampleSet samples;
+  if (!flags.samples.empty()) {
+    samples = SampleSet::ReadCsv(flags.samples, domain.get());
+  } else {
+    RandomWalkSampler::Options protocol;
+    protocol.num_walks = flags.walks;
+    protocol.walk_length = flags.length;
+    Rng rng = Rng::ForStream(flags.seed, 0, StreamPurpose::kSampling);
+    samples = RandomWalkSampler(protocol).Sample(*domain, rng);
+  }
+  MethodSpec method;
+  // "ggk-copy" is the paper's GGK': uniform centers, copy scheme.
+  const bool ggk_prime = flags.basis == "ggk-copy";
+  method.name = ggk_prime ? "GGK'" : flags.basis;
+  method.basis.type = BasisTypeFromString(ggk_prime ? "ggk" : flags.basis);
+  method.basis.num_features = method.basis.type == BasisType::kTabular ? domain->num_states() : flags.kernels;
+  method.basis.sigma = flags.sigma;
+  method.basis.centers.strategy = CenterStrategyFromString(
+      !flags.center_strategy.empty() ? flags.center_strategy : ggk_prime ? "uniform" : "goals-uniform");
+  const bool shift_default = method.basis.type == BasisType::kGeodesicGaussian && !ggk_prime;
+  method.extension = ActionExtensionFromString(!flags.extension.empty() ? flags.extension : shift_default ? "shift" : "copy");
+  method.lspi.max_iterations = flags.max_iterations;
+  method.lspi.lstd.solver = LinearSolverTypeFromString(flags.solver);
+  method.lspi.lstd.ridge = flags.ridge;
+  method.lspi.lstd.form = LstdFormFromString(flags.form);
+
+  const Mdp mdp = domain->TrueMdp(flags.gamma);
+  const ExactSolution exact = SolveExactly(mdp, ExactSolverOptions());
+  const TrialResult r = RunTrial(method, *domain, samples, exact, flags.gamma, flags.seed, 0);
+
+  if (!flags.out.empty()) {
+    WriteFileAtomically(flags.out, [&](std::ostream& out) {
+      out << "state,x,y,is_goal,v_star,v_hat,policy,optimal_policy\n";
+      for (StateId s = 0; s < domain->num_states(); ++s) {
+        const Eigen::VectorXd c = domain->Coordinates(s);
+        double v_hat = 0.0;
+        bool any = false;
+        for (ActionId a = 0; a < domain->num_actions(); ++a) {
+          if (domain->IsAllowed(s, a)) {
+            v_hat = any ? std::max(v_hat, r.lspi.q(s, a)) : r.lspi.q(s, a);
+            any = true;
+          }
+        }
+        const auto name = [&](ActionId a) { return a == kNoAction ? std::string() : domain->ActionName(a); };
+        out << fmt::format("{},{},{},{},{},{},{},{}\n", s, c[0], c.size() > 1 ? c[1] : 0.0, domain->IsGoal(s) ? 1 : 0,
+                           exact.v[s], v_hat, name(r.lspi.policy[s]), name(exact.policy[s]));
+      }
+    });
+  }
+  if (flags.json) {
+    std::cout << nlohmann::json{{"method", method.name},
+                                {"basis", ToString(method.basis.type)},
+                                {"extension", ToString(method.extension)},
+                                {"kernels", method.basis.num_features},
+                                {"features", method.basis.num_features * domain->num_actions()},
+                                {"sigma", flags.sigma},
+                                {"samples", samples.size()},
+                                {"mse", r.metrics.mse},
+                                {"fraction_optimal", r.metrics.fraction_optimal},
+                                {"fraction_locally_optimal", r.metrics.fraction_locally_optimal},
+                                {"iterations", r.lspi_iterations},
+                                {"termination", ToString(r.termination)},
+                                {"rank", r.rank},
+                                {"fallback_used", r.fallback_used},
+                                {"graph_ms", r.graph_ms},
+                                {"basis_ms", r.basis_ms},
+                                {"lspi_ms", r.lspi_ms},
+                                {"total_ms", r.total_ms}}
+                     .dump()
+              << '\n';
+    return;
+  }
+  std::cout << fmt::format(
+      "{} on {}: {} kernels ({} features, {}), sigma {}, {} samples\n"
+      "LSPI {} after {} iterations (rank {}{})\n"
+      "MSE {:.4g}, fraction of optimal states {:.4f}, locally optimal {:.4f}\n"
+      "time: graph {:.2f} ms, basis {:.2f} ms, LSPI {:.2f} ms, total {:.2f} ms\n",
+      method.name, domain->name(), method.basis.num_features, method.basis.num_features * domain->num_actions(),
+      ToString(method.extension), flags.sigma, samples.size(), ToString(r.termination), r.lspi_iterations, r.rank,
+      r.fallback_used ? ", minimum-norm fallback used" : "", r.metrics.mse, r.metrics.fraction_optimal,
+      r.metrics.fraction_locally_optimal, r.graph_ms, r.basis_ms, r.lspi_ms, r.total_ms);
+  if (flags.history) {
+    std::cout << "iteration  weight_change  policy_changes  rank  condition  fallback\n";
+    for (std::size_t i = 0; i < r.history.size(); ++i) {
+      const auto& h = r.history[i];
+      std::cout << fmt::format("{:9}  {:13.4g}  {:14}  {:4}  {:9.3g}  {}\n", i + 1, h.weight_change, h.policy_changes,
+                               h.lstd.rank, h.lstd.condition_estimate, h.lstd.fallback_used ? h.lstd.fallback_reason : "-");
+    }
+  }
+  if (!flags.out.empty()) std::cout << "wrote " << flags.out << '\n';
+}
+
+}  // namespace
+
+void AddLspiCommand(CLI::App& app) {
+  auto flags = std::make_shared<LspiFlags>();
+  CLI::App* command = app.add_subcommand("lspi", "Learn a policy by LSPI with one basis; score it against the exact solution");
+  flags->domain.Add(command);
+  command->add_option("--samples", flags->samples, "Sample CSV; without it, random walks are drawn (--walks, --length, --seed)");
+  command->add_option("--walks", flags->walks, "Random-walk series N")->capture_default_str()->check(CLI::PositiveNumber);
+  command->add_option("--length", flags->length, "Transitions per series L")->capture_default_str()->check(CLI::PositiveNumber);
+  command->add_option("--seed", flags->seed, "Seed of samples and centers")->capture_default_str();
+  command->add_option("--gamma", flags->gamma, "Discount factor")->capture_default_str()->check(CLI::Range(0.0, 0.999999999999));
+  command->add_option("--basis", flags->basis, "ggk, ggk-copy (GGK': uniform centers, copy), ogk, gle, dw or tabular")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"ggk", "ggk-copy", "ogk", "gle", "dw", "tabular"}));
+  command->add_option("--kernels", flags->kernels, "Number of state functions p (k = 4 p features)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_option("--sigma", flags->sigma, "Gaussian width")->capture_default_str()->check(CLI::PositiveNumber);
+  command->add_option("--center-strategy", flags->center_strategy,
+                      "goals-uniform (default; uniform for ggk-copy), uniform, evenly-spaced")
+      ->check(CLI::IsMember({"goals-uniform", "uniform", "evenly-spaced"}));
+  command->add_option("--extension", flags->extension, "copy or shift (default: shift for ggk, copy otherwise)")
+      ->check(CLI::IsMember({"copy", "shift"}));
+  command->add_option("--solver", flags->solver, "LSTD-Q solver: dense-qr, dense-lu, sparse-lu, sparse-qr")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"dense-qr", "dense-lu", "sparse-lu", "sparse-qr"}));
+  command->add_option("--ridge", flags->ridge, "Ridge lambda >= 0")->capture_default_str()->check(CLI::NonNegativeNumber);
+  command->add_option("--form", flags->form, "fixed-point or bellman-residual")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fixed-point", "bellman-residual"}));
+  command->add_option("--max-iterations", flags->max_iterations, "LSPI iteration cap")->capture_default_str()->check(CLI::PositiveNumber);
+  command->add_option("--out", flags->out, "CSV per state: state,x,y,is_goal,v_star,v_hat,policy,optimal_policy");
+  command->add_flag("--json", flags->json, "Print the summary as one JSON object");
+  command->add_flag("--history", flags->history, "Print LSPI's per-iteration history");
+  command->callback([flags] { Run(*flags); });
+}
+
+}  // namespace ggk::cli

@@ -1,0 +1,144 @@
+#include "ggk/solvers/lspi.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "ggk/core/error.h"
+
+namespace ggk {
+namespace {
+
+std::vector<ActionId> Greedy(const Eigen::MatrixXd& q, const std::vector<std::uint8_t>& allowed, int m,
+                             double tie_tolerance) {
+  const auto n = static_cast<int>(q.rows());
+  std::vector<ActionId> policy(n, kNoAction);
+  for (int s = 0; s < n; ++s) {
+    double best = -std::numeric_limits<double>::infinity();
+    for (ActionId a = 0; a < m; ++a) {
+      if (allowed[static_cast<std::size_t>(s) * m + a] && q(s, a) > best) best = q(s, a);
+    }
+    for (ActionId a = 0; a < m; ++a) {
+      if (allowed[static_cast<std::size_t>(s) * m + a] && q(s, a) >= best - tie_tolerance) {
+        policy[s] = a;
+        break;
+      }
+    }
+  }
+  return policy;
+}
+
+}  // namespace
+
+std::string ToString(Lspi::Termination termination) {
+  switch (termination) {
+    case Lspi::Termination::kConverged: return "converged";
+    case Lspi::Termination::kPolicyCycle: return "policy-cycle";
+    case Lspi::Termination::kMaxIterations: return "max-iterations";
+  }
+  return "unknown";
+}
+
+void Lspi::Options::Validate() const {
+  if (max_iterations < 1) throw InvalidArgument(fmt::format("Lspi: max_iterations = {} must be >= 1", max_iterations));
+  if (!(weight_tolerance > 0.0)) {
+    throw InvalidArgument(fmt::format("Lspi: weight_tolerance = {} must be > 0", weight_tolerance));
+  }
+  if (!(tie_tolerance >= 0.0)) throw InvalidArgument(fmt::format("Lspi: tie_tolerance = {} must be >= 0", tie_tolerance));
+  lstd.Validate();
+}
+
+Lspi::Lspi(const Options& options) : options_(options) { options_.Validate(); }
+
+Eigen::MatrixXd Lspi::QValues(const StateActionBasis& basis, const Eigen::VectorXd& weights, const Domain& domain) {
+  const int n = domain.num_states();
+  const int m = basis.num_actions();
+  const int p = basis.num_state_features();
+  Eigen::MatrixXd q(n, m);
+  Eigen::VectorXd block_weights(p);
+  for (ActionId a = 0; a < m; ++a) {
+    for (int j = 0; j < p; ++j) block_weights[j] = weights[basis.FeatureIndex(a, j)];
+    for (StateId s = 0; s < n; ++s) {
+      q(s, a) = domain.IsAllowed(s, a) ? basis.Block(s, a).dot(block_weights) : -std::numeric_limits<double>::infinity();
+    }
+  }
+  return q;
+}
+
+Lspi::Result Lspi::Run(const StateActionBasis& basis, const SampleSet& samples, const Domain& domain, double gamma,
+                       Summary* summary) const {
+  const auto started = std::chrono::steady_clock::now();
+  const int n = domain.num_states();
+  const int m = domain.num_actions();
+  if (basis.num_actions() != m || basis.state_basis().num_states() != n) {
+    throw InvalidArgument(fmt::format("Lspi: the basis covers {} states x {} actions, the domain {} x {}",
+                                      basis.state_basis().num_states(), basis.num_actions(), n, m));
+  }
+  if (samples.empty()) throw InvalidArgument("Lspi: the sample set is empty");
+  samples.Validate(domain);
+  std::vector<std::uint8_t> allowed(static_cast<std::size_t>(n) * m);
+  for (StateId s = 0; s < n; ++s) {
+    for (ActionId a = 0; a < m; ++a) allowed[static_cast<std::size_t>(s) * m + a] = domain.IsAllowed(s, a);
+  }
+  const std::size_t t = samples.size();
+  std::vector<StateId> states(t);
+  std::vector<ActionId> actions(t);
+  std::vector<StateId> next_states(t);
+  Eigen::VectorXd rewards(static_cast<Eigen::Index>(t));
+  for (std::size_t i = 0; i < t; ++i) {
+    states[i] = samples[i].s;
+    actions[i] = samples[i].a;
+    next_states[i] = samples[i].s_next;
+    rewards[static_cast<Eigen::Index>(i)] = samples[i].r;
+  }
+  // Phi(s_i, a_i) does not depend on the policy: built once.
+  const BlockFeatures phi = basis.Assemble(states, actions);
+  const LstdQ lstd(options_.lstd);
+
+  Result result;
+  result.weights = Eigen::VectorXd::Zero(basis.num_features());
+  Eigen::MatrixXd q = QValues(basis, result.weights, domain);
+  std::vector<ActionId> policy = Greedy(q, allowed, m, options_.tie_tolerance);
+  std::vector<std::vector<ActionId>> seen = {policy};
+  Summary local;
+  Summary& s = summary != nullptr ? *summary : local;
+  s = Summary();
+  std::vector<ActionId> next_actions(t);
+  while (s.iterations < options_.max_iterations) {
+    ++s.iterations;
+    for (std::size_t i = 0; i < t; ++i) next_actions[i] = samples[i].absorbing ? kNoAction : policy[next_states[i]];
+    const BlockFeatures phi_next = basis.Assemble(next_states, next_actions);
+    Iteration iteration;
+    const Eigen::VectorXd w = lstd.Solve(phi, phi_next, rewards, gamma, &iteration.lstd);
+    iteration.weight_change = (w - result.weights).norm();
+    result.weights = w;
+    q = QValues(basis, w, domain);
+    std::vector<ActionId> improved = Greedy(q, allowed, m, options_.tie_tolerance);
+    for (StateId x = 0; x < n; ++x) iteration.policy_changes += improved[x] != policy[x] ? 1 : 0;
+    s.history.push_back(iteration);
+    if (iteration.weight_change < options_.weight_tolerance) {
+      s.termination = Termination::kConverged;
+      policy = std::move(improved);
+      break;
+    }
+    bool cycle = false;
+    for (std::size_t k = 0; k + 1 < seen.size(); ++k) cycle = cycle || seen[k] == improved;
+    policy = std::move(improved);
+    if (cycle) {
+      s.termination = Termination::kPolicyCycle;
+      break;
+    }
+    seen.push_back(policy);
+    s.termination = Termination::kMaxIterations;
+  }
+  result.q = std::move(q);
+  result.policy = std::move(policy);
+  s.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  s.message = fmt::format("LSPI stopped ({}) after {} iterations, last weight change {:.3g}", ToString(s.termination),
+                          s.iterations, s.history.empty() ? 0.0 : s.history.back().weight_change);
+  return result;
+}
+
+}  // namespace ggk

@@ -1,0 +1,51 @@
+#include "ggk/validation/policy_metrics.h"
+
+#include <gtest/gtest.h>
+
+#include "ggk/core/error.h"
+#include "ggk/solvers/exact_solver.h"
+#include "testing/test_support.h"
+
+namespace ggk {
+namespace {
+
+TEST(EvaluatePolicy, TheExactSolutionScoresPerfectly) {
+  for (auto convention : {GoalConvention::kAbsorbing, GoalConvention::kContinuing}) {
+    GridWorld::Options options;
+    options.goal_convention = convention;
+    const GridWorld maze = GridWorld::FromFile(testing::MazePath("three_room"), options);
+    const ExactSolution exact = SolveExactly(maze.TrueMdp(0.9), ExactSolverOptions());
+    const PolicyMetrics m = EvaluatePolicy(maze, exact, exact.q, exact.policy);
+    EXPECT_EQ(m.fraction_optimal, 1.0);
+    EXPECT_EQ(m.fraction_locally_optimal, 1.0);
+    EXPECT_LT(m.mse, 1e-20);
+    EXPECT_EQ(m.num_states, 91);
+  }
+}
+
+TEST(EvaluatePolicy, CountsRollOutsAndLocalActionsByHand) {
+  // Corridor . . . G: d = 3, 2, 1. Break the policy at the far end only.
+  const GridWorld maze = GridWorld::FromString("...G\n", "corridor");
+  const ExactSolution exact = SolveExactly(maze.TrueMdp(0.9), ExactSolverOptions());
+  std::vector<ActionId> policy = exact.policy;
+  policy[0] = GridWorld::kRight;
+  policy[1] = GridWorld::kLeft;  // 1 steps back: from 0 and 1 the goal is never reached
+  Eigen::MatrixXd q = exact.q;
+  q(1, GridWorld::kLeft) = 5.0;  // V-hat(1) = 5
+  const PolicyMetrics m = EvaluatePolicy(maze, exact, q, policy);
+  EXPECT_DOUBLE_EQ(m.fraction_optimal, 1.0 / 3);           // only state 2
+  EXPECT_DOUBLE_EQ(m.fraction_locally_optimal, 2.0 / 3);   // states 0 and 2
+  EXPECT_DOUBLE_EQ(m.mse, (5.0 - exact.v[1]) * (5.0 - exact.v[1]) / 3);
+}
+
+TEST(EvaluatePolicy, RejectsNaNAndSizeMismatch) {
+  const GridWorld maze = GridWorld::FromString("..G\n", "corridor");
+  const ExactSolution exact = SolveExactly(maze.TrueMdp(0.9), ExactSolverOptions());
+  Eigen::MatrixXd q = exact.q;
+  q(0, GridWorld::kRight) = std::nan("");
+  EXPECT_THROW(EvaluatePolicy(maze, exact, q, exact.policy), NumericalError);
+  EXPECT_THROW(EvaluatePolicy(maze, exact, exact.q, {0}), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace ggk

@@ -1,0 +1,55 @@
+#pragma once
+/// \file
+/// One trial of the paper's protocol: samples -> graph -> basis -> LSPI -> metrics, timed.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ggk/bases/state_action_basis.h"
+#include "ggk/bases/state_basis_factory.h"
+#include "ggk/core/domain.h"
+#include "ggk/core/sample_set.h"
+#include "ggk/graph/sample_graph.h"
+#include "ggk/solvers/exact_solution.h"
+#include "ggk/solvers/lspi.h"
+#include "ggk/validation/policy_metrics.h"
+
+namespace ggk {
+
+/// A learning method: a basis family with its options, the action extension and LSPI's options.
+struct MethodSpec {
+  /// Label in result tables, for example "GGK" or "GGK'".
+  std::string name = "GGK";
+  /// Family, number of functions p, sigma, centers, GLE / DW options.
+  BasisOptions basis;
+  ActionExtension extension = ActionExtension::kShift;
+  /// Weights of the sample graph.
+  EdgeWeights weights = EdgeWeights::kUnit;
+  Lspi::Options lspi;
+};
+
+/// What one trial produced.
+struct TrialResult {
+  PolicyMetrics metrics;
+  int lspi_iterations = 0;
+  Lspi::Termination termination = Lspi::Termination::kMaxIterations;
+  int rank = 0;
+  bool fallback_used = false;
+  double graph_ms = 0.0;
+  double basis_ms = 0.0;
+  double lspi_ms = 0.0;
+  double total_ms = 0.0;
+  /// LSPI's per-iteration record.
+  std::vector<Lspi::Iteration> history;
+  /// Q-hat and the greedy policy, for per-state outputs.
+  Lspi::Result lspi;
+};
+
+/// Runs `method` on `samples` of `domain` and scores it against `exact`. Centers are drawn from
+/// Rng::ForStream(seed, trial, kCenters), so two methods of one trial with the same center options
+/// get the same centers.
+TrialResult RunTrial(const MethodSpec& method, const Domain& domain, const SampleSet& samples,
+                     const ExactSolution& exact, double gamma, std::uint64_t seed, std::uint64_t trial);
+
+}  // namespace ggk
