@@ -3,6 +3,7 @@ ggk_add_module(core
     src/atomic_file.cc
     src/csv_reader.cc
     src/domain.cc
+    src/domain_spec.cc
     src/error.cc
     src/estimated_model.cc
     src/goal_convention.cc

@@ -1,5 +1,7 @@
 ggk_add_module(validation
   SOURCES
+    src/experiment.cc
     src/policy_metrics.cc
     src/trial.cc
-  DEPENDS ggk::solvers)
+  DEPENDS ggk::solvers
+  PRIVATE_DEPENDS nlohmann_json::nlohmann_json)

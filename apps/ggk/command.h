@@ -11,5 +11,6 @@ void AddGraphCommand(CLI::App& app);
 void AddSpCommand(CLI::App& app);
 void AddBasisCommand(CLI::App& app);
 void AddLspiCommand(CLI::App& app);
+void AddExperimentCommands(CLI::App& app);
 
 }  // namespace ggk::cli

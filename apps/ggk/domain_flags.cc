@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "ggk/core/error.h"
-#include "ggk/core/grid_world.h"
+#include "ggk/core/domain_spec.h"
 
 namespace ggk::cli {
 
@@ -17,15 +17,11 @@ void DomainFlags::Add(CLI::App* command) {
 }
 
 std::unique_ptr<Domain> DomainFlags::Load() const {
-  GridWorld::Options options;
-  options.goal_convention = GoalConventionFromString(goal);
-  const std::string prefix = "maze:";
-  if (spec.rfind(prefix, 0) == 0) {
-    return std::make_unique<GridWorld>(GridWorld::FromFile(spec.substr(prefix.size()), options));
+  if (spec.rfind("maze:", 0) != 0) {
+    throw InvalidArgument(fmt::format(
+        "--domain '{}' is not understood: use maze:PATH, for example maze:data/mazes/sutton.txt", spec));
   }
-  throw InvalidArgument(fmt::format(
-      "--domain '{}' is not understood: use maze:PATH, for example maze:data/mazes/sutton.txt",
-      spec));
+  return LoadDomain(spec, GoalConventionFromString(goal));
 }
 
 }  // namespace ggk::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   ggk::cli::AddSpCommand(app);
   ggk::cli::AddBasisCommand(app);
   ggk::cli::AddLspiCommand(app);
+  ggk::cli::AddExperimentCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -82,17 +84,33 @@ Lspi::Result Lspi::Run(const StateActionBasis& basis, const SampleSet& samples, 
   for (StateId s = 0; s < n; ++s) {
     for (ActionId a = 0; a < m; ++a) allowed[static_cast<std::size_t>(s) * m + a] = domain.IsAllowed(s, a);
   }
-  const std::size_t t = samples.size();
-  std::vector<StateId> states(t);
-  std::vector<ActionId> actions(t);
-  std::vector<StateId> next_states(t);
-  Eigen::VectorXd rewards(static_cast<Eigen::Index>(t));
-  for (std::size_t i = 0; i < t; ++i) {
-    states[i] = samples[i].s;
-    actions[i] = samples[i].a;
-    next_states[i] = samples[i].s_next;
-    rewards[static_cast<Eigen::Index>(i)] = samples[i].r;
+  // Repeated transitions (s, a, s', absorbing) are merged into one row with a count and the sum
+  // of their rewards: A and b are the same sums, with far fewer rows (a deterministic maze has
+  // a few hundred distinct transitions among thousands of samples).
+  std::map<std::tuple<StateId, ActionId, StateId, bool>, std::size_t> index;
+  std::vector<StateId> states;
+  std::vector<ActionId> actions;
+  std::vector<StateId> next_states;
+  std::vector<bool> absorbing;
+  std::vector<double> reward_sums;
+  std::vector<double> multiplicity;
+  for (const Sample& x : samples) {
+    const auto key = std::make_tuple(x.s, x.a, x.s_next, x.absorbing);
+    const auto [it, inserted] = index.emplace(key, states.size());
+    if (inserted) {
+      states.push_back(x.s);
+      actions.push_back(x.a);
+      next_states.push_back(x.s_next);
+      absorbing.push_back(x.absorbing);
+      reward_sums.push_back(0.0);
+      multiplicity.push_back(0.0);
+    }
+    reward_sums[it->second] += x.r;
+    multiplicity[it->second] += 1.0;
   }
+  const std::size_t t = states.size();
+  const Eigen::VectorXd rewards = Eigen::Map<const Eigen::VectorXd>(reward_sums.data(), static_cast<Eigen::Index>(t));
+  const Eigen::VectorXd counts = Eigen::Map<const Eigen::VectorXd>(multiplicity.data(), static_cast<Eigen::Index>(t));
   // Phi(s_i, a_i) does not depend on the policy: built once.
   const BlockFeatures phi = basis.Assemble(states, actions);
   const LstdQ lstd(options_.lstd);
@@ -108,10 +126,10 @@ Lspi::Result Lspi::Run(const StateActionBasis& basis, const SampleSet& samples, 
   std::vector<ActionId> next_actions(t);
   while (s.iterations < options_.max_iterations) {
     ++s.iterations;
-    for (std::size_t i = 0; i < t; ++i) next_actions[i] = samples[i].absorbing ? kNoAction : policy[next_states[i]];
+    for (std::size_t i = 0; i < t; ++i) next_actions[i] = absorbing[i] ? kNoAction : policy[next_states[i]];
     const BlockFeatures phi_next = basis.Assemble(next_states, next_actions);
     Iteration iteration;
-    const Eigen::VectorXd w = lstd.Solve(phi, phi_next, rewards, gamma, &iteration.lstd);
+    const Eigen::VectorXd w = lstd.Solve(phi, phi_next, rewards, gamma, &iteration.lstd, &counts);
     iteration.weight_change = (w - result.weights).norm();
     result.weights = w;
     q = QValues(basis, w, domain);

@@ -21,7 +21,7 @@ double Ms(Clock::time_point start) { return std::chrono::duration<double, std::m
 // G[a * m + b] += sum over rows i with left.actions[i] = a and right.actions[i] = b of
 // left.blocks.row(i)^T * right.blocks.row(i): one GEMM per (a, b) group.
 void AddCrossBlocks(const BlockFeatures& left, const BlockFeatures& right, double scale,
-                    std::vector<Eigen::MatrixXd>& blocks) {
+                    std::vector<Eigen::MatrixXd>& blocks, const Eigen::VectorXd* counts) {
   const int m = left.num_actions;
   const auto p = left.blocks.cols();
   std::vector<std::vector<Eigen::Index>> groups(static_cast<std::size_t>(m) * m);
@@ -38,6 +38,7 @@ void AddCrossBlocks(const BlockFeatures& left, const BlockFeatures& right, doubl
     r.resize(static_cast<Eigen::Index>(rows.size()), p);
     for (std::size_t k = 0; k < rows.size(); ++k) {
       l.row(static_cast<Eigen::Index>(k)) = left.blocks.row(rows[k]);
+      if (counts != nullptr) l.row(static_cast<Eigen::Index>(k)) *= (*counts)[rows[k]];
       r.row(static_cast<Eigen::Index>(k)) = right.blocks.row(rows[k]);
     }
     blocks[g].noalias() += scale * (l.transpose() * r);
@@ -102,7 +103,7 @@ void LstdQ::Options::Validate() const {
 LstdQ::LstdQ(const Options& options) : options_(options) { options_.Validate(); }
 
 void LstdQ::Assemble(const BlockFeatures& phi, const BlockFeatures& phi_next, const Eigen::VectorXd& rewards,
-                     double gamma, Eigen::MatrixXd* a, Eigen::VectorXd* b) const {
+                     double gamma, Eigen::MatrixXd* a, Eigen::VectorXd* b, const Eigen::VectorXd* counts) const {
   const int m = phi.num_actions;
   const auto p = phi.blocks.cols();
   const int k = phi.num_features();
@@ -111,15 +112,15 @@ void LstdQ::Assemble(const BlockFeatures& phi, const BlockFeatures& phi_next, co
   std::vector<Eigen::MatrixXd> blocks(static_cast<std::size_t>(m) * m, Eigen::MatrixXd::Zero(p, p));
   b->setZero(k);
   if (options_.form == LstdForm::kFixedPoint) {
-    AddCrossBlocks(phi, phi, 1.0, blocks);
-    AddCrossBlocks(phi, phi_next, -gamma, blocks);
+    AddCrossBlocks(phi, phi, 1.0, blocks, counts);
+    AddCrossBlocks(phi, phi_next, -gamma, blocks, counts);
     AddRewardBlocks(phi, rewards, 1.0, *b);
   } else {
     // (Phi - g Phi')^T (Phi - g Phi') = Phi^T Phi - g Phi^T Phi' - g Phi'^T Phi + g^2 Phi'^T Phi'.
-    AddCrossBlocks(phi, phi, 1.0, blocks);
-    AddCrossBlocks(phi, phi_next, -gamma, blocks);
-    AddCrossBlocks(phi_next, phi, -gamma, blocks);
-    AddCrossBlocks(phi_next, phi_next, gamma * gamma, blocks);
+    AddCrossBlocks(phi, phi, 1.0, blocks, counts);
+    AddCrossBlocks(phi, phi_next, -gamma, blocks, counts);
+    AddCrossBlocks(phi_next, phi, -gamma, blocks, counts);
+    AddCrossBlocks(phi_next, phi_next, gamma * gamma, blocks, counts);
     AddRewardBlocks(phi, rewards, 1.0, *b);
     AddRewardBlocks(phi_next, rewards, -gamma, *b);
   }
@@ -220,11 +221,11 @@ Eigen::VectorXd LstdQ::SolveSystem(const Eigen::MatrixXd& a_in, const Eigen::Vec
 }
 
 Eigen::VectorXd LstdQ::Solve(const BlockFeatures& phi, const BlockFeatures& phi_next, const Eigen::VectorXd& rewards,
-                             double gamma, Summary* summary) const {
+                             double gamma, Summary* summary, const Eigen::VectorXd* counts) const {
   const auto started = Clock::now();
   Eigen::MatrixXd a;
   Eigen::VectorXd b;
-  Assemble(phi, phi_next, rewards, gamma, &a, &b);
+  Assemble(phi, phi_next, rewards, gamma, &a, &b, counts);
   const double assemble_ms = Ms(started);
   Summary local;
   Summary& s = summary != nullptr ? *summary : local;

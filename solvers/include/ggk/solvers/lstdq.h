@@ -64,15 +64,17 @@ class LstdQ {
   explicit LstdQ(const Options& options);
 
   /// A (k x k) and b (k) from features of the samples (phi), of their next states under the
-  /// policy (phi_next; zero rows for absorbing samples) and the rewards.
+  /// policy (phi_next; zero rows for absorbing samples) and the rewards. With `counts`, row i
+  /// stands for counts[i] identical samples and rewards[i] is the sum of their rewards (LSPI
+  /// merges repeated transitions this way: the sums are the same, the work is not).
   void Assemble(const BlockFeatures& phi, const BlockFeatures& phi_next, const Eigen::VectorXd& rewards,
-                double gamma, Eigen::MatrixXd* a, Eigen::VectorXd* b) const;
+                double gamma, Eigen::MatrixXd* a, Eigen::VectorXd* b, const Eigen::VectorXd* counts = nullptr) const;
   /// Solves A w = b with the chosen back-end.
   /// \throws NumericalError when the result is not finite.
   Eigen::VectorXd SolveSystem(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, Summary* summary) const;
   /// Assemble + SolveSystem.
   Eigen::VectorXd Solve(const BlockFeatures& phi, const BlockFeatures& phi_next, const Eigen::VectorXd& rewards,
-                        double gamma, Summary* summary = nullptr) const;
+                        double gamma, Summary* summary = nullptr, const Eigen::VectorXd* counts = nullptr) const;
 
  private:
   Options options_;

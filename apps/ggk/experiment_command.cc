@@ -1,0 +1,125 @@
+// ggk experiment and ggk reproduce: run experiment configs (trials in parallel, resumable).
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "command.h"
+#include "ggk/core/error.h"
+#include "ggk/validation/experiment.h"
+
+#ifndef GGK_DATA_DIR
+#define GGK_DATA_DIR "data"
+#endif
+
+namespace ggk::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ExperimentFlags {
+  std::string config;
+  std::string name;
+  std::string out;
+  std::string data = GGK_DATA_DIR;
+  int jobs = 1;
+  bool quick = false;
+};
+
+// The reproductions of the paper's figures and the configs each runs.
+const std::map<std::string, std::vector<std::string>>& Reproductions() {
+  static const std::map<std::string, std::vector<std::string>> table = {
+      {"fig1-4", {"fig1-4"}},
+      {"fig6-7", {"fig6-7-sutton", "fig6-7-three_room"}},
+      {"fig8-9", {"fig8-9-sutton", "fig8-9-three_room"}},
+      {"fig10", {"fig8-9-sutton", "fig8-9-three_room"}},
+  };
+  return table;
+}
+
+void PrintTable(const ExperimentConfig& config, const std::vector<SummaryRow>& rows) {
+  // One line per method and width: means over the kernel sweep, and the largest p.
+  std::cout << fmt::format("\n{} ({} trials of {} walks x {})\n", config.name, rows.empty() ? 0 : rows.front().trials,
+                           config.sampling.num_walks, config.sampling.walk_length);
+  std::cout << fmt::format("  {:<11} {:<10} {:>6} {:>14} {:>12} {:>14} {:>12}\n", "goal", "method", "sigma",
+                           "optimal(mean)", "MSE(mean)", "optimal(max p)", "MSE(max p)");
+  std::map<std::tuple<std::string, std::string, double>, std::vector<const SummaryRow*>> groups;
+  std::vector<std::tuple<std::string, std::string, double>> order;
+  for (const SummaryRow& r : rows) {
+    const auto key = std::make_tuple(r.goal, r.method, r.sigma);
+    if (!groups.count(key)) order.push_back(key);
+    groups[key].push_back(&r);
+  }
+  for (const auto& key : order) {
+    const auto& g = groups[key];
+    double optimal = 0.0;
+    double mse = 0.0;
+    const SummaryRow* last = g.front();
+    for (const SummaryRow* r : g) {
+      optimal += r->optimal_mean / static_cast<double>(g.size());
+      mse += r->mse_mean / static_cast<double>(g.size());
+      if (r->kernels > last->kernels) last = r;
+    }
+    const double sigma = std::get<2>(key);
+    std::cout << fmt::format("  {:<11} {:<10} {:>6} {:>14.3f} {:>12.3e} {:>14.3f} {:>12.3e}\n", std::get<0>(key),
+                             std::get<1>(key), sigma > 0 ? fmt::format("{:g}", sigma) : "-", optimal, mse,
+                             last->optimal_mean, last->mse_mean);
+  }
+}
+
+void RunOne(const std::string& path, const std::string& out, int jobs, bool quick) {
+  const ExperimentConfig config = ExperimentConfig::FromFile(path);
+  ExperimentOptions options;
+  options.out_folder = out.empty() ? (fs::path("results") / config.name).string() : out;
+  options.jobs = jobs;
+  options.quick = quick;
+  const auto rows = RunExperiment(config, options);
+  PrintTable(config, rows);
+  std::cout << fmt::format("  results in {}/ (trials.csv, summary.csv)\n", options.out_folder);
+}
+
+}  // namespace
+
+void AddExperimentCommands(CLI::App& app) {
+  auto flags = std::make_shared<ExperimentFlags>();
+  CLI::App* experiment = app.add_subcommand("experiment", "Run an experiment config: trials -> trials.csv, summary.csv");
+  experiment->add_option("config", flags->config, "Experiment config (JSON), see docs/experiments.md")->required();
+  experiment->add_option("--out", flags->out, "Output folder (default results/<name>); reruns resume there");
+  experiment->add_option("--jobs", flags->jobs, "Trials run in parallel; results do not depend on it")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  experiment->add_flag("--quick", flags->quick, "Run the config's quick_trials instead of trials");
+  experiment->callback([flags] { RunOne(flags->config, flags->out, flags->jobs, flags->quick); });
+
+  auto rflags = std::make_shared<ExperimentFlags>();
+  CLI::App* reproduce = app.add_subcommand("reproduce", "Reproduce a figure of the paper: fig1-4, fig6-7, fig8-9, fig10 or all");
+  reproduce->add_option("name", rflags->name, "fig1-4, fig6-7, fig8-9, fig10 or all")
+      ->required()
+      ->check(CLI::IsMember({"fig1-4", "fig6-7", "fig8-9", "fig10", "all"}));
+  reproduce->add_option("--out", rflags->out, "Parent folder of the results (default results/)");
+  reproduce->add_option("--data", rflags->data, "Folder with experiments/*.json and mazes/")->capture_default_str();
+  reproduce->add_option("--jobs", rflags->jobs, "Trials run in parallel")->capture_default_str()->check(CLI::PositiveNumber);
+  reproduce->add_flag("--quick", rflags->quick, "Fewer trials (each config's quick_trials), same figures");
+  reproduce->callback([rflags] {
+    std::vector<std::string> configs;
+    for (const auto& [name, list] : Reproductions()) {
+      if (rflags->name != "all" && name != rflags->name) continue;
+      for (const std::string& c : list) {
+        if (std::find(configs.begin(), configs.end(), c) == configs.end()) configs.push_back(c);
+      }
+    }
+    for (const std::string& c : configs) {
+      const std::string path = (fs::path(rflags->data) / "experiments" / (c + ".json")).string();
+      const std::string parent = rflags->out.empty() ? "results" : rflags->out;
+      const std::string folder = (fs::path(parent) / (rflags->quick ? c + "-quick" : c)).string();
+      RunOne(path, folder, rflags->jobs, rflags->quick);
+    }
+  });
+}
+
+}  // namespace ggk::cli

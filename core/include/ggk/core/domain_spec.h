@@ -1,0 +1,21 @@
+#pragma once
+/// \file
+/// Domains named by a specification string, as on the command line and in experiment configs.
+
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "ggk/core/domain.h"
+#include "ggk/core/goal_convention.h"
+
+namespace ggk {
+
+/// Loads the domain `spec` names: "maze:PATH" (a GridWorld maze file). A relative PATH is taken
+/// relative to `base_folder` when given (experiment configs name mazes relative to themselves),
+/// else to the working folder.
+/// \throws InvalidArgument for an unknown kind; ParseError for a bad or missing file.
+std::unique_ptr<Domain> LoadDomain(std::string_view spec, GoalConvention convention,
+                                   const std::string& base_folder = "");
+
+}  // namespace ggk
