@@ -4,7 +4,8 @@
 add_library(ggk_build_flags INTERFACE)
 target_compile_options(ggk_build_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
 if(GGK_SANITIZE)
-  target_compile_options(ggk_build_flags INTERFACE
+  # -O1 as the sanitizer documentation recommends: Eigen at -O0 makes the dense tests 10x slower.
+  target_compile_options(ggk_build_flags INTERFACE -O1
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(ggk_build_flags INTERFACE -fsanitize=address,undefined)
 endif()

@@ -2,6 +2,7 @@ ggk_add_module(validation
   SOURCES
     src/experiment.cc
     src/policy_metrics.cc
+    src/state_table.cc
     src/trial.cc
   DEPENDS ggk::solvers
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)

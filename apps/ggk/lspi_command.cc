@@ -13,6 +13,7 @@
 #include "ggk/core/error.h"
 #include "ggk/core/random_walk_sampler.h"
 #include "ggk/solvers/exact_solver.h"
+#include "ggk/validation/state_table.h"
 #include "ggk/validation/trial.h"
 
 namespace ggk::cli {
@@ -71,25 +72,7 @@ void Run(const LspiFlags& flags) {
   const ExactSolution exact = SolveExactly(mdp, ExactSolverOptions());
   const TrialResult r = RunTrial(method, *domain, samples, exact, flags.gamma, flags.seed, 0);
 
-  if (!flags.out.empty()) {
-    WriteFileAtomically(flags.out, [&](std::ostream& out) {
-      out << "state,x,y,is_goal,v_star,v_hat,policy,optimal_policy\n";
-      for (StateId s = 0; s < domain->num_states(); ++s) {
-        const Eigen::VectorXd c = domain->Coordinates(s);
-        double v_hat = 0.0;
-        bool any = false;
-        for (ActionId a = 0; a < domain->num_actions(); ++a) {
-          if (domain->IsAllowed(s, a)) {
-            v_hat = any ? std::max(v_hat, r.lspi.q(s, a)) : r.lspi.q(s, a);
-            any = true;
-          }
-        }
-        const auto name = [&](ActionId a) { return a == kNoAction ? std::string() : domain->ActionName(a); };
-        out << fmt::format("{},{},{},{},{},{},{},{}\n", s, c[0], c.size() > 1 ? c[1] : 0.0, domain->IsGoal(s) ? 1 : 0,
-                           exact.v[s], v_hat, name(r.lspi.policy[s]), name(exact.policy[s]));
-      }
-    });
-  }
+  if (!flags.out.empty()) WriteStateTable(flags.out, *domain, exact, r.lspi.q, r.lspi.policy);
   if (flags.json) {
     std::cout << nlohmann::json{{"method", method.name},
                                 {"basis", ToString(method.basis.type)},
@@ -164,7 +147,7 @@ void AddLspiCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::IsMember({"fixed-point", "bellman-residual"}));
   command->add_option("--max-iterations", flags->max_iterations, "LSPI iteration cap")->capture_default_str()->check(CLI::PositiveNumber);
-  command->add_option("--out", flags->out, "CSV per state: state,x,y,is_goal,v_star,v_hat,policy,optimal_policy");
+  command->add_option("--out", flags->out, "CSV per state: state,x,y,is_goal,v_star,v_hat,policy,optimal_policy,action_optimal");
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->add_flag("--history", flags->history, "Print LSPI's per-iteration history");
   command->callback([flags] { Run(*flags); });

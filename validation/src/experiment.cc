@@ -20,6 +20,7 @@
 #include "ggk/core/domain_spec.h"
 #include "ggk/core/error.h"
 #include "ggk/solvers/exact_solver.h"
+#include "ggk/validation/state_table.h"
 
 namespace ggk {
 namespace {
@@ -270,24 +271,8 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config, const Expe
                 if (config.save_states && t == 0) {
                   const std::string label = fmt::format("{}_{}_s{}_p{}", goal, sweep.method.name, sigma, kernels);
                   fs::create_directories(out / "states");
-                  WriteFileAtomically((out / "states" / (label + ".csv")).string(), [&](std::ostream& o) {
-                    o << "state,x,y,is_goal,v_star,v_hat,policy,optimal_policy\n";
-                    for (StateId s = 0; s < domain.num_states(); ++s) {
-                      const Eigen::VectorXd c = domain.Coordinates(s);
-                      double v_hat = 0.0;
-                      bool any = false;
-                      for (ActionId a = 0; a < domain.num_actions(); ++a) {
-                        if (domain.IsAllowed(s, a)) {
-                          v_hat = any ? std::max(v_hat, r.lspi.q(s, a)) : r.lspi.q(s, a);
-                          any = true;
-                        }
-                      }
-                      const auto name = [&](ActionId a) { return a == kNoAction ? std::string() : domain.ActionName(a); };
-                      o << fmt::format("{},{},{},{},{},{},{},{}\n", s, c[0], c.size() > 1 ? c[1] : 0.0,
-                                       domain.IsGoal(s) ? 1 : 0, exact[g].v[s], v_hat, name(r.lspi.policy[s]),
-                                       name(exact[g].policy[s]));
-                    }
-                  });
+                  WriteStateTable((out / "states" / (label + ".csv")).string(), domain, exact[g], r.lspi.q,
+                                  r.lspi.policy);
                 }
               }
             }
