@@ -1,0 +1,106 @@
+// End-to-end tests of `ggk lspi`, `ggk experiment` and `ggk reproduce`.
+
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "testing/test_support.h"
+
+namespace ggk {
+namespace {
+
+using ::testing::HasSubstr;
+
+struct CommandResult {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+CommandResult Ggk(const std::string& arguments) {
+  testing::TemporaryFolder folder;
+  const std::string command = std::string(GGK_BINARY) + " " + arguments + " >" + folder.File("out") + " 2>" + folder.File("err");
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ReadAll(folder.File("out")), ReadAll(folder.File("err"))};
+}
+
+TEST(GgkLspi, TabularFeaturesLearnTheOptimalPolicy) {
+  testing::TemporaryFolder folder;
+  const CommandResult run = Ggk("lspi --domain maze:" + testing::MazePath("sutton") +
+                                " --walks 40 --length 300 --seed 21 --basis tabular --max-iterations 60 --json --out " +
+                                folder.File("states.csv"));
+  ASSERT_EQ(run.status, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["fraction_optimal"], 1.0);
+  EXPECT_EQ(j["termination"], "converged");
+  EXPECT_LT(j["mse"].get<double>(), 1e-18);
+  const std::string table = ReadAll(folder.File("states.csv"));
+  EXPECT_EQ(table.substr(0, table.find('\n')), "state,x,y,is_goal,v_star,v_hat,policy,optimal_policy,action_optimal");
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 48);
+}
+
+TEST(GgkLspi, GgkWithEnoughKernelsBeatsOgkOnTheTwoRoomMaze) {
+  // The paper's Figure 4 in one number each: the same samples and centers, 40 kernels, sigma 5.
+  const std::string base = "lspi --domain maze:" + testing::MazePath("two_room") + " --walks 20 --length 500 --kernels 40 --json";
+  const CommandResult ggk = Ggk(base + " --basis ggk");
+  const CommandResult ogk = Ggk(base + " --basis ogk");
+  ASSERT_EQ(ggk.status, 0) << ggk.err;
+  ASSERT_EQ(ogk.status, 0) << ogk.err;
+  EXPECT_GT(nlohmann::json::parse(ggk.out)["fraction_optimal"].get<double>(),
+            nlohmann::json::parse(ogk.out)["fraction_optimal"].get<double>());
+}
+
+TEST(GgkExperiment, RunsAConfigAndRefusesBadOnes) {
+  testing::TemporaryFolder folder;
+  const std::string config = folder.Write(
+      "tiny.json", "{\"name\": \"tiny\", \"domain\": \"maze:" + testing::MazePath("sutton") +
+                       "\", \"walks\": 4, \"length\": 100, \"trials\": 2, \"methods\": [{\"name\": \"GGK\", \"kernels\": [4]}]}");
+  const CommandResult run = Ggk("experiment " + config + " --jobs 2 --out " + folder.File("out"));
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("tiny (2 trials of 4 walks x 100)"));
+  EXPECT_TRUE(std::filesystem::exists(folder.File("out/summary.csv")));
+  EXPECT_THAT(run.err, HasSubstr("tiny: trial 1 done"));
+  const std::string bad = folder.Write("bad.json", "{\"name\": \"x\"}");
+  const CommandResult refused = Ggk("experiment " + bad + " --out " + folder.File("bad"));
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.err, HasSubstr(bad + ": field 'domain': is required"));
+  EXPECT_EQ(Ggk("reproduce fig99").status, 2);
+}
+
+TEST(GgkReproduce, EveryShippedConfigParses) {
+  // Each config the reproductions use is valid; running them is `ggk reproduce all --quick`.
+  for (const char* name : {"fig1-4", "fig6-7-sutton", "fig6-7-three_room", "fig8-9-sutton", "fig8-9-three_room"}) {
+    testing::TemporaryFolder folder;
+    const std::string config = testing::SourcePath(std::string("data/experiments/") + name + ".json");
+    // A config with zero quick trials is impossible, so run one method of one trial through a
+    // copy with a single trial: parsing and domain loading are what is checked here.
+    std::ifstream in(config);
+    ASSERT_TRUE(in) << config;
+    nlohmann::json j = nlohmann::json::parse(in);
+    j["quick_trials"] = 1;
+    j["methods"] = nlohmann::json::array({j["methods"][0]});
+    j["methods"][0]["kernels"] = 5;
+    j["methods"][0]["sigma"] = 5;
+    j["domain"] = "maze:" + testing::SourcePath("data/mazes/" +
+                                                std::string(j["domain"]).substr(std::string(j["domain"]).rfind('/') + 1));
+    std::ofstream(folder.File("c.json")) << j.dump();
+    const CommandResult run = Ggk("experiment " + folder.File("c.json") + " --quick --out " + folder.File("out"));
+    EXPECT_EQ(run.status, 0) << name << ": " << run.err;
+  }
+}
+
+}  // namespace
+}  // namespace ggk
