@@ -1,7 +1,5 @@
 // End-to-end tests of `ggk basis` and of scripts/plot on its output.
 
-#include <sys/wait.h>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,34 +10,17 @@
 
 #include "ggk/bases/state_basis_factory.h"
 #include "ggk/graph/sample_graph.h"
+#include "testing/cli_runner.h"
 #include "testing/test_support.h"
 
 namespace ggk {
 namespace {
 
 using ::testing::HasSubstr;
-
-struct CommandResult {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-CommandResult Shell(const std::string& command_line) {
-  testing::TemporaryFolder folder;
-  const std::string command = command_line + " >" + folder.File("out") + " 2>" + folder.File("err");
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ReadAll(folder.File("out")), ReadAll(folder.File("err"))};
-}
-
-CommandResult Ggk(const std::string& arguments) { return Shell(std::string(GGK_BINARY) + " " + arguments); }
+using testing::CommandResult;
+using testing::Ggk;
+using testing::ReadAll;
+using testing::Shell;
 
 class GgkBasis : public ::testing::Test {
  protected:

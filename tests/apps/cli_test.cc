@@ -1,7 +1,5 @@
 // End-to-end tests of the ggk binary: exit codes, messages, output files.
 
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -13,33 +11,17 @@
 
 #include "ggk/core/grid_world.h"
 #include "ggk/core/sample_set.h"
+#include "testing/cli_runner.h"
 #include "testing/test_support.h"
 
 namespace ggk {
 namespace {
 
 using ::testing::HasSubstr;
-
-struct CommandResult {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-CommandResult Ggk(const std::string& arguments) {
-  testing::TemporaryFolder folder;
-  const std::string command = std::string(GGK_BINARY) + " " + arguments + " >" +
-                              folder.File("out") + " 2>" + folder.File("err");
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ReadAll(folder.File("out")), ReadAll(folder.File("err"))};
-}
+using testing::CommandResult;
+using testing::Ggk;
+using testing::ReadAll;
+using testing::Shell;
 
 std::vector<std::string> Split(const std::string& line) {
   std::vector<std::string> fields;

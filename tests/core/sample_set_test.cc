@@ -10,20 +10,16 @@
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
 #include "ggk/core/grid_world.h"
+#include "testing/cli_runner.h"
 #include "testing/test_support.h"
 
 namespace ggk {
 namespace {
 
+using testing::ReadAll;
+
 using ::testing::HasSubstr;
 using testing::TemporaryFolder;
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 TEST(SampleSet, CsvRoundTripIsExact) {
   TemporaryFolder folder;

@@ -8,19 +8,15 @@
 #include <gtest/gtest.h>
 
 #include "ggk/core/error.h"
+#include "testing/cli_runner.h"
 #include "testing/test_support.h"
 
 namespace ggk {
 namespace {
 
-using ::testing::HasSubstr;
+using testing::ReadAll;
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using ::testing::HasSubstr;
 
 // trials.csv without the timing columns (the last four), which legitimately differ between runs.
 std::string WithoutTimings(const std::string& csv) {
