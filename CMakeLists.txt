@@ -31,6 +31,17 @@ add_subdirectory(validation)
 add_library(ggk INTERFACE)
 add_library(ggk::ggk ALIAS ggk)
 target_link_libraries(ggk INTERFACE ggk_core ggk_graph ggk_bases ggk_solvers ggk_validation)
+set_target_properties(ggk PROPERTIES EXPORT_NAME ggk)
+install(TARGETS ggk EXPORT ggkTargets)
+
+# find_package(ggk) for downstream projects: cmake --install build --prefix PREFIX.
+include(CMakePackageConfigHelpers)
+install(EXPORT ggkTargets NAMESPACE ggk:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ggk)
+configure_package_config_file(cmake/ggkConfig.cmake.in ${PROJECT_BINARY_DIR}/ggkConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ggk)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/ggkConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/ggkConfig.cmake ${PROJECT_BINARY_DIR}/ggkConfigVersion.cmake
+  cmake/FindSuiteSparse.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ggk)
 
 add_subdirectory(apps)
 

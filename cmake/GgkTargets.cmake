@@ -10,6 +10,16 @@ if(GGK_SANITIZE)
   target_link_options(ggk_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
+
+# Installs ggk_<name> (exported as ggk::<name>) and its public headers.
+function(ggk_install_module name)
+  set_target_properties(ggk_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(ggk_${name} INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  install(TARGETS ggk_${name} EXPORT ggkTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endfunction()
+
 # ggk_add_module(<name> SOURCES ... DEPENDS ...): the static library ggk_<name>, aliased
 # ggk::<name>, with public headers in <name>/include/ggk/<name>/.
 function(ggk_add_module name)
@@ -21,6 +31,7 @@ function(ggk_add_module name)
     target_include_directories(ggk_${name} INTERFACE
       $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
     target_link_libraries(ggk_${name} INTERFACE ${ARG_DEPENDS})
+    ggk_install_module(${name})
     return()
   endif()
   add_library(ggk_${name} STATIC ${ARG_SOURCES})
@@ -30,4 +41,5 @@ function(ggk_add_module name)
   target_link_libraries(ggk_${name} PUBLIC ${ARG_DEPENDS} PRIVATE ${ARG_PRIVATE_DEPENDS}
     $<BUILD_INTERFACE:ggk_build_flags>)
   set_target_properties(ggk_${name} PROPERTIES OUTPUT_NAME ggk_${name})
+  ggk_install_module(${name})
 endfunction()

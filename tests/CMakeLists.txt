@@ -51,3 +51,12 @@ ggk_add_test(apps basis_cli nlohmann_json::nlohmann_json)
 add_dependencies(apps_basis_cli_test ggk_cli)
 ggk_add_test(apps lspi_cli nlohmann_json::nlohmann_json)
 add_dependencies(apps_lspi_cli_test ggk_cli)
+
+# find_package(ggk) from an install prefix works for a downstream project (labelled slow: it
+# configures and builds a second project). Not in sanitizer builds: their static libraries need
+# the sanitizer runtime, which a plain downstream build does not link.
+if(NOT GGK_SANITIZE)
+  add_test(NAME install_find_package
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install_find_package PROPERTIES LABELS slow)
+endif()

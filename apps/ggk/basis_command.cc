@@ -59,6 +59,7 @@ void Run(const BasisFlags& flags) {
     options.ggk.automatic_engine = false;
     options.ggk.engine = ShortestPathAlgorithmFromString(flags.engine);
   }
+  options.ggk.num_threads = 0;  // one basis: use every core for the center queries
   options.gle.normalized = flags.normalized;
   options.dw.levels = flags.levels;
   options.dw.precision = flags.precision;

@@ -23,8 +23,9 @@ class GeodesicGaussianBasis final : public StateBasis {
     /// Engine of the distance queries. Default: BFS when every weight is 1, else the binary heap.
     bool automatic_engine = true;
     ShortestPathAlgorithm engine = ShortestPathAlgorithm::kBinaryHeap;
-    /// Threads of the many-to-all query (0 = all); results do not depend on it.
-    int num_threads = 0;
+    /// Threads of the many-to-all query (0 = all hardware threads); results do not depend on it.
+    /// 1 by default: experiments parallelise over trials instead.
+    int num_threads = 1;
     void Validate() const;
   };
 
