@@ -2,6 +2,7 @@ ggk_add_module(bases
   SOURCES
     src/center_selection.cc
     src/diffusion_wavelet_basis.cc
+    src/gaussian_kernel_basis.cc
     src/geodesic_gaussian_basis.cc
     src/graph_operators.cc
     src/laplacian_eigen_basis.cc

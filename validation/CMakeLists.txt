@@ -4,5 +4,6 @@ ggk_add_module(validation
     src/policy_metrics.cc
     src/state_table.cc
     src/trial.cc
+    src/tuned_trial.cc
   DEPENDS ggk::solvers
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)

@@ -7,7 +7,8 @@ add_executable(ggk_cli
   lspi_command.cc
   sample_command.cc
   solve_command.cc
-  sp_command.cc)
+  sp_command.cc
+  tune_command.cc)
 set_target_properties(ggk_cli PROPERTIES OUTPUT_NAME ggk RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(ggk_cli PRIVATE ggk::ggk CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   ggk_build_flags)

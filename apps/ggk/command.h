@@ -12,5 +12,6 @@ void AddSpCommand(CLI::App& app);
 void AddBasisCommand(CLI::App& app);
 void AddLspiCommand(CLI::App& app);
 void AddExperimentCommands(CLI::App& app);
+void AddTuneCommand(CLI::App& app);
 
 }  // namespace ggk::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   ggk::cli::AddBasisCommand(app);
   ggk::cli::AddLspiCommand(app);
   ggk::cli::AddExperimentCommands(app);
+  ggk::cli::AddTuneCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

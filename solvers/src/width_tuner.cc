@@ -1,5 +1,6 @@
 #include "ggk/solvers/width_tuner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -420,7 +421,10 @@ std::vector<double> WidthTuner::Tune(const Problem& problem, const std::vector<A
       s.objective_after = after;
       s.ceres_report = report.BriefReport();
       s.sigmas.assign(static_cast<std::size_t>(params), 0.0);
-      for (int q = 0; q < params; ++q) s.sigmas[static_cast<std::size_t>(q)] = std::exp(theta[q]);
+      // exp(log(max)) can round a hair above the bound: clamp to the declared interval.
+      for (int q = 0; q < params; ++q) {
+        s.sigmas[static_cast<std::size_t>(q)] = std::clamp(std::exp(theta[q]), options_.min_sigma, options_.max_sigma);
+      }
     }
   }
   s.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();

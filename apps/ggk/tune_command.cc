@@ -1,0 +1,111 @@
+// ggk tune: tune the Gaussian width(s) of GGK or OGK from samples (Ceres), then run LSPI with them.
+
+#include <algorithm>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "domain_flags.h"
+#include "ggk/core/random_walk_sampler.h"
+#include "ggk/solvers/exact_solver.h"
+#include "ggk/validation/tuned_trial.h"
+
+namespace ggk::cli {
+namespace {
+
+struct TuneFlags {
+  DomainFlags domain;
+  std::string samples;
+  int walks = 20;
+  int length = 300;
+  std::uint64_t seed = 1;
+  std::string basis = "ggk";
+  int kernels = 10;
+  double sigma = 5.0;
+  bool per_kernel = false;
+  std::string objective = "cv-td";
+  int folds = 5;
+  int rounds = 3;
+  bool json = false;
+};
+
+void Run(const TuneFlags& flags) {
+  const std::unique_ptr<Domain> domain = flags.domain.Load();
+  SampleSet samples;
+  if (!flags.samples.empty()) {
+    samples = SampleSet::ReadCsv(flags.samples, domain.get());
+  } else {
+    RandomWalkSampler::Options protocol;
+    protocol.num_walks = flags.walks;
+    protocol.walk_length = flags.length;
+    Rng rng = Rng::ForStream(flags.seed, 0, StreamPurpose::kSampling);
+    samples = RandomWalkSampler(protocol).Sample(*domain, rng);
+  }
+  MethodSpec method;
+  method.basis.type = BasisTypeFromString(flags.basis);
+  method.basis.num_features = flags.kernels;
+  method.basis.sigma = flags.sigma;
+  method.extension = method.basis.type == BasisType::kGeodesicGaussian ? ActionExtension::kShift : ActionExtension::kCopy;
+  WidthTuner::Options tuning;
+  tuning.objective = WidthObjectiveFromString(flags.objective);
+  tuning.per_kernel = flags.per_kernel;
+  tuning.folds = flags.folds;
+  tuning.seed = flags.seed;
+  const double gamma = 0.9;
+  const ExactSolution exact = SolveExactly(domain->TrueMdp(gamma), ExactSolverOptions());
+  const TunedTrialResult r = RunTunedTrial(method, tuning, *domain, samples, exact, gamma, flags.seed, 0, flags.rounds);
+  std::vector<double> sorted = r.sigmas;
+  std::sort(sorted.begin(), sorted.end());
+  const double sigma = sorted[sorted.size() / 2];  // the global width, or the median per-kernel width
+  if (flags.json) {
+    nlohmann::json j = {{"sigma", sigma},
+                        {"objective", flags.objective},
+                        {"objective_before", r.objective_before},
+                        {"objective_after", r.objective_after},
+                        {"fraction_optimal", r.trial.metrics.fraction_optimal},
+                        {"mse", r.trial.metrics.mse},
+                        {"rounds", r.rounds},
+                        {"tune_ms", r.tune_ms}};
+    if (flags.per_kernel) j["sigmas"] = r.sigmas;
+    std::cout << j.dump() << '\n';
+    return;
+  }
+  std::cout << fmt::format(
+      "{} with {} kernels on {}: tuned {} by {} ({} round(s))\n"
+      "sigma {}\n"
+      "objective {:.6g} -> {:.6g}; {}\n"
+      "LSPI with the tuned width: fraction of optimal states {:.4f}, MSE {:.4g}\n"
+      "tuning {:.1f} ms\n",
+      flags.basis, flags.kernels, domain->name(), flags.per_kernel ? "per-kernel widths" : "one width", flags.objective,
+      r.rounds, flags.per_kernel ? fmt::format("{:.3g} (median; all: {:.3g})", sigma, fmt::join(r.sigmas, " ")) : fmt::format("{:.4g}", sigma),
+      r.objective_before, r.objective_after, r.ceres_report, r.trial.metrics.fraction_optimal, r.trial.metrics.mse, r.tune_ms);
+}
+
+}  // namespace
+
+void AddTuneCommand(CLI::App& app) {
+  auto flags = std::make_shared<TuneFlags>();
+  CLI::App* command = app.add_subcommand("tune", "Tune Gaussian kernel widths from samples (Ceres) and run LSPI with them");
+  flags->domain.Add(command);
+  command->add_option("--samples", flags->samples, "Sample CSV; without it, random walks are drawn");
+  command->add_option("--walks", flags->walks, "Random-walk series N")->capture_default_str()->check(CLI::PositiveNumber);
+  command->add_option("--length", flags->length, "Transitions per series L")->capture_default_str()->check(CLI::PositiveNumber);
+  command->add_option("--seed", flags->seed, "Seed of samples, centers and folds")->capture_default_str();
+  command->add_option("--basis", flags->basis, "ggk (shift) or ogk (copy)")->capture_default_str()->check(CLI::IsMember({"ggk", "ogk"}));
+  command->add_option("--kernels", flags->kernels, "Number of kernels p")->capture_default_str()->check(CLI::PositiveNumber);
+  command->add_option("--sigma", flags->sigma, "Starting width of the first LSPI run")->capture_default_str()->check(CLI::PositiveNumber);
+  command->add_flag("--per-kernel", flags->per_kernel, "Tune one width per kernel instead of one global width");
+  command->add_option("--objective", flags->objective, "cv-td (from samples) or oracle-mse (studies only: uses V*)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"cv-td", "oracle-mse"}));
+  command->add_option("--folds", flags->folds, "Folds of cv-td")->capture_default_str()->check(CLI::Range(2, 100));
+  command->add_option("--rounds", flags->rounds, "Rounds of tune-then-LSPI")->capture_default_str()->check(CLI::PositiveNumber);
+  command->add_flag("--json", flags->json, "Print the summary as one JSON object");
+  command->callback([flags] { Run(*flags); });
+}
+
+}  // namespace ggk::cli

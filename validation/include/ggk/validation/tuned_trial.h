@@ -1,0 +1,36 @@
+#pragma once
+/// \file
+/// LSPI with tuned kernel widths: tune for the current policy, run LSPI, retune for the new
+/// policy, until the widths settle (issue 6).
+
+#include <string>
+#include <vector>
+
+#include "ggk/solvers/width_tuner.h"
+#include "ggk/validation/trial.h"
+
+namespace ggk {
+
+struct TunedTrialResult {
+  /// Final widths (one, or one per kernel).
+  std::vector<double> sigmas;
+  /// Objective at the first round's start and after the last round.
+  double objective_before = 0.0;
+  double objective_after = 0.0;
+  int rounds = 0;
+  double tune_ms = 0.0;
+  std::string ceres_report;
+  /// LSPI with the final widths, scored against the exact solution.
+  TrialResult trial;
+};
+
+/// For a GGK or OGK `method` (centers, p, starting sigma, extension, LSPI options): distances from
+/// the centers (shortest paths on the sample graph, or Euclidean), LSPI at the starting width,
+/// then up to `max_rounds` of (tune for the current policy, LSPI with the tuned widths), stopping
+/// early when no width moves by more than 1%.
+/// \throws InvalidArgument for a family other than GGK and OGK.
+TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Options& tuning, const Domain& domain,
+                               const SampleSet& samples, const ExactSolution& exact, double gamma, std::uint64_t seed,
+                               std::uint64_t trial, int max_rounds = 3);
+
+}  // namespace ggk

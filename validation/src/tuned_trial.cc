@@ -1,0 +1,112 @@
+#include "ggk/validation/tuned_trial.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "ggk/bases/center_selection.h"
+#include "ggk/bases/gaussian_kernel_basis.h"
+#include "ggk/core/error.h"
+#include "ggk/core/estimated_model.h"
+#include "ggk/graph/shortest_path_engine.h"
+
+namespace ggk {
+namespace {
+using Clock = std::chrono::steady_clock;
+double Ms(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+}  // namespace
+
+TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Options& tuning, const Domain& domain,
+                               const SampleSet& samples, const ExactSolution& exact, double gamma, std::uint64_t seed,
+                               std::uint64_t trial, int max_rounds) {
+  const BasisType type = method.basis.type;
+  if (type != BasisType::kGeodesicGaussian && type != BasisType::kOrdinaryGaussian) {
+    throw InvalidArgument(fmt::format("width tuning needs ggk or ogk, not {}", ToString(type)));
+  }
+  if (max_rounds < 1) throw InvalidArgument(fmt::format("max_rounds = {} must be >= 1", max_rounds));
+  const auto started = Clock::now();
+  SampleGraphOptions graph_options;
+  graph_options.weights = method.weights;
+  const Graph graph = BuildSampleGraph(samples, domain, graph_options);
+  Rng center_rng = Rng::ForStream(seed, trial, StreamPurpose::kCenters);
+  CenterOptions centers = method.basis.centers;
+  centers.num_centers = method.basis.num_features;
+  const std::vector<StateId> chosen = SelectCenters(centers, domain, graph, center_rng);
+  const int n = domain.num_states();
+  const int p = static_cast<int>(chosen.size());
+  Eigen::MatrixXd distances(n, p);
+  if (type == BasisType::kGeodesicGaussian) {
+    ShortestPathEngine::Options engine_options;
+    engine_options.algorithm = graph.has_unit_weights() ? ShortestPathAlgorithm::kBfs : ShortestPathAlgorithm::kBinaryHeap;
+    engine_options.num_threads = 1;
+    auto engine = ShortestPathEngine::Create(engine_options);
+    const bool symmetric = graph.is_symmetric();
+    const Graph reversed = symmetric ? Graph() : graph.Reversed();
+    engine->Preprocess(symmetric ? graph : reversed);
+    const DistanceTable table = engine->ManyToAll(std::vector<NodeId>(chosen.begin(), chosen.end()));
+    for (int j = 0; j < p; ++j) {
+      for (StateId s = 0; s < n; ++s) distances(s, j) = table.at(j, s);
+    }
+  } else {
+    for (int j = 0; j < p; ++j) {
+      const Eigen::VectorXd c = domain.Coordinates(chosen[j]);
+      for (StateId s = 0; s < n; ++s) distances(s, j) = (domain.Coordinates(s) - c).norm();
+    }
+  }
+  const EstimatedModel model(samples, n, domain.num_actions());
+  const auto learn = [&](const std::vector<double>& sigmas) {
+    std::vector<double> widths = sigmas.size() == 1 ? std::vector<double>(p, sigmas[0]) : sigmas;
+    auto basis = std::make_shared<GaussianKernelBasis>(type, distances, widths, chosen);
+    const StateActionBasis features(basis, domain.num_actions(), method.extension, &model);
+    Lspi::Summary summary;
+    TrialResult r;
+    const auto t0 = Clock::now();
+    r.lspi = Lspi(method.lspi).Run(features, samples, domain, gamma, &summary);
+    r.lspi_ms = Ms(t0);
+    r.lspi_iterations = summary.iterations;
+    r.termination = summary.termination;
+    r.history = summary.history;
+    r.metrics = EvaluatePolicy(domain, exact, r.lspi.q, r.lspi.policy);
+    return r;
+  };
+
+  WidthTuner::Problem problem;
+  problem.distances = &distances;
+  problem.extension = method.extension;
+  problem.model = &model;
+  problem.samples = &samples;
+  problem.domain = &domain;
+  problem.exact = &exact;
+  problem.gamma = gamma;
+  WidthTuner::Options options = tuning;
+  TunedTrialResult out;
+  out.sigmas = {method.basis.sigma};
+  TrialResult current = learn(out.sigmas);
+  const WidthTuner tuner(options);
+  double tune_ms = 0.0;
+  for (int round = 0; round < max_rounds; ++round) {
+    WidthTuner::Summary summary;
+    const auto t0 = Clock::now();
+    const std::vector<double> tuned = tuner.Tune(problem, current.lspi.policy, &summary);
+    tune_ms += Ms(t0);
+    if (round == 0) out.objective_before = summary.objective_before;
+    out.objective_after = summary.objective_after;
+    out.ceres_report = summary.ceres_report;
+    ++out.rounds;
+    double moved = 0.0;
+    for (std::size_t q = 0; q < tuned.size(); ++q) {
+      const double previous = out.sigmas.size() == 1 ? out.sigmas[0] : out.sigmas[q];
+      moved = std::max(moved, std::abs(tuned[q] - previous) / previous);
+    }
+    out.sigmas = tuned;
+    current = learn(out.sigmas);
+    if (moved < 0.01) break;
+  }
+  out.tune_ms = tune_ms;
+  out.trial = current;
+  out.trial.total_ms = Ms(started);
+  return out;
+}
+
+}  // namespace ggk
