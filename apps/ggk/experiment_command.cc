@@ -38,6 +38,7 @@ const std::map<std::string, std::vector<std::string>>& Reproductions() {
       {"fig6-7", {"fig6-7-sutton", "fig6-7-three_room"}},
       {"fig8-9", {"fig8-9-sutton", "fig8-9-three_room"}},
       {"fig10", {"fig8-9-sutton", "fig8-9-three_room"}},
+      {"sensitivity", {"sensitivity-sutton", "sensitivity-three_room"}},
   };
   return table;
 }
@@ -97,10 +98,10 @@ void AddExperimentCommands(CLI::App& app) {
   experiment->callback([flags] { RunOne(flags->config, flags->out, flags->jobs, flags->quick); });
 
   auto rflags = std::make_shared<ExperimentFlags>();
-  CLI::App* reproduce = app.add_subcommand("reproduce", "Reproduce a figure of the paper: fig1-4, fig6-7, fig8-9, fig10 or all");
-  reproduce->add_option("name", rflags->name, "fig1-4, fig6-7, fig8-9, fig10 or all")
+  CLI::App* reproduce = app.add_subcommand("reproduce", "Reproduce a figure of the paper (fig1-4, fig6-7, fig8-9, fig10), the width study (sensitivity), or all");
+  reproduce->add_option("name", rflags->name, "fig1-4, fig6-7, fig8-9, fig10, sensitivity or all")
       ->required()
-      ->check(CLI::IsMember({"fig1-4", "fig6-7", "fig8-9", "fig10", "all"}));
+      ->check(CLI::IsMember({"fig1-4", "fig6-7", "fig8-9", "fig10", "sensitivity", "all"}));
   reproduce->add_option("--out", rflags->out, "Parent folder of the results (default results/)");
   reproduce->add_option("--data", rflags->data, "Folder with experiments/*.json and mazes/")->capture_default_str();
   reproduce->add_option("--jobs", rflags->jobs, "Trials run in parallel")->capture_default_str()->check(CLI::PositiveNumber);

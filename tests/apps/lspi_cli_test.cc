@@ -65,7 +65,8 @@ TEST(GgkExperiment, RunsAConfigAndRefusesBadOnes) {
 
 TEST(GgkReproduce, EveryShippedConfigParses) {
   // Each config the reproductions use is valid; running them is `ggk reproduce all --quick`.
-  for (const char* name : {"fig1-4", "fig6-7-sutton", "fig6-7-three_room", "fig8-9-sutton", "fig8-9-three_room"}) {
+  for (const char* name : {"fig1-4", "fig6-7-sutton", "fig6-7-three_room", "fig8-9-sutton", "fig8-9-three_room",
+                           "sensitivity-sutton", "sensitivity-three_room"}) {
     testing::TemporaryFolder folder;
     const std::string config = testing::SourcePath(std::string("data/experiments/") + name + ".json");
     // A config with zero quick trials is impossible, so run one method of one trial through a

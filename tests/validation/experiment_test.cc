@@ -18,12 +18,13 @@ using testing::ReadAll;
 
 using ::testing::HasSubstr;
 
-// trials.csv without the timing columns (the last four), which legitimately differ between runs.
+// trials.csv without the timing columns (graph_ms .. total_ms and tune_ms), which legitimately
+// differ between runs; the last six columns are dropped (tuned_sigma is among them, it is 0 here).
 std::string WithoutTimings(const std::string& csv) {
   std::stringstream in(csv);
   std::string line, out;
   while (std::getline(in, line)) {
-    for (int k = 0; k < 4; ++k) line = line.substr(0, line.rfind(','));
+    for (int k = 0; k < 6; ++k) line = line.substr(0, line.rfind(','));
     out += line + "\n";
   }
   return out;

@@ -1,5 +1,6 @@
 #include "ggk/validation/experiment.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -21,6 +22,7 @@
 #include "ggk/core/error.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/state_table.h"
+#include "ggk/validation/tuned_trial.h"
 
 namespace ggk {
 namespace {
@@ -68,15 +70,15 @@ struct Row {
 
 constexpr const char* kTrialHeader =
     "trial,goal,method,basis,extension,sigma,kernels,features,mse,fraction_optimal,fraction_locally_optimal,"
-    "iterations,termination,rank,fallback,graph_ms,basis_ms,lspi_ms,total_ms";
+    "iterations,termination,rank,fallback,graph_ms,basis_ms,lspi_ms,total_ms,tuned_sigma,tune_ms";
 
 std::string FormatRow(const Row& r, int num_actions) {
   const PolicyMetrics& m = r.result.metrics;
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.trial, r.goal, r.method, r.basis,
-                     r.extension, r.sigma, r.kernels, r.kernels * num_actions, m.mse, m.fraction_optimal,
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.trial, r.goal, r.method,
+                     r.basis, r.extension, r.sigma, r.kernels, r.kernels * num_actions, m.mse, m.fraction_optimal,
                      m.fraction_locally_optimal, r.result.lspi_iterations, ToString(r.result.termination),
                      r.result.rank, r.result.fallback_used ? 1 : 0, r.result.graph_ms, r.result.basis_ms,
-                     r.result.lspi_ms, r.result.total_ms);
+                     r.result.lspi_ms, r.result.total_ms, r.result.tuned_sigma, r.result.tune_ms);
 }
 
 bool SweepsSigma(BasisType type) {
@@ -97,6 +99,7 @@ ExperimentConfig ExperimentConfig::FromFile(const std::string& path) {
   if (!root.is_object()) throw ParseError(path, 0, 0, "the config must be a JSON object");
   static const std::vector<std::string> kKeys = {"name", "domain", "goals", "gamma", "walks", "length", "trials",
                                                  "quick_trials", "seed", "save_states", "methods", "description"};
+  // (methods may also say "tune": "cv-td" | "oracle-mse", "tune_per_kernel", "tune_rounds")
   for (const auto& [key, value] : root.items()) {
     if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {
       FieldError(path, key, "is not a config key (allowed: name, domain, goals, gamma, walks, length, trials, "
@@ -154,6 +157,17 @@ ExperimentConfig ExperimentConfig::FromFile(const std::string& path) {
       sweep.method.lspi.lstd.form = LstdFormFromString(Get<std::string>(m, "form", "fixed-point", path, where));
       sweep.method.lspi.max_iterations = Get<int>(m, "max_iterations", 20, path, where);
       sweep.method.lspi.Validate();
+      if (m.contains("tune")) {
+        sweep.method.tune = true;
+        sweep.method.tuning.objective = WidthObjectiveFromString(Get<std::string>(m, "tune", "cv-td", path, where));
+        sweep.method.tuning.per_kernel = Get<bool>(m, "tune_per_kernel", false, path, where);
+        sweep.method.tuning.seed = Get<std::uint64_t>(root, "seed", 1, path, "");
+        sweep.method.tune_rounds = Get<int>(m, "tune_rounds", 3, path, where);
+        sweep.method.tuning.Validate();
+        if (!SweepsSigma(sweep.method.basis.type)) {
+          FieldError(path, where + "tune", "width tuning needs basis ggk or ogk");
+        }
+      }
     } catch (const InvalidArgument& e) {
       FieldError(path, where, e.what());
     }
@@ -198,6 +212,9 @@ std::string ExperimentConfig::CanonicalJson() const {
                             {"ridge", m.method.lspi.lstd.ridge},
                             {"form", ToString(m.method.lspi.lstd.form)},
                             {"max_iterations", m.method.lspi.max_iterations},
+                            {"tune", m.method.tune ? ToString(m.method.tuning.objective) : ""},
+                            {"tune_per_kernel", m.method.tuning.per_kernel},
+                            {"tune_rounds", m.method.tune_rounds},
                             {"sigma", m.sigmas},
                             {"kernels", m.kernels}});
   }
@@ -262,8 +279,19 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config, const Expe
                 MethodSpec method = sweep.method;
                 method.basis.sigma = sigma > 0 ? sigma : 5.0;
                 method.basis.num_features = kernels;
-                const TrialResult r = RunTrial(method, domain, samples, exact[g], config.gamma, config.seed,
-                                               static_cast<std::uint64_t>(t));
+                TrialResult r;
+                if (method.tune) {
+                  const TunedTrialResult tuned = RunTunedTrial(method, method.tuning, domain, samples, exact[g],
+                                                               config.gamma, config.seed, static_cast<std::uint64_t>(t),
+                                                               method.tune_rounds);
+                  r = tuned.trial;
+                  std::vector<double> sorted = tuned.sigmas;
+                  std::sort(sorted.begin(), sorted.end());
+                  r.tuned_sigma = sorted[sorted.size() / 2];
+                  r.tune_ms = tuned.tune_ms;
+                } else {
+                  r = RunTrial(method, domain, samples, exact[g], config.gamma, config.seed, static_cast<std::uint64_t>(t));
+                }
                 const std::string goal = ToString(config.goals[g]);
                 rows += FormatRow({t, goal, sweep.method.name, ToString(method.basis.type), ToString(method.extension),
                                    sigma, kernels, r},
@@ -306,7 +334,7 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config, const Expe
   // Merge the finished trials in trial order and aggregate.
   std::string merged = std::string(kTrialHeader) + "\n";
   struct Accumulator {
-    std::vector<double> mse, optimal, local, total, basis, lspi;
+    std::vector<double> mse, optimal, local, total, basis, lspi, tuned, tune;
   };
   std::map<std::tuple<std::string, std::string, double, int>, Accumulator> groups;
   std::vector<std::tuple<std::string, std::string, double, int>> order;
@@ -317,7 +345,7 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config, const Expe
     merged += text.str();
     CsvReader reader(trial_file(t));
     while (reader.NextRow()) {
-      if (reader.num_fields() != 19) reader.Fail(0, "a trial row must have 19 fields; delete the file to rerun it");
+      if (reader.num_fields() != 21) reader.Fail(0, "a trial row must have 21 fields; delete the file to rerun it");
       const auto key = std::make_tuple(std::string(reader.field(1)), std::string(reader.field(2)),
                                        reader.Double(5, "sigma"), static_cast<int>(reader.Int(6, "kernels")));
       if (!groups.count(key)) order.push_back(key);
@@ -328,6 +356,8 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config, const Expe
       a.basis.push_back(reader.Double(16, "basis_ms"));
       a.lspi.push_back(reader.Double(17, "lspi_ms"));
       a.total.push_back(reader.Double(18, "total_ms"));
+      a.tuned.push_back(reader.Double(19, "tuned_sigma"));
+      a.tune.push_back(reader.Double(20, "tune_ms"));
     }
   }
   WriteFileAtomically((out / "trials.csv").string(), [&](std::ostream& o) { o << merged; });
@@ -360,15 +390,19 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config, const Expe
     row.total_ms_mean = mean(a.total);
     row.basis_ms_mean = mean(a.basis);
     row.lspi_ms_mean = mean(a.lspi);
+    row.tuned_sigma_mean = mean(a.tuned);
+    row.tune_ms_mean = mean(a.tune);
     summary.push_back(row);
   }
   WriteFileAtomically((out / "summary.csv").string(), [&](std::ostream& o) {
     o << "goal,method,sigma,kernels,trials,mse_mean,mse_std,mse_se,fraction_optimal_mean,fraction_optimal_std,"
-         "fraction_optimal_se,fraction_locally_optimal_mean,total_ms_mean,basis_ms_mean,lspi_ms_mean\n";
+         "fraction_optimal_se,fraction_locally_optimal_mean,total_ms_mean,basis_ms_mean,lspi_ms_mean,tuned_sigma_mean,"
+         "tune_ms_mean\n";
     for (const SummaryRow& r : summary) {
-      o << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.goal, r.method, r.sigma, r.kernels, r.trials,
-                       r.mse_mean, r.mse_std, r.mse_se, r.optimal_mean, r.optimal_std, r.optimal_se, r.local_mean,
-                       r.total_ms_mean, r.basis_ms_mean, r.lspi_ms_mean);
+      o << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.goal, r.method, r.sigma, r.kernels,
+                       r.trials, r.mse_mean, r.mse_std, r.mse_se, r.optimal_mean, r.optimal_std, r.optimal_se,
+                       r.local_mean, r.total_ms_mean, r.basis_ms_mean, r.lspi_ms_mean, r.tuned_sigma_mean,
+                       r.tune_ms_mean);
     }
   });
   return summary;

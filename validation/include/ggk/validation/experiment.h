@@ -31,6 +31,8 @@ struct MethodSweep {
 ///    "methods": [{"name": "GGK", "basis": "ggk", "extension": "shift",
 ///                 "centers": "goals-uniform", "sigma": [1, 5, 9], "kernels": [5, 10, 40],
 ///                 "solver": "dense-qr", "ridge": 0, "max_iterations": 20}, ...]}
+/// A kernel method with "tune": "cv-td" or "oracle-mse" (and optionally "tune_per_kernel",
+/// "tune_rounds") tunes its width in every trial, starting from its sigma (docs/tuning.md).
 /// A relative maze path is relative to the config file's folder.
 struct ExperimentConfig {
   std::string name;
@@ -75,6 +77,8 @@ struct SummaryRow {
   double optimal_mean = 0, optimal_std = 0, optimal_se = 0;
   double local_mean = 0;
   double total_ms_mean = 0, basis_ms_mean = 0, lspi_ms_mean = 0;
+  /// Tuned methods: mean tuned width and tuning time.
+  double tuned_sigma_mean = 0, tune_ms_mean = 0;
 };
 
 /// Runs (or resumes) the experiment. Trial t draws its samples from

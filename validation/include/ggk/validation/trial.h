@@ -13,6 +13,7 @@
 #include "ggk/graph/sample_graph.h"
 #include "ggk/solvers/exact_solution.h"
 #include "ggk/solvers/lspi.h"
+#include "ggk/solvers/width_tuner.h"
 #include "ggk/validation/policy_metrics.h"
 
 namespace ggk {
@@ -27,6 +28,11 @@ struct MethodSpec {
   /// Weights of the sample graph.
   EdgeWeights weights = EdgeWeights::kUnit;
   Lspi::Options lspi;
+  /// Tune the width per trial instead of using basis.sigma (which is then the starting width):
+  /// RunTunedTrial with these options. Kernel bases only.
+  bool tune = false;
+  WidthTuner::Options tuning;
+  int tune_rounds = 3;
 };
 
 /// What one trial produced.
@@ -40,6 +46,9 @@ struct TrialResult {
   double basis_ms = 0.0;
   double lspi_ms = 0.0;
   double total_ms = 0.0;
+  /// Tuned methods: the tuned width (the median of per-kernel widths) and the tuning time.
+  double tuned_sigma = 0.0;
+  double tune_ms = 0.0;
   /// LSPI's per-iteration record.
   std::vector<Lspi::Iteration> history;
   /// Q-hat and the greedy policy, for per-state outputs.
