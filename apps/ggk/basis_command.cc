@@ -1,13 +1,13 @@
 // ggk basis: build one basis family on the sample graph of a domain and write it per state.
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "command.h"
 #include "domain_flags.h"
@@ -80,14 +80,19 @@ void Run(const BasisFlags& flags) {
       for (StateId s = 0; s < n; ++s) {
         line.clear();
         const Eigen::VectorXd c = domain->Coordinates(s);
-        fmt::format_to(std::back_inserter(line), "{},{},{}", s, c.size() > 0 ? c[0] : 0.0, c.size() > 1 ? c[1] : 0.0);
-        for (int j = 0; j < p; ++j) fmt::format_to(std::back_inserter(line), ",{}", basis->values()(s, j));
+        fmt::format_to(std::back_inserter(line), "{},{},{}", s, c.size() > 0 ? c[0] : 0.0,
+                       c.size() > 1 ? c[1] : 0.0);
+        for (int j = 0; j < p; ++j)
+          fmt::format_to(std::back_inserter(line), ",{}", basis->values()(s, j));
         line.push_back('\n');
         out.write(line.data(), static_cast<std::streamsize>(line.size()));
       }
     });
   }
-  nlohmann::json j = {{"basis", ToString(basis->type())}, {"n", n}, {"p", p}, {"graph_arcs", graph.num_arcs()},
+  nlohmann::json j = {{"basis", ToString(basis->type())},
+                      {"n", n},
+                      {"p", p},
+                      {"graph_arcs", graph.num_arcs()},
                       {"time_ms", time_ms}};
   if (!basis->centers().empty()) {
     j["centers"] = basis->centers();
@@ -99,25 +104,27 @@ void Run(const BasisFlags& flags) {
     j["eigenvalues"] = gle->eigenvalues();
     j["residuals"] = gle->residuals();
     j["solver"] = gle->solver();
-    detail = fmt::format("eigenvalues {:.4g} .. {:.4g} ({} solver), largest residual {:.2g}", gle->eigenvalues().front(),
-                         gle->eigenvalues().back(), gle->solver(),
+    detail = fmt::format("eigenvalues {:.4g} .. {:.4g} ({} solver), largest residual {:.2g}",
+                         gle->eigenvalues().front(), gle->eigenvalues().back(), gle->solver(),
                          *std::max_element(gle->residuals().begin(), gle->residuals().end()));
   }
   if (const auto* dw = dynamic_cast<const DiffusionWaveletBasis*>(basis.get())) {
     j["level_sizes"] = dw->level_sizes();
     j["dictionary_size"] = dw->dictionary_size();
-    detail = fmt::format("level sizes {}, dictionary {} functions", fmt::join(dw->level_sizes(), " "),
-                         dw->dictionary_size());
+    detail = fmt::format("level sizes {}, dictionary {} functions",
+                         fmt::join(dw->level_sizes(), " "), dw->dictionary_size());
   }
   if (!basis->centers().empty()) {
-    detail = fmt::format("sigma {}, centers {} ({})", flags.sigma, fmt::join(basis->centers(), ","), flags.center_strategy);
+    detail = fmt::format("sigma {}, centers {} ({})", flags.sigma, fmt::join(basis->centers(), ","),
+                         flags.center_strategy);
   }
   if (!flags.out.empty()) j["out"] = flags.out;
   if (flags.json) {
     std::cout << j.dump() << '\n';
   } else {
-    std::cout << fmt::format("{} basis: {} states, {} functions, sample graph {} arcs, {:.1f} ms\n{}\n",
-                             ToString(basis->type()), n, p, graph.num_arcs(), time_ms, detail);
+    std::cout << fmt::format(
+        "{} basis: {} states, {} functions, sample graph {} arcs, {:.1f} ms\n{}\n",
+        ToString(basis->type()), n, p, graph.num_arcs(), time_ms, detail);
     if (!flags.out.empty()) std::cout << "wrote " << flags.out << '\n';
   }
 }
@@ -126,30 +133,48 @@ void Run(const BasisFlags& flags) {
 
 void AddBasisCommand(CLI::App& app) {
   auto flags = std::make_shared<BasisFlags>();
-  CLI::App* command = app.add_subcommand("basis", "Build a basis (OGK, GGK, GLE, DW) on a sample graph; CSV per state");
+  CLI::App* command = app.add_subcommand(
+      "basis", "Build a basis (OGK, GGK, GLE, DW) on a sample graph; CSV per state");
   flags->domain.Add(command);
-  command->add_option("--samples", flags->samples, "Sample CSV (s,a,r,s_next,absorbing)")->required();
+  command->add_option("--samples", flags->samples, "Sample CSV (s,a,r,s_next,absorbing)")
+      ->required();
   command->add_option("--weights", flags->weights, "Sample graph edge weights: unit or euclidean")
       ->capture_default_str()
       ->check(CLI::IsMember({"unit", "euclidean"}));
   command->add_option("--basis", flags->basis, "Family: ogk, ggk, gle or dw")
       ->capture_default_str()
       ->check(CLI::IsMember({"ogk", "ggk", "gle", "dw"}));
-  command->add_option("--kernels", flags->kernels, "Number of functions p (kernels, eigenvectors or wavelets)")
+  command
+      ->add_option("--kernels", flags->kernels,
+                   "Number of functions p (kernels, eigenvectors or wavelets)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  command->add_option("--sigma", flags->sigma, "Gaussian width (ogk, ggk)")->capture_default_str()->check(CLI::PositiveNumber);
-  command->add_option("--center-strategy", flags->center_strategy, "goals-uniform, uniform, evenly-spaced or explicit")
+  command->add_option("--sigma", flags->sigma, "Gaussian width (ogk, ggk)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--center-strategy", flags->center_strategy,
+                   "goals-uniform, uniform, evenly-spaced or explicit")
       ->capture_default_str()
       ->check(CLI::IsMember({"goals-uniform", "uniform", "evenly-spaced", "explicit"}));
-  command->add_option("--centers", flags->centers, "Explicit centers, 0-based state ids, comma separated")->delimiter(',');
+  command
+      ->add_option("--centers", flags->centers,
+                   "Explicit centers, 0-based state ids, comma separated")
+      ->delimiter(',');
   command->add_option("--seed", flags->seed, "Seed of the center choice")->capture_default_str();
-  command->add_option("--engine", flags->engine, "GGK shortest paths: auto, naive, binary, binary-lazy, fibonacci, alt, bfs")
+  command
+      ->add_option("--engine", flags->engine,
+                   "GGK shortest paths: auto, naive, binary, binary-lazy, fibonacci, alt, bfs")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "naive", "binary", "binary-lazy", "fibonacci", "alt", "bfs"}));
-  command->add_flag("--normalized", flags->normalized, "GLE: normalized Laplacian I - D^-1/2 W D^-1/2");
-  command->add_option("--levels", flags->levels, "DW: levels")->capture_default_str()->check(CLI::PositiveNumber);
-  command->add_option("--precision", flags->precision, "DW: Gram-Schmidt precision")->capture_default_str()->check(CLI::PositiveNumber);
+  command->add_flag("--normalized", flags->normalized,
+                    "GLE: normalized Laplacian I - D^-1/2 W D^-1/2");
+  command->add_option("--levels", flags->levels, "DW: levels")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_option("--precision", flags->precision, "DW: Gram-Schmidt precision")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   command->add_option("--dw-order", flags->dw_order, "DW: global-first or local-first")
       ->capture_default_str()
       ->check(CLI::IsMember({"global-first", "local-first"}));

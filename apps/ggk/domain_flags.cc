@@ -2,8 +2,9 @@
 
 #include <fmt/format.h>
 
-#include "ggk/core/error.h"
 #include "ggk/core/domain_spec.h"
+#include "ggk/core/error.h"
+#include "ggk/core/random_walk_sampler.h"
 
 namespace ggk::cli {
 
@@ -19,9 +20,31 @@ void DomainFlags::Add(CLI::App* command) {
 std::unique_ptr<Domain> DomainFlags::Load() const {
   if (spec.rfind("maze:", 0) != 0) {
     throw InvalidArgument(fmt::format(
-        "--domain '{}' is not understood: use maze:PATH, for example maze:data/mazes/sutton.txt", spec));
+        "--domain '{}' is not understood: use maze:PATH, for example maze:data/mazes/sutton.txt",
+        spec));
   }
   return LoadDomain(spec, GoalConventionFromString(goal));
+}
+
+void SampleSourceFlags::Add(CLI::App* command) {
+  command->add_option("--samples", samples,
+                      "Sample CSV; without it, random walks are drawn (--walks, --length, --seed)");
+  command->add_option("--walks", walks, "Random-walk series N")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_option("--length", length, "Transitions per series L")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_option("--seed", seed, "Seed of samples, centers and folds")->capture_default_str();
+}
+
+SampleSet SampleSourceFlags::Load(const Domain& domain) const {
+  if (!samples.empty()) return SampleSet::ReadCsv(samples, &domain);
+  RandomWalkSampler::Options protocol;
+  protocol.num_walks = walks;
+  protocol.walk_length = length;
+  Rng rng = Rng::ForStream(seed, 0, StreamPurpose::kSampling);
+  return RandomWalkSampler(protocol).Sample(domain, rng);
 }
 
 }  // namespace ggk::cli

@@ -1,12 +1,13 @@
 #pragma once
 // The --domain and --goal flags shared by every command that works on a domain.
 
+#include <CLI/CLI.hpp>
+#include <cstdint>
 #include <memory>
 #include <string>
 
-#include <CLI/CLI.hpp>
-
 #include "ggk/core/domain.h"
+#include "ggk/core/sample_set.h"
 
 namespace ggk::cli {
 
@@ -18,6 +19,18 @@ struct DomainFlags {
   void Add(CLI::App* command);
   /// Loads the domain; throws ggk::Error subtypes with a one-line reason.
   std::unique_ptr<Domain> Load() const;
+};
+
+/// --samples FILE, or random walks drawn with --walks, --length and --seed.
+struct SampleSourceFlags {
+  std::string samples;
+  int walks = 20;
+  int length = 300;
+  std::uint64_t seed = 1;
+
+  void Add(CLI::App* command);
+  /// Reads the file (checked against `domain`) or draws the walks from stream (seed, 0, sampling).
+  SampleSet Load(const Domain& domain) const;
 };
 
 }  // namespace ggk::cli

@@ -1,13 +1,13 @@
 // ggk experiment and ggk reproduce: run experiment configs (trials in parallel, resumable).
 
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "command.h"
 #include "ggk/core/error.h"
@@ -45,10 +45,11 @@ const std::map<std::string, std::vector<std::string>>& Reproductions() {
 
 void PrintTable(const ExperimentConfig& config, const std::vector<SummaryRow>& rows) {
   // One line per method and width: means over the kernel sweep, and the largest p.
-  std::cout << fmt::format("\n{} ({} trials of {} walks x {})\n", config.name, rows.empty() ? 0 : rows.front().trials,
-                           config.sampling.num_walks, config.sampling.walk_length);
-  std::cout << fmt::format("  {:<11} {:<10} {:>6} {:>14} {:>12} {:>14} {:>12}\n", "goal", "method", "sigma",
-                           "optimal(mean)", "MSE(mean)", "optimal(max p)", "MSE(max p)");
+  std::cout << fmt::format("\n{} ({} trials of {} walks x {})\n", config.name,
+                           rows.empty() ? 0 : rows.front().trials, config.sampling.num_walks,
+                           config.sampling.walk_length);
+  std::cout << fmt::format("  {:<11} {:<10} {:>6} {:>14} {:>12} {:>14} {:>12}\n", "goal", "method",
+                           "sigma", "optimal(mean)", "MSE(mean)", "optimal(max p)", "MSE(max p)");
   std::map<std::tuple<std::string, std::string, double>, std::vector<const SummaryRow*>> groups;
   std::vector<std::tuple<std::string, std::string, double>> order;
   for (const SummaryRow& r : rows) {
@@ -67,8 +68,9 @@ void PrintTable(const ExperimentConfig& config, const std::vector<SummaryRow>& r
       if (r->kernels > last->kernels) last = r;
     }
     const double sigma = std::get<2>(key);
-    std::cout << fmt::format("  {:<11} {:<10} {:>6} {:>14.3f} {:>12.3e} {:>14.3f} {:>12.3e}\n", std::get<0>(key),
-                             std::get<1>(key), sigma > 0 ? fmt::format("{:g}", sigma) : "-", optimal, mse,
+    std::cout << fmt::format("  {:<11} {:<10} {:>6} {:>14.3f} {:>12.3e} {:>14.3f} {:>12.3e}\n",
+                             std::get<0>(key), std::get<1>(key),
+                             sigma > 0 ? fmt::format("{:g}", sigma) : "-", optimal, mse,
                              last->optimal_mean, last->mse_mean);
   }
 }
@@ -88,24 +90,35 @@ void RunOne(const std::string& path, const std::string& out, int jobs, bool quic
 
 void AddExperimentCommands(CLI::App& app) {
   auto flags = std::make_shared<ExperimentFlags>();
-  CLI::App* experiment = app.add_subcommand("experiment", "Run an experiment config: trials -> trials.csv, summary.csv");
-  experiment->add_option("config", flags->config, "Experiment config (JSON), see docs/experiments.md")->required();
-  experiment->add_option("--out", flags->out, "Output folder (default results/<name>); reruns resume there");
-  experiment->add_option("--jobs", flags->jobs, "Trials run in parallel; results do not depend on it")
+  CLI::App* experiment = app.add_subcommand(
+      "experiment", "Run an experiment config: trials -> trials.csv, summary.csv");
+  experiment
+      ->add_option("config", flags->config, "Experiment config (JSON), see docs/experiments.md")
+      ->required();
+  experiment->add_option("--out", flags->out,
+                         "Output folder (default results/<name>); reruns resume there");
+  experiment
+      ->add_option("--jobs", flags->jobs, "Trials run in parallel; results do not depend on it")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   experiment->add_flag("--quick", flags->quick, "Run the config's quick_trials instead of trials");
   experiment->callback([flags] { RunOne(flags->config, flags->out, flags->jobs, flags->quick); });
 
   auto rflags = std::make_shared<ExperimentFlags>();
-  CLI::App* reproduce = app.add_subcommand("reproduce", "Reproduce a figure of the paper (fig1-4, fig6-7, fig8-9, fig10), the width study (sensitivity), or all");
+  CLI::App* reproduce = app.add_subcommand("reproduce",
+                                           "Reproduce a figure of the paper (fig1-4, fig6-7, "
+                                           "fig8-9, fig10), the width study (sensitivity), or all");
   reproduce->add_option("name", rflags->name, "fig1-4, fig6-7, fig8-9, fig10, sensitivity or all")
       ->required()
       ->check(CLI::IsMember({"fig1-4", "fig6-7", "fig8-9", "fig10", "sensitivity", "all"}));
   reproduce->add_option("--out", rflags->out, "Parent folder of the results (default results/)");
-  reproduce->add_option("--data", rflags->data, "Folder with experiments/*.json and mazes/")->capture_default_str();
-  reproduce->add_option("--jobs", rflags->jobs, "Trials run in parallel")->capture_default_str()->check(CLI::PositiveNumber);
-  reproduce->add_flag("--quick", rflags->quick, "Fewer trials (each config's quick_trials), same figures");
+  reproduce->add_option("--data", rflags->data, "Folder with experiments/*.json and mazes/")
+      ->capture_default_str();
+  reproduce->add_option("--jobs", rflags->jobs, "Trials run in parallel")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  reproduce->add_flag("--quick", rflags->quick,
+                      "Fewer trials (each config's quick_trials), same figures");
   reproduce->callback([rflags] {
     std::vector<std::string> configs;
     for (const auto& [name, list] : Reproductions()) {

@@ -1,11 +1,11 @@
 // ggk graph: the graph that a sample file induces on a domain, written as .mtx or .gr.
 
+#include <fmt/format.h>
+
 #include <iostream>
 #include <memory>
-#include <string>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "command.h"
 #include "domain_flags.h"
@@ -44,12 +44,13 @@ Graph GenerateGraph(const GraphFlags& flags) {
       options.maze.width = std::stoi(flags.random_grid.substr(0, x));
       options.maze.height = std::stoi(flags.random_grid.substr(x + 1));
     } catch (const std::exception&) {
-      throw InvalidArgument(fmt::format("--random-grid '{}' must read WIDTHxHEIGHT, for example 1000x1000",
-                                        flags.random_grid));
+      throw InvalidArgument(fmt::format(
+          "--random-grid '{}' must read WIDTHxHEIGHT, for example 1000x1000", flags.random_grid));
     }
     options.maze.wall_probability = flags.wall_probability;
     options.maze.seed = flags.seed;
-    options.weights = flags.grid_weights == "unit" ? GridWeights::kUnit : GridWeights::kRandomInteger;
+    options.weights =
+        flags.grid_weights == "unit" ? GridWeights::kUnit : GridWeights::kRandomInteger;
     return GenerateRandomGridGraph(options);
   }
   KnnGraphOptions options;
@@ -63,12 +64,14 @@ Graph GenerateGraph(const GraphFlags& flags) {
 void Run(const GraphFlags& flags) {
   const int inputs = (!flags.domain.spec.empty()) + (!flags.random_grid.empty()) + (flags.knn > 0);
   if (inputs != 1) {
-    throw InvalidArgument("give exactly one input: --domain with --samples, --random-grid WxH, or --knn N");
+    throw InvalidArgument(
+        "give exactly one input: --domain with --samples, --random-grid WxH, or --knn N");
   }
   if (flags.domain.spec.empty()) {
     const Graph graph = GenerateGraph(flags);
     WriteGraphFile(graph, flags.out);
-    std::cout << fmt::format("generated {} nodes, {} arcs\nwrote {}\n", graph.num_nodes(), graph.num_arcs(), flags.out);
+    std::cout << fmt::format("generated {} nodes, {} arcs\nwrote {}\n", graph.num_nodes(),
+                             graph.num_arcs(), flags.out);
     return;
   }
   if (flags.samples.empty()) throw InvalidArgument("--domain needs --samples FILE.csv");
@@ -82,16 +85,20 @@ void Run(const GraphFlags& flags) {
   std::size_t isolated = 0;
   for (NodeId u = 0; u < graph.num_nodes(); ++u) isolated += graph.degree(u) == 0 ? 1 : 0;
   if (flags.json) {
-    std::cout << nlohmann::json{{"nodes", graph.num_nodes()}, {"arcs", graph.num_arcs()},
-                                {"isolated_nodes", isolated}, {"samples", samples.size()},
-                                {"weights", flags.weights}, {"directed", flags.directed},
+    std::cout << nlohmann::json{{"nodes", graph.num_nodes()},
+                                {"arcs", graph.num_arcs()},
+                                {"isolated_nodes", isolated},
+                                {"samples", samples.size()},
+                                {"weights", flags.weights},
+                                {"directed", flags.directed},
                                 {"out", flags.out}}
                      .dump()
               << '\n';
   } else {
-    std::cout << fmt::format("{} samples -> {} nodes ({} isolated), {} arcs, {} weights, {}\nwrote {}\n",
-                             samples.size(), graph.num_nodes(), isolated, graph.num_arcs(), flags.weights,
-                             flags.directed ? "directed" : "undirected", flags.out);
+    std::cout << fmt::format(
+        "{} samples -> {} nodes ({} isolated), {} arcs, {} weights, {}\nwrote {}\n", samples.size(),
+        graph.num_nodes(), isolated, graph.num_arcs(), flags.weights,
+        flags.directed ? "directed" : "undirected", flags.out);
   }
 }
 
@@ -99,29 +106,38 @@ void Run(const GraphFlags& flags) {
 
 void AddGraphCommand(CLI::App& app) {
   auto flags = std::make_shared<GraphFlags>();
-  CLI::App* command = app.add_subcommand("graph", "Build the graph a sample file induces (paper section 3.2)");
+  CLI::App* command =
+      app.add_subcommand("graph", "Build the graph a sample file induces (paper section 3.2)");
   command->add_option("--domain", flags->domain.spec, "Domain of the samples: maze:PATH");
-  command->add_option("--goal", flags->domain.goal, "Goal convention of the domain: absorbing or continuing")
+  command
+      ->add_option("--goal", flags->domain.goal,
+                   "Goal convention of the domain: absorbing or continuing")
       ->capture_default_str()
       ->check(CLI::IsMember({"absorbing", "continuing"}));
   command->add_option("--samples", flags->samples, "Sample CSV (s,a,r,s_next,absorbing)");
   command->add_option("--random-grid", flags->random_grid,
                       "Instead: a random grid maze WIDTHxHEIGHT (largest component, 4-neighbour)");
-  command->add_option("--wall-probability", flags->wall_probability, "Random grid: wall probability")
+  command
+      ->add_option("--wall-probability", flags->wall_probability, "Random grid: wall probability")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.9));
-  command->add_option("--grid-weights", flags->grid_weights, "Random grid: unit or random (integers 1..100)")
+  command
+      ->add_option("--grid-weights", flags->grid_weights,
+                   "Random grid: unit or random (integers 1..100)")
       ->capture_default_str()
       ->check(CLI::IsMember({"unit", "random"}));
-  command->add_option("--knn", flags->knn, "Instead: a k-nearest-neighbour graph of N random points")
+  command
+      ->add_option("--knn", flags->knn, "Instead: a k-nearest-neighbour graph of N random points")
       ->check(CLI::PositiveNumber);
-  command->add_option("--dimension", flags->dimension, "kNN: dimension of the points")->capture_default_str();
+  command->add_option("--dimension", flags->dimension, "kNN: dimension of the points")
+      ->capture_default_str();
   command->add_option("--k", flags->k, "kNN: neighbours per point")->capture_default_str();
   command->add_option("--seed", flags->seed, "Seed of generated graphs")->capture_default_str();
   command->add_option("--weights", flags->weights, "Edge weights: unit or euclidean")
       ->capture_default_str()
       ->check(CLI::IsMember({"unit", "euclidean"}));
-  command->add_flag("--directed", flags->directed, "Keep only observed directions (default: undirected)");
+  command->add_flag("--directed", flags->directed,
+                    "Keep only observed directions (default: undirected)");
   command->add_option("--out", flags->out, "Output graph: FILE.mtx or FILE.gr")->required();
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->callback([flags] { Run(*flags); });

@@ -1,17 +1,16 @@
 // ggk lspi: learn a policy from samples with one basis and score it against the exact solution.
 
+#include <fmt/format.h>
+
 #include <iostream>
 #include <memory>
-#include <string>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "command.h"
 #include "domain_flags.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
-#include "ggk/core/random_walk_sampler.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/state_table.h"
 #include "ggk/validation/trial.h"
@@ -21,10 +20,7 @@ namespace {
 
 struct LspiFlags {
   DomainFlags domain;
-  std::string samples;
-  int walks = 20;
-  int length = 300;
-  std::uint64_t seed = 1;
+  SampleSourceFlags sampling;
   double gamma = 0.9;
   std::string basis = "ggk";
   int kernels = 10;
@@ -42,27 +38,23 @@ struct LspiFlags {
 
 void Run(const LspiFlags& flags) {
   const std::unique_ptr<Domain> domain = flags.domain.Load();
-  SampleSet samples;
-  if (!flags.samples.empty()) {
-    samples = SampleSet::ReadCsv(flags.samples, domain.get());
-  } else {
-    RandomWalkSampler::Options protocol;
-    protocol.num_walks = flags.walks;
-    protocol.walk_length = flags.length;
-    Rng rng = Rng::ForStream(flags.seed, 0, StreamPurpose::kSampling);
-    samples = RandomWalkSampler(protocol).Sample(*domain, rng);
-  }
+  const SampleSet samples = flags.sampling.Load(*domain);
   MethodSpec method;
   // "ggk-copy" is the paper's GGK': uniform centers, copy scheme.
   const bool ggk_prime = flags.basis == "ggk-copy";
   method.name = ggk_prime ? "GGK'" : flags.basis;
   method.basis.type = BasisTypeFromString(ggk_prime ? "ggk" : flags.basis);
-  method.basis.num_features = method.basis.type == BasisType::kTabular ? domain->num_states() : flags.kernels;
+  method.basis.num_features =
+      method.basis.type == BasisType::kTabular ? domain->num_states() : flags.kernels;
   method.basis.sigma = flags.sigma;
-  method.basis.centers.strategy = CenterStrategyFromString(
-      !flags.center_strategy.empty() ? flags.center_strategy : ggk_prime ? "uniform" : "goals-uniform");
+  method.basis.centers.strategy =
+      CenterStrategyFromString(!flags.center_strategy.empty() ? flags.center_strategy
+                               : ggk_prime                    ? "uniform"
+                                                              : "goals-uniform");
   const bool shift_default = method.basis.type == BasisType::kGeodesicGaussian && !ggk_prime;
-  method.extension = ActionExtensionFromString(!flags.extension.empty() ? flags.extension : shift_default ? "shift" : "copy");
+  method.extension = ActionExtensionFromString(!flags.extension.empty() ? flags.extension
+                                               : shift_default          ? "shift"
+                                                                        : "copy");
   method.lspi.max_iterations = flags.max_iterations;
   method.lspi.lstd.solver = LinearSolverTypeFromString(flags.solver);
   method.lspi.lstd.ridge = flags.ridge;
@@ -70,7 +62,8 @@ void Run(const LspiFlags& flags) {
 
   const Mdp mdp = domain->TrueMdp(flags.gamma);
   const ExactSolution exact = SolveExactly(mdp, ExactSolverOptions());
-  const TrialResult r = RunTrial(method, *domain, samples, exact, flags.gamma, flags.seed, 0);
+  const TrialResult r =
+      RunTrial(method, *domain, samples, exact, flags.gamma, flags.sampling.seed, 0);
 
   if (!flags.out.empty()) WriteStateTable(flags.out, *domain, exact, r.lspi.q, r.lspi.policy);
   if (flags.json) {
@@ -101,16 +94,19 @@ void Run(const LspiFlags& flags) {
       "LSPI {} after {} iterations (rank {}{})\n"
       "MSE {:.4g}, fraction of optimal states {:.4f}, locally optimal {:.4f}\n"
       "time: graph {:.2f} ms, basis {:.2f} ms, LSPI {:.2f} ms, total {:.2f} ms\n",
-      method.name, domain->name(), method.basis.num_features, method.basis.num_features * domain->num_actions(),
-      ToString(method.extension), flags.sigma, samples.size(), ToString(r.termination), r.lspi_iterations, r.rank,
-      r.fallback_used ? ", minimum-norm fallback used" : "", r.metrics.mse, r.metrics.fraction_optimal,
-      r.metrics.fraction_locally_optimal, r.graph_ms, r.basis_ms, r.lspi_ms, r.total_ms);
+      method.name, domain->name(), method.basis.num_features,
+      method.basis.num_features * domain->num_actions(), ToString(method.extension), flags.sigma,
+      samples.size(), ToString(r.termination), r.lspi_iterations, r.rank,
+      r.fallback_used ? ", minimum-norm fallback used" : "", r.metrics.mse,
+      r.metrics.fraction_optimal, r.metrics.fraction_locally_optimal, r.graph_ms, r.basis_ms,
+      r.lspi_ms, r.total_ms);
   if (flags.history) {
     std::cout << "iteration  weight_change  policy_changes  rank  condition  fallback\n";
     for (std::size_t i = 0; i < r.history.size(); ++i) {
       const auto& h = r.history[i];
-      std::cout << fmt::format("{:9}  {:13.4g}  {:14}  {:4}  {:9.3g}  {}\n", i + 1, h.weight_change, h.policy_changes,
-                               h.lstd.rank, h.lstd.condition_estimate, h.lstd.fallback_used ? h.lstd.fallback_reason : "-");
+      std::cout << fmt::format("{:9}  {:13.4g}  {:14}  {:4}  {:9.3g}  {}\n", i + 1, h.weight_change,
+                               h.policy_changes, h.lstd.rank, h.lstd.condition_estimate,
+                               h.lstd.fallback_used ? h.lstd.fallback_reason : "-");
     }
   }
   if (!flags.out.empty()) std::cout << "wrote " << flags.out << '\n';
@@ -120,34 +116,49 @@ void Run(const LspiFlags& flags) {
 
 void AddLspiCommand(CLI::App& app) {
   auto flags = std::make_shared<LspiFlags>();
-  CLI::App* command = app.add_subcommand("lspi", "Learn a policy by LSPI with one basis; score it against the exact solution");
+  CLI::App* command = app.add_subcommand(
+      "lspi", "Learn a policy by LSPI with one basis; score it against the exact solution");
   flags->domain.Add(command);
-  command->add_option("--samples", flags->samples, "Sample CSV; without it, random walks are drawn (--walks, --length, --seed)");
-  command->add_option("--walks", flags->walks, "Random-walk series N")->capture_default_str()->check(CLI::PositiveNumber);
-  command->add_option("--length", flags->length, "Transitions per series L")->capture_default_str()->check(CLI::PositiveNumber);
-  command->add_option("--seed", flags->seed, "Seed of samples and centers")->capture_default_str();
-  command->add_option("--gamma", flags->gamma, "Discount factor")->capture_default_str()->check(CLI::Range(0.0, 0.999999999999));
-  command->add_option("--basis", flags->basis, "ggk, ggk-copy (GGK': uniform centers, copy), ogk, gle, dw or tabular")
+  flags->sampling.Add(command);
+  command->add_option("--gamma", flags->gamma, "Discount factor")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.999999999999));
+  command
+      ->add_option("--basis", flags->basis,
+                   "ggk, ggk-copy (GGK': uniform centers, copy), ogk, gle, dw or tabular")
       ->capture_default_str()
       ->check(CLI::IsMember({"ggk", "ggk-copy", "ogk", "gle", "dw", "tabular"}));
   command->add_option("--kernels", flags->kernels, "Number of state functions p (k = 4 p features)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  command->add_option("--sigma", flags->sigma, "Gaussian width")->capture_default_str()->check(CLI::PositiveNumber);
-  command->add_option("--center-strategy", flags->center_strategy,
-                      "goals-uniform (default; uniform for ggk-copy), uniform, evenly-spaced")
+  command->add_option("--sigma", flags->sigma, "Gaussian width")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--center-strategy", flags->center_strategy,
+                   "goals-uniform (default; uniform for ggk-copy), uniform, evenly-spaced")
       ->check(CLI::IsMember({"goals-uniform", "uniform", "evenly-spaced"}));
-  command->add_option("--extension", flags->extension, "copy or shift (default: shift for ggk, copy otherwise)")
+  command
+      ->add_option("--extension", flags->extension,
+                   "copy or shift (default: shift for ggk, copy otherwise)")
       ->check(CLI::IsMember({"copy", "shift"}));
-  command->add_option("--solver", flags->solver, "LSTD-Q solver: dense-qr, dense-lu, sparse-lu, sparse-qr")
+  command
+      ->add_option("--solver", flags->solver,
+                   "LSTD-Q solver: dense-qr, dense-lu, sparse-lu, sparse-qr")
       ->capture_default_str()
       ->check(CLI::IsMember({"dense-qr", "dense-lu", "sparse-lu", "sparse-qr"}));
-  command->add_option("--ridge", flags->ridge, "Ridge lambda >= 0")->capture_default_str()->check(CLI::NonNegativeNumber);
+  command->add_option("--ridge", flags->ridge, "Ridge lambda >= 0")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   command->add_option("--form", flags->form, "fixed-point or bellman-residual")
       ->capture_default_str()
       ->check(CLI::IsMember({"fixed-point", "bellman-residual"}));
-  command->add_option("--max-iterations", flags->max_iterations, "LSPI iteration cap")->capture_default_str()->check(CLI::PositiveNumber);
-  command->add_option("--out", flags->out, "CSV per state: state,x,y,is_goal,v_star,v_hat,policy,optimal_policy,action_optimal");
+  command->add_option("--max-iterations", flags->max_iterations, "LSPI iteration cap")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_option(
+      "--out", flags->out,
+      "CSV per state: state,x,y,is_goal,v_star,v_hat,policy,optimal_policy,action_optimal");
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->add_flag("--history", flags->history, "Print LSPI's per-iteration history");
   command->callback([flags] { Run(*flags); });

@@ -1,9 +1,9 @@
-// ggk: the command-line front end. Parsing, printing and files only; algorithms live in the library.
-
-#include <exception>
-#include <iostream>
+// ggk: the command-line front end. Parsing, printing and files only; algorithms live in the
+// library.
 
 #include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
 
 #include "command.h"
 #include "ggk/core/error.h"

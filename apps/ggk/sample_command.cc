@@ -1,12 +1,12 @@
 // ggk sample: random-walk samples of a domain, written as CSV.
 
+#include <fmt/format.h>
+
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "command.h"
 #include "domain_flags.h"
@@ -40,17 +40,21 @@ void Run(const SampleFlags& flags) {
     absorbing += x.absorbing ? 1 : 0;
   }
   if (flags.json) {
-    std::cout << nlohmann::json{{"domain", domain->name()},     {"samples", samples.size()},
-                                {"absorbing", absorbing},       {"visited_states", visited.size()},
-                                {"states", domain->num_states()}, {"seed", flags.seed},
+    std::cout << nlohmann::json{{"domain", domain->name()},
+                                {"samples", samples.size()},
+                                {"absorbing", absorbing},
+                                {"visited_states", visited.size()},
+                                {"states", domain->num_states()},
+                                {"seed", flags.seed},
                                 {"out", flags.out}}
                      .dump()
               << '\n';
   } else {
-    std::cout << fmt::format("{}: {} samples ({} walks x {}), {} absorbing, {} of {} states visited\n"
-                             "wrote {}\n",
-                             domain->name(), samples.size(), flags.walks, flags.length, absorbing,
-                             visited.size(), domain->num_states(), flags.out);
+    std::cout << fmt::format(
+        "{}: {} samples ({} walks x {}), {} absorbing, {} of {} states visited\n"
+        "wrote {}\n",
+        domain->name(), samples.size(), flags.walks, flags.length, absorbing, visited.size(),
+        domain->num_states(), flags.out);
   }
 }
 
@@ -58,7 +62,8 @@ void Run(const SampleFlags& flags) {
 
 void AddSampleCommand(CLI::App& app) {
   auto flags = std::make_shared<SampleFlags>();
-  CLI::App* command = app.add_subcommand("sample", "Draw random-walk samples (s,a,r,s_next,absorbing)");
+  CLI::App* command =
+      app.add_subcommand("sample", "Draw random-walk samples (s,a,r,s_next,absorbing)");
   flags->domain.Add(command);
   command->add_option("--walks", flags->walks, "Number of random-walk series N")
       ->capture_default_str()
@@ -66,7 +71,8 @@ void AddSampleCommand(CLI::App& app) {
   command->add_option("--length", flags->length, "Transitions per series L")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  command->add_option("--seed", flags->seed, "Seed; one seed gives one sample set")->capture_default_str();
+  command->add_option("--seed", flags->seed, "Seed; one seed gives one sample set")
+      ->capture_default_str();
   command->add_option("--out", flags->out, "Output CSV file")->required();
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->callback([flags] { Run(*flags); });

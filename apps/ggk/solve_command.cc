@@ -1,12 +1,12 @@
 // ggk solve: exact V*, Q* and pi* of a domain's true model.
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <iostream>
 #include <memory>
-#include <string>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "command.h"
 #include "domain_flags.h"
@@ -30,7 +30,8 @@ struct SolveFlags {
   bool map = false;
 };
 
-void WriteSolutionCsv(const std::string& path, const Domain& domain, const ExactSolution& solution) {
+void WriteSolutionCsv(const std::string& path, const Domain& domain,
+                      const ExactSolution& solution) {
   WriteFileAtomically(path, [&](std::ostream& out) {
     out << "state,x,y,is_goal,distance_to_goal,v_star,policy";
     for (ActionId a = 0; a < domain.num_actions(); ++a) out << ",q_" << domain.ActionName(a);
@@ -45,7 +46,8 @@ void WriteSolutionCsv(const std::string& path, const Domain& domain, const Exact
                      domain.IsGoal(s) ? 1 : 0);
       if (distance[s] >= 0) fmt::format_to(it, "{}", distance[s]);
       fmt::format_to(it, ",{},", solution.v[s]);
-      if (solution.policy[s] != kNoAction) fmt::format_to(it, "{}", domain.ActionName(solution.policy[s]));
+      if (solution.policy[s] != kNoAction)
+        fmt::format_to(it, "{}", domain.ActionName(solution.policy[s]));
       for (ActionId a = 0; a < domain.num_actions(); ++a) {
         line.push_back(',');
         if (domain.IsAllowed(s, a)) fmt::format_to(it, "{}", solution.q(s, a));
@@ -136,15 +138,19 @@ void AddSolveCommand(CLI::App& app) {
   command->add_option("--gamma", flags->gamma, "Discount factor in [0, 1)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.999999999999));
-  command->add_option("--method", flags->method, "Exact method: vi (value iteration) or pi (policy iteration)")
+  command
+      ->add_option("--method", flags->method,
+                   "Exact method: vi (value iteration) or pi (policy iteration)")
       ->capture_default_str()
       ->check(CLI::IsMember({"vi", "pi"}));
-  command->add_option("--sweep", flags->sweep,
-                      "Value iteration sweep order: jacobi, gauss-seidel, gauss-seidel-reward-order")
+  command
+      ->add_option("--sweep", flags->sweep,
+                   "Value iteration sweep order: jacobi, gauss-seidel, gauss-seidel-reward-order")
       ->capture_default_str()
       ->check(CLI::IsMember({"jacobi", "gauss-seidel", "gauss-seidel-reward-order"}));
-  command->add_option("--tolerance", flags->tolerance,
-                      "Value iteration stops when a sweep changes no value by more than this")
+  command
+      ->add_option("--tolerance", flags->tolerance,
+                   "Value iteration stops when a sweep changes no value by more than this")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option("--max-iterations", flags->max_iterations, "Cap on sweeps or improvements")

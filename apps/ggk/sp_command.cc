@@ -1,14 +1,14 @@
 // ggk sp: shortest-path queries with any engine on a .gr or .mtx graph file.
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "command.h"
 #include "ggk/core/atomic_file.h"
@@ -42,9 +42,11 @@ struct SpFlags {
 };
 
 void Run(const SpFlags& flags) {
-  const int modes = (!flags.sources.empty()) + (flags.num_sources > 0) + (!flags.pairs.empty()) + (flags.random_pairs > 0);
+  const int modes = (!flags.sources.empty()) + (flags.num_sources > 0) + (!flags.pairs.empty()) +
+                    (flags.random_pairs > 0);
   if (modes > 1) {
-    throw InvalidArgument("give at most one of --sources, --num-sources, --pairs and --random-pairs");
+    throw InvalidArgument(
+        "give at most one of --sources, --num-sources, --pairs and --random-pairs");
   }
   auto started = Clock::now();
   const Graph graph = ReadGraphFile(flags.graph);
@@ -79,7 +81,8 @@ void Run(const SpFlags& flags) {
     std::vector<double> distances(pairs.size());
     const auto query = engine->CreateQuery();
     started = Clock::now();
-    for (std::size_t i = 0; i < pairs.size(); ++i) distances[i] = query->PointToPoint(pairs[i].first, pairs[i].second);
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      distances[i] = query->PointToPoint(pairs[i].first, pairs[i].second);
     query_ms = MillisecondsSince(started);
     stats = query->stats();
     queries = pairs.size();
@@ -98,7 +101,9 @@ void Run(const SpFlags& flags) {
     std::vector<NodeId> sources;
     if (!flags.sources.empty()) {
       for (std::uint64_t s : flags.sources) {
-        if (s >= n) throw InvalidArgument(fmt::format("--sources: node {} is outside [0, {}) (ids are 0-based)", s, n));
+        if (s >= n)
+          throw InvalidArgument(
+              fmt::format("--sources: node {} is outside [0, {}) (ids are 0-based)", s, n));
         sources.push_back(static_cast<NodeId>(s));
       }
     } else {
@@ -123,7 +128,8 @@ void Run(const SpFlags& flags) {
         for (NodeId v = 0; v < n; ++v) {
           line.clear();
           fmt::format_to(std::back_inserter(line), "{}", v);
-          for (std::size_t i = 0; i < table.num_sources(); ++i) fmt::format_to(std::back_inserter(line), ",{}", table.at(i, v));
+          for (std::size_t i = 0; i < table.num_sources(); ++i)
+            fmt::format_to(std::back_inserter(line), ",{}", table.at(i, v));
           line.push_back('\n');
           out.write(line.data(), static_cast<std::streamsize>(line.size()));
         }
@@ -131,7 +137,8 @@ void Run(const SpFlags& flags) {
     }
   }
   const double mean_query_ms = queries > 0 ? query_ms / static_cast<double>(queries) : 0.0;
-  const double mean_settled = queries > 0 ? static_cast<double>(stats.settled) / static_cast<double>(queries) : 0.0;
+  const double mean_settled =
+      queries > 0 ? static_cast<double>(stats.settled) / static_cast<double>(queries) : 0.0;
   if (flags.json) {
     nlohmann::json j = {{"nodes", n},
                         {"arcs", graph.num_arcs()},
@@ -153,10 +160,13 @@ void Run(const SpFlags& flags) {
       "checksum {:.17g}\n",
       flags.graph, n, graph.num_arcs(), ToString(options.algorithm), queries,
       point_to_point ? "point-to-point" : "one-to-all",
-      point_to_point ? "" : fmt::format(" on {} thread(s)", flags.threads == 0 ? std::string("all") : std::to_string(flags.threads)),
+      point_to_point
+          ? ""
+          : fmt::format(" on {} thread(s)",
+                        flags.threads == 0 ? std::string("all") : std::to_string(flags.threads)),
       load_ms, preprocess_ms, mean_query_ms, mean_settled,
-      queries > 0 ? static_cast<double>(stats.relaxed) / static_cast<double>(queries) : 0.0, stats.pushes,
-      stats.decrease_keys, checksum);
+      queries > 0 ? static_cast<double>(stats.relaxed) / static_cast<double>(queries) : 0.0,
+      stats.pushes, stats.decrease_keys, checksum);
   if (!flags.out.empty()) std::cout << "wrote " << flags.out << '\n';
 }
 
@@ -164,29 +174,44 @@ void Run(const SpFlags& flags) {
 
 void AddSpCommand(CLI::App& app) {
   auto flags = std::make_shared<SpFlags>();
-  CLI::App* command = app.add_subcommand("sp", "Shortest-path queries on a graph file with any engine");
-  command->add_option("--graph", flags->graph, "Graph file: FILE.gr (DIMACS) or FILE.mtx (Matrix Market)")->required();
-  command->add_option("--engine", flags->engine, "Engine: naive, binary, binary-lazy, fibonacci, alt, bfs")
+  CLI::App* command =
+      app.add_subcommand("sp", "Shortest-path queries on a graph file with any engine");
+  command
+      ->add_option("--graph", flags->graph,
+                   "Graph file: FILE.gr (DIMACS) or FILE.mtx (Matrix Market)")
+      ->required();
+  command
+      ->add_option("--engine", flags->engine,
+                   "Engine: naive, binary, binary-lazy, fibonacci, alt, bfs")
       ->capture_default_str()
       ->check(CLI::IsMember({"naive", "binary", "binary-lazy", "fibonacci", "alt", "bfs"}));
-  command->add_option("--sources", flags->sources, "One-to-all sources, 0-based, comma separated")->delimiter(',');
-  command->add_option("--num-sources", flags->num_sources, "K one-to-all sources k*n/K for k = 0..K-1 (default 1)")
+  command->add_option("--sources", flags->sources, "One-to-all sources, 0-based, comma separated")
+      ->delimiter(',');
+  command
+      ->add_option("--num-sources", flags->num_sources,
+                   "K one-to-all sources k*n/K for k = 0..K-1 (default 1)")
       ->check(CLI::PositiveNumber);
-  command->add_option("--pairs", flags->pairs, "File of 's t' pairs (0-based) for point-to-point queries");
-  command->add_option("--random-pairs", flags->random_pairs, "N uniformly random point-to-point pairs")
+  command->add_option("--pairs", flags->pairs,
+                      "File of 's t' pairs (0-based) for point-to-point queries");
+  command
+      ->add_option("--random-pairs", flags->random_pairs, "N uniformly random point-to-point pairs")
       ->check(CLI::PositiveNumber);
-  command->add_option("--seed", flags->seed, "Seed of random pairs and landmark selection")->capture_default_str();
+  command->add_option("--seed", flags->seed, "Seed of random pairs and landmark selection")
+      ->capture_default_str();
   command->add_option("--landmarks", flags->landmarks, "ALT: number of landmarks, 1..64")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
-  command->add_option("--landmark-strategy", flags->landmark_strategy, "ALT: random, farthest or avoid")
+  command
+      ->add_option("--landmark-strategy", flags->landmark_strategy,
+                   "ALT: random, farthest or avoid")
       ->capture_default_str()
       ->check(CLI::IsMember({"random", "farthest", "avoid"}));
   command->add_option("--threads", flags->threads, "Threads for one-to-all sources (0 = all cores)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  command->add_option("--out", flags->out,
-                      "CSV of distances: node,d_<source>... (one-to-all) or source,target,distance");
+  command->add_option(
+      "--out", flags->out,
+      "CSV of distances: node,d_<source>... (one-to-all) or source,target,distance");
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->callback([flags] { Run(*flags); });
 }

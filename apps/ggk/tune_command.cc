@@ -1,16 +1,15 @@
 // ggk tune: tune the Gaussian width(s) of GGK or OGK from samples (Ceres), then run LSPI with them.
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <iostream>
 #include <memory>
-#include <string>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "command.h"
 #include "domain_flags.h"
-#include "ggk/core/random_walk_sampler.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/tuned_trial.h"
 
@@ -19,10 +18,7 @@ namespace {
 
 struct TuneFlags {
   DomainFlags domain;
-  std::string samples;
-  int walks = 20;
-  int length = 300;
-  std::uint64_t seed = 1;
+  SampleSourceFlags sampling;
   std::string basis = "ggk";
   int kernels = 10;
   double sigma = 5.0;
@@ -35,32 +31,26 @@ struct TuneFlags {
 
 void Run(const TuneFlags& flags) {
   const std::unique_ptr<Domain> domain = flags.domain.Load();
-  SampleSet samples;
-  if (!flags.samples.empty()) {
-    samples = SampleSet::ReadCsv(flags.samples, domain.get());
-  } else {
-    RandomWalkSampler::Options protocol;
-    protocol.num_walks = flags.walks;
-    protocol.walk_length = flags.length;
-    Rng rng = Rng::ForStream(flags.seed, 0, StreamPurpose::kSampling);
-    samples = RandomWalkSampler(protocol).Sample(*domain, rng);
-  }
+  const SampleSet samples = flags.sampling.Load(*domain);
   MethodSpec method;
   method.basis.type = BasisTypeFromString(flags.basis);
   method.basis.num_features = flags.kernels;
   method.basis.sigma = flags.sigma;
-  method.extension = method.basis.type == BasisType::kGeodesicGaussian ? ActionExtension::kShift : ActionExtension::kCopy;
+  method.extension = method.basis.type == BasisType::kGeodesicGaussian ? ActionExtension::kShift
+                                                                       : ActionExtension::kCopy;
   WidthTuner::Options tuning;
   tuning.objective = WidthObjectiveFromString(flags.objective);
   tuning.per_kernel = flags.per_kernel;
   tuning.folds = flags.folds;
-  tuning.seed = flags.seed;
+  tuning.seed = flags.sampling.seed;
   const double gamma = 0.9;
   const ExactSolution exact = SolveExactly(domain->TrueMdp(gamma), ExactSolverOptions());
-  const TunedTrialResult r = RunTunedTrial(method, tuning, *domain, samples, exact, gamma, flags.seed, 0, flags.rounds);
+  const TunedTrialResult r = RunTunedTrial(method, tuning, *domain, samples, exact, gamma,
+                                           flags.sampling.seed, 0, flags.rounds);
   std::vector<double> sorted = r.sigmas;
   std::sort(sorted.begin(), sorted.end());
-  const double sigma = sorted[sorted.size() / 2];  // the global width, or the median per-kernel width
+  const double sigma =
+      sorted[sorted.size() / 2];  // the global width, or the median per-kernel width
   if (flags.json) {
     nlohmann::json j = {{"sigma", sigma},
                         {"objective", flags.objective},
@@ -80,30 +70,45 @@ void Run(const TuneFlags& flags) {
       "objective {:.6g} -> {:.6g}; {}\n"
       "LSPI with the tuned width: fraction of optimal states {:.4f}, MSE {:.4g}\n"
       "tuning {:.1f} ms\n",
-      flags.basis, flags.kernels, domain->name(), flags.per_kernel ? "per-kernel widths" : "one width", flags.objective,
-      r.rounds, flags.per_kernel ? fmt::format("{:.3g} (median; all: {:.3g})", sigma, fmt::join(r.sigmas, " ")) : fmt::format("{:.4g}", sigma),
-      r.objective_before, r.objective_after, r.ceres_report, r.trial.metrics.fraction_optimal, r.trial.metrics.mse, r.tune_ms);
+      flags.basis, flags.kernels, domain->name(),
+      flags.per_kernel ? "per-kernel widths" : "one width", flags.objective, r.rounds,
+      flags.per_kernel
+          ? fmt::format("{:.3g} (median; all: {:.3g})", sigma, fmt::join(r.sigmas, " "))
+          : fmt::format("{:.4g}", sigma),
+      r.objective_before, r.objective_after, r.ceres_report, r.trial.metrics.fraction_optimal,
+      r.trial.metrics.mse, r.tune_ms);
 }
 
 }  // namespace
 
 void AddTuneCommand(CLI::App& app) {
   auto flags = std::make_shared<TuneFlags>();
-  CLI::App* command = app.add_subcommand("tune", "Tune Gaussian kernel widths from samples (Ceres) and run LSPI with them");
+  CLI::App* command = app.add_subcommand(
+      "tune", "Tune Gaussian kernel widths from samples (Ceres) and run LSPI with them");
   flags->domain.Add(command);
-  command->add_option("--samples", flags->samples, "Sample CSV; without it, random walks are drawn");
-  command->add_option("--walks", flags->walks, "Random-walk series N")->capture_default_str()->check(CLI::PositiveNumber);
-  command->add_option("--length", flags->length, "Transitions per series L")->capture_default_str()->check(CLI::PositiveNumber);
-  command->add_option("--seed", flags->seed, "Seed of samples, centers and folds")->capture_default_str();
-  command->add_option("--basis", flags->basis, "ggk (shift) or ogk (copy)")->capture_default_str()->check(CLI::IsMember({"ggk", "ogk"}));
-  command->add_option("--kernels", flags->kernels, "Number of kernels p")->capture_default_str()->check(CLI::PositiveNumber);
-  command->add_option("--sigma", flags->sigma, "Starting width of the first LSPI run")->capture_default_str()->check(CLI::PositiveNumber);
-  command->add_flag("--per-kernel", flags->per_kernel, "Tune one width per kernel instead of one global width");
-  command->add_option("--objective", flags->objective, "cv-td (from samples) or oracle-mse (studies only: uses V*)")
+  flags->sampling.Add(command);
+  command->add_option("--basis", flags->basis, "ggk (shift) or ogk (copy)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"ggk", "ogk"}));
+  command->add_option("--kernels", flags->kernels, "Number of kernels p")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_option("--sigma", flags->sigma, "Starting width of the first LSPI run")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_flag("--per-kernel", flags->per_kernel,
+                    "Tune one width per kernel instead of one global width");
+  command
+      ->add_option("--objective", flags->objective,
+                   "cv-td (from samples) or oracle-mse (studies only: uses V*)")
       ->capture_default_str()
       ->check(CLI::IsMember({"cv-td", "oracle-mse"}));
-  command->add_option("--folds", flags->folds, "Folds of cv-td")->capture_default_str()->check(CLI::Range(2, 100));
-  command->add_option("--rounds", flags->rounds, "Rounds of tune-then-LSPI")->capture_default_str()->check(CLI::PositiveNumber);
+  command->add_option("--folds", flags->folds, "Folds of cv-td")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 100));
+  command->add_option("--rounds", flags->rounds, "Rounds of tune-then-LSPI")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->callback([flags] { Run(*flags); });
 }

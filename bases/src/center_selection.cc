@@ -1,8 +1,8 @@
 #include "ggk/bases/center_selection.h"
 
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "ggk/core/error.h"
 #include "ggk/graph/shortest_path_engine.h"
@@ -17,10 +17,12 @@ std::vector<StateId> DrawWithoutReplacement(std::vector<StateId> pool, std::size
   return pool;
 }
 
-std::vector<StateId> FarthestPoint(const Domain& domain, const Graph& graph, std::size_t p, Rng& rng) {
+std::vector<StateId> FarthestPoint(const Domain& domain, const Graph& graph, std::size_t p,
+                                   Rng& rng) {
   const NodeId n = graph.num_nodes();
   ShortestPathEngine::Options options;
-  options.algorithm = graph.has_unit_weights() ? ShortestPathAlgorithm::kBfs : ShortestPathAlgorithm::kBinaryHeap;
+  options.algorithm =
+      graph.has_unit_weights() ? ShortestPathAlgorithm::kBfs : ShortestPathAlgorithm::kBinaryHeap;
   auto engine = ShortestPathEngine::Create(options);
   engine->Preprocess(graph);
   const auto query = engine->CreateQuery();
@@ -28,7 +30,8 @@ std::vector<StateId> FarthestPoint(const Domain& domain, const Graph& graph, std
   std::vector<double> dist(n);
   std::vector<StateId> centers;
   std::vector<std::uint8_t> chosen(n, 0);
-  StateId next = domain.goals().empty() ? static_cast<StateId>(rng.UniformInt(n)) : domain.goals()[0];
+  StateId next =
+      domain.goals().empty() ? static_cast<StateId>(rng.UniformInt(n)) : domain.goals()[0];
   while (true) {
     centers.push_back(next);
     chosen[next] = 1;
@@ -56,44 +59,54 @@ std::vector<StateId> FarthestPoint(const Domain& domain, const Graph& graph, std
 
 std::string ToString(CenterStrategy strategy) {
   switch (strategy) {
-    case CenterStrategy::kGoalsPlusUniform: return "goals-uniform";
-    case CenterStrategy::kUniform: return "uniform";
-    case CenterStrategy::kEvenlySpaced: return "evenly-spaced";
-    case CenterStrategy::kExplicit: return "explicit";
+    case CenterStrategy::kGoalsPlusUniform:
+      return "goals-uniform";
+    case CenterStrategy::kUniform:
+      return "uniform";
+    case CenterStrategy::kEvenlySpaced:
+      return "evenly-spaced";
+    case CenterStrategy::kExplicit:
+      return "explicit";
   }
   return "unknown";
 }
 
 CenterStrategy CenterStrategyFromString(std::string_view text) {
-  for (auto s : {CenterStrategy::kGoalsPlusUniform, CenterStrategy::kUniform, CenterStrategy::kEvenlySpaced,
-                 CenterStrategy::kExplicit}) {
+  for (auto s : {CenterStrategy::kGoalsPlusUniform, CenterStrategy::kUniform,
+                 CenterStrategy::kEvenlySpaced, CenterStrategy::kExplicit}) {
     if (text == ToString(s)) return s;
   }
   throw InvalidArgument(fmt::format(
-      "center strategy '{}' is unknown: use goals-uniform, uniform, evenly-spaced or explicit", text));
+      "center strategy '{}' is unknown: use goals-uniform, uniform, evenly-spaced or explicit",
+      text));
 }
 
-std::vector<StateId> SelectCenters(const CenterOptions& options, const Domain& domain, const Graph& graph,
-                                   Rng& rng) {
+std::vector<StateId> SelectCenters(const CenterOptions& options, const Domain& domain,
+                                   const Graph& graph, Rng& rng) {
   const int n = domain.num_states();
   if (static_cast<int>(graph.num_nodes()) != n) {
-    throw InvalidArgument(fmt::format("SelectCenters: the graph has {} nodes but the domain {} states",
-                                      graph.num_nodes(), n));
+    throw InvalidArgument(fmt::format(
+        "SelectCenters: the graph has {} nodes but the domain {} states", graph.num_nodes(), n));
   }
   if (options.strategy == CenterStrategy::kExplicit) {
-    if (options.num_centers != 0 && options.num_centers != static_cast<int>(options.centers.size())) {
-      throw InvalidArgument(fmt::format("{} explicit centers given but {} kernels requested; give as many "
-                                        "centers as kernels",
-                                        options.centers.size(), options.num_centers));
+    if (options.num_centers != 0 &&
+        options.num_centers != static_cast<int>(options.centers.size())) {
+      throw InvalidArgument(
+          fmt::format("{} explicit centers given but {} kernels requested; give as many "
+                      "centers as kernels",
+                      options.centers.size(), options.num_centers));
     }
     if (options.centers.empty()) throw InvalidArgument("the explicit center list is empty");
     std::vector<std::uint8_t> seen(n, 0);
     for (std::size_t i = 0; i < options.centers.size(); ++i) {
       const StateId c = options.centers[i];
       if (c < 0 || c >= n) {
-        throw InvalidArgument(fmt::format("explicit center {} (position {}) is outside [0, {})", c, i, n));
+        throw InvalidArgument(
+            fmt::format("explicit center {} (position {}) is outside [0, {})", c, i, n));
       }
-      if (seen[c]) throw InvalidArgument(fmt::format("explicit center {} appears twice; centers must be distinct", c));
+      if (seen[c])
+        throw InvalidArgument(
+            fmt::format("explicit center {} appears twice; centers must be distinct", c));
       seen[c] = 1;
     }
     return options.centers;
@@ -101,23 +114,26 @@ std::vector<StateId> SelectCenters(const CenterOptions& options, const Domain& d
   const int p = options.num_centers;
   if (p < 1) throw InvalidArgument(fmt::format("number of centers p = {} must be >= 1", p));
   if (p > n) {
-    throw InvalidArgument(fmt::format("number of centers p = {} exceeds the {} states of {}", p, n, domain.name()));
+    throw InvalidArgument(
+        fmt::format("number of centers p = {} exceeds the {} states of {}", p, n, domain.name()));
   }
   switch (options.strategy) {
     case CenterStrategy::kGoalsPlusUniform: {
       const auto goals = domain.goals();
       if (p < static_cast<int>(goals.size())) {
-        throw InvalidArgument(fmt::format(
-            "goals-uniform puts a center on each of the {} goals, so p = {} is too small; use p >= {} or "
-            "--center-strategy uniform",
-            goals.size(), p, goals.size()));
+        throw InvalidArgument(
+            fmt::format("goals-uniform puts a center on each of the {} goals, so p = {} is too "
+                        "small; use p >= {} or "
+                        "--center-strategy uniform",
+                        goals.size(), p, goals.size()));
       }
       std::vector<StateId> centers(goals.begin(), goals.end());
       std::vector<StateId> others;
       for (StateId s = 0; s < n; ++s) {
         if (!domain.IsGoal(s)) others.push_back(s);
       }
-      const std::vector<StateId> drawn = DrawWithoutReplacement(std::move(others), p - centers.size(), rng);
+      const std::vector<StateId> drawn =
+          DrawWithoutReplacement(std::move(others), p - centers.size(), rng);
       centers.insert(centers.end(), drawn.begin(), drawn.end());
       return centers;
     }

@@ -1,8 +1,8 @@
 #include "ggk/bases/diffusion_wavelet_basis.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "ggk/core/error.h"
 #include "graph_operators.h"
@@ -49,14 +49,19 @@ std::string ToString(DiffusionWaveletOrder order) {
 DiffusionWaveletOrder DiffusionWaveletOrderFromString(std::string_view text) {
   if (text == "global-first") return DiffusionWaveletOrder::kGlobalFirst;
   if (text == "local-first") return DiffusionWaveletOrder::kLocalFirst;
-  throw InvalidArgument(fmt::format("diffusion wavelet order '{}' is unknown: use global-first or local-first", text));
+  throw InvalidArgument(fmt::format(
+      "diffusion wavelet order '{}' is unknown: use global-first or local-first", text));
 }
 
 void DiffusionWaveletBasis::Options::Validate() const {
-  if (num_features < 1) throw InvalidArgument(fmt::format("DiffusionWaveletBasis: num_features = {} must be >= 1", num_features));
-  if (levels < 1) throw InvalidArgument(fmt::format("DiffusionWaveletBasis: levels = {} must be >= 1", levels));
+  if (num_features < 1)
+    throw InvalidArgument(
+        fmt::format("DiffusionWaveletBasis: num_features = {} must be >= 1", num_features));
+  if (levels < 1)
+    throw InvalidArgument(fmt::format("DiffusionWaveletBasis: levels = {} must be >= 1", levels));
   if (!(precision > 0.0) || !std::isfinite(precision)) {
-    throw InvalidArgument(fmt::format("DiffusionWaveletBasis: precision = {} must be finite and > 0", precision));
+    throw InvalidArgument(
+        fmt::format("DiffusionWaveletBasis: precision = {} must be finite and > 0", precision));
   }
 }
 
@@ -64,7 +69,8 @@ DiffusionWaveletBasis::DiffusionWaveletBasis(const Graph& graph, const Options& 
   options.Validate();
   const auto n = static_cast<Eigen::Index>(graph.num_nodes());
   if (options.num_features > n) {
-    throw InvalidArgument(fmt::format("DiffusionWaveletBasis: p = {} functions exceed the {} states", options.num_features, n));
+    throw InvalidArgument(fmt::format(
+        "DiffusionWaveletBasis: p = {} functions exceed the {} states", options.num_features, n));
   }
   Eigen::MatrixXd m = Eigen::MatrixXd(internal::NormalizedAdjacency(graph));
   Eigen::MatrixXd ext_phi = Eigen::MatrixXd::Identity(n, n);
@@ -76,11 +82,12 @@ DiffusionWaveletBasis::DiffusionWaveletBasis(const Graph& graph, const Options& 
     level.num_wavelets = static_cast<int>(previous - q.cols());
     level.scaling = ext_phi * q;
     if (level.num_wavelets > 0) {
-      const Eigen::MatrixXd complement = Eigen::MatrixXd::Identity(previous, previous) - q * q.transpose();
+      const Eigen::MatrixXd complement =
+          Eigen::MatrixXd::Identity(previous, previous) - q * q.transpose();
       const Eigen::MatrixXd w = PivotedGramSchmidt(complement, 0.0, level.num_wavelets);
       if (w.cols() != level.num_wavelets) {
-        throw NumericalError(fmt::format("DiffusionWaveletBasis: level {} found {} of {} wavelets", j, w.cols(),
-                                         level.num_wavelets));
+        throw NumericalError(fmt::format("DiffusionWaveletBasis: level {} found {} of {} wavelets",
+                                         j, w.cols(), level.num_wavelets));
       }
       level.wavelets = ext_phi * w;
     } else {

@@ -1,8 +1,8 @@
 #include "ggk/bases/geodesic_gaussian_basis.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "ggk/core/error.h"
 #include "kernel_checks.h"
@@ -11,10 +11,12 @@ namespace ggk {
 
 void GeodesicGaussianBasis::Options::Validate() const {
   if (!(sigma > 0.0) || !std::isfinite(sigma)) {
-    throw InvalidArgument(fmt::format("GeodesicGaussianBasis: sigma = {} must be finite and > 0", sigma));
+    throw InvalidArgument(
+        fmt::format("GeodesicGaussianBasis: sigma = {} must be finite and > 0", sigma));
   }
   if (num_threads < 0) {
-    throw InvalidArgument(fmt::format("GeodesicGaussianBasis: num_threads = {} must be >= 0", num_threads));
+    throw InvalidArgument(
+        fmt::format("GeodesicGaussianBasis: num_threads = {} must be >= 0", num_threads));
   }
 }
 
@@ -43,7 +45,8 @@ GeodesicGaussianBasis::GeodesicGaussianBasis(const Graph& graph, std::vector<Sta
   const double scale = 1.0 / (2.0 * options_.sigma * options_.sigma);
   for (int j = 0; j < p; ++j) {
     const auto row = distances_.Row(j);
-    for (int s = 0; s < n; ++s) values_(s, j) = std::exp(-(row[s] * row[s]) * scale);  // exp(-inf) = 0
+    for (int s = 0; s < n; ++s)
+      values_(s, j) = std::exp(-(row[s] * row[s]) * scale);  // exp(-inf) = 0
   }
 }
 

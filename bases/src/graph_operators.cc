@@ -35,11 +35,13 @@ Eigen::SparseMatrix<double> Laplacian(const Graph& graph, bool normalized) {
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(static_cast<std::size_t>(w.nonZeros() + n));
   for (Eigen::Index i = 0; i < n; ++i) {
-    if (d[i] > 0) entries.emplace_back(static_cast<int>(i), static_cast<int>(i), normalized ? 1.0 : d[i]);
+    if (d[i] > 0)
+      entries.emplace_back(static_cast<int>(i), static_cast<int>(i), normalized ? 1.0 : d[i]);
   }
   for (int k = 0; k < w.outerSize(); ++k) {
     for (Eigen::SparseMatrix<double>::InnerIterator it(w, k); it; ++it) {
-      const double value = normalized ? it.value() / std::sqrt(d[it.row()] * d[it.col()]) : it.value();
+      const double value =
+          normalized ? it.value() / std::sqrt(d[it.row()] * d[it.col()]) : it.value();
       entries.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), -value);
     }
   }

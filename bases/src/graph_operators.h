@@ -1,9 +1,8 @@
 #pragma once
 // Private: the symmetrised adjacency of a graph and the operators built on it.
 
-#include <string>
-
 #include <Eigen/SparseCore>
+#include <string>
 
 #include "ggk/graph/graph.h"
 
@@ -21,8 +20,9 @@ Eigen::SparseMatrix<double> NormalizedAdjacency(const Graph& graph);
 /// The smallest eigenpairs of a sparse symmetric positive semi-definite L by Spectra's
 /// shift-invert Lanczos around `shift` (< 0). Returns false with a message when Spectra fails.
 /// Kept in its own translation unit: one Spectra instantiation costs about 11 s of compile time.
-bool SpectraSmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int count, double shift,
-                               double tolerance, int max_iterations, Eigen::VectorXd* values,
-                               Eigen::MatrixXd* vectors, std::string* message);
+bool SpectraSmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int count,
+                               double shift, double tolerance, int max_iterations,
+                               Eigen::VectorXd* values, Eigen::MatrixXd* vectors,
+                               std::string* message);
 
 }  // namespace ggk::internal

@@ -1,11 +1,11 @@
 #include "ggk/bases/laplacian_eigen_basis.h"
 
+#include <fmt/format.h>
+
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-
-#include <Eigen/Eigenvalues>
-#include <fmt/format.h>
 
 #include "ggk/core/error.h"
 #include "graph_operators.h"
@@ -13,19 +13,24 @@
 namespace ggk {
 
 void LaplacianEigenBasis::Options::Validate() const {
-  if (num_features < 1) throw InvalidArgument(fmt::format("LaplacianEigenBasis: num_features = {} must be >= 1", num_features));
+  if (num_features < 1)
+    throw InvalidArgument(
+        fmt::format("LaplacianEigenBasis: num_features = {} must be >= 1", num_features));
   if (dense_threshold < 0) {
-    throw InvalidArgument(fmt::format("LaplacianEigenBasis: dense_threshold = {} must be >= 0", dense_threshold));
+    throw InvalidArgument(
+        fmt::format("LaplacianEigenBasis: dense_threshold = {} must be >= 0", dense_threshold));
   }
   if (!(shift < 0.0) || !std::isfinite(shift)) {
-    throw InvalidArgument(fmt::format(
-        "LaplacianEigenBasis: shift = {} must be finite and < 0 (L is singular: a zero shift breaks the factorisation)",
-        shift));
+    throw InvalidArgument(
+        fmt::format("LaplacianEigenBasis: shift = {} must be finite and < 0 (L is singular: a zero "
+                    "shift breaks the factorisation)",
+                    shift));
   }
   if (!(tolerance > 0.0) || !(residual_tolerance > 0.0) || max_iterations < 1) {
-    throw InvalidArgument(fmt::format(
-        "LaplacianEigenBasis: tolerance = {}, residual_tolerance = {} must be > 0 and max_iterations = {} >= 1",
-        tolerance, residual_tolerance, max_iterations));
+    throw InvalidArgument(
+        fmt::format("LaplacianEigenBasis: tolerance = {}, residual_tolerance = {} must be > 0 and "
+                    "max_iterations = {} >= 1",
+                    tolerance, residual_tolerance, max_iterations));
   }
 }
 
@@ -33,7 +38,9 @@ LaplacianEigenBasis::LaplacianEigenBasis(const Graph& graph, const Options& opti
   options.Validate();
   const auto n = static_cast<int>(graph.num_nodes());
   const int p = options.num_features;
-  if (p > n) throw InvalidArgument(fmt::format("LaplacianEigenBasis: p = {} eigenvectors exceed the {} states", p, n));
+  if (p > n)
+    throw InvalidArgument(
+        fmt::format("LaplacianEigenBasis: p = {} eigenvectors exceed the {} states", p, n));
   const Eigen::SparseMatrix<double> laplacian = internal::Laplacian(graph, options.normalized);
 
   Eigen::VectorXd values;
@@ -42,14 +49,15 @@ LaplacianEigenBasis::LaplacianEigenBasis(const Graph& graph, const Options& opti
   const bool dense = n < options.dense_threshold || p + 2 > n;
   if (dense) {
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver{Eigen::MatrixXd(laplacian)};
-    if (solver.info() != Eigen::Success) throw NumericalError("LaplacianEigenBasis: the dense eigensolver failed");
+    if (solver.info() != Eigen::Success)
+      throw NumericalError("LaplacianEigenBasis: the dense eigensolver failed");
     values = solver.eigenvalues().head(p);
     vectors = solver.eigenvectors().leftCols(p);
     solver_ = "dense";
   } else {
     std::string message;
-    if (!internal::SpectraSmallestEigenpairs(laplacian, p, options.shift, options.tolerance, options.max_iterations,
-                                             &values, &vectors, &message)) {
+    if (!internal::SpectraSmallestEigenpairs(laplacian, p, options.shift, options.tolerance,
+                                             options.max_iterations, &values, &vectors, &message)) {
       throw NumericalError("LaplacianEigenBasis: " + message);
     }
     solver_ = "spectra";
@@ -61,7 +69,8 @@ LaplacianEigenBasis::LaplacianEigenBasis(const Graph& graph, const Options& opti
   double norm_l1 = 0.0;
   for (int k = 0; k < laplacian.outerSize(); ++k) {
     double column = 0.0;
-    for (Eigen::SparseMatrix<double>::InnerIterator it(laplacian, k); it; ++it) column += std::abs(it.value());
+    for (Eigen::SparseMatrix<double>::InnerIterator it(laplacian, k); it; ++it)
+      column += std::abs(it.value());
     norm_l1 = std::max(norm_l1, column);
   }
   const double accepted = options.residual_tolerance * std::max(1.0, norm_l1);
@@ -75,9 +84,10 @@ LaplacianEigenBasis::LaplacianEigenBasis(const Graph& graph, const Options& opti
     const double lambda = values[order[j]];
     const double residual = (laplacian * v - lambda * v).norm();
     if (!(residual <= accepted)) {
-      throw NumericalError(fmt::format(
-          "LaplacianEigenBasis: eigenpair {} (lambda = {:.6g}, {} solver) has residual {:.3g} > {:.3g}", j, lambda,
-          solver_, residual, accepted));
+      throw NumericalError(
+          fmt::format("LaplacianEigenBasis: eigenpair {} (lambda = {:.6g}, {} solver) has residual "
+                      "{:.3g} > {:.3g}",
+                      j, lambda, solver_, residual, accepted));
     }
     values_.col(j) = v;
     eigenvalues_.push_back(lambda);

@@ -1,14 +1,15 @@
 #include "ggk/bases/ordinary_gaussian_basis.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "kernel_checks.h"
 
 namespace ggk {
 
-OrdinaryGaussianBasis::OrdinaryGaussianBasis(const Domain& domain, std::vector<StateId> centers, double sigma)
+OrdinaryGaussianBasis::OrdinaryGaussianBasis(const Domain& domain, std::vector<StateId> centers,
+                                             double sigma)
     : sigma_(sigma) {
   const int n = domain.num_states();
   internal::CheckKernelArguments(centers, n, sigma, "OrdinaryGaussianBasis");

@@ -7,13 +7,13 @@
 // onto the orthogonal complement of the vectors found so far. When the complement's smallest
 // eigenvalue is not below the current p-th value, nothing below it was missed.
 
-#include <algorithm>
-#include <numeric>
-
-#include <Eigen/SparseCholesky>
 #include <Spectra/SymEigsShiftSolver.h>
 #include <Spectra/SymEigsSolver.h>
 #include <fmt/format.h>
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <numeric>
 
 #include "graph_operators.h"
 
@@ -37,7 +37,8 @@ class LdltShiftSolve {
     ok_ = factor_.info() == Eigen::Success;
   }
   void perform_op(const double* x_in, double* y_out) const {
-    Eigen::Map<Eigen::VectorXd>(y_out, rows()) = factor_.solve(Eigen::Map<const Eigen::VectorXd>(x_in, rows()));
+    Eigen::Map<Eigen::VectorXd>(y_out, rows()) =
+        factor_.solve(Eigen::Map<const Eigen::VectorXd>(x_in, rows()));
   }
   bool ok() const { return ok_; }
   const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& factor() const { return factor_; }
@@ -52,7 +53,8 @@ class LdltShiftSolve {
 class ProjectedShiftInvert {
  public:
   using Scalar = double;
-  ProjectedShiftInvert(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& factor, const Eigen::MatrixXd& v)
+  ProjectedShiftInvert(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& factor,
+                       const Eigen::MatrixXd& v)
       : factor_(factor), v_(v) {}
   Eigen::Index rows() const { return v_.rows(); }
   Eigen::Index cols() const { return v_.rows(); }
@@ -71,25 +73,29 @@ class ProjectedShiftInvert {
 
 }  // namespace
 
-bool SpectraSmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int count, double shift,
-                               double tolerance, int max_iterations, Eigen::VectorXd* values,
-                               Eigen::MatrixXd* vectors, std::string* message) {
+bool SpectraSmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int count,
+                               double shift, double tolerance, int max_iterations,
+                               Eigen::VectorXd* values, Eigen::MatrixXd* vectors,
+                               std::string* message) {
   const auto n = static_cast<int>(laplacian.rows());
   const int extra = std::max(5, count / 4);
   // Pass 1: shift-invert Lanczos for a few more pairs than asked.
   const int first = std::min(count + extra, n - 2);
   LdltShiftSolve op(laplacian);
   const int ncv = std::min(n, std::max(2 * first + 1, first + 20));
-  Spectra::SymEigsShiftSolver<LdltShiftSolve> eigs(op, first, ncv, shift);  // factorises L - shift I
+  Spectra::SymEigsShiftSolver<LdltShiftSolve> eigs(op, first, ncv,
+                                                   shift);  // factorises L - shift I
   if (!op.ok()) {
     *message = "the sparse LDLT factorisation of L - shift I failed";
     return false;
   }
   eigs.init();
-  eigs.compute(Spectra::SortRule::LargestMagn, max_iterations, tolerance, Spectra::SortRule::SmallestAlge);
+  eigs.compute(Spectra::SortRule::LargestMagn, max_iterations, tolerance,
+               Spectra::SortRule::SmallestAlge);
   if (eigs.info() != Spectra::CompInfo::Successful) {
-    *message = fmt::format("Spectra shift-invert Lanczos did not converge ({} pairs, ncv {}, shift {}, {} restarts)",
-                           first, ncv, shift, max_iterations);
+    *message = fmt::format(
+        "Spectra shift-invert Lanczos did not converge ({} pairs, ncv {}, shift {}, {} restarts)",
+        first, ncv, shift, max_iterations);
     return false;
   }
   Eigen::VectorXd found_values = eigs.eigenvalues();
@@ -101,13 +107,15 @@ bool SpectraSmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int
     std::sort(sorted.begin(), sorted.end());
     const double pth = sorted[std::min<std::size_t>(count, sorted.size()) - 1];
     const int complement = n - static_cast<int>(found.cols());
-    if (complement < 3) break;  // nothing left worth a Lanczos run: the dense check catches the rest
+    if (complement < 3)
+      break;  // nothing left worth a Lanczos run: the dense check catches the rest
     const int want = std::min(extra, complement - 2);
     ProjectedShiftInvert projected(factor, found);
     const int pass_ncv = std::min(complement, std::max(2 * want + 1, want + 20));
     Spectra::SymEigsSolver<ProjectedShiftInvert> deflated(projected, want, pass_ncv);
     deflated.init();
-    deflated.compute(Spectra::SortRule::LargestAlge, max_iterations, tolerance, Spectra::SortRule::LargestAlge);
+    deflated.compute(Spectra::SortRule::LargestAlge, max_iterations, tolerance,
+                     Spectra::SortRule::LargestAlge);
     if (deflated.info() != Spectra::CompInfo::Successful) {
       *message = fmt::format("Spectra deflation pass {} did not converge", pass + 1);
       return false;
@@ -130,7 +138,8 @@ bool SpectraSmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int
   }
   std::vector<int> order(found_values.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return found_values[a] < found_values[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return found_values[a] < found_values[b]; });
   values->resize(count);
   vectors->resize(n, count);
   for (int j = 0; j < count; ++j) {

@@ -6,7 +6,9 @@
 
 namespace ggk {
 
-std::string ToString(ActionExtension extension) { return extension == ActionExtension::kCopy ? "copy" : "shift"; }
+std::string ToString(ActionExtension extension) {
+  return extension == ActionExtension::kCopy ? "copy" : "shift";
+}
 
 ActionExtension ActionExtensionFromString(std::string_view text) {
   if (text == "copy") return ActionExtension::kCopy;
@@ -23,7 +25,8 @@ Eigen::SparseMatrix<double, Eigen::RowMajor> BlockFeatures::ToSparse() const {
   for (Eigen::Index i = 0; i < t; ++i) {
     if (actions[i] == kNoAction) continue;
     for (int j = 0; j < p; ++j) {
-      if (blocks(i, j) != 0.0) entries.emplace_back(static_cast<int>(i), actions[i] + j * num_actions, blocks(i, j));
+      if (blocks(i, j) != 0.0)
+        entries.emplace_back(static_cast<int>(i), actions[i] + j * num_actions, blocks(i, j));
     }
   }
   phi.setFromTriplets(entries.begin(), entries.end());
@@ -36,18 +39,22 @@ StateActionBasis::StateActionBasis(std::shared_ptr<const StateBasis> basis, int 
                                    ActionExtension extension, const EstimatedModel* model)
     : basis_(std::move(basis)), num_actions_(num_actions), extension_(extension) {
   GGK_CHECK(basis_ != nullptr);
-  if (num_actions < 1) throw InvalidArgument(fmt::format("StateActionBasis: num_actions = {} must be >= 1", num_actions));
+  if (num_actions < 1)
+    throw InvalidArgument(
+        fmt::format("StateActionBasis: num_actions = {} must be >= 1", num_actions));
   const int n = basis_->num_states();
   const int p = basis_->num_features();
   rows_ = basis_->values();
   shifted_row_.assign(static_cast<std::size_t>(n) * num_actions, -1);
   if (extension != ActionExtension::kShift) return;
   if (model == nullptr) {
-    throw InvalidArgument("StateActionBasis: the shift scheme (Eq. 17) needs the model estimated from samples");
+    throw InvalidArgument(
+        "StateActionBasis: the shift scheme (Eq. 17) needs the model estimated from samples");
   }
   if (model->num_states() != n || model->num_actions() != num_actions) {
-    throw InvalidArgument(fmt::format("StateActionBasis: the model has {} states x {} actions, the basis {} x {}",
-                                      model->num_states(), model->num_actions(), n, num_actions));
+    throw InvalidArgument(
+        fmt::format("StateActionBasis: the model has {} states x {} actions, the basis {} x {}",
+                    model->num_states(), model->num_actions(), n, num_actions));
   }
   shifted_.resize(static_cast<Eigen::Index>(model->num_sampled_pairs()), p);
   Eigen::Index row = 0;
@@ -55,7 +62,8 @@ StateActionBasis::StateActionBasis(std::shared_ptr<const StateBasis> basis, int 
     for (ActionId a = 0; a < num_actions; ++a) {
       if (!model->is_sampled(s, a)) continue;
       shifted_.row(row).setZero();
-      for (const auto& next : model->successors(s, a)) shifted_.row(row) += next.probability * rows_.row(next.next);
+      for (const auto& next : model->successors(s, a))
+        shifted_.row(row) += next.probability * rows_.row(next.next);
       shifted_row_[static_cast<std::size_t>(s) * num_actions + a] = static_cast<std::int32_t>(row);
       ++row;
     }
@@ -78,7 +86,8 @@ Eigen::VectorXd StateActionBasis::Features(StateId s, ActionId a) const {
   return phi;
 }
 
-BlockFeatures StateActionBasis::Assemble(std::span<const StateId> states, std::span<const ActionId> actions) const {
+BlockFeatures StateActionBasis::Assemble(std::span<const StateId> states,
+                                         std::span<const ActionId> actions) const {
   GGK_CHECK(states.size() == actions.size());
   const int p = num_state_features();
   BlockFeatures features;
@@ -90,7 +99,8 @@ BlockFeatures StateActionBasis::Assemble(std::span<const StateId> states, std::s
       features.blocks.row(static_cast<Eigen::Index>(i)).setZero();
       continue;
     }
-    features.blocks.row(static_cast<Eigen::Index>(i)) = Eigen::Map<const Eigen::RowVectorXd>(BlockData(states[i], actions[i]), p);
+    features.blocks.row(static_cast<Eigen::Index>(i)) =
+        Eigen::Map<const Eigen::RowVectorXd>(BlockData(states[i], actions[i]), p);
   }
   return features;
 }

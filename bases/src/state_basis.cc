@@ -8,21 +8,27 @@ namespace ggk {
 
 std::string ToString(BasisType type) {
   switch (type) {
-    case BasisType::kOrdinaryGaussian: return "ogk";
-    case BasisType::kGeodesicGaussian: return "ggk";
-    case BasisType::kLaplacianEigen: return "gle";
-    case BasisType::kDiffusionWavelet: return "dw";
-    case BasisType::kTabular: return "tabular";
+    case BasisType::kOrdinaryGaussian:
+      return "ogk";
+    case BasisType::kGeodesicGaussian:
+      return "ggk";
+    case BasisType::kLaplacianEigen:
+      return "gle";
+    case BasisType::kDiffusionWavelet:
+      return "dw";
+    case BasisType::kTabular:
+      return "tabular";
   }
   return "unknown";
 }
 
 BasisType BasisTypeFromString(std::string_view text) {
-  for (auto t : {BasisType::kOrdinaryGaussian, BasisType::kGeodesicGaussian, BasisType::kLaplacianEigen,
-                 BasisType::kDiffusionWavelet, BasisType::kTabular}) {
+  for (auto t : {BasisType::kOrdinaryGaussian, BasisType::kGeodesicGaussian,
+                 BasisType::kLaplacianEigen, BasisType::kDiffusionWavelet, BasisType::kTabular}) {
     if (text == ToString(t)) return t;
   }
-  throw InvalidArgument(fmt::format("basis '{}' is unknown: use ogk, ggk, gle, dw or tabular", text));
+  throw InvalidArgument(
+      fmt::format("basis '{}' is unknown: use ogk, ggk, gle, dw or tabular", text));
 }
 
 }  // namespace ggk

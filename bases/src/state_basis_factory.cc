@@ -1,8 +1,8 @@
 #include "ggk/bases/state_basis_factory.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "ggk/bases/ordinary_gaussian_basis.h"
 #include "ggk/bases/tabular_basis.h"
@@ -11,15 +11,17 @@
 namespace ggk {
 
 void BasisOptions::Validate() const {
-  if (num_features < 1) throw InvalidArgument(fmt::format("basis: number of functions p = {} must be >= 1", num_features));
+  if (num_features < 1)
+    throw InvalidArgument(
+        fmt::format("basis: number of functions p = {} must be >= 1", num_features));
   if ((type == BasisType::kOrdinaryGaussian || type == BasisType::kGeodesicGaussian) &&
       (!(sigma > 0.0) || !std::isfinite(sigma))) {
     throw InvalidArgument(fmt::format("basis: sigma = {} must be finite and > 0", sigma));
   }
 }
 
-std::unique_ptr<StateBasis> CreateStateBasis(const BasisOptions& options, const Domain& domain, const Graph& graph,
-                                             Rng& rng) {
+std::unique_ptr<StateBasis> CreateStateBasis(const BasisOptions& options, const Domain& domain,
+                                             const Graph& graph, Rng& rng) {
   options.Validate();
   switch (options.type) {
     case BasisType::kOrdinaryGaussian:

@@ -6,11 +6,11 @@
 // Graphs: the full 4-neighbour graph of random mazes (25% walls, largest component) with about
 // n states. GGK and OGK use goals + uniform centers; GGK runs its p BFS queries on one thread.
 
+#include <benchmark/benchmark.h>
+
 #include <cmath>
 #include <map>
 #include <memory>
-
-#include <benchmark/benchmark.h>
 
 #include "ggk/bases/diffusion_wavelet_basis.h"
 #include "ggk/bases/geodesic_gaussian_basis.h"
@@ -33,7 +33,8 @@ const Maze& MazeOf(int states) {
     ggk::RandomMazeOptions options;
     options.wall_probability = 0.25;
     options.width = options.height = static_cast<int>(std::ceil(std::sqrt(states / 0.72)));
-    auto world = std::make_unique<ggk::GridWorld>(ggk::GridWorld::FromString(ggk::GenerateRandomMaze(options), "random"));
+    auto world = std::make_unique<ggk::GridWorld>(
+        ggk::GridWorld::FromString(ggk::GenerateRandomMaze(options), "random"));
     ggk::Graph graph = ggk::BuildGridGraph(*world);
     it = cache.emplace(states, Maze{std::move(world), std::move(graph)}).first;
   }
@@ -43,11 +44,14 @@ const Maze& MazeOf(int states) {
 std::vector<ggk::StateId> Centers(const Maze& maze, int p) {
   std::vector<ggk::StateId> centers;
   const int n = maze.world->num_states();
-  for (int j = 0; j < p; ++j) centers.push_back(static_cast<ggk::StateId>(static_cast<long long>(j) * n / p));
+  for (int j = 0; j < p; ++j)
+    centers.push_back(static_cast<ggk::StateId>(static_cast<long long>(j) * n / p));
   return centers;
 }
 
-void Label(benchmark::State& state, const Maze& maze) { state.counters["states"] = maze.world->num_states(); }
+void Label(benchmark::State& state, const Maze& maze) {
+  state.counters["states"] = maze.world->num_states();
+}
 
 void BM_Basis_GGK(benchmark::State& state) {
   const Maze& maze = MazeOf(static_cast<int>(state.range(0)));
@@ -55,14 +59,17 @@ void BM_Basis_GGK(benchmark::State& state) {
   options.sigma = 5.0;
   options.num_threads = 1;
   const auto centers = Centers(maze, static_cast<int>(state.range(1)));
-  for (auto _ : state) benchmark::DoNotOptimize(ggk::GeodesicGaussianBasis(maze.graph, centers, options).values().data());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        ggk::GeodesicGaussianBasis(maze.graph, centers, options).values().data());
   Label(state, maze);
 }
 
 void BM_Basis_OGK(benchmark::State& state) {
   const Maze& maze = MazeOf(static_cast<int>(state.range(0)));
   const auto centers = Centers(maze, static_cast<int>(state.range(1)));
-  for (auto _ : state) benchmark::DoNotOptimize(ggk::OrdinaryGaussianBasis(*maze.world, centers, 5.0).values().data());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(ggk::OrdinaryGaussianBasis(*maze.world, centers, 5.0).values().data());
   Label(state, maze);
 }
 
@@ -71,7 +78,8 @@ void RunGle(benchmark::State& state, bool dense) {
   ggk::LaplacianEigenBasis::Options options;
   options.num_features = static_cast<int>(state.range(1));
   options.dense_threshold = dense ? 1 << 30 : 0;
-  for (auto _ : state) benchmark::DoNotOptimize(ggk::LaplacianEigenBasis(maze.graph, options).values().data());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(ggk::LaplacianEigenBasis(maze.graph, options).values().data());
   Label(state, maze);
 }
 void BM_Basis_GLE_Spectra(benchmark::State& state) { RunGle(state, false); }
@@ -81,16 +89,25 @@ void BM_Basis_DW(benchmark::State& state) {
   const Maze& maze = MazeOf(static_cast<int>(state.range(0)));
   ggk::DiffusionWaveletBasis::Options options;
   options.num_features = 40;
-  for (auto _ : state) benchmark::DoNotOptimize(ggk::DiffusionWaveletBasis(maze.graph, options).values().data());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(ggk::DiffusionWaveletBasis(maze.graph, options).values().data());
   Label(state, maze);
 }
 
 }  // namespace
 
-BENCHMARK(BM_Basis_GGK)->ArgsProduct({{1000, 10000, 100000}, {10, 40, 100}})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Basis_OGK)->ArgsProduct({{1000, 10000, 100000}, {10, 40, 100}})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Basis_GLE_Spectra)->ArgsProduct({{300, 1000, 3000, 10000, 100000}, {40}})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Basis_GLE_Dense)->ArgsProduct({{300, 1000, 3000}, {40}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Basis_GGK)
+    ->ArgsProduct({{1000, 10000, 100000}, {10, 40, 100}})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Basis_OGK)
+    ->ArgsProduct({{1000, 10000, 100000}, {10, 40, 100}})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Basis_GLE_Spectra)
+    ->ArgsProduct({{300, 1000, 3000, 10000, 100000}, {40}})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Basis_GLE_Dense)
+    ->ArgsProduct({{300, 1000, 3000}, {40}})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Basis_DW)->Args({300})->Args({1000})->Args({2000})->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

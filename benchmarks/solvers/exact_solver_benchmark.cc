@@ -1,11 +1,12 @@
 // Exact solvers on generated grid mazes (random walls, largest component, goal reward +1,
-// absorbing goal, gamma 0.9, tolerance 1e-10). Run: build-bench/benchmarks/solvers/exact_solver_benchmark
+// absorbing goal, gamma 0.9, tolerance 1e-10). Run:
+// build-bench/benchmarks/solvers/exact_solver_benchmark
+
+#include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <map>
 #include <memory>
-
-#include <benchmark/benchmark.h>
 
 #include "ggk/core/grid_world.h"
 #include "ggk/core/random_maze.h"
@@ -23,7 +24,8 @@ const ggk::Mdp& MazeMdp(int states) {
     options.wall_probability = 0.25;
     options.width = options.height = static_cast<int>(std::ceil(std::sqrt(states / 0.72)));
     options.seed = 1;
-    const ggk::GridWorld maze = ggk::GridWorld::FromString(ggk::GenerateRandomMaze(options), "random");
+    const ggk::GridWorld maze =
+        ggk::GridWorld::FromString(ggk::GenerateRandomMaze(options), "random");
     slot = std::make_unique<ggk::Mdp>(maze.TrueMdp(0.9));
   }
   return *slot;
@@ -32,8 +34,8 @@ const ggk::Mdp& MazeMdp(int states) {
 void Report(benchmark::State& state, const ggk::Mdp& mdp, const ggk::ExactSolverSummary& summary) {
   state.counters["states"] = mdp.num_states();
   state.counters["iterations"] = summary.iterations;
-  state.counters["bytes_per_pair"] =
-      static_cast<double>(mdp.transition_memory_bytes()) / (static_cast<double>(mdp.num_states()) * mdp.num_actions());
+  state.counters["bytes_per_pair"] = static_cast<double>(mdp.transition_memory_bytes()) /
+                                     (static_cast<double>(mdp.num_states()) * mdp.num_actions());
   state.SetItemsProcessed(state.iterations() * mdp.num_states());
 }
 
@@ -69,8 +71,16 @@ void BM_PolicyIteration(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_ValueIteration)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ValueIteration_GaussSeidel)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ValueIteration_Jacobi)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ValueIteration_GaussSeidel)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ValueIteration_Jacobi)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PolicyIteration)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

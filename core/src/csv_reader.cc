@@ -1,9 +1,9 @@
 #include "ggk/core/csv_reader.h"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "ggk/core/error.h"
 

@@ -1,25 +1,29 @@
 #include "ggk/core/domain_spec.h"
 
-#include <filesystem>
-
 #include <fmt/format.h>
+
+#include <filesystem>
 
 #include "ggk/core/error.h"
 #include "ggk/core/grid_world.h"
 
 namespace ggk {
 
-std::unique_ptr<Domain> LoadDomain(std::string_view spec, GoalConvention convention, const std::string& base_folder) {
+std::unique_ptr<Domain> LoadDomain(std::string_view spec, GoalConvention convention,
+                                   const std::string& base_folder) {
   constexpr std::string_view kMaze = "maze:";
   if (spec.substr(0, kMaze.size()) == kMaze) {
     std::filesystem::path path(spec.substr(kMaze.size()));
-    if (path.is_relative() && !base_folder.empty()) path = std::filesystem::path(base_folder) / path;
+    if (path.is_relative() && !base_folder.empty())
+      path = std::filesystem::path(base_folder) / path;
     GridWorld::Options options;
     options.goal_convention = convention;
-    return std::make_unique<GridWorld>(GridWorld::FromFile(path.lexically_normal().string(), options));
+    return std::make_unique<GridWorld>(
+        GridWorld::FromFile(path.lexically_normal().string(), options));
   }
   throw InvalidArgument(fmt::format(
-      "domain '{}' is not understood: use maze:PATH, for example maze:data/mazes/sutton.txt", spec));
+      "domain '{}' is not understood: use maze:PATH, for example maze:data/mazes/sutton.txt",
+      spec));
 }
 
 }  // namespace ggk

@@ -21,8 +21,9 @@ ParseError::ParseError(std::string file, int line, int column, const std::string
 
 namespace internal {
 void CheckFailed(const char* condition, const char* file, int line) {
-  throw InternalError(fmt::format("internal check failed: {} at {}:{} (a bug in ggk; please report it)",
-                                  condition, file, line));
+  throw InternalError(
+      fmt::format("internal check failed: {} at {}:{} (a bug in ggk; please report it)", condition,
+                  file, line));
 }
 }  // namespace internal
 }  // namespace ggk

@@ -1,8 +1,8 @@
 #include "ggk/core/estimated_model.h"
 
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "ggk/core/error.h"
 
@@ -19,9 +19,10 @@ EstimatedModel::EstimatedModel(const SampleSet& samples, int num_states, int num
     const Sample& x = samples[i];
     if (x.s < 0 || x.s >= num_states || x.s_next < 0 || x.s_next >= num_states || x.a < 0 ||
         x.a >= num_actions) {
-      throw InvalidArgument(fmt::format(
-          "EstimatedModel: sample {} (s = {}, a = {}, s_next = {}) is outside {} states x {} actions",
-          i, x.s, x.a, x.s_next, num_states, num_actions));
+      throw InvalidArgument(
+          fmt::format("EstimatedModel: sample {} (s = {}, a = {}, s_next = {}) is outside {} "
+                      "states x {} actions",
+                      i, x.s, x.a, x.s_next, num_states, num_actions));
     }
     const std::size_t p = Pair(x.s, x.a);
     ++count_[p];
@@ -45,7 +46,8 @@ EstimatedModel::EstimatedModel(const SampleSet& samples, int num_states, int num
 }
 
 std::size_t EstimatedModel::num_sampled_pairs() const {
-  return static_cast<std::size_t>(std::count_if(count_.begin(), count_.end(), [](auto c) { return c > 0; }));
+  return static_cast<std::size_t>(
+      std::count_if(count_.begin(), count_.end(), [](auto c) { return c > 0; }));
 }
 
 }  // namespace ggk

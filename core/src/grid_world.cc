@@ -1,10 +1,10 @@
 #include "ggk/core/grid_world.h"
 
+#include <fmt/format.h>
+
 #include <deque>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "ggk/core/error.h"
 
@@ -72,8 +72,9 @@ GridWorld GridWorld::FromString(std::string_view text, const std::string& source
       const char ch = row.cells[c];
       if (ch == '#') continue;
       if (ch != '.' && ch != 'G' && ch != 'S') {
-        const std::string shown = ch == ' ' ? "' ' (space)" : ch == '\t' ? "'\\t' (tab)"
-                                                                         : fmt::format("'{}'", ch);
+        const std::string shown = ch == ' '    ? "' ' (space)"
+                                  : ch == '\t' ? "'\\t' (tab)"
+                                               : fmt::format("'{}'", ch);
         throw ParseError(source, row.line, c + 1,
                          fmt::format("unknown maze character {}; allowed are '.' free, '#' wall, "
                                      "'G' goal, 'S' start",
@@ -112,7 +113,8 @@ void GridWorld::Finish() {
   neighbor_.assign(4 * static_cast<std::size_t>(n), -1);
   for (StateId s = 0; s < n; ++s) {
     for (ActionId a = 0; a < 4; ++a) {
-      neighbor_[4 * static_cast<std::size_t>(s) + a] = StateAt(cell_x_[s] + kDx[a], cell_y_[s] + kDy[a]);
+      neighbor_[4 * static_cast<std::size_t>(s) + a] =
+          StateAt(cell_x_[s] + kDx[a], cell_y_[s] + kDy[a]);
     }
   }
   // BFS from all goals; moves are symmetric, so distances to the nearest goal equal distances from

@@ -1,8 +1,8 @@
 #include "ggk/core/mdp.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "ggk/core/error.h"
 
@@ -28,16 +28,17 @@ Mdp::Mdp(std::vector<TransitionMatrix> transitions, Eigen::MatrixXd reward,
   }
   const std::size_t pairs = static_cast<std::size_t>(num_states_) * num_actions_;
   if (allowed_.size() != pairs) {
-    throw InvalidArgument(fmt::format(
-        "Mdp: allowed mask has {} entries, expected num_states * num_actions = {}",
-        allowed_.size(), pairs));
+    throw InvalidArgument(
+        fmt::format("Mdp: allowed mask has {} entries, expected num_states * num_actions = {}",
+                    allowed_.size(), pairs));
   }
   num_allowed_.assign(num_states_, 0);
   for (ActionId a = 0; a < num_actions_; ++a) {
     TransitionMatrix& p = transitions_[a];
     if (p.rows() != num_states_ || p.cols() != num_states_) {
-      throw InvalidArgument(fmt::format("Mdp: transition matrix of action {} is {} x {}, expected {} x {}",
-                                        a, p.rows(), p.cols(), num_states_, num_states_));
+      throw InvalidArgument(
+          fmt::format("Mdp: transition matrix of action {} is {} x {}, expected {} x {}", a,
+                      p.rows(), p.cols(), num_states_, num_states_));
     }
     p.makeCompressed();
     for (StateId s = 0; s < num_states_; ++s) {
@@ -52,8 +53,8 @@ Mdp::Mdp(std::vector<TransitionMatrix> transitions, Eigen::MatrixXd reward,
       for (TransitionMatrix::InnerIterator it(p, s); it; ++it) {
         const double v = it.value();
         if (!(v >= 0.0 && v <= 1.0)) {
-          throw InvalidArgument(fmt::format(
-              "Mdp: P({} | {}, {}) = {} is outside [0, 1]", it.col(), s, a, v));
+          throw InvalidArgument(
+              fmt::format("Mdp: P({} | {}, {}) = {} is outside [0, 1]", it.col(), s, a, v));
         }
         sum += v;
         ++count;

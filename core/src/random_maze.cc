@@ -1,8 +1,8 @@
 #include "ggk/core/random_maze.h"
 
-#include <vector>
-
 #include <fmt/format.h>
+
+#include <vector>
 
 #include "ggk/core/error.h"
 #include "ggk/core/random.h"
@@ -49,8 +49,9 @@ std::string GenerateRandomMaze(const RandomMazeOptions& options) {
       ++size_of[id];
       const std::size_t r = u / w;
       const std::size_t c = u % w;
-      const std::size_t nbrs[4] = {r > 0 ? u - w : cells, r + 1 < static_cast<std::size_t>(h) ? u + w : cells,
-                                   c > 0 ? u - 1 : cells, c + 1 < static_cast<std::size_t>(w) ? u + 1 : cells};
+      const std::size_t nbrs[4] = {
+          r > 0 ? u - w : cells, r + 1 < static_cast<std::size_t>(h) ? u + w : cells,
+          c > 0 ? u - 1 : cells, c + 1 < static_cast<std::size_t>(w) ? u + 1 : cells};
       for (std::size_t v : nbrs) {
         if (v < cells && !wall[v] && label[v] < 0) {
           label[v] = id;

@@ -1,9 +1,9 @@
 #include "ggk/core/sample_set.h"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/csv_reader.h"
@@ -47,28 +47,33 @@ SampleSet SampleSet::ReadCsv(const std::string& path, const Domain* domain) {
       if (name == kColumns[k]) which = k;
     }
     if (which < 0) {
-      reader.Fail(i, fmt::format("unknown column '{}' in header; the columns are {}", name, kHeader));
+      reader.Fail(i,
+                  fmt::format("unknown column '{}' in header; the columns are {}", name, kHeader));
     }
-    if (index_of[which] >= 0) reader.Fail(i, fmt::format("column '{}' appears twice in header", name));
+    if (index_of[which] >= 0)
+      reader.Fail(i, fmt::format("column '{}' appears twice in header", name));
     index_of[which] = i;
   }
   for (int k = 0; k < 5; ++k) {
     if (index_of[k] < 0) {
-      throw ParseError(path, reader.line(), 1,
-                       fmt::format("header lacks column '{}'; the columns are {}", kColumns[k], kHeader));
+      throw ParseError(
+          path, reader.line(), 1,
+          fmt::format("header lacks column '{}'; the columns are {}", kColumns[k], kHeader));
     }
   }
   SampleSet set;
   while (reader.NextRow()) {
     if (reader.num_fields() != 5) {
-      throw ParseError(path, reader.line(), 1,
-                       fmt::format("row has {} fields, expected 5 ({})", reader.num_fields(), kHeader));
+      throw ParseError(
+          path, reader.line(), 1,
+          fmt::format("row has {} fields, expected 5 ({})", reader.num_fields(), kHeader));
     }
     Sample x;
     const auto state = [&](int k) {
       const std::int64_t v = reader.Int(index_of[k], kColumns[k]);
       if (v < 0 || v > std::numeric_limits<StateId>::max()) {
-        reader.Fail(index_of[k], fmt::format("field '{}' = {} is negative or too large", kColumns[k], v));
+        reader.Fail(index_of[k],
+                    fmt::format("field '{}' = {} is negative or too large", kColumns[k], v));
       }
       return static_cast<StateId>(v);
     };
@@ -107,7 +112,8 @@ void SampleSet::WriteCsv(const std::string& path) const {
 void SampleSet::Validate(const Domain& domain) const {
   for (std::size_t i = 0; i < samples_.size(); ++i) {
     if (!std::isfinite(samples_[i].r)) {
-      throw InvalidArgument(fmt::format("sample {}: reward r = {} is not finite", i, samples_[i].r));
+      throw InvalidArgument(
+          fmt::format("sample {}: reward r = {} is not finite", i, samples_[i].r));
     }
     const std::string broken = CheckAgainst(samples_[i], domain);
     if (!broken.empty()) throw InvalidArgument(fmt::format("sample {}: {}", i, broken));

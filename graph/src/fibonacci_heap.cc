@@ -1,8 +1,8 @@
 #include "ggk/graph/fibonacci_heap.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "ggk/core/error.h"
 
@@ -79,7 +79,9 @@ void FibonacciHeap::Consolidate() {
     x = nodes_[x].right;
   } while (x != min_);
   const std::size_t max_degree =
-      static_cast<std::size_t>(std::log(static_cast<double>(size_) + 1.0) / std::log(1.618033988749895)) + 3;
+      static_cast<std::size_t>(std::log(static_cast<double>(size_) + 1.0) /
+                               std::log(1.618033988749895)) +
+      3;
   degree_table_.assign(max_degree, kNil);
   for (std::uint32_t root : roots_scratch_) {
     Unlink(root);
@@ -194,7 +196,8 @@ std::string FibonacciHeap::CheckInvariants() const {
   if (size_ == 0) return min_ == kNil ? "" : "empty heap with a minimum";
   if (min_ == kNil || !nodes_[min_].in_heap) return "non-empty heap without a valid minimum";
   std::size_t counted = 0;
-  const double max_degree = std::log(static_cast<double>(size_)) / std::log(1.618033988749895) + 1.0;
+  const double max_degree =
+      std::log(static_cast<double>(size_)) / std::log(1.618033988749895) + 1.0;
   // Checks the sibling list starting at `first` whose parent is `parent`; recurses via a stack.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> lists = {{min_, kNil}};
   while (!lists.empty()) {
@@ -205,17 +208,20 @@ std::string FibonacciHeap::CheckInvariants() const {
     do {
       const Node& n = nodes_[x];
       if (!n.in_heap) return fmt::format("id {} is linked but not in the heap", x);
-      if (n.parent != parent) return fmt::format("id {} has parent {} but is listed under {}", x, n.parent, parent);
+      if (n.parent != parent)
+        return fmt::format("id {} has parent {} but is listed under {}", x, n.parent, parent);
       if (nodes_[n.right].left != x || nodes_[n.left].right != x) {
         return fmt::format("broken sibling links at id {}", x);
       }
       if (parent == kNil && n.mark) return fmt::format("root {} is marked", x);
-      if (parent == kNil && n.key < nodes_[min_].key) return fmt::format("root {} is below the minimum", x);
+      if (parent == kNil && n.key < nodes_[min_].key)
+        return fmt::format("root {} is below the minimum", x);
       if (parent != kNil && n.key < nodes_[parent].key) {
         return fmt::format("heap order broken: id {} key {} < parent {} key {}", x, n.key, parent,
                            nodes_[parent].key);
       }
-      if (n.degree > max_degree) return fmt::format("id {} has degree {} > log_phi(n) + 1", x, n.degree);
+      if (n.degree > max_degree)
+        return fmt::format("id {} has degree {} > log_phi(n) + 1", x, n.degree);
       std::uint32_t children = 0;
       if (n.child != kNil) {
         std::uint32_t c = n.child;
@@ -225,7 +231,8 @@ std::string FibonacciHeap::CheckInvariants() const {
         } while (c != n.child && children <= size_);
         lists.push_back({n.child, x});
       }
-      if (children != n.degree) return fmt::format("id {} has degree {} but {} children", x, n.degree, children);
+      if (children != n.degree)
+        return fmt::format("id {} has degree {} but {} children", x, n.degree, children);
       ++counted;
       ++length;
       if (length > size_) return "sibling list longer than the heap";

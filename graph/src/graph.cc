@@ -1,9 +1,9 @@
 #include "ggk/graph/graph.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "ggk/core/error.h"
 
@@ -11,7 +11,8 @@ namespace ggk {
 
 Graph Graph::Directed(NodeId num_nodes, std::vector<Arc> arcs, const std::string& source) {
   if (num_nodes == kNoNode) {
-    throw InvalidArgument(fmt::format("{}: {} nodes exceed the 32-bit id range", source, num_nodes));
+    throw InvalidArgument(
+        fmt::format("{}: {} nodes exceed the 32-bit id range", source, num_nodes));
   }
   for (std::size_t i = 0; i < arcs.size(); ++i) {
     const Arc& arc = arcs[i];
@@ -20,9 +21,9 @@ Graph Graph::Directed(NodeId num_nodes, std::vector<Arc> arcs, const std::string
                                         source, i, arc.tail, arc.head, num_nodes));
     }
     if (!std::isfinite(arc.weight) || arc.weight < 0.0) {
-      throw InvalidArgument(fmt::format(
-          "{}: arc {} ({} -> {}) has weight {}; weights must be finite and >= 0", source, i,
-          arc.tail, arc.head, arc.weight));
+      throw InvalidArgument(
+          fmt::format("{}: arc {} ({} -> {}) has weight {}; weights must be finite and >= 0",
+                      source, i, arc.tail, arc.head, arc.weight));
     }
   }
   std::erase_if(arcs, [](const Arc& a) { return a.tail == a.head; });
@@ -32,11 +33,13 @@ Graph Graph::Directed(NodeId num_nodes, std::vector<Arc> arcs, const std::string
     return a.weight < b.weight;
   });
   // After sorting, the first of each run of parallel arcs has the smallest weight.
-  arcs.erase(std::unique(arcs.begin(), arcs.end(),
-                         [](const Arc& a, const Arc& b) { return a.tail == b.tail && a.head == b.head; }),
-             arcs.end());
+  arcs.erase(
+      std::unique(arcs.begin(), arcs.end(),
+                  [](const Arc& a, const Arc& b) { return a.tail == b.tail && a.head == b.head; }),
+      arcs.end());
   if (arcs.size() >= std::numeric_limits<std::uint32_t>::max()) {
-    throw InvalidArgument(fmt::format("{}: {} arcs exceed the 32-bit arc index range", source, arcs.size()));
+    throw InvalidArgument(
+        fmt::format("{}: {} arcs exceed the 32-bit arc index range", source, arcs.size()));
   }
   Graph g;
   g.offsets_.assign(static_cast<std::size_t>(num_nodes) + 1, 0);
@@ -55,7 +58,8 @@ Graph Graph::Directed(NodeId num_nodes, std::vector<Arc> arcs, const std::string
 Graph Graph::Undirected(NodeId num_nodes, std::vector<Arc> edges, const std::string& source) {
   const std::size_t m = edges.size();
   edges.reserve(2 * m);
-  for (std::size_t i = 0; i < m; ++i) edges.push_back({edges[i].head, edges[i].tail, edges[i].weight});
+  for (std::size_t i = 0; i < m; ++i)
+    edges.push_back({edges[i].head, edges[i].tail, edges[i].weight});
   return Directed(num_nodes, std::move(edges), source);
 }
 
@@ -86,7 +90,8 @@ std::vector<Arc> Graph::arcs() const {
   std::vector<Arc> result;
   result.reserve(heads_.size());
   for (NodeId u = 0; u < num_nodes(); ++u) {
-    for (std::uint32_t k = offsets_[u]; k < offsets_[u + 1]; ++k) result.push_back({u, heads_[k], weights_[k]});
+    for (std::uint32_t k = offsets_[u]; k < offsets_[u + 1]; ++k)
+      result.push_back({u, heads_[k], weights_[k]});
   }
   return result;
 }

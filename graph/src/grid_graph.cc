@@ -22,7 +22,8 @@ Graph BuildGridGraph(const GridWorld& maze) {
 
 Graph GenerateRandomGridGraph(const RandomGridGraphOptions& options) {
   if (options.max_weight < 1) {
-    throw InvalidArgument(fmt::format("RandomGridGraphOptions: max_weight = {} must be >= 1", options.max_weight));
+    throw InvalidArgument(
+        fmt::format("RandomGridGraphOptions: max_weight = {} must be >= 1", options.max_weight));
   }
   const GridWorld maze = GridWorld::FromString(GenerateRandomMaze(options.maze), "random maze");
   Graph unit = BuildGridGraph(maze);
@@ -31,7 +32,8 @@ Graph GenerateRandomGridGraph(const RandomGridGraphOptions& options) {
   std::vector<Arc> edges;
   for (const Arc& arc : unit.arcs()) {
     if (arc.tail < arc.head) {
-      edges.push_back({arc.tail, arc.head, 1.0 + static_cast<double>(rng.UniformInt(options.max_weight))});
+      edges.push_back(
+          {arc.tail, arc.head, 1.0 + static_cast<double>(rng.UniformInt(options.max_weight))});
     }
   }
   return Graph::Undirected(unit.num_nodes(), std::move(edges), "random grid");

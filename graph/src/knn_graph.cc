@@ -1,11 +1,11 @@
 #include "ggk/graph/knn_graph.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <queue>
-
-#include <fmt/format.h>
 
 #include "ggk/core/error.h"
 #include "ggk/core/random.h"
@@ -29,7 +29,9 @@ class KdTree {
   }
 
  private:
-  double At(std::uint32_t i, int axis) const { return points_[static_cast<std::size_t>(i) * d_ + axis]; }
+  double At(std::uint32_t i, int axis) const {
+    return points_[static_cast<std::size_t>(i) * d_ + axis];
+  }
 
   void Build(std::size_t lo, std::size_t hi, int depth) {
     if (hi - lo <= kLeaf) return;
@@ -95,12 +97,15 @@ class KdTree {
 }  // namespace
 
 void KnnGraphOptions::Validate() const {
-  if (num_points < 2) throw InvalidArgument(fmt::format("KnnGraphOptions: num_points = {} must be >= 2", num_points));
+  if (num_points < 2)
+    throw InvalidArgument(fmt::format("KnnGraphOptions: num_points = {} must be >= 2", num_points));
   if (dimension < 1 || dimension > 32) {
-    throw InvalidArgument(fmt::format("KnnGraphOptions: dimension = {} must be in [1, 32]", dimension));
+    throw InvalidArgument(
+        fmt::format("KnnGraphOptions: dimension = {} must be in [1, 32]", dimension));
   }
   if (k < 1 || k >= num_points) {
-    throw InvalidArgument(fmt::format("KnnGraphOptions: k = {} must be in [1, num_points - 1 = {}]", k, num_points - 1));
+    throw InvalidArgument(fmt::format("KnnGraphOptions: k = {} must be in [1, num_points - 1 = {}]",
+                                      k, num_points - 1));
   }
 }
 

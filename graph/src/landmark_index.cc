@@ -1,9 +1,9 @@
 #include "ggk/graph/landmark_index.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "dijkstra_queries.h"
 #include "ggk/core/error.h"
@@ -46,15 +46,19 @@ void ShortestPathTree(const Graph& graph, NodeId root, std::vector<double>& dist
 
 std::string ToString(LandmarkStrategy strategy) {
   switch (strategy) {
-    case LandmarkStrategy::kRandom: return "random";
-    case LandmarkStrategy::kFarthest: return "farthest";
-    case LandmarkStrategy::kAvoid: return "avoid";
+    case LandmarkStrategy::kRandom:
+      return "random";
+    case LandmarkStrategy::kFarthest:
+      return "farthest";
+    case LandmarkStrategy::kAvoid:
+      return "avoid";
   }
   return "unknown";
 }
 
 LandmarkStrategy LandmarkStrategyFromString(std::string_view text) {
-  for (auto s : {LandmarkStrategy::kRandom, LandmarkStrategy::kFarthest, LandmarkStrategy::kAvoid}) {
+  for (auto s :
+       {LandmarkStrategy::kRandom, LandmarkStrategy::kFarthest, LandmarkStrategy::kAvoid}) {
     if (text == ToString(s)) return s;
   }
   throw InvalidArgument(
@@ -63,8 +67,9 @@ LandmarkStrategy LandmarkStrategyFromString(std::string_view text) {
 
 void LandmarkIndex::Options::Validate() const {
   if (num_landmarks < 1 || num_landmarks > 64) {
-    throw InvalidArgument(fmt::format(
-        "LandmarkIndex: num_landmarks = {} must be in [1, 64] (16 to 20 is typical)", num_landmarks));
+    throw InvalidArgument(
+        fmt::format("LandmarkIndex: num_landmarks = {} must be in [1, 64] (16 to 20 is typical)",
+                    num_landmarks));
   }
 }
 
@@ -81,7 +86,8 @@ double LandmarkIndex::LowerBound(NodeId v, NodeId t) const {
     }
     // d(v,t) + d(t,L) >= d(v,L)  =>  d(v,t) >= d(v,L) - d(t,L).
     if (b[t] < internal::kInf) {
-      if (b[v] == internal::kInf) return internal::kInf;  // t reaches L but v does not: so v cannot reach t
+      if (b[v] == internal::kInf)
+        return internal::kInf;  // t reaches L but v does not: so v cannot reach t
       bound = std::max(bound, b[v] - b[t]);
     }
   }

@@ -13,7 +13,9 @@ std::vector<NodePair> ReadNodePairs(const std::string& path, NodeId num_nodes) {
   while (in.Next()) {
     const auto& t = in.tokens();
     if (t.empty() || t[0].text[0] == '#') continue;
-    if (t.size() != 2) in.Fail(1, fmt::format("line has {} fields, expected a pair 's t' of 0-based node ids", t.size()));
+    if (t.size() != 2)
+      in.Fail(1, fmt::format("line has {} fields, expected a pair 's t' of 0-based node ids",
+                             t.size()));
     NodeId ids[2];
     for (std::size_t i = 0; i < 2; ++i) {
       const std::uint64_t id = in.Unsigned(i, i == 0 ? "source" : "target");

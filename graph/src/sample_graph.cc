@@ -6,7 +6,9 @@
 
 namespace ggk {
 
-std::string ToString(EdgeWeights weights) { return weights == EdgeWeights::kUnit ? "unit" : "euclidean"; }
+std::string ToString(EdgeWeights weights) {
+  return weights == EdgeWeights::kUnit ? "unit" : "euclidean";
+}
 
 EdgeWeights EdgeWeightsFromString(std::string_view text) {
   if (text == "unit") return EdgeWeights::kUnit;
@@ -14,7 +16,8 @@ EdgeWeights EdgeWeightsFromString(std::string_view text) {
   throw InvalidArgument(fmt::format("edge weights '{}' are unknown: use unit or euclidean", text));
 }
 
-Graph BuildSampleGraph(const SampleSet& samples, const Domain& domain, const SampleGraphOptions& options) {
+Graph BuildSampleGraph(const SampleSet& samples, const Domain& domain,
+                       const SampleGraphOptions& options) {
   samples.Validate(domain);
   std::vector<Arc> arcs;
   arcs.reserve(samples.size());

@@ -1,10 +1,10 @@
 #include "ggk/graph/shortest_path_engine.h"
 
+#include <fmt/format.h>
+
 #include <atomic>
 #include <thread>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "dijkstra_queries.h"
 #include "ggk/core/error.h"
@@ -65,7 +65,8 @@ class AltEngine final : public ShortestPathEngine {
   // One-to-all queries gain nothing from a target-directed potential: they run plain Dijkstra.
   class AltQuery final : public ShortestPathQuery {
    public:
-    AltQuery(const Graph& graph, const LandmarkIndex& index) : dijkstra_(graph), astar_(graph, &index) {}
+    AltQuery(const Graph& graph, const LandmarkIndex& index)
+        : dijkstra_(graph), astar_(graph, &index) {}
     void OneToAll(NodeId source, std::span<double> distances) override {
       dijkstra_.OneToAll(source, distances);
       Collect(dijkstra_);
@@ -92,12 +93,18 @@ class AltEngine final : public ShortestPathEngine {
 
 std::string ToString(ShortestPathAlgorithm algorithm) {
   switch (algorithm) {
-    case ShortestPathAlgorithm::kNaive: return "naive";
-    case ShortestPathAlgorithm::kBinaryHeap: return "binary";
-    case ShortestPathAlgorithm::kBinaryHeapLazy: return "binary-lazy";
-    case ShortestPathAlgorithm::kFibonacciHeap: return "fibonacci";
-    case ShortestPathAlgorithm::kAlt: return "alt";
-    case ShortestPathAlgorithm::kBfs: return "bfs";
+    case ShortestPathAlgorithm::kNaive:
+      return "naive";
+    case ShortestPathAlgorithm::kBinaryHeap:
+      return "binary";
+    case ShortestPathAlgorithm::kBinaryHeapLazy:
+      return "binary-lazy";
+    case ShortestPathAlgorithm::kFibonacciHeap:
+      return "fibonacci";
+    case ShortestPathAlgorithm::kAlt:
+      return "alt";
+    case ShortestPathAlgorithm::kBfs:
+      return "bfs";
   }
   return "unknown";
 }
@@ -114,8 +121,9 @@ ShortestPathAlgorithm ShortestPathAlgorithmFromString(std::string_view text) {
 
 void ShortestPathEngine::Options::Validate() const {
   if (num_threads < 0) {
-    throw InvalidArgument(fmt::format(
-        "ShortestPathEngine: num_threads = {} must be >= 0 (0 = all hardware threads)", num_threads));
+    throw InvalidArgument(
+        fmt::format("ShortestPathEngine: num_threads = {} must be >= 0 (0 = all hardware threads)",
+                    num_threads));
   }
   if (algorithm == ShortestPathAlgorithm::kAlt) landmarks.Validate();
 }
@@ -140,18 +148,21 @@ std::unique_ptr<ShortestPathEngine> ShortestPathEngine::Create(const Options& op
   return nullptr;
 }
 
-DistanceTable ShortestPathEngine::ManyToAll(std::span<const NodeId> sources, QueryStats* stats) const {
+DistanceTable ShortestPathEngine::ManyToAll(std::span<const NodeId> sources,
+                                            QueryStats* stats) const {
   GGK_CHECK(graph_ != nullptr);
   const NodeId n = graph_->num_nodes();
   for (std::size_t i = 0; i < sources.size(); ++i) {
     if (sources[i] >= n) {
-      throw InvalidArgument(fmt::format("source {} (position {}) is outside [0, {})", sources[i], i, n));
+      throw InvalidArgument(
+          fmt::format("source {} (position {}) is outside [0, {})", sources[i], i, n));
     }
   }
   DistanceTable table(std::vector<NodeId>(sources.begin(), sources.end()), n);
   if (sources.empty()) return table;
-  std::size_t threads = options_.num_threads > 0 ? static_cast<std::size_t>(options_.num_threads)
-                                                 : std::max(1u, std::thread::hardware_concurrency());
+  std::size_t threads = options_.num_threads > 0
+                            ? static_cast<std::size_t>(options_.num_threads)
+                            : std::max(1u, std::thread::hardware_concurrency());
   threads = std::min(threads, sources.size());
   std::atomic<std::size_t> next{0};
   std::vector<QueryStats> per_thread(threads);

@@ -1,6 +1,8 @@
 #pragma once
 // Private: line reading and whitespace tokenising with columns, for the graph file readers.
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -8,8 +10,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "ggk/core/error.h"
 
@@ -39,7 +39,8 @@ class TextLines {
       if (i >= text_.size()) break;
       const std::size_t start = i;
       while (i < text_.size() && text_[i] != ' ' && text_[i] != '\t') ++i;
-      tokens_.push_back({std::string_view(text_).substr(start, i - start), static_cast<int>(start) + 1});
+      tokens_.push_back(
+          {std::string_view(text_).substr(start, i - start), static_cast<int>(start) + 1});
     }
     return true;
   }
@@ -66,7 +67,8 @@ class TextLines {
   std::uint32_t NodeId(std::size_t i, std::uint64_t n, std::string_view what) const {
     const std::uint64_t id = Unsigned(i, what);
     if (id < 1 || id > n) {
-      Fail(tokens_[i].column, fmt::format("{} {} is outside [1, {}] (ids in this file are 1-based)", what, id, n));
+      Fail(tokens_[i].column,
+           fmt::format("{} {} is outside [1, {}] (ids in this file are 1-based)", what, id, n));
     }
     return static_cast<std::uint32_t>(id - 1);
   }
@@ -79,7 +81,8 @@ class TextLines {
       Fail(t.column, fmt::format("weight '{}' is not a number", t.text));
     }
     if (!std::isfinite(value)) Fail(t.column, fmt::format("weight '{}' is not finite", t.text));
-    if (value < 0.0) Fail(t.column, fmt::format("weight {} is negative; weights must be >= 0", t.text));
+    if (value < 0.0)
+      Fail(t.column, fmt::format("weight {} is negative; weights must be >= 0", t.text));
     return value;
   }
 

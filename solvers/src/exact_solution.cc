@@ -1,9 +1,9 @@
 #include "ggk/solvers/exact_solution.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
-
-#include <fmt/format.h>
 
 #include "ggk/core/error.h"
 
@@ -13,8 +13,8 @@ Eigen::MatrixXd ComputeQ(const Mdp& mdp, const Eigen::VectorXd& v) {
   const int n = mdp.num_states();
   const int m = mdp.num_actions();
   if (v.size() != n) {
-    throw InvalidArgument(fmt::format("ComputeQ: value vector has {} entries, the MDP has {} states",
-                                      v.size(), n));
+    throw InvalidArgument(
+        fmt::format("ComputeQ: value vector has {} entries, the MDP has {} states", v.size(), n));
   }
   Eigen::MatrixXd q(n, m);
   for (ActionId a = 0; a < m; ++a) {

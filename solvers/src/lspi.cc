@@ -1,20 +1,20 @@
 #include "ggk/solvers/lspi.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <tuple>
 
-#include <fmt/format.h>
-
 #include "ggk/core/error.h"
 
 namespace ggk {
 namespace {
 
-std::vector<ActionId> Greedy(const Eigen::MatrixXd& q, const std::vector<std::uint8_t>& allowed, int m,
-                             double tie_tolerance) {
+std::vector<ActionId> Greedy(const Eigen::MatrixXd& q, const std::vector<std::uint8_t>& allowed,
+                             int m, double tie_tolerance) {
   const auto n = static_cast<int>(q.rows());
   std::vector<ActionId> policy(n, kNoAction);
   for (int s = 0; s < n; ++s) {
@@ -36,25 +36,31 @@ std::vector<ActionId> Greedy(const Eigen::MatrixXd& q, const std::vector<std::ui
 
 std::string ToString(Lspi::Termination termination) {
   switch (termination) {
-    case Lspi::Termination::kConverged: return "converged";
-    case Lspi::Termination::kPolicyCycle: return "policy-cycle";
-    case Lspi::Termination::kMaxIterations: return "max-iterations";
+    case Lspi::Termination::kConverged:
+      return "converged";
+    case Lspi::Termination::kPolicyCycle:
+      return "policy-cycle";
+    case Lspi::Termination::kMaxIterations:
+      return "max-iterations";
   }
   return "unknown";
 }
 
 void Lspi::Options::Validate() const {
-  if (max_iterations < 1) throw InvalidArgument(fmt::format("Lspi: max_iterations = {} must be >= 1", max_iterations));
+  if (max_iterations < 1)
+    throw InvalidArgument(fmt::format("Lspi: max_iterations = {} must be >= 1", max_iterations));
   if (!(weight_tolerance > 0.0)) {
     throw InvalidArgument(fmt::format("Lspi: weight_tolerance = {} must be > 0", weight_tolerance));
   }
-  if (!(tie_tolerance >= 0.0)) throw InvalidArgument(fmt::format("Lspi: tie_tolerance = {} must be >= 0", tie_tolerance));
+  if (!(tie_tolerance >= 0.0))
+    throw InvalidArgument(fmt::format("Lspi: tie_tolerance = {} must be >= 0", tie_tolerance));
   lstd.Validate();
 }
 
 Lspi::Lspi(const Options& options) : options_(options) { options_.Validate(); }
 
-Eigen::MatrixXd Lspi::QValues(const StateActionBasis& basis, const Eigen::VectorXd& weights, const Domain& domain) {
+Eigen::MatrixXd Lspi::QValues(const StateActionBasis& basis, const Eigen::VectorXd& weights,
+                              const Domain& domain) {
   const int n = domain.num_states();
   const int m = basis.num_actions();
   const int p = basis.num_state_features();
@@ -63,26 +69,29 @@ Eigen::MatrixXd Lspi::QValues(const StateActionBasis& basis, const Eigen::Vector
   for (ActionId a = 0; a < m; ++a) {
     for (int j = 0; j < p; ++j) block_weights[j] = weights[basis.FeatureIndex(a, j)];
     for (StateId s = 0; s < n; ++s) {
-      q(s, a) = domain.IsAllowed(s, a) ? basis.Block(s, a).dot(block_weights) : -std::numeric_limits<double>::infinity();
+      q(s, a) = domain.IsAllowed(s, a) ? basis.Block(s, a).dot(block_weights)
+                                       : -std::numeric_limits<double>::infinity();
     }
   }
   return q;
 }
 
-Lspi::Result Lspi::Run(const StateActionBasis& basis, const SampleSet& samples, const Domain& domain, double gamma,
-                       Summary* summary) const {
+Lspi::Result Lspi::Run(const StateActionBasis& basis, const SampleSet& samples,
+                       const Domain& domain, double gamma, Summary* summary) const {
   const auto started = std::chrono::steady_clock::now();
   const int n = domain.num_states();
   const int m = domain.num_actions();
   if (basis.num_actions() != m || basis.state_basis().num_states() != n) {
-    throw InvalidArgument(fmt::format("Lspi: the basis covers {} states x {} actions, the domain {} x {}",
-                                      basis.state_basis().num_states(), basis.num_actions(), n, m));
+    throw InvalidArgument(
+        fmt::format("Lspi: the basis covers {} states x {} actions, the domain {} x {}",
+                    basis.state_basis().num_states(), basis.num_actions(), n, m));
   }
   if (samples.empty()) throw InvalidArgument("Lspi: the sample set is empty");
   samples.Validate(domain);
   std::vector<std::uint8_t> allowed(static_cast<std::size_t>(n) * m);
   for (StateId s = 0; s < n; ++s) {
-    for (ActionId a = 0; a < m; ++a) allowed[static_cast<std::size_t>(s) * m + a] = domain.IsAllowed(s, a);
+    for (ActionId a = 0; a < m; ++a)
+      allowed[static_cast<std::size_t>(s) * m + a] = domain.IsAllowed(s, a);
   }
   // Repeated transitions (s, a, s', absorbing) are merged into one row with a count and the sum
   // of their rewards: A and b are the same sums, with far fewer rows (a deterministic maze has
@@ -109,8 +118,10 @@ Lspi::Result Lspi::Run(const StateActionBasis& basis, const SampleSet& samples, 
     multiplicity[it->second] += 1.0;
   }
   const std::size_t t = states.size();
-  const Eigen::VectorXd rewards = Eigen::Map<const Eigen::VectorXd>(reward_sums.data(), static_cast<Eigen::Index>(t));
-  const Eigen::VectorXd counts = Eigen::Map<const Eigen::VectorXd>(multiplicity.data(), static_cast<Eigen::Index>(t));
+  const Eigen::VectorXd rewards =
+      Eigen::Map<const Eigen::VectorXd>(reward_sums.data(), static_cast<Eigen::Index>(t));
+  const Eigen::VectorXd counts =
+      Eigen::Map<const Eigen::VectorXd>(multiplicity.data(), static_cast<Eigen::Index>(t));
   // Phi(s_i, a_i) does not depend on the policy: built once.
   const BlockFeatures phi = basis.Assemble(states, actions);
   const LstdQ lstd(options_.lstd);
@@ -126,7 +137,8 @@ Lspi::Result Lspi::Run(const StateActionBasis& basis, const SampleSet& samples, 
   std::vector<ActionId> next_actions(t);
   while (s.iterations < options_.max_iterations) {
     ++s.iterations;
-    for (std::size_t i = 0; i < t; ++i) next_actions[i] = absorbing[i] ? kNoAction : policy[next_states[i]];
+    for (std::size_t i = 0; i < t; ++i)
+      next_actions[i] = absorbing[i] ? kNoAction : policy[next_states[i]];
     const BlockFeatures phi_next = basis.Assemble(next_states, next_actions);
     Iteration iteration;
     const Eigen::VectorXd w = lstd.Solve(phi, phi_next, rewards, gamma, &iteration.lstd, &counts);
@@ -153,9 +165,11 @@ Lspi::Result Lspi::Run(const StateActionBasis& basis, const SampleSet& samples, 
   }
   result.q = std::move(q);
   result.policy = std::move(policy);
-  s.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-  s.message = fmt::format("LSPI stopped ({}) after {} iterations, last weight change {:.3g}", ToString(s.termination),
-                          s.iterations, s.history.empty() ? 0.0 : s.history.back().weight_change);
+  s.time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  s.message = fmt::format("LSPI stopped ({}) after {} iterations, last weight change {:.3g}",
+                          ToString(s.termination), s.iterations,
+                          s.history.empty() ? 0.0 : s.history.back().weight_change);
   return result;
 }
 

@@ -1,14 +1,14 @@
 #include "ggk/solvers/lstdq.h"
 
-#include <chrono>
-#include <cmath>
+#include <fmt/format.h>
 
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <Eigen/SPQRSupport>
 #include <Eigen/SparseCore>
 #include <Eigen/UmfPackSupport>
-#include <fmt/format.h>
+#include <chrono>
+#include <cmath>
 
 #include "ggk/core/error.h"
 
@@ -16,7 +16,9 @@ namespace ggk {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double Ms(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+double Ms(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
 
 // G[a * m + b] += sum over rows i with left.actions[i] = a and right.actions[i] = b of
 // left.blocks.row(i)^T * right.blocks.row(i): one GEMM per (a, b) group.
@@ -46,16 +48,19 @@ void AddCrossBlocks(const BlockFeatures& left, const BlockFeatures& right, doubl
 }
 
 // b[(a, j)] += scale * sum_i [actions_i = a] blocks(i, j) r_i.
-void AddRewardBlocks(const BlockFeatures& features, const Eigen::VectorXd& rewards, double scale, Eigen::VectorXd& b) {
+void AddRewardBlocks(const BlockFeatures& features, const Eigen::VectorXd& rewards, double scale,
+                     Eigen::VectorXd& b) {
   const int m = features.num_actions;
   for (Eigen::Index i = 0; i < features.blocks.rows(); ++i) {
     const ActionId a = features.actions[i];
     if (a == kNoAction || rewards[i] == 0.0) continue;
-    for (Eigen::Index j = 0; j < features.blocks.cols(); ++j) b[a + j * m] += scale * rewards[i] * features.blocks(i, j);
+    for (Eigen::Index j = 0; j < features.blocks.cols(); ++j)
+      b[a + j * m] += scale * rewards[i] * features.blocks(i, j);
   }
 }
 
-Eigen::VectorXd MinimumNorm(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, double tolerance, int* rank) {
+Eigen::VectorXd MinimumNorm(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, double tolerance,
+                            int* rank) {
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod;
   cod.setThreshold(tolerance);
   cod.compute(a);
@@ -67,28 +72,36 @@ Eigen::VectorXd MinimumNorm(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, 
 
 std::string ToString(LinearSolverType type) {
   switch (type) {
-    case LinearSolverType::kDenseQr: return "dense-qr";
-    case LinearSolverType::kDenseLu: return "dense-lu";
-    case LinearSolverType::kSparseLu: return "sparse-lu";
-    case LinearSolverType::kSparseQr: return "sparse-qr";
+    case LinearSolverType::kDenseQr:
+      return "dense-qr";
+    case LinearSolverType::kDenseLu:
+      return "dense-lu";
+    case LinearSolverType::kSparseLu:
+      return "sparse-lu";
+    case LinearSolverType::kSparseQr:
+      return "sparse-qr";
   }
   return "unknown";
 }
 
 LinearSolverType LinearSolverTypeFromString(std::string_view text) {
-  for (auto t : {LinearSolverType::kDenseQr, LinearSolverType::kDenseLu, LinearSolverType::kSparseLu,
-                 LinearSolverType::kSparseQr}) {
+  for (auto t : {LinearSolverType::kDenseQr, LinearSolverType::kDenseLu,
+                 LinearSolverType::kSparseLu, LinearSolverType::kSparseQr}) {
     if (text == ToString(t)) return t;
   }
-  throw InvalidArgument(fmt::format("linear solver '{}' is unknown: use dense-qr, dense-lu, sparse-lu or sparse-qr", text));
+  throw InvalidArgument(fmt::format(
+      "linear solver '{}' is unknown: use dense-qr, dense-lu, sparse-lu or sparse-qr", text));
 }
 
-std::string ToString(LstdForm form) { return form == LstdForm::kFixedPoint ? "fixed-point" : "bellman-residual"; }
+std::string ToString(LstdForm form) {
+  return form == LstdForm::kFixedPoint ? "fixed-point" : "bellman-residual";
+}
 
 LstdForm LstdFormFromString(std::string_view text) {
   if (text == "fixed-point") return LstdForm::kFixedPoint;
   if (text == "bellman-residual") return LstdForm::kBellmanResidual;
-  throw InvalidArgument(fmt::format("LSTD form '{}' is unknown: use fixed-point or bellman-residual", text));
+  throw InvalidArgument(
+      fmt::format("LSTD form '{}' is unknown: use fixed-point or bellman-residual", text));
 }
 
 void LstdQ::Options::Validate() const {
@@ -96,14 +109,16 @@ void LstdQ::Options::Validate() const {
     throw InvalidArgument(fmt::format("LstdQ: ridge = {} must be finite and >= 0", ridge));
   }
   if (!(rank_tolerance > 0.0 && rank_tolerance < 1.0)) {
-    throw InvalidArgument(fmt::format("LstdQ: rank_tolerance = {} must be in (0, 1)", rank_tolerance));
+    throw InvalidArgument(
+        fmt::format("LstdQ: rank_tolerance = {} must be in (0, 1)", rank_tolerance));
   }
 }
 
 LstdQ::LstdQ(const Options& options) : options_(options) { options_.Validate(); }
 
-void LstdQ::Assemble(const BlockFeatures& phi, const BlockFeatures& phi_next, const Eigen::VectorXd& rewards,
-                     double gamma, Eigen::MatrixXd* a, Eigen::VectorXd* b, const Eigen::VectorXd* counts) const {
+void LstdQ::Assemble(const BlockFeatures& phi, const BlockFeatures& phi_next,
+                     const Eigen::VectorXd& rewards, double gamma, Eigen::MatrixXd* a,
+                     Eigen::VectorXd* b, const Eigen::VectorXd* counts) const {
   const int m = phi.num_actions;
   const auto p = phi.blocks.cols();
   const int k = phi.num_features();
@@ -135,7 +150,8 @@ void LstdQ::Assemble(const BlockFeatures& phi, const BlockFeatures& phi_next, co
   }
 }
 
-Eigen::VectorXd LstdQ::SolveSystem(const Eigen::MatrixXd& a_in, const Eigen::VectorXd& b, Summary* summary) const {
+Eigen::VectorXd LstdQ::SolveSystem(const Eigen::MatrixXd& a_in, const Eigen::VectorXd& b,
+                                   Summary* summary) const {
   const auto started = Clock::now();
   const auto k = static_cast<int>(a_in.rows());
   Eigen::MatrixXd a = a_in;
@@ -165,7 +181,9 @@ Eigen::VectorXd LstdQ::SolveSystem(const Eigen::MatrixXd& a_in, const Eigen::Vec
     case LinearSolverType::kDenseLu: {
       const Eigen::PartialPivLU<Eigen::MatrixXd> lu(a);
       if (lu.rcond() < tolerance) {
-        fallback(fmt::format("LU reciprocal condition {:.2g} below the rank tolerance: minimum-norm solution", lu.rcond()));
+        fallback(fmt::format(
+            "LU reciprocal condition {:.2g} below the rank tolerance: minimum-norm solution",
+            lu.rcond()));
       } else {
         w = lu.solve(b);
       }
@@ -181,7 +199,8 @@ Eigen::VectorXd LstdQ::SolveSystem(const Eigen::MatrixXd& a_in, const Eigen::Vec
       }
       w = lu.solve(b);
       const Eigen::PartialPivLU<Eigen::MatrixXd> check(a);
-      if (!w.allFinite() || check.rcond() < tolerance) fallback("A is numerically singular: minimum-norm solution");
+      if (!w.allFinite() || check.rcond() < tolerance)
+        fallback("A is numerically singular: minimum-norm solution");
       break;
     }
     case LinearSolverType::kSparseQr: {
@@ -213,15 +232,17 @@ Eigen::VectorXd LstdQ::SolveSystem(const Eigen::MatrixXd& a_in, const Eigen::Vec
   s.solve_ms = Ms(started);
   for (Eigen::Index i = 0; i < w.size(); ++i) {
     if (!std::isfinite(w[i])) {
-      throw NumericalError(fmt::format("LstdQ: weight {} is {} after the {} solve (rank {}, condition {:.3g})", i, w[i],
-                                       ToString(options_.solver), s.rank, s.condition_estimate));
+      throw NumericalError(
+          fmt::format("LstdQ: weight {} is {} after the {} solve (rank {}, condition {:.3g})", i,
+                      w[i], ToString(options_.solver), s.rank, s.condition_estimate));
     }
   }
   return w;
 }
 
-Eigen::VectorXd LstdQ::Solve(const BlockFeatures& phi, const BlockFeatures& phi_next, const Eigen::VectorXd& rewards,
-                             double gamma, Summary* summary, const Eigen::VectorXd* counts) const {
+Eigen::VectorXd LstdQ::Solve(const BlockFeatures& phi, const BlockFeatures& phi_next,
+                             const Eigen::VectorXd& rewards, double gamma, Summary* summary,
+                             const Eigen::VectorXd* counts) const {
   const auto started = Clock::now();
   Eigen::MatrixXd a;
   Eigen::VectorXd b;

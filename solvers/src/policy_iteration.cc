@@ -1,12 +1,12 @@
 #include "ggk/solvers/policy_iteration.h"
 
-#include <chrono>
-#include <cmath>
-#include <limits>
+#include <fmt/format.h>
 
 #include <Eigen/SparseCore>
 #include <Eigen/UmfPackSupport>
-#include <fmt/format.h>
+#include <chrono>
+#include <cmath>
+#include <limits>
 
 #include "ggk/core/error.h"
 
@@ -18,8 +18,9 @@ void PolicyIteration::Options::Validate() const {
         fmt::format("PolicyIteration: max_iterations = {} must be >= 1", max_iterations));
   }
   if (!(improvement_tolerance >= 0.0) || !std::isfinite(improvement_tolerance)) {
-    throw InvalidArgument(fmt::format(
-        "PolicyIteration: improvement_tolerance = {} must be finite and >= 0", improvement_tolerance));
+    throw InvalidArgument(
+        fmt::format("PolicyIteration: improvement_tolerance = {} must be finite and >= 0",
+                    improvement_tolerance));
   }
 }
 
@@ -64,14 +65,15 @@ ExactSolution PolicyIteration::Solve(const Mdp& mdp, ExactSolverSummary* summary
     system.setFromTriplets(entries.begin(), entries.end());
     lu.compute(system);
     if (lu.info() != Eigen::Success) {
-      throw NumericalError(fmt::format(
-          "PolicyIteration: UMFPACK could not factorise I - gamma P_pi at iteration {}", iterations));
+      throw NumericalError(
+          fmt::format("PolicyIteration: UMFPACK could not factorise I - gamma P_pi at iteration {}",
+                      iterations));
     }
     v = lu.solve(rhs);
     for (StateId s = 0; s < n; ++s) {
       if (!std::isfinite(v[s])) {
-        throw NumericalError(fmt::format("PolicyIteration: V({}) = {} after evaluation {}", s, v[s],
-                                         iterations));
+        throw NumericalError(
+            fmt::format("PolicyIteration: V({}) = {} after evaluation {}", s, v[s], iterations));
       }
     }
     // Improve: switch only on a strict gain, so tied actions never make the policy cycle.
@@ -95,11 +97,13 @@ ExactSolution PolicyIteration::Solve(const Mdp& mdp, ExactSolverSummary* summary
     summary->residual = BellmanResidual(mdp, solution.v);
     summary->converged = stable;
     summary->time_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+            .count();
     summary->message =
-        stable ? fmt::format("policy iteration converged: policy stable after {} evaluations, "
-                             "Bellman residual {:.3g}",
-                             iterations, summary->residual)
+        stable ? fmt::format(
+                     "policy iteration converged: policy stable after {} evaluations, "
+                     "Bellman residual {:.3g}",
+                     iterations, summary->residual)
                : fmt::format("policy iteration stopped at the cap of {} iterations", iterations);
   }
   return solution;

@@ -1,10 +1,10 @@
 #include "ggk/solvers/value_iteration.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <limits>
-
-#include <fmt/format.h>
 
 #include "ggk/core/error.h"
 
@@ -65,9 +65,12 @@ std::vector<StateId> RewardOrder(const Mdp& mdp) {
 
 std::string ToString(ValueIterationSweep sweep) {
   switch (sweep) {
-    case ValueIterationSweep::kJacobi: return "jacobi";
-    case ValueIterationSweep::kGaussSeidel: return "gauss-seidel";
-    case ValueIterationSweep::kGaussSeidelRewardOrder: return "gauss-seidel-reward-order";
+    case ValueIterationSweep::kJacobi:
+      return "jacobi";
+    case ValueIterationSweep::kGaussSeidel:
+      return "gauss-seidel";
+    case ValueIterationSweep::kGaussSeidelRewardOrder:
+      return "gauss-seidel-reward-order";
   }
   return "unknown";
 }
@@ -145,8 +148,8 @@ ExactSolution ValueIteration::Solve(const Mdp& mdp, ExactSolverSummary* summary)
     if (!std::isfinite(delta)) {
       for (StateId s = 0; s < n; ++s) {
         if (!std::isfinite(v[s])) {
-          throw NumericalError(fmt::format("ValueIteration: V({}) = {} at sweep {}", s, v[s],
-                                           iterations));
+          throw NumericalError(
+              fmt::format("ValueIteration: V({}) = {} at sweep {}", s, v[s], iterations));
         }
       }
     }
@@ -158,12 +161,14 @@ ExactSolution ValueIteration::Solve(const Mdp& mdp, ExactSolverSummary* summary)
     summary->residual = delta;
     summary->converged = delta < options_.tolerance;
     summary->time_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+            .count();
     summary->message =
         summary->converged
-            ? fmt::format("value iteration ({}) converged: sweep change {:.3g} < tolerance {:.3g} "
-                          "after {} sweeps",
-                          ToString(options_.sweep), delta, options_.tolerance, iterations)
+            ? fmt::format(
+                  "value iteration ({}) converged: sweep change {:.3g} < tolerance {:.3g} "
+                  "after {} sweeps",
+                  ToString(options_.sweep), delta, options_.tolerance, iterations)
             : fmt::format("value iteration ({}) stopped at the cap of {} sweeps with change {:.3g}",
                           ToString(options_.sweep), iterations, delta);
   }

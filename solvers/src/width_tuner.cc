@@ -1,15 +1,15 @@
 #include "ggk/solvers/width_tuner.h"
 
+#include <ceres/ceres.h>
+#include <fmt/format.h>
+
+#include <Eigen/LU>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <tuple>
-
-#include <ceres/ceres.h>
-#include <Eigen/LU>
-#include <fmt/format.h>
 
 #include "ggk/core/error.h"
 #include "ggk/core/random.h"
@@ -38,14 +38,16 @@ Rows Compress(const SampleSet& samples, int folds, std::uint64_t seed) {
     for (std::size_t i = 0; i < t; ++i) order[i] = i;
     Rng rng = Rng::ForStream(seed, 0, StreamPurpose::kGeneral);
     rng.Shuffle(std::span<std::size_t>(order));
-    for (std::size_t r = 0; r < t; ++r) fold_of[order[r]] = static_cast<int>(r % static_cast<std::size_t>(folds));
+    for (std::size_t r = 0; r < t; ++r)
+      fold_of[order[r]] = static_cast<int>(r % static_cast<std::size_t>(folds));
   }
   Rows rows;
   std::map<std::tuple<int, StateId, ActionId, StateId, bool>, std::size_t> index;
   std::vector<double> reward_squares;
   for (std::size_t i = 0; i < t; ++i) {
     const Sample& x = samples[i];
-    const auto [it, inserted] = index.emplace(std::make_tuple(fold_of[i], x.s, x.a, x.s_next, x.absorbing), rows.s.size());
+    const auto [it, inserted] =
+        index.emplace(std::make_tuple(fold_of[i], x.s, x.a, x.s_next, x.absorbing), rows.s.size());
     if (inserted) {
       rows.fold.push_back(fold_of[i]);
       rows.s.push_back(x.s);
@@ -61,7 +63,8 @@ Rows Compress(const SampleSet& samples, int folds, std::uint64_t seed) {
     reward_squares[it->second] += x.r * x.r;
   }
   for (std::size_t u = 0; u < rows.s.size(); ++u) {
-    rows.reward_spread += reward_squares[u] - rows.reward_sum[u] * rows.reward_sum[u] / rows.count[u];
+    rows.reward_spread +=
+        reward_squares[u] - rows.reward_sum[u] * rows.reward_sum[u] / rows.count[u];
   }
   rows.num_samples = static_cast<double>(t);
   return rows;
@@ -143,8 +146,8 @@ struct Solution {
   Eigen::MatrixXd dw;  // k x parameters
 };
 
-Solution Solve(const RowFeatures& f, const Rows& rows, const std::vector<char>& use, int m, double gamma,
-               double ridge, bool per_kernel) {
+Solution Solve(const RowFeatures& f, const Rows& rows, const std::vector<char>& use, int m,
+               double gamma, double ridge, bool per_kernel) {
   const int p = static_cast<int>(f.x.cols());
   const int k = m * p;
   const int params = per_kernel ? p : 1;
@@ -206,27 +209,35 @@ Solution Solve(const RowFeatures& f, const Rows& rows, const std::vector<char>& 
 
 }  // namespace
 
-std::string ToString(WidthObjective objective) { return objective == WidthObjective::kCvTd ? "cv-td" : "oracle-mse"; }
+std::string ToString(WidthObjective objective) {
+  return objective == WidthObjective::kCvTd ? "cv-td" : "oracle-mse";
+}
 
 WidthObjective WidthObjectiveFromString(std::string_view text) {
   if (text == "cv-td") return WidthObjective::kCvTd;
   if (text == "oracle-mse") return WidthObjective::kOracleMse;
-  throw InvalidArgument(fmt::format("width objective '{}' is unknown: use cv-td or oracle-mse", text));
+  throw InvalidArgument(
+      fmt::format("width objective '{}' is unknown: use cv-td or oracle-mse", text));
 }
 
 void WidthTuner::Options::Validate() const {
   if (!(min_sigma > 0.0 && min_sigma < max_sigma && std::isfinite(max_sigma))) {
-    throw InvalidArgument(fmt::format("WidthTuner: need 0 < min_sigma ({}) < max_sigma ({})", min_sigma, max_sigma));
+    throw InvalidArgument(
+        fmt::format("WidthTuner: need 0 < min_sigma ({}) < max_sigma ({})", min_sigma, max_sigma));
   }
   if (starts.empty()) throw InvalidArgument("WidthTuner: starts must hold at least one width");
   for (double s : starts) {
     if (!(s >= min_sigma && s <= max_sigma)) {
-      throw InvalidArgument(fmt::format("WidthTuner: start {} is outside [{}, {}]", s, min_sigma, max_sigma));
+      throw InvalidArgument(
+          fmt::format("WidthTuner: start {} is outside [{}, {}]", s, min_sigma, max_sigma));
     }
   }
   if (folds < 2) throw InvalidArgument(fmt::format("WidthTuner: folds = {} must be >= 2", folds));
-  if (!(ridge >= 0.0)) throw InvalidArgument(fmt::format("WidthTuner: ridge = {} must be >= 0", ridge));
-  if (max_iterations < 1) throw InvalidArgument(fmt::format("WidthTuner: max_iterations = {} must be >= 1", max_iterations));
+  if (!(ridge >= 0.0))
+    throw InvalidArgument(fmt::format("WidthTuner: ridge = {} must be >= 0", ridge));
+  if (max_iterations < 1)
+    throw InvalidArgument(
+        fmt::format("WidthTuner: max_iterations = {} must be >= 1", max_iterations));
 }
 
 WidthTuner::WidthTuner(const Options& options) : options_(options) { options_.Validate(); }
@@ -234,13 +245,15 @@ WidthTuner::WidthTuner(const Options& options) : options_(options) { options_.Va
 void WidthTuner::Residuals(const Problem& problem, const std::vector<ActionId>& policy,
                            const Eigen::VectorXd& log_sigmas, Eigen::VectorXd* residuals,
                            Eigen::MatrixXd* jacobian) const {
-  GGK_CHECK(problem.distances != nullptr && problem.samples != nullptr && problem.domain != nullptr);
+  GGK_CHECK(problem.distances != nullptr && problem.samples != nullptr &&
+            problem.domain != nullptr);
   const int p = static_cast<int>(problem.distances->cols());
   const int m = problem.domain->num_actions();
   const bool per_kernel = options_.per_kernel;
   const int params = per_kernel ? p : 1;
   if (log_sigmas.size() != params) {
-    throw InvalidArgument(fmt::format("WidthTuner: {} log-widths given, {} expected", log_sigmas.size(), params));
+    throw InvalidArgument(
+        fmt::format("WidthTuner: {} log-widths given, {} expected", log_sigmas.size(), params));
   }
   if (problem.extension == ActionExtension::kShift && problem.model == nullptr) {
     throw InvalidArgument("WidthTuner: the shift extension needs the estimated model");
@@ -355,13 +368,18 @@ namespace {
 
 class TunerCost final : public ceres::CostFunction {
  public:
-  TunerCost(const WidthTuner& tuner, const WidthTuner::Problem& problem, const std::vector<ActionId>& policy,
-            int params, int residuals, int* evaluations)
-      : tuner_(tuner), problem_(problem), policy_(policy), params_(params), evaluations_(evaluations) {
+  TunerCost(const WidthTuner& tuner, const WidthTuner::Problem& problem,
+            const std::vector<ActionId>& policy, int params, int residuals, int* evaluations)
+      : tuner_(tuner),
+        problem_(problem),
+        policy_(policy),
+        params_(params),
+        evaluations_(evaluations) {
     set_num_residuals(residuals);
     mutable_parameter_block_sizes()->push_back(params);
   }
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
     const Eigen::VectorXd theta = Eigen::Map<const Eigen::VectorXd>(parameters[0], params_);
     Eigen::VectorXd r;
     Eigen::MatrixXd jac;
@@ -371,7 +389,8 @@ class TunerCost final : public ceres::CostFunction {
     if (r.size() != num_residuals() || !r.allFinite()) return false;
     Eigen::Map<Eigen::VectorXd>(residuals, r.size()) = r;
     if (want) {
-      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobians[0], r.size(), params_) = jac;
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          jacobians[0], r.size(), params_) = jac;
     }
     return true;
   }
@@ -400,7 +419,8 @@ std::vector<double> WidthTuner::Tune(const Problem& problem, const std::vector<A
     Eigen::VectorXd r;
     Residuals(problem, policy, theta, &r, nullptr);
     ceres::Problem ceres_problem;
-    auto* cost = new TunerCost(*this, problem, policy, params, static_cast<int>(r.size()), &s.evaluations);
+    auto* cost =
+        new TunerCost(*this, problem, policy, params, static_cast<int>(r.size()), &s.evaluations);
     ceres_problem.AddResidualBlock(cost, nullptr, theta.data());
     for (int q = 0; q < params; ++q) {
       ceres_problem.SetParameterLowerBound(theta.data(), q, std::log(options_.min_sigma));
@@ -413,7 +433,8 @@ std::vector<double> WidthTuner::Tune(const Problem& problem, const std::vector<A
     solver.num_threads = 1;
     ceres::Solver::Summary report;
     ceres::Solve(solver, &ceres_problem, &report);
-    const double before = Evaluate(problem, policy, Eigen::VectorXd::Constant(params, std::log(start)));
+    const double before =
+        Evaluate(problem, policy, Eigen::VectorXd::Constant(params, std::log(start)));
     const double after = Evaluate(problem, policy, theta);
     if (after < best_cost) {
       best_cost = after;
@@ -423,11 +444,13 @@ std::vector<double> WidthTuner::Tune(const Problem& problem, const std::vector<A
       s.sigmas.assign(static_cast<std::size_t>(params), 0.0);
       // exp(log(max)) can round a hair above the bound: clamp to the declared interval.
       for (int q = 0; q < params; ++q) {
-        s.sigmas[static_cast<std::size_t>(q)] = std::clamp(std::exp(theta[q]), options_.min_sigma, options_.max_sigma);
+        s.sigmas[static_cast<std::size_t>(q)] =
+            std::clamp(std::exp(theta[q]), options_.min_sigma, options_.max_sigma);
       }
     }
   }
-  s.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  s.time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   return s.sigmas;
 }
 

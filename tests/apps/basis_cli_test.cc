@@ -1,12 +1,12 @@
 // End-to-end tests of `ggk basis` and of scripts/plot on its output.
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "ggk/bases/state_basis_factory.h"
 #include "ggk/graph/sample_graph.h"
@@ -16,16 +16,18 @@
 namespace ggk {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::CommandResult;
 using testing::Ggk;
+using ::testing::HasSubstr;
 using testing::ReadAll;
 using testing::Shell;
 
 class GgkBasis : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_EQ(Ggk("sample" + maze_flag_ + " --walks 20 --length 300 --seed 2 --out " + samples_).status, 0);
+    ASSERT_EQ(
+        Ggk("sample" + maze_flag_ + " --walks 20 --length 300 --seed 2 --out " + samples_).status,
+        0);
   }
   testing::TemporaryFolder folder_;
   std::string maze_path_ = testing::MazePath("sutton");
@@ -39,8 +41,9 @@ TEST_F(GgkBasis, CsvEqualsTheLibraryForEveryFamily) {
   const Graph graph = BuildSampleGraph(samples, maze);
   for (const char* family : {"ogk", "ggk", "gle", "dw"}) {
     const std::string csv = folder_.File(std::string(family) + ".csv");
-    const CommandResult run = Ggk("basis" + maze_flag_ + " --samples " + samples_ + " --basis " + family +
-                                  " --kernels 8 --sigma 3 --seed 5 --out " + csv + " --json");
+    const CommandResult run =
+        Ggk("basis" + maze_flag_ + " --samples " + samples_ + " --basis " + family +
+            " --kernels 8 --sigma 3 --seed 5 --out " + csv + " --json");
     ASSERT_EQ(run.status, 0) << run.err;
     const nlohmann::json j = nlohmann::json::parse(run.out);
     EXPECT_EQ(j["n"], 47);
@@ -71,22 +74,24 @@ TEST_F(GgkBasis, CsvEqualsTheLibraryForEveryFamily) {
       ASSERT_EQ(fields.size(), 11u);
       EXPECT_EQ(fields[1], maze.x(s));
       EXPECT_EQ(fields[2], maze.y(s));
-      for (int k = 0; k < 8; ++k) EXPECT_EQ(fields[3 + k], basis->values()(s, k)) << family << " " << s << " " << k;
+      for (int k = 0; k < 8; ++k)
+        EXPECT_EQ(fields[3 + k], basis->values()(s, k)) << family << " " << s << " " << k;
     }
   }
 }
 
 TEST_F(GgkBasis, PlotDrawsTheBasisOverTheMaze) {
   const std::string csv = folder_.File("ggk.csv");
-  ASSERT_EQ(Ggk("basis" + maze_flag_ + " --samples " + samples_ + " --kernels 4 --out " + csv).status, 0);
+  ASSERT_EQ(
+      Ggk("basis" + maze_flag_ + " --samples " + samples_ + " --kernels 4 --out " + csv).status, 0);
   const std::string png = folder_.File("ggk.png");
-  const CommandResult run = Shell(testing::SourcePath("scripts/plot") + " basis " + csv + " --maze " + maze_path_ +
-                                  " --features 0,1,2,3 --out " + png);
+  const CommandResult run = Shell(testing::SourcePath("scripts/plot") + " basis " + csv +
+                                  " --maze " + maze_path_ + " --features 0,1,2,3 --out " + png);
   ASSERT_EQ(run.status, 0) << run.err;
   ASSERT_TRUE(std::filesystem::exists(png));
   EXPECT_EQ(ReadAll(png).substr(1, 3), "PNG");
-  const CommandResult bad = Shell(testing::SourcePath("scripts/plot") + " basis " + csv + " --maze " + maze_path_ +
-                                  " --features 9 --out " + png);
+  const CommandResult bad = Shell(testing::SourcePath("scripts/plot") + " basis " + csv +
+                                  " --maze " + maze_path_ + " --features 9 --out " + png);
   EXPECT_EQ(bad.status, 2);
   EXPECT_THAT(bad.err, HasSubstr("no column f9"));
 }

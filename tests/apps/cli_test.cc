@@ -1,13 +1,13 @@
 // End-to-end tests of the ggk binary: exit codes, messages, output files.
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "ggk/core/grid_world.h"
 #include "ggk/core/sample_set.h"
@@ -17,9 +17,9 @@
 namespace ggk {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::CommandResult;
 using testing::Ggk;
+using ::testing::HasSubstr;
 using testing::ReadAll;
 using testing::Shell;
 
@@ -36,8 +36,8 @@ TEST(GgkSolve, CsvMatchesTheClosedForm) {
   for (const char* goal : {"absorbing", "continuing"}) {
     testing::TemporaryFolder folder;
     const std::string csv = folder.File("vstar.csv");
-    const CommandResult run = Ggk("solve --domain maze:" + testing::MazePath("three_room") + " --goal " + goal +
-                        " --out " + csv);
+    const CommandResult run = Ggk("solve --domain maze:" + testing::MazePath("three_room") +
+                                  " --goal " + goal + " --out " + csv);
     ASSERT_EQ(run.status, 0) << run.err;
     EXPECT_THAT(run.out, HasSubstr("92 states, 4 actions"));
     GridWorld::Options options;
@@ -67,7 +67,8 @@ TEST(GgkSolve, CsvMatchesTheClosedForm) {
 }
 
 TEST(GgkSolve, JsonSummaryHasTheDocumentedKeys) {
-  const CommandResult run = Ggk("solve --domain maze:" + testing::MazePath("sutton") + " --method pi --json");
+  const CommandResult run =
+      Ggk("solve --domain maze:" + testing::MazePath("sutton") + " --method pi --json");
   ASSERT_EQ(run.status, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j["states"], 47);
@@ -107,7 +108,8 @@ TEST(GgkSolve, BadInputExitsWithStatusTwoAndOneLineReason) {
 TEST(GgkSolve, HelpDocumentsFlagsAndDefaults) {
   const CommandResult run = Ggk("solve --help");
   EXPECT_EQ(run.status, 0);
-  for (const char* flag : {"--domain", "--goal", "--gamma", "--method", "--tolerance", "--out", "--json"}) {
+  for (const char* flag :
+       {"--domain", "--goal", "--gamma", "--method", "--tolerance", "--out", "--json"}) {
     EXPECT_THAT(run.out, HasSubstr(flag));
   }
   EXPECT_THAT(run.out, HasSubstr("0.9"));
@@ -127,7 +129,9 @@ TEST(GgkSample, WritesSamplesOfTheDomain) {
   const std::string first = ReadAll(csv);
   ASSERT_EQ(Ggk(flags).status, 0);
   EXPECT_EQ(ReadAll(csv), first);  // one seed, one sample set
-  EXPECT_EQ(Ggk("sample --domain maze:" + testing::MazePath("sutton") + " --walks 0 --out " + csv).status, 2);
+  EXPECT_EQ(
+      Ggk("sample --domain maze:" + testing::MazePath("sutton") + " --walks 0 --out " + csv).status,
+      2);
 }
 
 }  // namespace

@@ -1,12 +1,12 @@
 // End-to-end tests of `ggk lspi`, `ggk experiment` and `ggk reproduce`.
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "testing/cli_runner.h"
 #include "testing/test_support.h"
@@ -14,30 +14,33 @@
 namespace ggk {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::CommandResult;
 using testing::Ggk;
+using ::testing::HasSubstr;
 using testing::ReadAll;
 using testing::Shell;
 
 TEST(GgkLspi, TabularFeaturesLearnTheOptimalPolicy) {
   testing::TemporaryFolder folder;
-  const CommandResult run = Ggk("lspi --domain maze:" + testing::MazePath("sutton") +
-                                " --walks 40 --length 300 --seed 21 --basis tabular --max-iterations 60 --json --out " +
-                                folder.File("states.csv"));
+  const CommandResult run =
+      Ggk("lspi --domain maze:" + testing::MazePath("sutton") +
+          " --walks 40 --length 300 --seed 21 --basis tabular --max-iterations 60 --json --out " +
+          folder.File("states.csv"));
   ASSERT_EQ(run.status, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j["fraction_optimal"], 1.0);
   EXPECT_EQ(j["termination"], "converged");
   EXPECT_LT(j["mse"].get<double>(), 1e-18);
   const std::string table = ReadAll(folder.File("states.csv"));
-  EXPECT_EQ(table.substr(0, table.find('\n')), "state,x,y,is_goal,v_star,v_hat,policy,optimal_policy,action_optimal");
+  EXPECT_EQ(table.substr(0, table.find('\n')),
+            "state,x,y,is_goal,v_star,v_hat,policy,optimal_policy,action_optimal");
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 48);
 }
 
 TEST(GgkLspi, GgkWithEnoughKernelsBeatsOgkOnTheTwoRoomMaze) {
   // The paper's Figure 4 in one number each: the same samples and centers, 40 kernels, sigma 5.
-  const std::string base = "lspi --domain maze:" + testing::MazePath("two_room") + " --walks 20 --length 500 --kernels 40 --json";
+  const std::string base = "lspi --domain maze:" + testing::MazePath("two_room") +
+                           " --walks 20 --length 500 --kernels 40 --json";
   const CommandResult ggk = Ggk(base + " --basis ggk");
   const CommandResult ogk = Ggk(base + " --basis ogk");
   ASSERT_EQ(ggk.status, 0) << ggk.err;
@@ -50,7 +53,8 @@ TEST(GgkExperiment, RunsAConfigAndRefusesBadOnes) {
   testing::TemporaryFolder folder;
   const std::string config = folder.Write(
       "tiny.json", "{\"name\": \"tiny\", \"domain\": \"maze:" + testing::MazePath("sutton") +
-                       "\", \"walks\": 4, \"length\": 100, \"trials\": 2, \"methods\": [{\"name\": \"GGK\", \"kernels\": [4]}]}");
+                       "\", \"walks\": 4, \"length\": 100, \"trials\": 2, \"methods\": [{\"name\": "
+                       "\"GGK\", \"kernels\": [4]}]}");
   const CommandResult run = Ggk("experiment " + config + " --jobs 2 --out " + folder.File("out"));
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("tiny (2 trials of 4 walks x 100)"));
@@ -65,10 +69,11 @@ TEST(GgkExperiment, RunsAConfigAndRefusesBadOnes) {
 
 TEST(GgkReproduce, EveryShippedConfigParses) {
   // Each config the reproductions use is valid; running them is `ggk reproduce all --quick`.
-  for (const char* name : {"fig1-4", "fig6-7-sutton", "fig6-7-three_room", "fig8-9-sutton", "fig8-9-three_room",
-                           "sensitivity-sutton", "sensitivity-three_room"}) {
+  for (const char* name : {"fig1-4", "fig6-7-sutton", "fig6-7-three_room", "fig8-9-sutton",
+                           "fig8-9-three_room", "sensitivity-sutton", "sensitivity-three_room"}) {
     testing::TemporaryFolder folder;
-    const std::string config = testing::SourcePath(std::string("data/experiments/") + name + ".json");
+    const std::string config =
+        testing::SourcePath(std::string("data/experiments/") + name + ".json");
     // A config with zero quick trials is impossible, so run one method of one trial through a
     // copy with a single trial: parsing and domain loading are what is checked here.
     std::ifstream in(config);
@@ -78,10 +83,13 @@ TEST(GgkReproduce, EveryShippedConfigParses) {
     j["methods"] = nlohmann::json::array({j["methods"][0]});
     j["methods"][0]["kernels"] = 5;
     j["methods"][0]["sigma"] = 5;
-    j["domain"] = "maze:" + testing::SourcePath("data/mazes/" +
-                                                std::string(j["domain"]).substr(std::string(j["domain"]).rfind('/') + 1));
+    j["domain"] =
+        "maze:" + testing::SourcePath(
+                      "data/mazes/" +
+                      std::string(j["domain"]).substr(std::string(j["domain"]).rfind('/') + 1));
     std::ofstream(folder.File("c.json")) << j.dump();
-    const CommandResult run = Ggk("experiment " + folder.File("c.json") + " --quick --out " + folder.File("out"));
+    const CommandResult run =
+        Ggk("experiment " + folder.File("c.json") + " --quick --out " + folder.File("out"));
     EXPECT_EQ(run.status, 0) << name << ": " << run.err;
   }
 }
@@ -93,15 +101,18 @@ namespace ggk {
 namespace {
 
 TEST(GgkTune, ReportsTheTunedWidthsAndTheirPolicy) {
-  const std::string base = "tune --domain maze:" + testing::MazePath("sutton") + " --kernels 10 --walks 10 --length 200 --json";
+  const std::string base = "tune --domain maze:" + testing::MazePath("sutton") +
+                           " --kernels 10 --walks 10 --length 200 --json";
   for (const char* flags : {"", " --per-kernel", " --objective oracle-mse", " --basis ogk"}) {
     const testing::CommandResult run = testing::Ggk(base + flags);
     ASSERT_EQ(run.status, 0) << flags << ": " << run.err;
     const nlohmann::json j = nlohmann::json::parse(run.out);
-    for (const char* key : {"sigma", "objective_before", "objective_after", "fraction_optimal", "mse", "tune_ms"}) {
+    for (const char* key :
+         {"sigma", "objective_before", "objective_after", "fraction_optimal", "mse", "tune_ms"}) {
       EXPECT_TRUE(j.contains(key)) << flags << " " << key;
     }
-    EXPECT_LE(j["objective_after"].get<double>(), j["objective_before"].get<double>() * (1 + 1e-9)) << flags;
+    EXPECT_LE(j["objective_after"].get<double>(), j["objective_before"].get<double>() * (1 + 1e-9))
+        << flags;
     EXPECT_GE(j["sigma"].get<double>(), 0.25);
     EXPECT_LE(j["sigma"].get<double>(), 30.0);
     EXPECT_EQ(j.contains("sigmas"), std::string(flags) == " --per-kernel");

@@ -1,26 +1,25 @@
 // End-to-end tests of `ggk graph` and `ggk sp`.
 
-#include <cmath>
-#include <fstream>
-#include <sstream>
-
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "ggk/graph/graph_file.h"
 #include "ggk/graph/shortest_path_engine.h"
-#include <fmt/format.h>
-
 #include "testing/cli_runner.h"
 #include "testing/test_support.h"
 
 namespace ggk {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::CommandResult;
 using testing::Ggk;
+using ::testing::HasSubstr;
 using testing::ReadAll;
 using testing::Shell;
 
@@ -28,10 +27,17 @@ class GgkSp : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::string maze = " --domain maze:" + testing::MazePath("three_room");
-    ASSERT_EQ(Ggk("sample" + maze + " --walks 10 --length 200 --seed 4 --out " + folder_.File("s.csv")).status, 0);
-    const CommandResult run = Ggk("graph" + maze + " --samples " + folder_.File("s.csv") + " --out " + folder_.File("g.mtx"));
+    ASSERT_EQ(
+        Ggk("sample" + maze + " --walks 10 --length 200 --seed 4 --out " + folder_.File("s.csv"))
+            .status,
+        0);
+    const CommandResult run = Ggk("graph" + maze + " --samples " + folder_.File("s.csv") +
+                                  " --out " + folder_.File("g.mtx"));
     ASSERT_EQ(run.status, 0) << run.err;
-    ASSERT_EQ(Ggk("graph" + maze + " --samples " + folder_.File("s.csv") + " --out " + folder_.File("g.gr")).status, 0);
+    ASSERT_EQ(Ggk("graph" + maze + " --samples " + folder_.File("s.csv") + " --out " +
+                  folder_.File("g.gr"))
+                  .status,
+              0);
   }
   testing::TemporaryFolder folder_;
 };
@@ -50,14 +56,16 @@ TEST_F(GgkSp, EveryEngineReportsTheSameChecksumAsTheLibrary) {
   }
   for (const char* e : {"naive", "binary", "binary-lazy", "fibonacci", "alt", "bfs"}) {
     for (const char* file : {"g.mtx", "g.gr"}) {
-      const CommandResult run = Ggk(std::string("sp --graph ") + folder_.File(file) + " --engine " + e + " --num-sources 5 --threads 2 --json");
+      const CommandResult run = Ggk(std::string("sp --graph ") + folder_.File(file) + " --engine " +
+                                    e + " --num-sources 5 --threads 2 --json");
       ASSERT_EQ(run.status, 0) << run.err;
       const nlohmann::json j = nlohmann::json::parse(run.out);
       EXPECT_EQ(j["checksum"].get<double>(), expected) << e;
       EXPECT_EQ(j["queries"], 5);
       EXPECT_EQ(j["engine"], e);
       EXPECT_EQ(j["nodes"], graph.num_nodes());
-      for (const char* key : {"arcs", "load_ms", "preprocess_ms", "mean_query_ms", "mean_settled"}) {
+      for (const char* key :
+           {"arcs", "load_ms", "preprocess_ms", "mean_query_ms", "mean_settled"}) {
         EXPECT_TRUE(j.contains(key)) << key;
       }
     }
@@ -69,7 +77,10 @@ TEST_F(GgkSp, WritesDistanceTablesAndPairDistances) {
   auto engine = ShortestPathEngine::Create(ShortestPathEngine::Options());
   engine->Preprocess(graph);
   const auto query = engine->CreateQuery();
-  ASSERT_EQ(Ggk("sp --graph " + folder_.File("g.gr") + " --sources 3,10 --out " + folder_.File("d.csv")).status, 0);
+  ASSERT_EQ(
+      Ggk("sp --graph " + folder_.File("g.gr") + " --sources 3,10 --out " + folder_.File("d.csv"))
+          .status,
+      0);
   std::istringstream table(ReadAll(folder_.File("d.csv")));
   std::string line;
   std::getline(table, line);
@@ -81,7 +92,10 @@ TEST_F(GgkSp, WritesDistanceTablesAndPairDistances) {
     EXPECT_EQ(field == "inf" ? kUnreachable : std::stod(field), from3[v]) << line;
   }
   const std::string pairs = folder_.Write("pairs.txt", "# source target\n0 5\n\n7 2\n3 3\n");
-  ASSERT_EQ(Ggk("sp --graph " + folder_.File("g.gr") + " --engine alt --pairs " + pairs + " --out " + folder_.File("p.csv")).status, 0);
+  ASSERT_EQ(Ggk("sp --graph " + folder_.File("g.gr") + " --engine alt --pairs " + pairs +
+                " --out " + folder_.File("p.csv"))
+                .status,
+            0);
   std::istringstream rows(ReadAll(folder_.File("p.csv")));
   std::getline(rows, line);
   EXPECT_EQ(line, "source,target,distance");
@@ -120,7 +134,10 @@ TEST_F(GgkSp, BadInputExitsWithStatusTwo) {
 
 TEST(GgkGraph, GeneratesBenchmarkGraphs) {
   testing::TemporaryFolder folder;
-  ASSERT_EQ(Ggk("graph --random-grid 30x20 --grid-weights random --seed 3 --out " + folder.File("g.mtx")).status, 0);
+  ASSERT_EQ(
+      Ggk("graph --random-grid 30x20 --grid-weights random --seed 3 --out " + folder.File("g.mtx"))
+          .status,
+      0);
   const Graph g = ReadGraphFile(folder.File("g.mtx"));
   EXPECT_TRUE(g.is_symmetric());
   EXPECT_FALSE(g.has_unit_weights());

@@ -1,10 +1,10 @@
 #include "ggk/bases/center_selection.h"
 
-#include <algorithm>
-#include <set>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
 
 #include "ggk/core/error.h"
 #include "ggk/graph/grid_graph.h"
@@ -86,11 +86,13 @@ TEST_F(Centers, ExplicitListIsValidated) {
               ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("center 4 appears twice")));
   options.centers = {4, 47};
   EXPECT_THAT([&] { SelectCenters(options, maze_, graph_, rng); },
-              ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("explicit center 47 (position 1) is outside [0, 47)")));
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  HasSubstr("explicit center 47 (position 1) is outside [0, 47)")));
   options.centers = {1, 2};
   options.num_centers = 3;
   EXPECT_THAT([&] { SelectCenters(options, maze_, graph_, rng); },
-              ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("2 explicit centers given but 3 kernels")));
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  HasSubstr("2 explicit centers given but 3 kernels")));
 }
 
 TEST_F(Centers, RejectsTooManyOrTooFewCenters) {
@@ -102,7 +104,8 @@ TEST_F(Centers, RejectsTooManyOrTooFewCenters) {
   const GridWorld two_goals = GridWorld::FromString("G..\n..G\n", "two goals");
   options.num_centers = 1;
   EXPECT_THAT([&] { SelectCenters(options, two_goals, BuildGridGraph(two_goals), rng); },
-              ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("each of the 2 goals, so p = 1 is too small")));
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  HasSubstr("each of the 2 goals, so p = 1 is too small")));
   options.num_centers = 0;
   EXPECT_THROW(SelectCenters(options, maze_, graph_, rng), InvalidArgument);
   EXPECT_THROW(CenterStrategyFromString("grid"), InvalidArgument);

@@ -51,7 +51,8 @@ TEST_F(TwoRoomWavelets, EachLevelIsOrthonormalAndCapturesItsOperator) {
       EXPECT_LT(OrthonormalityError(level.wavelets), 1e-8);
     }
     // ||M_j - Q_j Q_j^T M_j||: every column's residual is below the precision, up to rounding.
-    const Eigen::MatrixXd residual = level.operator_matrix - level.q * (level.q.transpose() * level.operator_matrix);
+    const Eigen::MatrixXd residual =
+        level.operator_matrix - level.q * (level.q.transpose() * level.operator_matrix);
     EXPECT_LT(residual.colwise().norm().maxCoeff(), 10 * 1e-10);
   }
 }
@@ -91,7 +92,8 @@ TEST(DiffusionWaveletBasis, RejectsBadOptions) {
   DiffusionWaveletBasis::Options options;
   options.num_features = 4;
   EXPECT_THAT([&] { DiffusionWaveletBasis(graph, options); },
-              ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr("p = 4 functions exceed the 3 states")));
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  ::testing::HasSubstr("p = 4 functions exceed the 3 states")));
   options.num_features = 2;
   options.precision = 0.0;
   EXPECT_THROW(DiffusionWaveletBasis(graph, options), InvalidArgument);

@@ -1,9 +1,9 @@
 #include "ggk/bases/geodesic_gaussian_basis.h"
 
-#include <cmath>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "ggk/bases/ordinary_gaussian_basis.h"
 #include "ggk/core/error.h"
@@ -82,7 +82,8 @@ TEST(GeodesicGaussianBasis, EveryEngineGivesTheSameValues) {
                       ShortestPathAlgorithm::kBinaryHeapLazy, ShortestPathAlgorithm::kAlt}) {
     options.automatic_engine = false;
     options.engine = engine;
-    EXPECT_EQ(GeodesicGaussianBasis(graph, {0, 40, 91}, options).values(), reference.values()) << ToString(engine);
+    EXPECT_EQ(GeodesicGaussianBasis(graph, {0, 40, 91}, options).values(), reference.values())
+        << ToString(engine);
   }
 }
 

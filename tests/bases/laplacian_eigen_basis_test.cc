@@ -1,8 +1,9 @@
 #include "ggk/bases/laplacian_eigen_basis.h"
 
-#include <Eigen/Eigenvalues>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
 
 #include "ggk/core/error.h"
 #include "ggk/core/random_maze.h"
@@ -24,7 +25,8 @@ Eigen::MatrixXd DenseLaplacian(const Graph& graph, bool normalized) {
   if (normalized) {
     for (Eigen::Index i = 0; i < n; ++i) {
       for (Eigen::Index j = 0; j < n; ++j) {
-        l(i, j) = d[i] > 0 && d[j] > 0 ? (i == j ? 1.0 : 0.0) - w(i, j) / std::sqrt(d[i] * d[j]) : 0.0;
+        l(i, j) =
+            d[i] > 0 && d[j] > 0 ? (i == j ? 1.0 : 0.0) - w(i, j) / std::sqrt(d[i] * d[j]) : 0.0;
       }
     }
   }
@@ -58,7 +60,8 @@ TEST_P(LaplacianOnMazes, MatchesTheDenseSolverUpToEigenspaces) {
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> oracle(l);
     const Eigen::MatrixXd& v = basis.values();
     // Orthonormal, residuals small, eigenvalues equal to the oracle's.
-    EXPECT_LT((v.transpose() * v - Eigen::MatrixXd::Identity(20, 20)).cwiseAbs().maxCoeff(), 1e-10) << maze_name;
+    EXPECT_LT((v.transpose() * v - Eigen::MatrixXd::Identity(20, 20)).cwiseAbs().maxCoeff(), 1e-10)
+        << maze_name;
     for (int j = 0; j < 20; ++j) {
       const double lambda = basis.eigenvalues()[j];
       EXPECT_LT((l * v.col(j) - lambda * v.col(j)).norm(), 1e-8) << maze_name << " " << j;
@@ -76,7 +79,8 @@ TEST_P(LaplacianOnMazes, MatchesTheDenseSolverUpToEigenspaces) {
         }
       }
       ASSERT_GT(space.cols(), 0);
-      EXPECT_LT((v.col(j) - space * (space.transpose() * v.col(j))).norm(), 1e-6) << maze_name << " " << j;
+      EXPECT_LT((v.col(j) - space * (space.transpose() * v.col(j))).norm(), 1e-6)
+          << maze_name << " " << j;
       // Sign convention: the largest-magnitude entry is positive.
       Eigen::Index largest = 0;
       v.col(j).cwiseAbs().maxCoeff(&largest);
@@ -111,11 +115,13 @@ TEST(LaplacianEigenBasis, RejectsBadOptions) {
   LaplacianEigenBasis::Options options;
   options.num_features = 4;
   EXPECT_THAT([&] { LaplacianEigenBasis(graph, options); },
-              ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr("p = 4 eigenvectors exceed the 3 states")));
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  ::testing::HasSubstr("p = 4 eigenvectors exceed the 3 states")));
   options.num_features = 2;
   options.shift = 0.0;
   EXPECT_THAT([&] { LaplacianEigenBasis(graph, options); },
-              ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr("shift = 0 must be finite and < 0")));
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  ::testing::HasSubstr("shift = 0 must be finite and < 0")));
   options.shift = -1e-3;
   options.num_features = 0;
   EXPECT_THROW(LaplacianEigenBasis(graph, options), InvalidArgument);

@@ -22,8 +22,9 @@ class Features : public ::testing::Test {
     samples_ = RandomWalkSampler(protocol).Sample(maze_, rng);
     GeodesicGaussianBasis::Options options;
     options.sigma = 2.0;
-    basis_ = std::make_shared<GeodesicGaussianBasis>(BuildSampleGraph(samples_, maze_),
-                                                     std::vector<StateId>{maze_.goals()[0], 3, 20, 33}, options);
+    basis_ = std::make_shared<GeodesicGaussianBasis>(
+        BuildSampleGraph(samples_, maze_), std::vector<StateId>{maze_.goals()[0], 3, 20, 33},
+        options);
   }
   GridWorld maze_ = GridWorld::FromFile(testing::MazePath("sutton"));
   SampleSet samples_;
@@ -42,8 +43,9 @@ TEST_F(Features, ShiftEqualsTheEstimatedModelTimesTheKernelMatrix) {
     }
     for (StateId s = 0; s < n; ++s) {
       const double total = counts.row(s).sum();
-      const Eigen::VectorXd expected = total > 0 ? Eigen::VectorXd((counts.row(s) / total) * basis_->values())
-                                                 : Eigen::VectorXd(basis_->values().row(s).transpose());  // copy fallback
+      const Eigen::VectorXd expected =
+          total > 0 ? Eigen::VectorXd((counts.row(s) / total) * basis_->values())
+                    : Eigen::VectorXd(basis_->values().row(s).transpose());  // copy fallback
       EXPECT_LT((shift.Block(s, a) - expected).cwiseAbs().maxCoeff(), 1e-14) << s << " " << a;
     }
   }

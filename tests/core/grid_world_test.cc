@@ -1,9 +1,9 @@
 #include "ggk/core/grid_world.h"
 
-#include <algorithm>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "ggk/core/error.h"
 #include "testing/test_support.h"
@@ -64,8 +64,8 @@ TEST(GridWorld, CoordinatesCountXFromTheLeftAndYFromTheBottom) {
   EXPECT_EQ(maze.y(goal), 1);
   EXPECT_EQ(maze.StateAt(11, 14), -1);  // partition
   EXPECT_EQ(maze.StateAt(11, 1), -1);
-  EXPECT_GE(maze.StateAt(11, 15), 0);   // opening
-  EXPECT_EQ(maze.StateAt(0, 5), -1);    // outside
+  EXPECT_GE(maze.StateAt(11, 15), 0);  // opening
+  EXPECT_EQ(maze.StateAt(0, 5), -1);   // outside
   EXPECT_EQ(maze.StateAt(1, 18), -1);
   EXPECT_EQ(maze.Coordinates(goal), Eigen::Vector2d(20, 1));
   // State 0 is the top-left cell.
@@ -162,7 +162,8 @@ TEST(GridWorldParse, UnknownCharacterNamesLineAndColumn) {
   EXPECT_EQ(e.line(), 2);
   EXPECT_EQ(e.column(), 2);
   EXPECT_THAT(e.what(), HasSubstr("unknown maze character 'x'"));
-  EXPECT_THAT(ParseFailure("..G \n").what(), HasSubstr("bad.txt:1:4: unknown maze character ' ' (space)"));
+  EXPECT_THAT(ParseFailure("..G \n").what(),
+              HasSubstr("bad.txt:1:4: unknown maze character ' ' (space)"));
 }
 
 TEST(GridWorldParse, MissingGoalIsAnError) {

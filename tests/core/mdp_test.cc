@@ -1,10 +1,10 @@
 #include "ggk/core/mdp.h"
 
-#include <cmath>
-#include <limits>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
 
 #include "ggk/core/error.h"
 

@@ -1,11 +1,11 @@
 #include "ggk/core/random.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <numeric>
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace ggk {
 namespace {
@@ -24,13 +24,13 @@ TEST(Rng, SameSeedGivesSameSequence) {
 TEST(Rng, StreamsDependOnlyOnSeedTrialAndPurpose) {
   // Streams made in other threads, in another order, after other streams, agree exactly.
   std::vector<std::vector<std::uint64_t>> sequential;
-  for (int t = 0; t < 8; ++t) sequential.push_back(Draw(Rng::ForStream(7, t, StreamPurpose::kSampling), 50));
+  for (int t = 0; t < 8; ++t)
+    sequential.push_back(Draw(Rng::ForStream(7, t, StreamPurpose::kSampling), 50));
   std::vector<std::vector<std::uint64_t>> threaded(8);
   std::vector<std::thread> threads;
   for (int t = 7; t >= 0; --t) {
-    threads.emplace_back([t, &threaded] {
-      threaded[t] = Draw(Rng::ForStream(7, t, StreamPurpose::kSampling), 50);
-    });
+    threads.emplace_back(
+        [t, &threaded] { threaded[t] = Draw(Rng::ForStream(7, t, StreamPurpose::kSampling), 50); });
   }
   for (auto& th : threads) th.join();
   EXPECT_EQ(sequential, threaded);

@@ -1,11 +1,11 @@
 #include "ggk/core/sample_set.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
@@ -27,9 +27,12 @@ TEST(SampleSet, CsvRoundTripIsExact) {
   SampleSet samples;
   for (int i = 0; i < 500; ++i) {
     // Rewards with full 53-bit mantissas, tiny and huge magnitudes and negative zero.
-    const double r = i == 0 ? -0.0 : (rng.UniformDouble() - 0.5) * std::pow(10.0, static_cast<int>(rng.UniformInt(40)) - 20);
-    samples.push_back({static_cast<StateId>(rng.UniformInt(1000)), static_cast<ActionId>(rng.UniformInt(4)),
-                       r, static_cast<StateId>(rng.UniformInt(1000)), rng.UniformInt(2) == 1});
+    const double r = i == 0 ? -0.0
+                            : (rng.UniformDouble() - 0.5) *
+                                  std::pow(10.0, static_cast<int>(rng.UniformInt(40)) - 20);
+    samples.push_back({static_cast<StateId>(rng.UniformInt(1000)),
+                       static_cast<ActionId>(rng.UniformInt(4)), r,
+                       static_cast<StateId>(rng.UniformInt(1000)), rng.UniformInt(2) == 1});
   }
   const std::string path = folder.File("samples.csv");
   samples.WriteCsv(path);
@@ -44,7 +47,8 @@ TEST(SampleSet, CsvRoundTripIsExact) {
 
 TEST(SampleSet, ColumnsMayComeInAnyOrder) {
   TemporaryFolder folder;
-  const std::string path = folder.Write("x.csv", "absorbing,s_next,r,a,s\n1,4,0.5,2,3\n\n0,0,-1,0,1\n");
+  const std::string path =
+      folder.Write("x.csv", "absorbing,s_next,r,a,s\n1,4,0.5,2,3\n\n0,0,-1,0,1\n");
   const SampleSet samples = SampleSet::ReadCsv(path);
   ASSERT_EQ(samples.size(), 2u);
   EXPECT_EQ(samples[0], (Sample{3, 2, 0.5, 4, true}));
@@ -83,9 +87,12 @@ TEST(SampleSetCsv, NonNumericFieldNamesLineAndColumn) {
   EXPECT_THAT(e.reason(), HasSubstr("field 'r' = 'abc' is not a number"));
   EXPECT_THAT(ReadFailure("s,a,r,s_next,absorbing\n1.5,0,0,1,0\n").reason(),
               HasSubstr("field 's' = '1.5' is not an integer"));
-  EXPECT_THAT(ReadFailure("s,a,r,s_next,absorbing\n0,0,nan,1,0\n").reason(), HasSubstr("not finite"));
-  EXPECT_THAT(ReadFailure("s,a,r,s_next,absorbing\n0,0,0,1,2\n").reason(), HasSubstr("must be 0 or 1"));
-  EXPECT_THAT(ReadFailure("s,a,r,s_next,absorbing\n0,0,0,1\n").reason(), HasSubstr("row has 4 fields"));
+  EXPECT_THAT(ReadFailure("s,a,r,s_next,absorbing\n0,0,nan,1,0\n").reason(),
+              HasSubstr("not finite"));
+  EXPECT_THAT(ReadFailure("s,a,r,s_next,absorbing\n0,0,0,1,2\n").reason(),
+              HasSubstr("must be 0 or 1"));
+  EXPECT_THAT(ReadFailure("s,a,r,s_next,absorbing\n0,0,0,1\n").reason(),
+              HasSubstr("row has 4 fields"));
   EXPECT_THAT(ReadFailure("s,a,r,s_next,absorbing\n-1,0,0,1,0\n").reason(), HasSubstr("negative"));
 }
 
@@ -95,7 +102,8 @@ TEST(SampleSetCsv, StateOrActionOutOfRangeOrDisallowedNamesTheLine) {
   EXPECT_EQ(e.line(), 3);
   EXPECT_THAT(e.reason(), HasSubstr("state s = 6 is outside [0, 6)"));
   EXPECT_THAT(ReadFailure(header + "0,0,0,9,0\n", true).reason(), HasSubstr("s_next = 9"));
-  EXPECT_THAT(ReadFailure(header + "0,4,0,1,0\n", true).reason(), HasSubstr("action a = 4 is outside"));
+  EXPECT_THAT(ReadFailure(header + "0,4,0,1,0\n", true).reason(),
+              HasSubstr("action a = 4 is outside"));
   e = ReadFailure(header + "0,0,0,1,0\n", true);  // up from the top row
   EXPECT_EQ(e.line(), 3);
   EXPECT_THAT(e.reason(), HasSubstr("action a = 0 (up) is not allowed in state s = 0"));
@@ -122,7 +130,8 @@ TEST(WriteFileAtomically, FailureLeavesTheOldFileIntact) {
   EXPECT_EQ(ReadAll(path), "old contents\n");
   // No temporary file is left behind.
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(path).parent_path())) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(path).parent_path())) {
     (void)entry;
     ++files;
   }

@@ -1,9 +1,9 @@
 #include "ggk/graph/fibonacci_heap.h"
 
+#include <gtest/gtest.h>
+
 #include <set>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "ggk/core/random.h"
 #include "ggk/graph/binary_heap.h"
@@ -77,15 +77,18 @@ void RunAgainstMultiset(std::uint64_t seed, int operations, bool check_invariant
 }
 
 TEST(FibonacciHeap, MatchesMultisetOracleWithInvariantsChecked) {
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) RunAgainstMultiset<FibonacciHeap>(seed, 4000, true);
+  for (std::uint64_t seed = 1; seed <= 10; ++seed)
+    RunAgainstMultiset<FibonacciHeap>(seed, 4000, true);
 }
 
 TEST(FibonacciHeap, MatchesMultisetOracleOnLongSequences) {
-  for (std::uint64_t seed = 100; seed <= 104; ++seed) RunAgainstMultiset<FibonacciHeap>(seed, 100000, false);
+  for (std::uint64_t seed = 100; seed <= 104; ++seed)
+    RunAgainstMultiset<FibonacciHeap>(seed, 100000, false);
 }
 
 TEST(BinaryHeap, MatchesMultisetOracleOnLongSequences) {
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) RunAgainstMultiset<BinaryHeap>(seed, 100000, false);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed)
+    RunAgainstMultiset<BinaryHeap>(seed, 100000, false);
 }
 
 TEST(FibonacciHeap, CascadingCutsKeepDegreesLogarithmic) {

@@ -1,10 +1,10 @@
 // Tests of the graph builders: sample graphs, grid graphs, random grids and kNN graphs.
 
-#include <algorithm>
-#include <cmath>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "ggk/core/error.h"
 #include "ggk/core/random_walk_sampler.h"
@@ -30,7 +30,8 @@ TEST(BuildSampleGraph, HasAnEdgeExactlyForEveryObservedTransition) {
   const Graph directed = BuildSampleGraph(samples, maze, directed_options);
   EXPECT_EQ(undirected.num_nodes(), 47u);
   std::set<std::pair<NodeId, NodeId>> observed;
-  for (const Sample& x : samples) observed.insert({static_cast<NodeId>(x.s), static_cast<NodeId>(x.s_next)});
+  for (const Sample& x : samples)
+    observed.insert({static_cast<NodeId>(x.s), static_cast<NodeId>(x.s_next)});
   std::set<std::pair<NodeId, NodeId>> arcs;
   for (const Arc& a : directed.arcs()) {
     arcs.insert({a.tail, a.head});
@@ -110,7 +111,8 @@ TEST(GenerateKnnGraph, MatchesBruteForceNeighbours) {
         if (i == q) continue;
         double d2 = 0.0;
         for (int a = 0; a < dimension; ++a) {
-          const double diff = points[static_cast<std::size_t>(i) * dimension + a] - points[static_cast<std::size_t>(q) * dimension + a];
+          const double diff = points[static_cast<std::size_t>(i) * dimension + a] -
+                              points[static_cast<std::size_t>(q) * dimension + a];
           d2 += diff * diff;
         }
         all.push_back({d2, static_cast<NodeId>(i)});
@@ -121,7 +123,8 @@ TEST(GenerateKnnGraph, MatchesBruteForceNeighbours) {
       for (int j = 0; j < 5; ++j) {
         const auto it = std::find(heads.begin(), heads.end(), all[j].second);
         ASSERT_NE(it, heads.end()) << "point " << q << " neighbour " << j << " d=" << dimension;
-        EXPECT_DOUBLE_EQ(g.Weights(static_cast<NodeId>(q))[it - heads.begin()], std::sqrt(all[j].first));
+        EXPECT_DOUBLE_EQ(g.Weights(static_cast<NodeId>(q))[it - heads.begin()],
+                         std::sqrt(all[j].first));
       }
     }
   }

@@ -73,19 +73,26 @@ TEST(MatrixMarket, BadInputNamesLineAndRule) {
   EXPECT_EQ(e.line(), 4);
   EXPECT_EQ(e.column(), 5);
   EXPECT_THAT(e.reason(), HasSubstr("weight -2 is negative"));
-  EXPECT_THAT(ReadFailure("a.mtx", header + "3 3 1\n1 2 x\n").reason(), HasSubstr("weight 'x' is not a number"));
+  EXPECT_THAT(ReadFailure("a.mtx", header + "3 3 1\n1 2 x\n").reason(),
+              HasSubstr("weight 'x' is not a number"));
   EXPECT_THAT(ReadFailure("a.mtx", header + "3 3 1\n1 2 inf\n").reason(), HasSubstr("not finite"));
-  EXPECT_THAT(ReadFailure("a.mtx", header + "3 3 1\n1 2\n").reason(), HasSubstr("entry has 2 fields"));
-  EXPECT_THAT(ReadFailure("a.mtx", header + "3 3 1\n1 2 1\n2 3 1\n").reason(), HasSubstr("more entries than the 1"));
+  EXPECT_THAT(ReadFailure("a.mtx", header + "3 3 1\n1 2\n").reason(),
+              HasSubstr("entry has 2 fields"));
+  EXPECT_THAT(ReadFailure("a.mtx", header + "3 3 1\n1 2 1\n2 3 1\n").reason(),
+              HasSubstr("more entries than the 1"));
   e = ReadFailure("a.mtx", header + "3 3 3\n1 2 1\n2 3 1\n");
-  EXPECT_THAT(e.reason(), HasSubstr("truncated file: the size line declares 3 entries but 2 were found"));
-  EXPECT_THAT(ReadFailure("a.mtx", "%%MatrixMarket matrix coordinate integer general\n2 2 1\n1 2 1.5\n").reason(),
-              HasSubstr("not an integer"));
+  EXPECT_THAT(e.reason(),
+              HasSubstr("truncated file: the size line declares 3 entries but 2 were found"));
+  EXPECT_THAT(
+      ReadFailure("a.mtx", "%%MatrixMarket matrix coordinate integer general\n2 2 1\n1 2 1.5\n")
+          .reason(),
+      HasSubstr("not an integer"));
 }
 
 TEST(Dimacs, ReadsCommentsProblemAndArcs) {
   testing::TemporaryFolder folder;
-  const Graph g = ReadDimacs(folder.Write("g.gr", "c a comment\np sp 3 3\nc another\na 1 2 7\na 2 3 0\n\na 3 1 2.5\n"));
+  const Graph g = ReadDimacs(
+      folder.Write("g.gr", "c a comment\np sp 3 3\nc another\na 1 2 7\na 2 3 0\n\na 3 1 2.5\n"));
   EXPECT_EQ(g, Graph::Directed(3, {{0, 1, 7.0}, {1, 2, 0.0}, {2, 0, 2.5}}));
 }
 
@@ -95,7 +102,8 @@ TEST(Dimacs, BadInputNamesLineAndRule) {
   EXPECT_THAT(e.reason(), HasSubstr("arc line before the problem line"));
   EXPECT_THAT(ReadFailure("g.gr", "p max 3 1\n").reason(), HasSubstr("p sp <nodes> <arcs>"));
   EXPECT_THAT(ReadFailure("g.gr", "p sp x 1\n").reason(), HasSubstr("node count 'x'"));
-  EXPECT_THAT(ReadFailure("g.gr", "p sp 3 1\np sp 3 1\n").reason(), HasSubstr("second problem line"));
+  EXPECT_THAT(ReadFailure("g.gr", "p sp 3 1\np sp 3 1\n").reason(),
+              HasSubstr("second problem line"));
   EXPECT_THAT(ReadFailure("g.gr", "c only comments\n").reason(), HasSubstr("no problem line"));
   e = ReadFailure("g.gr", "p sp 3 2\na 1 2 3\nx 1 2\n");
   EXPECT_EQ(e.line(), 3);
@@ -107,11 +115,14 @@ TEST(Dimacs, BadInputNamesLineAndRule) {
   e = ReadFailure("g.gr", "p sp 3 2\na 1 2 3\na 1 3 -1\n");
   EXPECT_EQ(e.column(), 7);
   EXPECT_THAT(e.reason(), HasSubstr("negative"));
-  EXPECT_THAT(ReadFailure("g.gr", "p sp 3 1\na 1 2 abc\n").reason(), HasSubstr("'abc' is not a number"));
-  EXPECT_THAT(ReadFailure("g.gr", "p sp 3 1\na 1 2\n").reason(), HasSubstr("arc line has 3 fields"));
+  EXPECT_THAT(ReadFailure("g.gr", "p sp 3 1\na 1 2 abc\n").reason(),
+              HasSubstr("'abc' is not a number"));
+  EXPECT_THAT(ReadFailure("g.gr", "p sp 3 1\na 1 2\n").reason(),
+              HasSubstr("arc line has 3 fields"));
   EXPECT_THAT(ReadFailure("g.gr", "p sp 3 3\na 1 2 3\n").reason(),
               HasSubstr("truncated file: line 1 declares 3 arcs but 1 were found"));
-  EXPECT_THAT(ReadFailure("g.gr", "p sp 3 1\na 1 2 3\na 2 3 1\n").reason(), HasSubstr("more arcs than the 1"));
+  EXPECT_THAT(ReadFailure("g.gr", "p sp 3 1\na 1 2 3\na 2 3 1\n").reason(),
+              HasSubstr("more arcs than the 1"));
 }
 
 TEST(GraphFile, MissingFileAndUnknownExtension) {

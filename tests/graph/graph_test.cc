@@ -13,7 +13,8 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
 TEST(Graph, StoresSortedCsrAndMergesDuplicatesToTheSmallestWeight) {
-  const Graph g = Graph::Directed(4, {{0, 2, 5.0}, {0, 1, 3.0}, {0, 2, 1.5}, {2, 2, 7.0}, {3, 0, 0.0}});
+  const Graph g =
+      Graph::Directed(4, {{0, 2, 5.0}, {0, 1, 3.0}, {0, 2, 1.5}, {2, 2, 7.0}, {3, 0, 0.0}});
   EXPECT_EQ(g.num_nodes(), 4u);
   EXPECT_EQ(g.num_arcs(), 3u);  // duplicate merged, self-loop dropped
   EXPECT_THAT(g.Neighbors(0), ElementsAre(1u, 2u));
@@ -60,7 +61,8 @@ TEST(Graph, RejectsNegativeWeightNamingTheArc) {
 
 TEST(Graph, RejectsNonFiniteWeightAndIdsOutOfRange) {
   EXPECT_THROW(Graph::Directed(2, {{0, 1, std::nan("")}}), InvalidArgument);
-  EXPECT_THROW(Graph::Directed(2, {{0, 1, std::numeric_limits<double>::infinity()}}), InvalidArgument);
+  EXPECT_THROW(Graph::Directed(2, {{0, 1, std::numeric_limits<double>::infinity()}}),
+               InvalidArgument);
   try {
     Graph::Undirected(2, {{0, 2, 1.0}});
     FAIL();

@@ -43,7 +43,8 @@ TEST_P(EveryStrategy, PointToPointEqualsDijkstraOnLargeGrids) {
     for (int k = 0; k < 2000; ++k) {
       const auto s = static_cast<NodeId>(rng.UniformInt(graph.num_nodes()));
       const auto t = static_cast<NodeId>(rng.UniformInt(graph.num_nodes()));
-      ASSERT_EQ(alt_query->PointToPoint(s, t), dijkstra_query->PointToPoint(s, t)) << s << " -> " << t;
+      ASSERT_EQ(alt_query->PointToPoint(s, t), dijkstra_query->PointToPoint(s, t))
+          << s << " -> " << t;
     }
     EXPECT_LT(alt_query->stats().settled * 3, dijkstra_query->stats().settled)
         << "ALT should settle far fewer nodes than Dijkstra";
@@ -74,7 +75,8 @@ TEST_P(EveryStrategy, PotentialIsFeasibleOnEveryArc) {
         ASSERT_GE(arc.weight - pu + pv, 0.0) << "reduced cost of " << arc.tail << "->" << arc.head;
       }
       for (NodeId v = 0; v < graph.num_nodes(); ++v) {
-        ASSERT_LE(index.LowerBound(v, t), exact[static_cast<std::size_t>(v) * graph.num_nodes() + t]);
+        ASSERT_LE(index.LowerBound(v, t),
+                  exact[static_cast<std::size_t>(v) * graph.num_nodes() + t]);
       }
       EXPECT_EQ(index.LowerBound(t, t), 0.0);
     }
@@ -88,7 +90,8 @@ INSTANTIATE_TEST_SUITE_P(Strategies, EveryStrategy,
 
 TEST(LandmarkIndex, FarthestPutsALandmarkInEveryComponent) {
   // Three components; with three landmarks, farthest selection covers each.
-  const Graph graph = Graph::Undirected(9, {{0, 1, 1}, {1, 2, 1}, {3, 4, 1}, {4, 5, 1}, {6, 7, 1}, {7, 8, 1}});
+  const Graph graph =
+      Graph::Undirected(9, {{0, 1, 1}, {1, 2, 1}, {3, 4, 1}, {4, 5, 1}, {6, 7, 1}, {7, 8, 1}});
   LandmarkIndex::Options options;
   options.strategy = LandmarkStrategy::kFarthest;
   options.num_landmarks = 3;

@@ -38,7 +38,8 @@ TEST_P(EveryEngine, EqualsFloydWarshallOnRandomGraphs) {
     spec.max_weight = static_cast<int>(rng.UniformInt(30));
     spec.unit = algorithm == ShortestPathAlgorithm::kBfs;
     const std::vector<Arc> arcs = testing::RandomArcs(spec, rng);
-    const Graph graph = spec.directed ? Graph::Directed(spec.num_nodes, arcs) : Graph::Undirected(spec.num_nodes, arcs);
+    const Graph graph = spec.directed ? Graph::Directed(spec.num_nodes, arcs)
+                                      : Graph::Undirected(spec.num_nodes, arcs);
     const std::vector<double> oracle = testing::FloydWarshall(spec.num_nodes, arcs, spec.directed);
     const auto engine = Engine(algorithm, graph);
     const auto query = engine->CreateQuery();
@@ -47,7 +48,8 @@ TEST_P(EveryEngine, EqualsFloydWarshallOnRandomGraphs) {
     for (NodeId s = 0; s < n; ++s) {
       query->OneToAll(s, dist);
       for (NodeId t = 0; t < n; ++t) {
-        ASSERT_EQ(dist[t], oracle[static_cast<std::size_t>(s) * n + t]) << "trial " << trial << " " << s << "->" << t;
+        ASSERT_EQ(dist[t], oracle[static_cast<std::size_t>(s) * n + t])
+            << "trial " << trial << " " << s << "->" << t;
       }
     }
     // Point-to-point on a few pairs, sharing the query object (workspace reuse).
@@ -64,7 +66,8 @@ TEST_P(EveryEngine, ManyToAllDoesNotDependOnTheThreadCount) {
   RandomGridGraphOptions options;
   options.maze.width = 40;
   options.maze.height = 40;
-  options.weights = GetParam() == ShortestPathAlgorithm::kBfs ? GridWeights::kUnit : GridWeights::kRandomInteger;
+  options.weights =
+      GetParam() == ShortestPathAlgorithm::kBfs ? GridWeights::kUnit : GridWeights::kRandomInteger;
   const Graph graph = GenerateRandomGridGraph(options);
   std::vector<NodeId> sources;
   for (NodeId k = 0; k < 9; ++k) sources.push_back(k * graph.num_nodes() / 9);
@@ -94,16 +97,16 @@ TEST_P(EveryEngine, UnreachableNodesAreInfiniteAndStatsCountTheWork) {
   EXPECT_GE(query->stats().pushes, 3u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Engines, EveryEngine,
-                         ::testing::Values(ShortestPathAlgorithm::kNaive, ShortestPathAlgorithm::kBinaryHeap,
-                                           ShortestPathAlgorithm::kBinaryHeapLazy,
-                                           ShortestPathAlgorithm::kFibonacciHeap, ShortestPathAlgorithm::kAlt,
-                                           ShortestPathAlgorithm::kBfs),
-                         [](const auto& param_info) {
-                           std::string name = ToString(param_info.param);
-                           std::replace(name.begin(), name.end(), '-', '_');
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Engines, EveryEngine,
+    ::testing::Values(ShortestPathAlgorithm::kNaive, ShortestPathAlgorithm::kBinaryHeap,
+                      ShortestPathAlgorithm::kBinaryHeapLazy, ShortestPathAlgorithm::kFibonacciHeap,
+                      ShortestPathAlgorithm::kAlt, ShortestPathAlgorithm::kBfs),
+    [](const auto& param_info) {
+      std::string name = ToString(param_info.param);
+      std::replace(name.begin(), name.end(), '-', '_');
+      return name;
+    });
 
 TEST(BfsEngine, EqualsDijkstraOnUnitGraphs) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {

@@ -1,8 +1,8 @@
 #include "ggk/solvers/exact_solution.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "ggk/core/error.h"
 #include "testing/test_support.h"

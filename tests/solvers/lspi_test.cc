@@ -22,7 +22,8 @@ TEST(Lspi, TabularFeaturesReachAnOptimalPolicy) {
   protocol.num_walks = 40;
   protocol.walk_length = 300;
   const SampleSet samples = RandomWalkSampler(protocol).Sample(maze, rng);
-  const StateActionBasis features(std::make_shared<TabularBasis>(maze.num_states()), 4, ActionExtension::kCopy);
+  const StateActionBasis features(std::make_shared<TabularBasis>(maze.num_states()), 4,
+                                  ActionExtension::kCopy);
   Lspi::Options options;
   options.max_iterations = 60;  // policy iteration needs about the maze diameter (15) steps here
   Lspi::Summary summary;
@@ -43,7 +44,8 @@ TEST(Lspi, StopsAtTheIterationCapAndSaysSo) {
   Rng rng(2);
   RandomWalkSampler::Options protocol;
   const SampleSet samples = RandomWalkSampler(protocol).Sample(maze, rng);
-  const StateActionBasis features(std::make_shared<TabularBasis>(maze.num_states()), 4, ActionExtension::kCopy);
+  const StateActionBasis features(std::make_shared<TabularBasis>(maze.num_states()), 4,
+                                  ActionExtension::kCopy);
   Lspi::Options options;
   options.max_iterations = 2;
   Lspi::Summary summary;
@@ -62,11 +64,13 @@ TEST(Lspi, FirstPolicyTakesTheLowestAllowedAction) {
   protocol.num_walks = 50;
   protocol.walk_length = 50;
   const SampleSet samples = RandomWalkSampler(protocol).Sample(maze, rng);
-  const StateActionBasis features(std::make_shared<TabularBasis>(maze.num_states()), 4, ActionExtension::kCopy);
+  const StateActionBasis features(std::make_shared<TabularBasis>(maze.num_states()), 4,
+                                  ActionExtension::kCopy);
   Lspi::Options options;
   options.max_iterations = 1;
   const Lspi::Result result = Lspi(options).Run(features, samples, maze, 0.9);
-  // The top-left cell's lowest allowed action is down (1); the cell below it moves right twice to G.
+  // The top-left cell's lowest allowed action is down (1); the cell below it moves right twice to
+  // G.
   const StateId top_left = maze.StateAt(1, 2);
   EXPECT_NEAR(result.q(top_left, GridWorld::kDown), 0.0, 1e-12);  // pi_0 from (1,1) is up: a loop
   EXPECT_NEAR(result.q(maze.StateAt(2, 1), GridWorld::kRight), 1.0, 1e-12);
@@ -77,7 +81,8 @@ TEST(Lspi, RejectsBadInput) {
   options.max_iterations = 0;
   EXPECT_THROW(Lspi{options}, InvalidArgument);
   const GridWorld maze = GridWorld::FromFile(testing::MazePath("sutton"));
-  const StateActionBasis features(std::make_shared<TabularBasis>(maze.num_states()), 4, ActionExtension::kCopy);
+  const StateActionBasis features(std::make_shared<TabularBasis>(maze.num_states()), 4,
+                                  ActionExtension::kCopy);
   EXPECT_THROW(Lspi(Lspi::Options()).Run(features, SampleSet(), maze, 0.9), InvalidArgument);
   const StateActionBasis wrong(std::make_shared<TabularBasis>(5), 4, ActionExtension::kCopy);
   SampleSet one;

@@ -1,9 +1,10 @@
 #include "ggk/solvers/lstdq.h"
 
-#include <Eigen/LU>
-#include <Eigen/SVD>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
 
 #include "ggk/bases/geodesic_gaussian_basis.h"
 #include "ggk/bases/tabular_basis.h"
@@ -45,8 +46,8 @@ struct Problem {
 };
 
 // Oracle: the textbook per-sample sums A = sum phi (phi - g phi')^T, b = sum phi r on dense rows.
-void DenseSums(const Eigen::MatrixXd& phi, const Eigen::MatrixXd& next, const Eigen::VectorXd& r, double g,
-               LstdForm form, Eigen::MatrixXd* a, Eigen::VectorXd* b) {
+void DenseSums(const Eigen::MatrixXd& phi, const Eigen::MatrixXd& next, const Eigen::VectorXd& r,
+               double g, LstdForm form, Eigen::MatrixXd* a, Eigen::VectorXd* b) {
   a->setZero(phi.cols(), phi.cols());
   b->setZero(phi.cols());
   for (Eigen::Index i = 0; i < phi.rows(); ++i) {
@@ -63,7 +64,8 @@ TEST(LstdQ, BlockedAssemblyEqualsPerSampleOuterProducts) {
   const Graph graph = BuildSampleGraph(problem.samples, problem.maze);
   GeodesicGaussianBasis::Options options;
   options.sigma = 3.0;
-  auto basis = std::make_shared<GeodesicGaussianBasis>(graph, std::vector<StateId>{0, 8, 20, 30, 46}, options);
+  auto basis = std::make_shared<GeodesicGaussianBasis>(
+      graph, std::vector<StateId>{0, 8, 20, 30, 46}, options);
   const EstimatedModel model(problem.samples, problem.maze.num_states(), 4);
   const StateActionBasis features(basis, 4, ActionExtension::kShift, &model);
   std::vector<ActionId> policy(problem.maze.num_states());
@@ -80,7 +82,8 @@ TEST(LstdQ, BlockedAssemblyEqualsPerSampleOuterProducts) {
     Eigen::VectorXd b, b_oracle;
     LstdQ(lstd_options).Assemble(phi, next, problem.rewards, 0.9, &a, &b);
     DenseSums(phi.ToDense(), next.ToDense(), problem.rewards, 0.9, form, &a_oracle, &b_oracle);
-    EXPECT_LT((a - a_oracle).cwiseAbs().maxCoeff(), 1e-9 * a_oracle.cwiseAbs().maxCoeff()) << ToString(form);
+    EXPECT_LT((a - a_oracle).cwiseAbs().maxCoeff(), 1e-9 * a_oracle.cwiseAbs().maxCoeff())
+        << ToString(form);
     EXPECT_LT((b - b_oracle).cwiseAbs().maxCoeff(), 1e-12) << ToString(form);
   }
 }
@@ -91,7 +94,8 @@ TEST(LstdQ, TabularFeaturesGiveTheExactQOfThePolicy) {
   const int n = problem.maze.num_states();
   const EstimatedModel model(problem.samples, n, 4);
   for (StateId s = 0; s < n; ++s) {
-    for (ActionId a : problem.maze.AllowedActions(s)) ASSERT_TRUE(model.is_sampled(s, a)) << s << " " << a;
+    for (ActionId a : problem.maze.AllowedActions(s))
+      ASSERT_TRUE(model.is_sampled(s, a)) << s << " " << a;
   }
   const StateActionBasis features(std::make_shared<TabularBasis>(n), 4, ActionExtension::kCopy);
   Rng rng(3);
@@ -107,21 +111,23 @@ TEST(LstdQ, TabularFeaturesGiveTheExactQOfThePolicy) {
   for (StateId s = 0; s < n; ++s) {
     if (policy[s] == kNoAction) continue;
     r_pi[s] = mdp.reward(s, policy[s]);
-    for (Mdp::TransitionMatrix::InnerIterator it(mdp.transitions(policy[s]), s); it; ++it) system(s, it.col()) -= 0.9 * it.value();
+    for (Mdp::TransitionMatrix::InnerIterator it(mdp.transitions(policy[s]), s); it; ++it)
+      system(s, it.col()) -= 0.9 * it.value();
   }
   const Eigen::VectorXd v_pi = system.partialPivLu().solve(r_pi);
   const Eigen::MatrixXd q_pi = ComputeQ(mdp, v_pi);
   const BlockFeatures phi = features.Assemble(problem.states, problem.actions);
   const BlockFeatures next = features.Assemble(problem.next_states, problem.NextActions(policy));
-  for (LinearSolverType solver : {LinearSolverType::kDenseQr, LinearSolverType::kDenseLu, LinearSolverType::kSparseLu,
-                                  LinearSolverType::kSparseQr}) {
+  for (LinearSolverType solver : {LinearSolverType::kDenseQr, LinearSolverType::kDenseLu,
+                                  LinearSolverType::kSparseLu, LinearSolverType::kSparseQr}) {
     LstdQ::Options options;
     options.solver = solver;
     LstdQ::Summary summary;
     const Eigen::VectorXd w = LstdQ(options).Solve(phi, next, problem.rewards, 0.9, &summary);
     for (StateId s = 0; s < n; ++s) {
       for (ActionId a : problem.maze.AllowedActions(s)) {
-        EXPECT_NEAR(w[features.FeatureIndex(a, s)], q_pi(s, a), 1e-9) << ToString(solver) << " " << s << " " << a;
+        EXPECT_NEAR(w[features.FeatureIndex(a, s)], q_pi(s, a), 1e-9)
+            << ToString(solver) << " " << s << " " << a;
       }
     }
     EXPECT_EQ(summary.num_features, 4 * n);
@@ -140,10 +146,12 @@ TEST(LstdQ, RankDeficientSystemsGiveTheMinimumNormSolutionOnEveryBackEnd) {
   const Eigen::VectorXd b = a * Eigen::VectorXd::Ones(6);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::VectorXd inverse = svd.singularValues();
-  for (Eigen::Index i = 0; i < inverse.size(); ++i) inverse[i] = inverse[i] > 1e-10 ? 1.0 / inverse[i] : 0.0;
-  const Eigen::VectorXd expected = svd.matrixV() * inverse.asDiagonal() * svd.matrixU().transpose() * b;
-  for (LinearSolverType solver : {LinearSolverType::kDenseQr, LinearSolverType::kDenseLu, LinearSolverType::kSparseLu,
-                                  LinearSolverType::kSparseQr}) {
+  for (Eigen::Index i = 0; i < inverse.size(); ++i)
+    inverse[i] = inverse[i] > 1e-10 ? 1.0 / inverse[i] : 0.0;
+  const Eigen::VectorXd expected =
+      svd.matrixV() * inverse.asDiagonal() * svd.matrixU().transpose() * b;
+  for (LinearSolverType solver : {LinearSolverType::kDenseQr, LinearSolverType::kDenseLu,
+                                  LinearSolverType::kSparseLu, LinearSolverType::kSparseQr}) {
     LstdQ::Options options;
     options.solver = solver;
     LstdQ::Summary summary;

@@ -58,8 +58,9 @@ std::vector<Case> AllCases() {
 
 INSTANTIATE_TEST_SUITE_P(AllMazes, ValueIterationOnMazes, ::testing::ValuesIn(AllCases()),
                          [](const auto& param_info) {
-                           std::string name = param_info.param.maze + "_" + ToString(param_info.param.convention) +
-                                              "_" + ToString(param_info.param.sweep);
+                           std::string name = param_info.param.maze + "_" +
+                                              ToString(param_info.param.convention) + "_" +
+                                              ToString(param_info.param.sweep);
                            for (char& ch : name) {
                              if (ch == '-') ch = '_';
                            }

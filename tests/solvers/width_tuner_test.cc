@@ -1,9 +1,9 @@
 #include "ggk/solvers/width_tuner.h"
 
-#include <cmath>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "ggk/core/error.h"
 #include "ggk/core/random_walk_sampler.h"
@@ -72,7 +72,8 @@ TEST_P(WidthTunerGradient, EqualsCentralFiniteDifferences) {
   const WidthTuner tuner(options);
   const WidthTuner::Problem problem = maze.Problem(c.extension);
   Eigen::VectorXd theta(c.per_kernel ? 6 : 1);
-  for (Eigen::Index q = 0; q < theta.size(); ++q) theta[q] = std::log(1.5 + 0.7 * static_cast<double>(q));
+  for (Eigen::Index q = 0; q < theta.size(); ++q)
+    theta[q] = std::log(1.5 + 0.7 * static_cast<double>(q));
   Eigen::VectorXd gradient;
   const double value = tuner.Evaluate(problem, maze.policy, theta, &gradient);
   ASSERT_TRUE(std::isfinite(value));
@@ -83,8 +84,11 @@ TEST_P(WidthTunerGradient, EqualsCentralFiniteDifferences) {
     Eigen::VectorXd up = theta, down = theta;
     up[q] += h;
     down[q] -= h;
-    const double numeric = (tuner.Evaluate(problem, maze.policy, up) - tuner.Evaluate(problem, maze.policy, down)) / (2 * h);
-    EXPECT_NEAR(gradient[q], numeric, 1e-5 * std::max(1.0, std::abs(numeric)) + 1e-9) << "parameter " << q;
+    const double numeric =
+        (tuner.Evaluate(problem, maze.policy, up) - tuner.Evaluate(problem, maze.policy, down)) /
+        (2 * h);
+    EXPECT_NEAR(gradient[q], numeric, 1e-5 * std::max(1.0, std::abs(numeric)) + 1e-9)
+        << "parameter " << q;
   }
 }
 
@@ -96,7 +100,8 @@ INSTANTIATE_TEST_SUITE_P(
                       GradientCase{WidthObjective::kOracleMse, false, ActionExtension::kShift},
                       GradientCase{WidthObjective::kOracleMse, true, ActionExtension::kCopy}),
     [](const auto& param_info) {
-      return ToString(param_info.param.objective).substr(0, 2) + (param_info.param.per_kernel ? "_per_kernel_" : "_global_") +
+      return ToString(param_info.param.objective).substr(0, 2) +
+             (param_info.param.per_kernel ? "_per_kernel_" : "_global_") +
              ToString(param_info.param.extension);
     });
 
@@ -108,12 +113,15 @@ TEST(WidthTuner, FindsTheWidthOfAnExactlyRepresentableValueFunction) {
   Eigen::MatrixXd distances(n, 1);
   for (StateId s = 0; s < n; ++s) distances(s, 0) = std::abs(s - 4);
   const double sigma_star = 3.0;
-  const auto q = [&](StateId s) { return 2.0 * std::exp(-distances(s, 0) * distances(s, 0) / (2 * sigma_star * sigma_star)); };
+  const auto q = [&](StateId s) {
+    return 2.0 * std::exp(-distances(s, 0) * distances(s, 0) / (2 * sigma_star * sigma_star));
+  };
   SampleSet samples;
   for (int repeat = 0; repeat < 5; ++repeat) {
     for (StateId s = 0; s + 1 < n; ++s) {
       const bool absorbing = s + 1 == n - 1;
-      samples.push_back({s, GridWorld::kRight, q(s) - (absorbing ? 0.0 : 0.9 * q(s + 1)), s + 1, absorbing});
+      samples.push_back(
+          {s, GridWorld::kRight, q(s) - (absorbing ? 0.0 : 0.9 * q(s + 1)), s + 1, absorbing});
     }
   }
   std::vector<ActionId> policy(n, GridWorld::kRight);
@@ -147,7 +155,8 @@ TEST(WidthTuner, IsDeterministicAndRejectsBadOptions) {
   EXPECT_THROW(WidthTuner{bad}, InvalidArgument);
   bad = WidthTuner::Options();
   bad.starts = {100.0};
-  EXPECT_THAT([&] { WidthTuner{bad}; }, ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr("start 100 is outside")));
+  EXPECT_THAT([&] { WidthTuner{bad}; }, ::testing::ThrowsMessage<InvalidArgument>(
+                                            ::testing::HasSubstr("start 100 is outside")));
   bad = WidthTuner::Options();
   bad.folds = 1;
   EXPECT_THROW(WidthTuner{bad}, InvalidArgument);

@@ -32,10 +32,13 @@ inline CommandResult Shell(const std::string& command_line) {
   TemporaryFolder folder;
   const std::string command = command_line + " >" + folder.File("out") + " 2>" + folder.File("err");
   const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ReadAll(folder.File("out")), ReadAll(folder.File("err"))};
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ReadAll(folder.File("out")),
+          ReadAll(folder.File("err"))};
 }
 
 /// Runs the ggk binary of this build with `arguments`.
-inline CommandResult Ggk(const std::string& arguments) { return Shell(std::string(GGK_BINARY) + " " + arguments); }
+inline CommandResult Ggk(const std::string& arguments) {
+  return Shell(std::string(GGK_BINARY) + " " + arguments);
+}
 
 }  // namespace ggk::testing

@@ -2,16 +2,15 @@
 // Shared helpers for ggk tests: paths to the project's data, the closed-form maze values,
 // seeded random MDPs, and a temporary folder.
 
+#include <unistd.h>
+
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
-
-#include <Eigen/Core>
 
 #include "ggk/core/grid_world.h"
 #include "ggk/core/mdp.h"

@@ -1,11 +1,11 @@
 #include "ggk/validation/experiment.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "ggk/core/error.h"
 #include "testing/cli_runner.h"
@@ -33,9 +33,11 @@ std::string WithoutTimings(const std::string& csv) {
 class Experiment : public ::testing::Test {
  protected:
   std::string WriteConfig(const std::string& methods, const std::string& extra = "") {
-    return folder_.Write("config.json", "{\"name\": \"tiny\", \"domain\": \"maze:" + testing::MazePath("sutton") +
-                                            "\", \"walks\": 4, \"length\": 100, \"trials\": 4, \"quick_trials\": 2, "
-                                            "\"seed\": 3" + extra + ", \"methods\": [" + methods + "]}");
+    return folder_.Write(
+        "config.json", "{\"name\": \"tiny\", \"domain\": \"maze:" + testing::MazePath("sutton") +
+                           "\", \"walks\": 4, \"length\": 100, \"trials\": 4, \"quick_trials\": 2, "
+                           "\"seed\": 3" +
+                           extra + ", \"methods\": [" + methods + "]}");
   }
   ExperimentOptions Options(const std::string& out, int jobs) {
     ExperimentOptions options;
@@ -54,7 +56,8 @@ TEST_F(Experiment, ResultsDoNotDependOnTheNumberOfJobs) {
   const ExperimentConfig config = ExperimentConfig::FromFile(WriteConfig(methods_));
   const auto one = RunExperiment(config, Options("one", 1));
   const auto three = RunExperiment(config, Options("three", 3));
-  EXPECT_EQ(WithoutTimings(ReadAll(folder_.File("one/trials.csv"))), WithoutTimings(ReadAll(folder_.File("three/trials.csv"))));
+  EXPECT_EQ(WithoutTimings(ReadAll(folder_.File("one/trials.csv"))),
+            WithoutTimings(ReadAll(folder_.File("three/trials.csv"))));
   ASSERT_EQ(one.size(), 5u);  // GGK 2 sigmas x 2 kernels + GLE
   for (std::size_t i = 0; i < one.size(); ++i) {
     EXPECT_EQ(one[i].trials, 4);
@@ -77,11 +80,14 @@ TEST_F(Experiment, ResumesFromTheTrialsAlreadyFinished) {
   RunExperiment(config, Options("run", 2));  // resumes: runs 2 and 3 only
   EXPECT_EQ(ReadAll(folder_.File("run/trials/trial_0000.csv")), kept);
   RunExperiment(config, Options("fresh", 1));
-  EXPECT_EQ(WithoutTimings(ReadAll(folder_.File("run/trials.csv"))), WithoutTimings(ReadAll(folder_.File("fresh/trials.csv"))));
+  EXPECT_EQ(WithoutTimings(ReadAll(folder_.File("run/trials.csv"))),
+            WithoutTimings(ReadAll(folder_.File("fresh/trials.csv"))));
   // A different config in the same folder is refused.
-  const ExperimentConfig other = ExperimentConfig::FromFile(WriteConfig(methods_, ", \"gamma\": 0.8"));
-  EXPECT_THAT([&] { RunExperiment(other, Options("run", 1)); },
-              ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("holds results of a different config")));
+  const ExperimentConfig other =
+      ExperimentConfig::FromFile(WriteConfig(methods_, ", \"gamma\": 0.8"));
+  EXPECT_THAT(
+      [&] { RunExperiment(other, Options("run", 1)); },
+      ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("holds results of a different config")));
 }
 
 TEST_F(Experiment, BadConfigsNameTheFieldAndRule) {
@@ -96,16 +102,23 @@ TEST_F(Experiment, BadConfigsNameTheFieldAndRule) {
     return std::string("no error");
   };
   EXPECT_THAT(error("{\"name\": \"x\""), HasSubstr("not valid JSON at byte"));
-  EXPECT_THAT(error("{\"domain\": \"maze:x\", \"methods\": [{}]}"), HasSubstr("field 'name': is required"));
-  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"method\": []}"), HasSubstr("field 'method': is not a config key"));
-  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"methods\": []}"), HasSubstr("field 'methods'"));
-  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"methods\": [{\"name\": \"G\", \"sigma\": [1, -2]}]}"),
+  EXPECT_THAT(error("{\"domain\": \"maze:x\", \"methods\": [{}]}"),
+              HasSubstr("field 'name': is required"));
+  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"method\": []}"),
+              HasSubstr("field 'method': is not a config key"));
+  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"methods\": []}"),
+              HasSubstr("field 'methods'"));
+  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"methods\": [{\"name\": \"G\", "
+                    "\"sigma\": [1, -2]}]}"),
               HasSubstr("field 'methods[0].sigma': -2 must be finite and > 0"));
-  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"methods\": [{\"name\": \"G\", \"basis\": \"rbf\"}]}"),
+  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"methods\": [{\"name\": \"G\", "
+                    "\"basis\": \"rbf\"}]}"),
               HasSubstr("methods[0]."));
-  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"gamma\": 1.5, \"methods\": [{\"name\": \"G\"}]}"),
+  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"gamma\": 1.5, \"methods\": "
+                    "[{\"name\": \"G\"}]}"),
               HasSubstr("field 'gamma': 1.5 is outside [0, 1)"));
-  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"walks\": \"many\", \"methods\": [{\"name\": \"G\"}]}"),
+  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"walks\": \"many\", \"methods\": "
+                    "[{\"name\": \"G\"}]}"),
               HasSubstr("field 'walks': has the wrong type"));
 }
 

@@ -33,8 +33,8 @@ TEST(EvaluatePolicy, CountsRollOutsAndLocalActionsByHand) {
   Eigen::MatrixXd q = exact.q;
   q(1, GridWorld::kLeft) = 5.0;  // V-hat(1) = 5
   const PolicyMetrics m = EvaluatePolicy(maze, exact, q, policy);
-  EXPECT_DOUBLE_EQ(m.fraction_optimal, 1.0 / 3);           // only state 2
-  EXPECT_DOUBLE_EQ(m.fraction_locally_optimal, 2.0 / 3);   // states 0 and 2
+  EXPECT_DOUBLE_EQ(m.fraction_optimal, 1.0 / 3);          // only state 2
+  EXPECT_DOUBLE_EQ(m.fraction_locally_optimal, 2.0 / 3);  // states 0 and 2
   EXPECT_DOUBLE_EQ(m.mse, (5.0 - exact.v[1]) * (5.0 - exact.v[1]) / 3);
 }
 

@@ -1,5 +1,7 @@
 #include "ggk/validation/experiment.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -10,11 +12,9 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/csv_reader.h"
@@ -30,12 +30,14 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-[[noreturn]] void FieldError(const std::string& path, const std::string& field, const std::string& message) {
+[[noreturn]] void FieldError(const std::string& path, const std::string& field,
+                             const std::string& message) {
   throw ParseError(path, 0, 0, fmt::format("field '{}': {}", field, message));
 }
 
 template <typename T>
-T Get(const json& object, const char* key, const T& fallback, const std::string& path, const std::string& where) {
+T Get(const json& object, const char* key, const T& fallback, const std::string& path,
+      const std::string& where) {
   if (!object.contains(key)) return fallback;
   try {
     return object.at(key).get<T>();
@@ -45,15 +47,16 @@ T Get(const json& object, const char* key, const T& fallback, const std::string&
 }
 
 template <typename T>
-std::vector<T> GetList(const json& object, const char* key, const std::vector<T>& fallback, const std::string& path,
-                       const std::string& where) {
+std::vector<T> GetList(const json& object, const char* key, const std::vector<T>& fallback,
+                       const std::string& path, const std::string& where) {
   if (!object.contains(key)) return fallback;
   const json& value = object.at(key);
   try {
     if (value.is_array()) return value.get<std::vector<T>>();
     return {value.get<T>()};
   } catch (const json::exception&) {
-    FieldError(path, where + key, fmt::format("must be a number or a list of numbers, not {}", value.dump()));
+    FieldError(path, where + key,
+               fmt::format("must be a number or a list of numbers, not {}", value.dump()));
   }
 }
 
@@ -69,15 +72,17 @@ struct Row {
 };
 
 constexpr const char* kTrialHeader =
-    "trial,goal,method,basis,extension,sigma,kernels,features,mse,fraction_optimal,fraction_locally_optimal,"
+    "trial,goal,method,basis,extension,sigma,kernels,features,mse,fraction_optimal,fraction_"
+    "locally_optimal,"
     "iterations,termination,rank,fallback,graph_ms,basis_ms,lspi_ms,total_ms,tuned_sigma,tune_ms";
 
 std::string FormatRow(const Row& r, int num_actions) {
   const PolicyMetrics& m = r.result.metrics;
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.trial, r.goal, r.method,
-                     r.basis, r.extension, r.sigma, r.kernels, r.kernels * num_actions, m.mse, m.fraction_optimal,
-                     m.fraction_locally_optimal, r.result.lspi_iterations, ToString(r.result.termination),
-                     r.result.rank, r.result.fallback_used ? 1 : 0, r.result.graph_ms, r.result.basis_ms,
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.trial,
+                     r.goal, r.method, r.basis, r.extension, r.sigma, r.kernels,
+                     r.kernels * num_actions, m.mse, m.fraction_optimal, m.fraction_locally_optimal,
+                     r.result.lspi_iterations, ToString(r.result.termination), r.result.rank,
+                     r.result.fallback_used ? 1 : 0, r.result.graph_ms, r.result.basis_ms,
                      r.result.lspi_ms, r.result.total_ms, r.result.tuned_sigma, r.result.tune_ms);
 }
 
@@ -97,29 +102,34 @@ ExperimentConfig ExperimentConfig::FromFile(const std::string& path) {
     throw ParseError(path, 0, 0, fmt::format("not valid JSON at byte {}: {}", e.byte, e.what()));
   }
   if (!root.is_object()) throw ParseError(path, 0, 0, "the config must be a JSON object");
-  static const std::vector<std::string> kKeys = {"name", "domain", "goals", "gamma", "walks", "length", "trials",
-                                                 "quick_trials", "seed", "save_states", "methods", "description"};
+  static const std::vector<std::string> kKeys = {"name",  "domain",      "goals",   "gamma",
+                                                 "walks", "length",      "trials",  "quick_trials",
+                                                 "seed",  "save_states", "methods", "description"};
   // (methods may also say "tune": "cv-td" | "oracle-mse", "tune_per_kernel", "tune_rounds")
   for (const auto& [key, value] : root.items()) {
     if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {
-      FieldError(path, key, "is not a config key (allowed: name, domain, goals, gamma, walks, length, trials, "
-                            "quick_trials, seed, save_states, methods, description)");
+      FieldError(path, key,
+                 "is not a config key (allowed: name, domain, goals, gamma, walks, length, trials, "
+                 "quick_trials, seed, save_states, methods, description)");
     }
   }
   ExperimentConfig c;
   c.name = Get<std::string>(root, "name", "", path, "");
   if (c.name.empty()) FieldError(path, "name", "is required");
   c.domain = Get<std::string>(root, "domain", "", path, "");
-  if (c.domain.empty()) FieldError(path, "domain", "is required, for example \"maze:../mazes/sutton.txt\"");
+  if (c.domain.empty())
+    FieldError(path, "domain", "is required, for example \"maze:../mazes/sutton.txt\"");
   c.base_folder = fs::path(path).parent_path().string();
   c.goals.clear();
   try {
-    for (const auto& g : GetList<std::string>(root, "goals", {"absorbing"}, path, "")) c.goals.push_back(GoalConventionFromString(g));
+    for (const auto& g : GetList<std::string>(root, "goals", {"absorbing"}, path, ""))
+      c.goals.push_back(GoalConventionFromString(g));
   } catch (const InvalidArgument& e) {
     FieldError(path, "goals", e.what());
   }
   c.gamma = Get<double>(root, "gamma", 0.9, path, "");
-  if (!(c.gamma >= 0.0 && c.gamma < 1.0)) FieldError(path, "gamma", fmt::format("{} is outside [0, 1)", c.gamma));
+  if (!(c.gamma >= 0.0 && c.gamma < 1.0))
+    FieldError(path, "gamma", fmt::format("{} is outside [0, 1)", c.gamma));
   c.sampling.num_walks = Get<int>(root, "walks", 20, path, "");
   c.sampling.walk_length = Get<int>(root, "length", 300, path, "");
   try {
@@ -129,7 +139,8 @@ ExperimentConfig ExperimentConfig::FromFile(const std::string& path) {
   }
   c.trials = Get<int>(root, "trials", 100, path, "");
   c.quick_trials = Get<int>(root, "quick_trials", 5, path, "");
-  if (c.trials < 1 || c.quick_trials < 1) FieldError(path, "trials", "trials and quick_trials must be >= 1");
+  if (c.trials < 1 || c.quick_trials < 1)
+    FieldError(path, "trials", "trials and quick_trials must be >= 1");
   c.seed = Get<std::uint64_t>(root, "seed", 1, path, "");
   c.save_states = Get<bool>(root, "save_states", false, path, "");
   if (!root.contains("methods") || !root["methods"].is_array() || root["methods"].empty()) {
@@ -143,23 +154,31 @@ ExperimentConfig ExperimentConfig::FromFile(const std::string& path) {
     try {
       sweep.method.name = Get<std::string>(m, "name", "", path, where);
       if (sweep.method.name.empty()) FieldError(path, where + "name", "is required");
-      if (sweep.method.name.find(',') != std::string::npos) FieldError(path, where + "name", "must not contain a comma");
-      sweep.method.basis.type = BasisTypeFromString(Get<std::string>(m, "basis", "ggk", path, where));
+      if (sweep.method.name.find(',') != std::string::npos)
+        FieldError(path, where + "name", "must not contain a comma");
+      sweep.method.basis.type =
+          BasisTypeFromString(Get<std::string>(m, "basis", "ggk", path, where));
       const bool ggk = sweep.method.basis.type == BasisType::kGeodesicGaussian;
-      sweep.method.extension = ActionExtensionFromString(Get<std::string>(m, "extension", ggk ? "shift" : "copy", path, where));
-      sweep.method.basis.centers.strategy = CenterStrategyFromString(Get<std::string>(m, "centers", "goals-uniform", path, where));
-      sweep.method.weights = EdgeWeightsFromString(Get<std::string>(m, "weights", "unit", path, where));
+      sweep.method.extension = ActionExtensionFromString(
+          Get<std::string>(m, "extension", ggk ? "shift" : "copy", path, where));
+      sweep.method.basis.centers.strategy =
+          CenterStrategyFromString(Get<std::string>(m, "centers", "goals-uniform", path, where));
+      sweep.method.weights =
+          EdgeWeightsFromString(Get<std::string>(m, "weights", "unit", path, where));
       sweep.method.basis.gle.normalized = Get<bool>(m, "normalized", false, path, where);
       sweep.method.basis.dw.levels = Get<int>(m, "levels", 10, path, where);
       sweep.method.basis.dw.precision = Get<double>(m, "precision", 1e-10, path, where);
-      sweep.method.lspi.lstd.solver = LinearSolverTypeFromString(Get<std::string>(m, "solver", "dense-qr", path, where));
+      sweep.method.lspi.lstd.solver =
+          LinearSolverTypeFromString(Get<std::string>(m, "solver", "dense-qr", path, where));
       sweep.method.lspi.lstd.ridge = Get<double>(m, "ridge", 0.0, path, where);
-      sweep.method.lspi.lstd.form = LstdFormFromString(Get<std::string>(m, "form", "fixed-point", path, where));
+      sweep.method.lspi.lstd.form =
+          LstdFormFromString(Get<std::string>(m, "form", "fixed-point", path, where));
       sweep.method.lspi.max_iterations = Get<int>(m, "max_iterations", 20, path, where);
       sweep.method.lspi.Validate();
       if (m.contains("tune")) {
         sweep.method.tune = true;
-        sweep.method.tuning.objective = WidthObjectiveFromString(Get<std::string>(m, "tune", "cv-td", path, where));
+        sweep.method.tuning.objective =
+            WidthObjectiveFromString(Get<std::string>(m, "tune", "cv-td", path, where));
         sweep.method.tuning.per_kernel = Get<bool>(m, "tune_per_kernel", false, path, where);
         sweep.method.tuning.seed = Get<std::uint64_t>(root, "seed", 1, path, "");
         sweep.method.tune_rounds = Get<int>(m, "tune_rounds", 3, path, where);
@@ -171,8 +190,9 @@ ExperimentConfig ExperimentConfig::FromFile(const std::string& path) {
     } catch (const InvalidArgument& e) {
       FieldError(path, where, e.what());
     }
-    sweep.sigmas = SweepsSigma(sweep.method.basis.type) ? GetList<double>(m, "sigma", {5.0}, path, where)
-                                                        : std::vector<double>{0.0};
+    sweep.sigmas = SweepsSigma(sweep.method.basis.type)
+                       ? GetList<double>(m, "sigma", {5.0}, path, where)
+                       : std::vector<double>{0.0};
     for (double s : sweep.sigmas) {
       if (SweepsSigma(sweep.method.basis.type) && !(s > 0.0 && std::isfinite(s))) {
         FieldError(path, where + "sigma", fmt::format("{} must be finite and > 0", s));
@@ -221,12 +241,15 @@ std::string ExperimentConfig::CanonicalJson() const {
   return j.dump(2) + "\n";
 }
 
-std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config, const ExperimentOptions& options) {
+std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
+                                      const ExperimentOptions& options) {
   if (options.jobs < 1) throw InvalidArgument(fmt::format("--jobs {} must be >= 1", options.jobs));
   const fs::path out(options.out_folder);
   std::error_code error;
   fs::create_directories(out / "trials", error);
-  if (error) throw IoError(fmt::format("{}: cannot create the output folder ({})", out.string(), error.message()));
+  if (error)
+    throw IoError(
+        fmt::format("{}: cannot create the output folder ({})", out.string(), error.message()));
   const std::string canonical = config.CanonicalJson();
   const fs::path config_copy = out / "config.json";
   if (fs::exists(config_copy)) {
@@ -235,7 +258,8 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config, const Expe
     existing << in.rdbuf();
     if (existing.str() != canonical) {
       throw InvalidArgument(fmt::format(
-          "{} holds results of a different config; use another --out folder or delete it", out.string()));
+          "{} holds results of a different config; use another --out folder or delete it",
+          out.string()));
     }
   } else {
     WriteFileAtomically(config_copy.string(), [&](std::ostream& o) { o << canonical; });
@@ -250,7 +274,9 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config, const Expe
   }
   const int num_actions = domains.front()->num_actions();
   const int trials = options.quick ? config.quick_trials : config.trials;
-  const auto trial_file = [&](int t) { return (out / "trials" / fmt::format("trial_{:04d}.csv", t)).string(); };
+  const auto trial_file = [&](int t) {
+    return (out / "trials" / fmt::format("trial_{:04d}.csv", t)).string();
+  };
 
   std::atomic<int> next{0};
   std::atomic<int> finished{0};
@@ -271,7 +297,8 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config, const Expe
         std::string rows;
         for (std::size_t g = 0; g < domains.size(); ++g) {
           const Domain& domain = *domains[g];
-          Rng sampling = Rng::ForStream(config.seed, static_cast<std::uint64_t>(t), StreamPurpose::kSampling);
+          Rng sampling =
+              Rng::ForStream(config.seed, static_cast<std::uint64_t>(t), StreamPurpose::kSampling);
           const SampleSet samples = RandomWalkSampler(config.sampling).Sample(domain, sampling);
           for (const MethodSweep& sweep : config.methods) {
             for (double sigma : sweep.sigmas) {
@@ -281,26 +308,28 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config, const Expe
                 method.basis.num_features = kernels;
                 TrialResult r;
                 if (method.tune) {
-                  const TunedTrialResult tuned = RunTunedTrial(method, method.tuning, domain, samples, exact[g],
-                                                               config.gamma, config.seed, static_cast<std::uint64_t>(t),
-                                                               method.tune_rounds);
+                  const TunedTrialResult tuned =
+                      RunTunedTrial(method, method.tuning, domain, samples, exact[g], config.gamma,
+                                    config.seed, static_cast<std::uint64_t>(t), method.tune_rounds);
                   r = tuned.trial;
                   std::vector<double> sorted = tuned.sigmas;
                   std::sort(sorted.begin(), sorted.end());
                   r.tuned_sigma = sorted[sorted.size() / 2];
                   r.tune_ms = tuned.tune_ms;
                 } else {
-                  r = RunTrial(method, domain, samples, exact[g], config.gamma, config.seed, static_cast<std::uint64_t>(t));
+                  r = RunTrial(method, domain, samples, exact[g], config.gamma, config.seed,
+                               static_cast<std::uint64_t>(t));
                 }
                 const std::string goal = ToString(config.goals[g]);
-                rows += FormatRow({t, goal, sweep.method.name, ToString(method.basis.type), ToString(method.extension),
-                                   sigma, kernels, r},
+                rows += FormatRow({t, goal, sweep.method.name, ToString(method.basis.type),
+                                   ToString(method.extension), sigma, kernels, r},
                                   num_actions);
                 if (config.save_states && t == 0) {
-                  const std::string label = fmt::format("{}_{}_s{}_p{}", goal, sweep.method.name, sigma, kernels);
+                  const std::string label =
+                      fmt::format("{}_{}_s{}_p{}", goal, sweep.method.name, sigma, kernels);
                   fs::create_directories(out / "states");
-                  WriteStateTable((out / "states" / (label + ".csv")).string(), domain, exact[g], r.lspi.q,
-                                  r.lspi.policy);
+                  WriteStateTable((out / "states" / (label + ".csv")).string(), domain, exact[g],
+                                  r.lspi.q, r.lspi.policy);
                 }
               }
             }
@@ -312,7 +341,8 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config, const Expe
           const double seconds =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
           std::lock_guard<std::mutex> lock(mutex);
-          std::cerr << fmt::format("{}: trial {} done ({}/{}, {:.1f} s)\n", config.name, t, done, trials, seconds);
+          std::cerr << fmt::format("{}: trial {} done ({}/{}, {:.1f} s)\n", config.name, t, done,
+                                   trials, seconds);
         }
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
@@ -345,9 +375,11 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config, const Expe
     merged += text.str();
     CsvReader reader(trial_file(t));
     while (reader.NextRow()) {
-      if (reader.num_fields() != 21) reader.Fail(0, "a trial row must have 21 fields; delete the file to rerun it");
-      const auto key = std::make_tuple(std::string(reader.field(1)), std::string(reader.field(2)),
-                                       reader.Double(5, "sigma"), static_cast<int>(reader.Int(6, "kernels")));
+      if (reader.num_fields() != 21)
+        reader.Fail(0, "a trial row must have 21 fields; delete the file to rerun it");
+      const auto key =
+          std::make_tuple(std::string(reader.field(1)), std::string(reader.field(2)),
+                          reader.Double(5, "sigma"), static_cast<int>(reader.Int(6, "kernels")));
       if (!groups.count(key)) order.push_back(key);
       Accumulator& a = groups[key];
       a.mse.push_back(reader.Double(8, "mse"));
@@ -395,14 +427,16 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config, const Expe
     summary.push_back(row);
   }
   WriteFileAtomically((out / "summary.csv").string(), [&](std::ostream& o) {
-    o << "goal,method,sigma,kernels,trials,mse_mean,mse_std,mse_se,fraction_optimal_mean,fraction_optimal_std,"
-         "fraction_optimal_se,fraction_locally_optimal_mean,total_ms_mean,basis_ms_mean,lspi_ms_mean,tuned_sigma_mean,"
+    o << "goal,method,sigma,kernels,trials,mse_mean,mse_std,mse_se,fraction_optimal_mean,fraction_"
+         "optimal_std,"
+         "fraction_optimal_se,fraction_locally_optimal_mean,total_ms_mean,basis_ms_mean,lspi_ms_"
+         "mean,tuned_sigma_mean,"
          "tune_ms_mean\n";
     for (const SummaryRow& r : summary) {
-      o << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.goal, r.method, r.sigma, r.kernels,
-                       r.trials, r.mse_mean, r.mse_std, r.mse_se, r.optimal_mean, r.optimal_std, r.optimal_se,
-                       r.local_mean, r.total_ms_mean, r.basis_ms_mean, r.lspi_ms_mean, r.tuned_sigma_mean,
-                       r.tune_ms_mean);
+      o << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.goal, r.method,
+                       r.sigma, r.kernels, r.trials, r.mse_mean, r.mse_std, r.mse_se,
+                       r.optimal_mean, r.optimal_std, r.optimal_se, r.local_mean, r.total_ms_mean,
+                       r.basis_ms_mean, r.lspi_ms_mean, r.tuned_sigma_mean, r.tune_ms_mean);
     }
   });
   return summary;

@@ -1,20 +1,22 @@
 #include "ggk/validation/policy_metrics.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "ggk/core/error.h"
 
 namespace ggk {
 
-PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact, const Eigen::MatrixXd& q_hat,
-                             const std::vector<ActionId>& policy) {
+PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact,
+                             const Eigen::MatrixXd& q_hat, const std::vector<ActionId>& policy) {
   const int n = domain.num_states();
   const int m = domain.num_actions();
-  if (q_hat.rows() != n || q_hat.cols() != m || static_cast<int>(policy.size()) != n || exact.v.size() != n) {
-    throw InvalidArgument(fmt::format("EvaluatePolicy: sizes disagree (domain {} x {}, Q-hat {} x {}, policy {}, V* {})",
-                                      n, m, q_hat.rows(), q_hat.cols(), policy.size(), exact.v.size()));
+  if (q_hat.rows() != n || q_hat.cols() != m || static_cast<int>(policy.size()) != n ||
+      exact.v.size() != n) {
+    throw InvalidArgument(fmt::format(
+        "EvaluatePolicy: sizes disagree (domain {} x {}, Q-hat {} x {}, policy {}, V* {})", n, m,
+        q_hat.rows(), q_hat.cols(), policy.size(), exact.v.size()));
   }
   const auto distance = domain.DistanceToGoal();
   const bool all_states = domain.goal_convention() == GoalConvention::kContinuing;
@@ -43,7 +45,8 @@ PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact, c
     if (goal) continue;
     ++metrics.num_states;
     const ActionId a = policy[s];
-    if (a != kNoAction && exact.q(s, a) >= exact.v[s] - 1e-9 * std::max(1.0, std::abs(exact.v[s]))) ++locally;
+    if (a != kNoAction && exact.q(s, a) >= exact.v[s] - 1e-9 * std::max(1.0, std::abs(exact.v[s])))
+      ++locally;
     if (distance[s] < 1) continue;
     StateId x = s;
     int steps = 0;
@@ -60,8 +63,10 @@ PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact, c
     if (reached && steps == distance[s]) ++optimal;
   }
   metrics.mse = mse_states > 0 ? squared / mse_states : 0.0;
-  metrics.fraction_optimal = metrics.num_states > 0 ? static_cast<double>(optimal) / metrics.num_states : 0.0;
-  metrics.fraction_locally_optimal = metrics.num_states > 0 ? static_cast<double>(locally) / metrics.num_states : 0.0;
+  metrics.fraction_optimal =
+      metrics.num_states > 0 ? static_cast<double>(optimal) / metrics.num_states : 0.0;
+  metrics.fraction_locally_optimal =
+      metrics.num_states > 0 ? static_cast<double>(locally) / metrics.num_states : 0.0;
   return metrics;
 }
 

@@ -1,8 +1,8 @@
 #include "ggk/validation/state_table.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "ggk/core/atomic_file.h"
 
@@ -12,7 +12,9 @@ void WriteStateTable(const std::string& path, const Domain& domain, const ExactS
                      const Eigen::MatrixXd& q_hat, const std::vector<ActionId>& policy) {
   WriteFileAtomically(path, [&](std::ostream& out) {
     out << "state,x,y,is_goal,v_star,v_hat,policy,optimal_policy,action_optimal\n";
-    const auto name = [&](ActionId a) { return a == kNoAction ? std::string() : domain.ActionName(a); };
+    const auto name = [&](ActionId a) {
+      return a == kNoAction ? std::string() : domain.ActionName(a);
+    };
     for (StateId s = 0; s < domain.num_states(); ++s) {
       const Eigen::VectorXd c = domain.Coordinates(s);
       double v_hat = 0.0;
@@ -24,9 +26,11 @@ void WriteStateTable(const std::string& path, const Domain& domain, const ExactS
         }
       }
       const ActionId a = policy[s];
-      const bool optimal = a != kNoAction && exact.q(s, a) >= exact.v[s] - 1e-9 * std::max(1.0, std::abs(exact.v[s]));
-      out << fmt::format("{},{},{},{},{},{},{},{},{}\n", s, c.size() > 0 ? c[0] : 0.0, c.size() > 1 ? c[1] : 0.0,
-                         domain.IsGoal(s) ? 1 : 0, exact.v[s], v_hat, name(a), name(exact.policy[s]), optimal ? 1 : 0);
+      const bool optimal = a != kNoAction &&
+                           exact.q(s, a) >= exact.v[s] - 1e-9 * std::max(1.0, std::abs(exact.v[s]));
+      out << fmt::format("{},{},{},{},{},{},{},{},{}\n", s, c.size() > 0 ? c[0] : 0.0,
+                         c.size() > 1 ? c[1] : 0.0, domain.IsGoal(s) ? 1 : 0, exact.v[s], v_hat,
+                         name(a), name(exact.policy[s]), optimal ? 1 : 0);
     }
   });
 }

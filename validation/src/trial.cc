@@ -7,11 +7,14 @@
 namespace ggk {
 namespace {
 using Clock = std::chrono::steady_clock;
-double Ms(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+double Ms(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
 }  // namespace
 
 TrialResult RunTrial(const MethodSpec& method, const Domain& domain, const SampleSet& samples,
-                     const ExactSolution& exact, double gamma, std::uint64_t seed, std::uint64_t trial) {
+                     const ExactSolution& exact, double gamma, std::uint64_t seed,
+                     std::uint64_t trial) {
   TrialResult result;
   const auto started = Clock::now();
   SampleGraphOptions graph_options;
@@ -35,7 +38,8 @@ TrialResult RunTrial(const MethodSpec& method, const Domain& domain, const Sampl
   result.history = summary.history;
   if (!summary.history.empty()) {
     result.rank = summary.history.back().lstd.rank;
-    for (const auto& it : summary.history) result.fallback_used = result.fallback_used || it.lstd.fallback_used;
+    for (const auto& it : summary.history)
+      result.fallback_used = result.fallback_used || it.lstd.fallback_used;
   }
   result.metrics = EvaluatePolicy(domain, exact, result.lspi.q, result.lspi.policy);
   result.total_ms = Ms(started);

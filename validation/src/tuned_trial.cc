@@ -1,9 +1,9 @@
 #include "ggk/validation/tuned_trial.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "ggk/bases/center_selection.h"
 #include "ggk/bases/gaussian_kernel_basis.h"
@@ -14,17 +14,21 @@
 namespace ggk {
 namespace {
 using Clock = std::chrono::steady_clock;
-double Ms(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+double Ms(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
 }  // namespace
 
-TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Options& tuning, const Domain& domain,
-                               const SampleSet& samples, const ExactSolution& exact, double gamma, std::uint64_t seed,
+TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Options& tuning,
+                               const Domain& domain, const SampleSet& samples,
+                               const ExactSolution& exact, double gamma, std::uint64_t seed,
                                std::uint64_t trial, int max_rounds) {
   const BasisType type = method.basis.type;
   if (type != BasisType::kGeodesicGaussian && type != BasisType::kOrdinaryGaussian) {
     throw InvalidArgument(fmt::format("width tuning needs ggk or ogk, not {}", ToString(type)));
   }
-  if (max_rounds < 1) throw InvalidArgument(fmt::format("max_rounds = {} must be >= 1", max_rounds));
+  if (max_rounds < 1)
+    throw InvalidArgument(fmt::format("max_rounds = {} must be >= 1", max_rounds));
   const auto started = Clock::now();
   SampleGraphOptions graph_options;
   graph_options.weights = method.weights;
@@ -38,13 +42,15 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
   Eigen::MatrixXd distances(n, p);
   if (type == BasisType::kGeodesicGaussian) {
     ShortestPathEngine::Options engine_options;
-    engine_options.algorithm = graph.has_unit_weights() ? ShortestPathAlgorithm::kBfs : ShortestPathAlgorithm::kBinaryHeap;
+    engine_options.algorithm =
+        graph.has_unit_weights() ? ShortestPathAlgorithm::kBfs : ShortestPathAlgorithm::kBinaryHeap;
     engine_options.num_threads = 1;
     auto engine = ShortestPathEngine::Create(engine_options);
     const bool symmetric = graph.is_symmetric();
     const Graph reversed = symmetric ? Graph() : graph.Reversed();
     engine->Preprocess(symmetric ? graph : reversed);
-    const DistanceTable table = engine->ManyToAll(std::vector<NodeId>(chosen.begin(), chosen.end()));
+    const DistanceTable table =
+        engine->ManyToAll(std::vector<NodeId>(chosen.begin(), chosen.end()));
     for (int j = 0; j < p; ++j) {
       for (StateId s = 0; s < n; ++s) distances(s, j) = table.at(j, s);
     }

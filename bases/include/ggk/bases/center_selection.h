@@ -42,7 +42,7 @@ struct CenterOptions {
 /// \throws InvalidArgument naming the value and rule when p > number of states, p < number of
 ///   goals for kGoalsPlusUniform, an explicit id is out of range or repeated, or the explicit
 ///   list's length disagrees with num_centers.
-std::vector<StateId> SelectCenters(const CenterOptions& options, const Domain& domain, const Graph& graph,
-                                   Rng& rng);
+std::vector<StateId> SelectCenters(const CenterOptions& options, const Domain& domain,
+                                   const Graph& graph, Rng& rng);
 
 }  // namespace ggk

@@ -2,11 +2,10 @@
 /// \file
 /// Diffusion wavelets (Coifman & Maggioni 2006; paper section 4.4; REFERENCE section 3).
 
+#include <Eigen/Core>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ggk/bases/state_basis.h"
 #include "ggk/graph/graph.h"

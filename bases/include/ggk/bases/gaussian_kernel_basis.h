@@ -2,9 +2,8 @@
 /// \file
 /// Gaussian kernels of a given distance table with one width per kernel.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "ggk/bases/state_basis.h"
 
@@ -17,8 +16,8 @@ class GaussianKernelBasis final : public StateBasis {
  public:
   /// \param type kGeodesicGaussian or kOrdinaryGaussian, reported by type().
   /// \throws InvalidArgument when sizes disagree or a sigma is not finite and > 0.
-  GaussianKernelBasis(BasisType type, const Eigen::MatrixXd& distances, const std::vector<double>& sigmas,
-                      std::vector<StateId> centers);
+  GaussianKernelBasis(BasisType type, const Eigen::MatrixXd& distances,
+                      const std::vector<double>& sigmas, std::vector<StateId> centers);
   BasisType type() const override { return type_; }
   const std::vector<double>& sigmas() const { return sigmas_; }
 

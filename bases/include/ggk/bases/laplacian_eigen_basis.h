@@ -21,10 +21,10 @@ namespace ggk {
 /// Solver: below dense_threshold states (default 200, near the measured crossover) the dense
 /// SelfAdjointEigenSolver; otherwise Spectra's
 /// SymEigsShiftSolver in shift-invert mode around a small negative shift (L is singular, so a
-/// zero shift breaks the factorisation; the shifted matrix is factorised by sparse LDLT), followed by deflation passes (Lanczos on the
-/// shift-inverted operator projected off the vectors found) until no eigenvalue below the p-th
-/// is missing: single-vector Lanczos alone can drop copies of the repeated eigenvalues that grids
-/// have. Every returned pair is checked: ||L v - lambda v||
+/// zero shift breaks the factorisation; the shifted matrix is factorised by sparse LDLT), followed
+/// by deflation passes (Lanczos on the shift-inverted operator projected off the vectors found)
+/// until no eigenvalue below the p-th is missing: single-vector Lanczos alone can drop copies of
+/// the repeated eigenvalues that grids have. Every returned pair is checked: ||L v - lambda v||
 /// must be below residual_tolerance * max(1, ||L||_1) or NumericalError is thrown.
 class LaplacianEigenBasis final : public StateBasis {
  public:

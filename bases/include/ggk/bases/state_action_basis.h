@@ -2,14 +2,13 @@
 /// \file
 /// Extending a state basis over actions: the copy (Eq. 14) and shift (Eq. 17) schemes.
 
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <memory>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/SparseCore>
 
 #include "ggk/bases/state_basis.h"
 #include "ggk/core/estimated_model.h"
@@ -45,8 +44,8 @@ class StateActionBasis {
  public:
   /// \param model required for kShift (P-hat), ignored for kCopy.
   /// \throws InvalidArgument when kShift has no model or the model's sizes differ.
-  StateActionBasis(std::shared_ptr<const StateBasis> basis, int num_actions, ActionExtension extension,
-                   const EstimatedModel* model = nullptr);
+  StateActionBasis(std::shared_ptr<const StateBasis> basis, int num_actions,
+                   ActionExtension extension, const EstimatedModel* model = nullptr);
 
   int num_actions() const { return num_actions_; }
   int num_state_features() const { return static_cast<int>(rows_.cols()); }
@@ -70,8 +69,9 @@ class StateActionBasis {
   std::shared_ptr<const StateBasis> basis_;
   int num_actions_;
   ActionExtension extension_;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_;     // n x p
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> shifted_;  // sampled pairs x p
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_;  // n x p
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>
+      shifted_;                            // sampled pairs x p
   std::vector<std::int32_t> shifted_row_;  // s * m + a -> row of shifted_, or -1
 };
 

@@ -2,11 +2,10 @@
 /// \file
 /// State bases: p functions on the n states of a discrete domain (paper sections 3-4).
 
+#include <Eigen/Core>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ggk/core/types.h"
 
@@ -18,7 +17,13 @@ namespace ggk {
 /// - kLaplacianEigen (GLE): the smoothest eigenvectors of the graph Laplacian.
 /// - kDiffusionWavelet (DW): Coifman-Maggioni diffusion wavelets, the most global first.
 /// - kTabular: one indicator per state (p = n), the exact-representation baseline.
-enum class BasisType { kOrdinaryGaussian, kGeodesicGaussian, kLaplacianEigen, kDiffusionWavelet, kTabular };
+enum class BasisType {
+  kOrdinaryGaussian,
+  kGeodesicGaussian,
+  kLaplacianEigen,
+  kDiffusionWavelet,
+  kTabular
+};
 
 /// "ogk", "ggk", "gle", "dw", "tabular".
 std::string ToString(BasisType type);

@@ -2,11 +2,10 @@
 /// \file
 /// The Domain interface: an environment that can be sampled and that knows its true model.
 
+#include <Eigen/Core>
 #include <span>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ggk/core/goal_convention.h"
 #include "ggk/core/mdp.h"

@@ -68,7 +68,7 @@ namespace internal {
 
 /// Always-on invariant check (kept in Release builds). Use for ggk's own invariants, never to
 /// validate user input (throw InvalidArgument or ParseError for that).
-#define GGK_CHECK(condition)                                                  \
-  do {                                                                        \
+#define GGK_CHECK(condition)                                                        \
+  do {                                                                              \
     if (!(condition)) ::ggk::internal::CheckFailed(#condition, __FILE__, __LINE__); \
   } while (false)

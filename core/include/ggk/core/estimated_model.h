@@ -43,7 +43,9 @@ class EstimatedModel {
   std::size_t num_sampled_pairs() const;
 
  private:
-  std::size_t Pair(StateId s, ActionId a) const { return static_cast<std::size_t>(s) * num_actions_ + a; }
+  std::size_t Pair(StateId s, ActionId a) const {
+    return static_cast<std::size_t>(s) * num_actions_ + a;
+  }
 
   int num_states_;
   int num_actions_;

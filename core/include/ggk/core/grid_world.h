@@ -72,7 +72,9 @@ class GridWorld : public Domain {
   /// The state at (x, y), or -1 for a wall or a position outside the grid.
   StateId StateAt(int x, int y) const;
   /// The cell reached by a from s, or -1 when a is disallowed there (ignores goal absorption).
-  StateId Neighbor(StateId s, ActionId a) const { return neighbor_[4 * static_cast<size_t>(s) + a]; }
+  StateId Neighbor(StateId s, ActionId a) const {
+    return neighbor_[4 * static_cast<size_t>(s) + a];
+  }
   /// The `S` cell, if the file marks one.
   std::optional<StateId> start() const { return start_; }
   /// The maze in file format (without comments).

@@ -2,12 +2,11 @@
 /// \file
 /// A finite Markov decision process with per-action sparse transition matrices.
 
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/SparseCore>
 
 #include "ggk/core/types.h"
 
@@ -28,10 +27,10 @@ class Mdp {
 
   /// Builds and validates the MDP.
   /// \param transitions one n x n matrix per action (m = transitions.size() >= 1).
-  /// \param reward n x m expected rewards; entries of disallowed pairs are ignored but must be finite.
-  /// \param allowed n * m flags, index s * m + a; non-zero = allowed.
-  /// \param gamma discount factor in [0, 1).
-  /// \throws InvalidArgument naming the state, action and value when: sizes disagree; a probability
+  /// \param reward n x m expected rewards; entries of disallowed pairs are ignored but must be
+  /// finite. \param allowed n * m flags, index s * m + a; non-zero = allowed. \param gamma discount
+  /// factor in [0, 1). \throws InvalidArgument naming the state, action and value when: sizes
+  /// disagree; a probability
   ///   is outside [0, 1] or not finite; an allowed row does not sum to 1 within 1e-12; a disallowed
   ///   row has transitions; a reward is not finite; gamma is outside [0, 1).
   Mdp(std::vector<TransitionMatrix> transitions, Eigen::MatrixXd reward,

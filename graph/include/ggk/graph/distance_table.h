@@ -25,7 +25,9 @@ class DistanceTable {
   std::span<const double> Row(std::size_t i) const {
     return {data_.data() + i * num_nodes_, num_nodes_};
   }
-  std::span<double> MutableRow(std::size_t i) { return {data_.data() + i * num_nodes_, num_nodes_}; }
+  std::span<double> MutableRow(std::size_t i) {
+    return {data_.data() + i * num_nodes_, num_nodes_};
+  }
   double at(std::size_t i, NodeId v) const { return data_[i * num_nodes_ + v]; }
 
   friend bool operator==(const DistanceTable&, const DistanceTable&) = default;

@@ -27,8 +27,8 @@ struct Arc {
 /// sorted by head, with weights() alongside. An undirected graph stores both arcs of every edge.
 ///
 /// Validated once at construction: ids in range, weights finite and >= 0 (zero allowed), at most
-/// 2^32 - 1 arcs. Self-loops are dropped and parallel arcs merged into one with the smallest weight.
-/// Immutable afterwards and safe to share between threads.
+/// 2^32 - 1 arcs. Self-loops are dropped and parallel arcs merged into one with the smallest
+/// weight. Immutable afterwards and safe to share between threads.
 class Graph {
  public:
   /// An empty graph without nodes.
@@ -39,7 +39,8 @@ class Graph {
   /// \throws InvalidArgument naming the arc index, tail, head and weight when an id is out of
   ///   range or a weight is negative or not finite.
   /// Complexity O(n + m log m).
-  static Graph Directed(NodeId num_nodes, std::vector<Arc> arcs, const std::string& source = "graph");
+  static Graph Directed(NodeId num_nodes, std::vector<Arc> arcs,
+                        const std::string& source = "graph");
   /// Builds an undirected graph: every arc is stored in both directions.
   static Graph Undirected(NodeId num_nodes, std::vector<Arc> edges,
                           const std::string& source = "graph");

@@ -47,7 +47,9 @@ class LandmarkIndex {
   std::size_t num_landmarks() const { return landmarks_.size(); }
   /// d(landmark i, v) and d(v, landmark i); +infinity when unreachable.
   double from(std::size_t i, NodeId v) const { return from_[i * num_nodes_ + v]; }
-  double to(std::size_t i, NodeId v) const { return (symmetric_ ? from_ : to_)[i * num_nodes_ + v]; }
+  double to(std::size_t i, NodeId v) const {
+    return (symmetric_ ? from_ : to_)[i * num_nodes_ + v];
+  }
 
   /// Lower bound on d(v, t): max over landmarks of max(d(L,t) - d(L,v), d(v,L) - d(t,L)), shrunk
   /// by a relative 1e-12 so that rounding can never make it exceed the true distance or make a

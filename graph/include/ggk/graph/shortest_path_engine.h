@@ -23,7 +23,14 @@ namespace ggk {
 /// - kAlt: A* with landmarks for point-to-point queries (exact); one-to-all runs kBinaryHeap.
 /// - kBfs: breadth-first search; only for graphs whose weights are all exactly 1.
 /// All engines return bit-identical distances (the floating-point shortest-path fixed point).
-enum class ShortestPathAlgorithm { kNaive, kBinaryHeap, kBinaryHeapLazy, kFibonacciHeap, kAlt, kBfs };
+enum class ShortestPathAlgorithm {
+  kNaive,
+  kBinaryHeap,
+  kBinaryHeapLazy,
+  kFibonacciHeap,
+  kAlt,
+  kBfs
+};
 
 /// "naive", "binary", "binary-lazy", "fibonacci", "alt", "bfs".
 std::string ToString(ShortestPathAlgorithm algorithm);

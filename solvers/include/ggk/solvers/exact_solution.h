@@ -2,10 +2,9 @@
 /// \file
 /// The exact solution of an MDP (V*, Q*, pi*) and the operations that derive one from another.
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ggk/core/mdp.h"
 #include "ggk/core/types.h"

@@ -2,10 +2,9 @@
 /// \file
 /// Least-squares policy iteration (Lagoudakis & Parr 2003; paper section 2.2; REFERENCE section 4).
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ggk/bases/state_action_basis.h"
 #include "ggk/core/domain.h"
@@ -64,11 +63,12 @@ class Lspi {
 
   /// Runs LSPI with `basis` on `samples` of `domain` (used only for the allowed actions).
   /// \throws InvalidArgument when the samples do not fit the domain or the basis.
-  Result Run(const StateActionBasis& basis, const SampleSet& samples, const Domain& domain, double gamma,
-             Summary* summary = nullptr) const;
+  Result Run(const StateActionBasis& basis, const SampleSet& samples, const Domain& domain,
+             double gamma, Summary* summary = nullptr) const;
 
   /// Q-hat(s, a; w) for all states and actions (-infinity where disallowed).
-  static Eigen::MatrixXd QValues(const StateActionBasis& basis, const Eigen::VectorXd& weights, const Domain& domain);
+  static Eigen::MatrixXd QValues(const StateActionBasis& basis, const Eigen::VectorXd& weights,
+                                 const Domain& domain);
 
  private:
   Options options_;

@@ -2,10 +2,9 @@
 /// \file
 /// LSTD-Q (Lagoudakis & Parr 2003): the weights of a linear Q^pi from samples.
 
+#include <Eigen/Core>
 #include <string>
 #include <string_view>
-
-#include <Eigen/Core>
 
 #include "ggk/bases/state_action_basis.h"
 
@@ -67,14 +66,17 @@ class LstdQ {
   /// policy (phi_next; zero rows for absorbing samples) and the rewards. With `counts`, row i
   /// stands for counts[i] identical samples and rewards[i] is the sum of their rewards (LSPI
   /// merges repeated transitions this way: the sums are the same, the work is not).
-  void Assemble(const BlockFeatures& phi, const BlockFeatures& phi_next, const Eigen::VectorXd& rewards,
-                double gamma, Eigen::MatrixXd* a, Eigen::VectorXd* b, const Eigen::VectorXd* counts = nullptr) const;
+  void Assemble(const BlockFeatures& phi, const BlockFeatures& phi_next,
+                const Eigen::VectorXd& rewards, double gamma, Eigen::MatrixXd* a,
+                Eigen::VectorXd* b, const Eigen::VectorXd* counts = nullptr) const;
   /// Solves A w = b with the chosen back-end.
   /// \throws NumericalError when the result is not finite.
-  Eigen::VectorXd SolveSystem(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, Summary* summary) const;
+  Eigen::VectorXd SolveSystem(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
+                              Summary* summary) const;
   /// Assemble + SolveSystem.
-  Eigen::VectorXd Solve(const BlockFeatures& phi, const BlockFeatures& phi_next, const Eigen::VectorXd& rewards,
-                        double gamma, Summary* summary = nullptr, const Eigen::VectorXd* counts = nullptr) const;
+  Eigen::VectorXd Solve(const BlockFeatures& phi, const BlockFeatures& phi_next,
+                        const Eigen::VectorXd& rewards, double gamma, Summary* summary = nullptr,
+                        const Eigen::VectorXd* counts = nullptr) const;
 
  private:
   Options options_;

@@ -3,12 +3,11 @@
 /// Tuning Gaussian kernel widths from samples with Ceres (issue 6; the paper's section 7 leaves
 /// the width open).
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ggk/bases/state_action_basis.h"
 #include "ggk/core/domain.h"
@@ -86,16 +85,18 @@ class WidthTuner {
 
   /// The objective at log-widths `log_sigmas` (size 1 or p) for the fixed `policy`, and its exact
   /// gradient when `gradient` is given.
-  double Evaluate(const Problem& problem, const std::vector<ActionId>& policy, const Eigen::VectorXd& log_sigmas,
-                  Eigen::VectorXd* gradient = nullptr) const;
+  double Evaluate(const Problem& problem, const std::vector<ActionId>& policy,
+                  const Eigen::VectorXd& log_sigmas, Eigen::VectorXd* gradient = nullptr) const;
 
   /// Minimises the objective for `policy`; returns the widths (size 1 or p).
-  std::vector<double> Tune(const Problem& problem, const std::vector<ActionId>& policy, Summary* summary = nullptr) const;
+  std::vector<double> Tune(const Problem& problem, const std::vector<ActionId>& policy,
+                           Summary* summary = nullptr) const;
 
   /// Residuals and Jacobian (rows x parameters) whose squared norm is the objective times its
   /// normaliser; exposed for Ceres and tests.
-  void Residuals(const Problem& problem, const std::vector<ActionId>& policy, const Eigen::VectorXd& log_sigmas,
-                 Eigen::VectorXd* residuals, Eigen::MatrixXd* jacobian) const;
+  void Residuals(const Problem& problem, const std::vector<ActionId>& policy,
+                 const Eigen::VectorXd& log_sigmas, Eigen::VectorXd* residuals,
+                 Eigen::MatrixXd* jacobian) const;
 
  private:
   Options options_;

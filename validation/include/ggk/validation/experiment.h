@@ -85,6 +85,7 @@ struct SummaryRow {
 /// Rng::ForStream(seed, t, kSampling) and its centers from Rng::ForStream(seed, t, kCenters), so
 /// finished trials kept in out_folder are reused when the same config runs again there.
 /// \throws InvalidArgument when out_folder holds results of a different config.
-std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config, const ExperimentOptions& options);
+std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
+                                      const ExperimentOptions& options);
 
 }  // namespace ggk

@@ -2,9 +2,8 @@
 /// \file
 /// Scores of an approximate solution against the exact one (REFERENCE section 2).
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "ggk/core/domain.h"
 #include "ggk/solvers/exact_solution.h"
@@ -28,7 +27,7 @@ struct PolicyMetrics {
 
 /// Scores `q_hat` (n x m, -infinity where disallowed) and its greedy `policy` on `domain`.
 /// \throws InvalidArgument when sizes disagree; NumericalError when q_hat has a NaN (naming it).
-PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact, const Eigen::MatrixXd& q_hat,
-                             const std::vector<ActionId>& policy);
+PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact,
+                             const Eigen::MatrixXd& q_hat, const std::vector<ActionId>& policy);
 
 }  // namespace ggk

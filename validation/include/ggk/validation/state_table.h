@@ -2,10 +2,9 @@
 /// \file
 /// Per-state tables of a learned solution beside the exact one, for value and policy figures.
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ggk/core/domain.h"
 #include "ggk/solvers/exact_solution.h"

@@ -59,6 +59,7 @@ struct TrialResult {
 /// Rng::ForStream(seed, trial, kCenters), so two methods of one trial with the same center options
 /// get the same centers.
 TrialResult RunTrial(const MethodSpec& method, const Domain& domain, const SampleSet& samples,
-                     const ExactSolution& exact, double gamma, std::uint64_t seed, std::uint64_t trial);
+                     const ExactSolution& exact, double gamma, std::uint64_t seed,
+                     std::uint64_t trial);
 
 }  // namespace ggk

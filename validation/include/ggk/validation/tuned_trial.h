@@ -29,8 +29,9 @@ struct TunedTrialResult {
 /// then up to `max_rounds` of (tune for the current policy, LSPI with the tuned widths), stopping
 /// early when no width moves by more than 1%.
 /// \throws InvalidArgument for a family other than GGK and OGK.
-TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Options& tuning, const Domain& domain,
-                               const SampleSet& samples, const ExactSolution& exact, double gamma, std::uint64_t seed,
+TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Options& tuning,
+                               const Domain& domain, const SampleSet& samples,
+                               const ExactSolution& exact, double gamma, std::uint64_t seed,
                                std::uint64_t trial, int max_rounds = 3);
 
 }  // namespace ggk
