@@ -32,13 +32,15 @@ struct ExperimentFlags {
 };
 
 // The reproductions of the paper's figures and the configs each runs.
-const std::map<std::string, std::vector<std::string>>& Reproductions() {
-  static const std::map<std::string, std::vector<std::string>> table = {
+// In the order `all` runs them: the width study first, so the paper's headline comparison
+// (Figures 8-9) is the last table printed.
+const std::vector<std::pair<std::string, std::vector<std::string>>>& Reproductions() {
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> table = {
+      {"sensitivity", {"sensitivity-sutton", "sensitivity-three_room"}},
       {"fig1-4", {"fig1-4"}},
       {"fig6-7", {"fig6-7-sutton", "fig6-7-three_room"}},
       {"fig8-9", {"fig8-9-sutton", "fig8-9-three_room"}},
       {"fig10", {"fig8-9-sutton", "fig8-9-three_room"}},
-      {"sensitivity", {"sensitivity-sutton", "sensitivity-three_room"}},
   };
   return table;
 }
