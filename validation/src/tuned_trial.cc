@@ -7,9 +7,9 @@
 
 #include "ggk/bases/center_selection.h"
 #include "ggk/bases/gaussian_kernel_basis.h"
+#include "ggk/bases/geodesic_gaussian_basis.h"
 #include "ggk/core/error.h"
 #include "ggk/core/estimated_model.h"
-#include "ggk/graph/shortest_path_engine.h"
 
 namespace ggk {
 namespace {
@@ -41,18 +41,11 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
   const int p = static_cast<int>(chosen.size());
   Eigen::MatrixXd distances(n, p);
   if (type == BasisType::kGeodesicGaussian) {
-    ShortestPathEngine::Options engine_options;
-    engine_options.algorithm =
-        graph.has_unit_weights() ? ShortestPathAlgorithm::kBfs : ShortestPathAlgorithm::kBinaryHeap;
-    engine_options.num_threads = 1;
-    auto engine = ShortestPathEngine::Create(engine_options);
-    const bool symmetric = graph.is_symmetric();
-    const Graph reversed = symmetric ? Graph() : graph.Reversed();
-    engine->Preprocess(symmetric ? graph : reversed);
-    const DistanceTable table =
-        engine->ManyToAll(std::vector<NodeId>(chosen.begin(), chosen.end()));
+    // The basis already knows how to measure SP(s, c_j) (engine choice, reversed graph when
+    // directed); its width does not matter here, only its distance table.
+    const GeodesicGaussianBasis geodesic(graph, chosen, method.basis.ggk);
     for (int j = 0; j < p; ++j) {
-      for (StateId s = 0; s < n; ++s) distances(s, j) = table.at(j, s);
+      for (StateId s = 0; s < n; ++s) distances(s, j) = geodesic.distances().at(j, s);
     }
   } else {
     for (int j = 0; j < p; ++j) {
