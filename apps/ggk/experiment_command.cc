@@ -77,6 +77,53 @@ void PrintTable(const ExperimentConfig& config, const std::vector<SummaryRow>& r
   }
 }
 
+// For each tuned method: at each p, the width and fraction of optimal states of the best grid
+// width of the untuned method with the same basis, extension and centers (chosen in hindsight),
+// against the tuned widths, and the tuning time in units of the tuned method's LSPI run.
+void PrintTuningTable(const ExperimentConfig& config, const std::vector<SummaryRow>& rows) {
+  const auto grid_of = [&](const MethodSpec& tuned) -> const MethodSweep* {
+    for (const MethodSweep& m : config.methods) {
+      if (!m.method.tune && m.method.basis.type == tuned.basis.type &&
+          m.method.extension == tuned.extension &&
+          m.method.basis.centers.strategy == tuned.basis.centers.strategy) {
+        return &m;
+      }
+    }
+    return nullptr;
+  };
+  bool header = false;
+  for (const MethodSweep& sweep : config.methods) {
+    if (!sweep.method.tune) continue;
+    const MethodSweep* grid = grid_of(sweep.method);
+    if (grid == nullptr) continue;
+    if (!header) {
+      std::cout << fmt::format(
+          "\n  tuned widths against the best grid width in hindsight\n"
+          "  {:<11} {:<17} {:>4} {:>11} {:>13} {:>12} {:>13} {:>7} {:>13}\n",
+          "goal", "method", "p", "best sigma", "best optimal", "tuned sigma", "tuned optimal",
+          "share", "tune/LSPI run");
+      header = true;
+    }
+    for (const SummaryRow& t : rows) {
+      if (t.method != sweep.method.name) continue;
+      const SummaryRow* best = nullptr;
+      for (const SummaryRow& g : rows) {
+        if (g.method == grid->method.name && g.goal == t.goal && g.kernels == t.kernels &&
+            (best == nullptr || g.optimal_mean > best->optimal_mean)) {
+          best = &g;
+        }
+      }
+      if (best == nullptr) continue;
+      std::cout << fmt::format(
+          "  {:<11} {:<17} {:>4} {:>11g} {:>13.3f} {:>12.3g} {:>13.3f} {:>6.0f}% {:>13.1f}\n",
+          t.goal, t.method, t.kernels, best->sigma, best->optimal_mean, t.tuned_sigma_mean,
+          t.optimal_mean,
+          best->optimal_mean > 0 ? 100.0 * t.optimal_mean / best->optimal_mean : 0.0,
+          t.lspi_ms_mean > 0 ? t.tune_ms_mean / t.lspi_ms_mean : 0.0);
+    }
+  }
+}
+
 void RunOne(const std::string& path, const std::string& out, int jobs, bool quick) {
   const ExperimentConfig config = ExperimentConfig::FromFile(path);
   ExperimentOptions options;
@@ -85,6 +132,7 @@ void RunOne(const std::string& path, const std::string& out, int jobs, bool quic
   options.quick = quick;
   const auto rows = RunExperiment(config, options);
   PrintTable(config, rows);
+  PrintTuningTable(config, rows);
   std::cout << fmt::format("  results in {}/ (trials.csv, summary.csv)\n", options.out_folder);
 }
 

@@ -59,7 +59,9 @@ void Run(const TuneFlags& flags) {
                         {"fraction_optimal", r.trial.metrics.fraction_optimal},
                         {"mse", r.trial.metrics.mse},
                         {"rounds", r.rounds},
-                        {"tune_ms", r.tune_ms}};
+                        {"evaluations", r.evaluations},
+                        {"tune_ms", r.tune_ms},
+                        {"lspi_ms", r.trial.lspi_ms}};
     if (flags.per_kernel) j["sigmas"] = r.sigmas;
     std::cout << j.dump() << '\n';
     return;
@@ -69,14 +71,15 @@ void Run(const TuneFlags& flags) {
       "sigma {}\n"
       "objective {:.6g} -> {:.6g}; {}\n"
       "LSPI with the tuned width: fraction of optimal states {:.4f}, MSE {:.4g}\n"
-      "tuning {:.1f} ms\n",
+      "tuning {:.1f} ms, {} objective evaluations: {:.1f} times the final LSPI run ({:.2f} ms)\n",
       flags.basis, flags.kernels, domain->name(),
       flags.per_kernel ? "per-kernel widths" : "one width", flags.objective, r.rounds,
       flags.per_kernel
           ? fmt::format("{:.3g} (median; all: {:.3g})", sigma, fmt::join(r.sigmas, " "))
           : fmt::format("{:.4g}", sigma),
       r.objective_before, r.objective_after, r.ceres_report, r.trial.metrics.fraction_optimal,
-      r.trial.metrics.mse, r.tune_ms);
+      r.trial.metrics.mse, r.tune_ms, r.evaluations, r.tune_ms / std::max(r.trial.lspi_ms, 1e-9),
+      r.trial.lspi_ms);
 }
 
 }  // namespace
@@ -99,11 +102,12 @@ void AddTuneCommand(CLI::App& app) {
   command->add_flag("--per-kernel", flags->per_kernel,
                     "Tune one width per kernel instead of one global width");
   command
-      ->add_option("--objective", flags->objective,
-                   "cv-td (from samples) or oracle-mse (studies only: uses V*)")
+      ->add_option(
+          "--objective", flags->objective,
+          "cv-td or mspbe (from samples, cross-validated) or oracle-mse (studies only: uses V*)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"cv-td", "oracle-mse"}));
-  command->add_option("--folds", flags->folds, "Folds of cv-td")
+      ->check(CLI::IsMember({"cv-td", "mspbe", "oracle-mse"}));
+  command->add_option("--folds", flags->folds, "Folds of cv-td and mspbe")
       ->capture_default_str()
       ->check(CLI::Range(2, 100));
   command->add_option("--rounds", flags->rounds, "Rounds of tune-then-LSPI")

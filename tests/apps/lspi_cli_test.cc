@@ -103,24 +103,34 @@ namespace {
 TEST(GgkTune, ReportsTheTunedWidthsAndTheirPolicy) {
   const std::string base = "tune --domain maze:" + testing::MazePath("sutton") +
                            " --kernels 10 --walks 10 --length 200 --json";
-  for (const char* flags : {"", " --per-kernel", " --objective oracle-mse", " --basis ogk"}) {
+  for (const char* flags :
+       {"", " --per-kernel", " --objective mspbe", " --objective mspbe --per-kernel",
+        " --objective oracle-mse", " --basis ogk"}) {
     const testing::CommandResult run = testing::Ggk(base + flags);
     ASSERT_EQ(run.status, 0) << flags << ": " << run.err;
     const nlohmann::json j = nlohmann::json::parse(run.out);
-    for (const char* key :
-         {"sigma", "objective_before", "objective_after", "fraction_optimal", "mse", "tune_ms"}) {
+    for (const char* key : {"sigma", "objective_before", "objective_after", "fraction_optimal",
+                            "mse", "tune_ms", "evaluations", "lspi_ms"}) {
       EXPECT_TRUE(j.contains(key)) << flags << " " << key;
     }
     EXPECT_LE(j["objective_after"].get<double>(), j["objective_before"].get<double>() * (1 + 1e-9))
         << flags;
     EXPECT_GE(j["sigma"].get<double>(), 0.25);
     EXPECT_LE(j["sigma"].get<double>(), 30.0);
-    EXPECT_EQ(j.contains("sigmas"), std::string(flags) == " --per-kernel");
+    EXPECT_EQ(j.contains("sigmas"), std::string(flags).find("--per-kernel") != std::string::npos);
+    EXPECT_GT(j["evaluations"].get<int>(), 0);
     if (j.contains("sigmas")) {
       EXPECT_EQ(j["sigmas"].size(), 10u);
     }
   }
+  const testing::CommandResult text =
+      testing::Ggk("tune --domain maze:" + testing::MazePath("sutton") +
+                   " --kernels 10 --walks 10 --length 200 --objective mspbe");
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_THAT(text.out, ::testing::HasSubstr("tuned one width by mspbe"));
+  EXPECT_THAT(text.out, ::testing::HasSubstr("objective evaluations"));
   EXPECT_EQ(testing::Ggk(base + " --basis gle").status, 2);
+  EXPECT_EQ(testing::Ggk(base + " --objective msbe").status, 2);
   EXPECT_EQ(testing::Ggk(base + " --folds 1").status, 2);
 }
 

@@ -105,7 +105,7 @@ ExperimentConfig ExperimentConfig::FromFile(const std::string& path) {
   static const std::vector<std::string> kKeys = {"name",  "domain",      "goals",   "gamma",
                                                  "walks", "length",      "trials",  "quick_trials",
                                                  "seed",  "save_states", "methods", "description"};
-  // (methods may also say "tune": "cv-td" | "oracle-mse", "tune_per_kernel", "tune_rounds")
+  // (methods may also say "tune": "cv-td" | "mspbe" | "oracle-mse", "tune_per_kernel", "tune_rounds")
   for (const auto& [key, value] : root.items()) {
     if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {
       FieldError(path, key,

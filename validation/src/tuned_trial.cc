@@ -87,8 +87,12 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
   for (int round = 0; round < max_rounds; ++round) {
     WidthTuner::Summary summary;
     const auto t0 = Clock::now();
-    const std::vector<double> tuned = tuner.Tune(problem, current.lspi.policy, &summary);
+    // Later rounds retune for a policy that changed little: one start, from the last widths.
+    const std::vector<double> tuned =
+        round == 0 ? tuner.Tune(problem, current.lspi.policy, &summary)
+                   : tuner.Tune(problem, current.lspi.policy, &summary, out.sigmas);
     tune_ms += Ms(t0);
+    out.evaluations += summary.evaluations;
     if (round == 0) out.objective_before = summary.objective_before;
     out.objective_after = summary.objective_after;
     out.ceres_report = summary.ceres_report;

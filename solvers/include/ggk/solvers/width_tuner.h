@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,15 +18,27 @@
 
 namespace ggk {
 
-/// Objectives of WidthTuner.
-/// - kCvTd: K-fold cross-validated mean squared TD error r + gamma Q-hat(s', pi(s')) - Q-hat(s, a)
-///   of the LSTD-Q solution for a fixed policy, each fold's weights trained on the other folds.
+/// Objectives of WidthTuner. Both sample-based ones are cross-validated: the samples are split
+/// into K folds (AssignFolds), the LSTD-Q weights w_-k for the fixed policy are fitted on the
+/// other folds, and the fold's own samples score them; TD error delta = r + gamma Q-hat(s',
+/// pi(s')) - Q-hat(s, a).
+/// - kCvTd: the mean squared held-out TD error, sum_k sum_{i in k} delta_i^2 / t.
+/// - kMspbe: the held-out mean squared projected Bellman error: on each fold, the TD errors
+///   projected onto the features by least squares on that fold's samples, ||Pi_k delta||^2,
+///   summed over folds and divided by t. Pi_k = Phi_k (Phi_k^T Phi_k + t_k lambda I)^-1 Phi_k^T,
+///   lambda = Options::projection_ridge. Why held out: on the samples LSTD-Q was fitted on,
+///   Phi^T delta = b - A w = 0, so the in-sample MSPBE of the LSTD-Q solution is zero (up to the
+///   ridge) for every width and cannot rank widths.
 /// - kOracleMse: for studies only, never from samples alone: the mean squared error of
-///   V-hat(s) = Q-hat(s, pi-hat(s)) against V* over non-goal states.
-enum class WidthObjective { kCvTd, kOracleMse };
-/// "cv-td" or "oracle-mse".
+///   V-hat(s) = Q-hat(s, pi-hat(s)) against V* over non-goal states, w fitted on all samples.
+enum class WidthObjective { kCvTd, kMspbe, kOracleMse };
+/// "cv-td", "mspbe" or "oracle-mse".
 std::string ToString(WidthObjective objective);
 WidthObjective WidthObjectiveFromString(std::string_view text);
+
+/// The fold (0 .. folds-1) of each of `num_samples` samples: a seeded shuffle dealt round-robin,
+/// so fold sizes differ by at most one.
+std::vector<int> AssignFolds(std::size_t num_samples, int folds, std::uint64_t seed);
 
 /// Tunes log sigma (one global width, or one per kernel) of Gaussian kernels K(s, c_j) =
 /// exp(-D(s, c_j)^2 / (2 sigma_j^2)), where D is any distance table (shortest paths for GGK,
@@ -42,15 +55,25 @@ class WidthTuner {
     /// Bounds on sigma, 0 < min_sigma < max_sigma.
     double min_sigma = 0.25;
     double max_sigma = 30.0;
-    /// Global starting widths (multi-start); the best result wins.
+    /// Global starting widths (multi-start).
     std::vector<double> starts = {1.0, 4.0, 12.0};
-    /// Folds of kCvTd, >= 2.
+    /// true: evaluate the objective at every start and run Levenberg-Marquardt from the best one
+    /// only; false: run it from every start and keep the best end (costlier, rarely better).
+    bool screen_starts = true;
+    /// Folds of kCvTd and kMspbe, >= 2.
     int folds = 5;
     /// Ridge of the LSTD-Q solves inside the objective, >= 0 (keeps A invertible so the
     /// derivative exists).
     double ridge = 1e-8;
+    /// lambda of kMspbe's projection, > 0: added to the fold's mean Gram matrix
+    /// Phi_k^T Phi_k / t_k, whose entries are at most 1 for Gaussian kernels.
+    double projection_ridge = 1e-6;
     /// Levenberg-Marquardt iterations per start.
     int max_iterations = 50;
+    /// Ceres' stopping tolerances, in (0, 1): a run stops when a step changes the objective by
+    /// a relative `function_tolerance`, or log sigma by about a relative `parameter_tolerance`.
+    double function_tolerance = 1e-6;
+    double parameter_tolerance = 1e-8;
     /// Seed of the fold assignment.
     std::uint64_t seed = 1;
     void Validate() const;
@@ -75,6 +98,7 @@ class WidthTuner {
     std::vector<double> sigmas;
     double objective_before = 0.0;  // at the best start's initial widths
     double objective_after = 0.0;
+    /// Objective evaluations (residuals, with or without the Jacobian) over all starts.
     int evaluations = 0;
     double time_ms = 0.0;
     /// Ceres' brief report of the winning start.
@@ -88,12 +112,16 @@ class WidthTuner {
   double Evaluate(const Problem& problem, const std::vector<ActionId>& policy,
                   const Eigen::VectorXd& log_sigmas, Eigen::VectorXd* gradient = nullptr) const;
 
-  /// Minimises the objective for `policy`; returns the widths (size 1 or p).
+  /// Minimises the objective for `policy`; returns the widths (size 1 or p). With `warm_start`
+  /// (widths of size 1 or p, within the bounds) a single start from those widths replaces the
+  /// multi-start, as when retuning for a slightly changed policy.
   std::vector<double> Tune(const Problem& problem, const std::vector<ActionId>& policy,
-                           Summary* summary = nullptr) const;
+                           Summary* summary = nullptr,
+                           std::span<const double> warm_start = {}) const;
 
-  /// Residuals and Jacobian (rows x parameters) whose squared norm is the objective times its
-  /// normaliser; exposed for Ceres and tests.
+  /// Residuals and Jacobian (residuals x parameters) whose squared norm is the objective, less
+  /// for kCvTd a width-independent constant (the spread of rewards among identical
+  /// transitions, which are merged into one residual); exposed for Ceres and tests.
   void Residuals(const Problem& problem, const std::vector<ActionId>& policy,
                  const Eigen::VectorXd& log_sigmas, Eigen::VectorXd* residuals,
                  Eigen::MatrixXd* jacobian) const;

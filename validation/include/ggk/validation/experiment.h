@@ -31,7 +31,7 @@ struct MethodSweep {
 ///    "methods": [{"name": "GGK", "basis": "ggk", "extension": "shift",
 ///                 "centers": "goals-uniform", "sigma": [1, 5, 9], "kernels": [5, 10, 40],
 ///                 "solver": "dense-qr", "ridge": 0, "max_iterations": 20}, ...]}
-/// A kernel method with "tune": "cv-td" or "oracle-mse" (and optionally "tune_per_kernel",
+/// A kernel method with "tune": "cv-td", "mspbe" or "oracle-mse" (and optionally "tune_per_kernel",
 /// "tune_rounds") tunes its width in every trial, starting from its sigma (docs/tuning.md).
 /// A relative maze path is relative to the config file's folder.
 struct ExperimentConfig {

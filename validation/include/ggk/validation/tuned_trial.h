@@ -18,6 +18,8 @@ struct TunedTrialResult {
   double objective_before = 0.0;
   double objective_after = 0.0;
   int rounds = 0;
+  /// Objective evaluations over all rounds and starts.
+  int evaluations = 0;
   double tune_ms = 0.0;
   std::string ceres_report;
   /// LSPI with the final widths, scored against the exact solution.
