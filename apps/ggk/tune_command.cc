@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "command.h"
 #include "domain_flags.h"
@@ -25,6 +26,8 @@ struct TuneFlags {
   bool per_kernel = false;
   std::string objective = "cv-td";
   int folds = 5;
+  std::vector<double> starts = WidthTuner::Options().starts;
+  bool all_starts = false;
   int rounds = 3;
   bool json = false;
 };
@@ -42,6 +45,8 @@ void Run(const TuneFlags& flags) {
   tuning.objective = WidthObjectiveFromString(flags.objective);
   tuning.per_kernel = flags.per_kernel;
   tuning.folds = flags.folds;
+  tuning.starts = flags.starts;
+  tuning.screen_starts = !flags.all_starts;
   tuning.seed = flags.sampling.seed;
   const double gamma = 0.9;
   const ExactSolution exact = SolveExactly(domain->TrueMdp(gamma), ExactSolverOptions());
@@ -110,6 +115,13 @@ void AddTuneCommand(CLI::App& app) {
   command->add_option("--folds", flags->folds, "Folds of cv-td and mspbe")
       ->capture_default_str()
       ->check(CLI::Range(2, 100));
+  command
+      ->add_option("--starts", flags->starts,
+                   "Starting widths, comma-separated; the one of smallest objective is run")
+      ->delimiter(',')
+      ->capture_default_str();
+  command->add_flag("--all-starts", flags->all_starts,
+                    "Run Levenberg-Marquardt from every start and keep the best end");
   command->add_option("--rounds", flags->rounds, "Rounds of tune-then-LSPI")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -120,6 +120,12 @@ TEST_F(Experiment, BadConfigsNameTheFieldAndRule) {
   EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"walks\": \"many\", \"methods\": "
                     "[{\"name\": \"G\"}]}"),
               HasSubstr("field 'walks': has the wrong type"));
+  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"methods\": [{\"name\": \"G\", "
+                    "\"kernel\": 5}]}"),
+              HasSubstr("field 'methods[0].kernel': is not a method key"));
+  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"methods\": [{\"name\": \"G\", "
+                    "\"tune\": \"mspbe\", \"tune_starts\": [0.1]}]}"),
+              HasSubstr("start 0.1 is outside"));
 }
 
 }  // namespace

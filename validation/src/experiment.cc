@@ -105,7 +105,6 @@ ExperimentConfig ExperimentConfig::FromFile(const std::string& path) {
   static const std::vector<std::string> kKeys = {"name",  "domain",      "goals",   "gamma",
                                                  "walks", "length",      "trials",  "quick_trials",
                                                  "seed",  "save_states", "methods", "description"};
-  // (methods may also say "tune": "cv-td" | "mspbe" | "oracle-mse", "tune_per_kernel", "tune_rounds")
   for (const auto& [key, value] : root.items()) {
     if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {
       FieldError(path, key,
@@ -150,6 +149,17 @@ ExperimentConfig ExperimentConfig::FromFile(const std::string& path) {
     const json& m = root["methods"][i];
     const std::string where = fmt::format("methods[{}].", i);
     if (!m.is_object()) FieldError(path, where, "each method must be a JSON object");
+    static const std::vector<std::string> kMethodKeys = {
+        "name",       "basis", "extension",      "centers",         "weights",
+        "normalized", "levels", "precision",     "solver",          "ridge",
+        "form",       "max_iterations", "tune",  "tune_per_kernel", "tune_rounds",
+        "tune_folds", "tune_starts",    "tune_screen", "sigma",     "kernels"};
+    for (const auto& [key, value] : m.items()) {
+      if (std::find(kMethodKeys.begin(), kMethodKeys.end(), key) == kMethodKeys.end()) {
+        FieldError(path, where + key,
+                   fmt::format("is not a method key (known: {})", fmt::join(kMethodKeys, ", ")));
+      }
+    }
     MethodSweep sweep;
     try {
       sweep.method.name = Get<std::string>(m, "name", "", path, where);
@@ -182,6 +192,10 @@ ExperimentConfig ExperimentConfig::FromFile(const std::string& path) {
         sweep.method.tuning.per_kernel = Get<bool>(m, "tune_per_kernel", false, path, where);
         sweep.method.tuning.seed = Get<std::uint64_t>(root, "seed", 1, path, "");
         sweep.method.tune_rounds = Get<int>(m, "tune_rounds", 3, path, where);
+        sweep.method.tuning.folds = Get<int>(m, "tune_folds", 5, path, where);
+        sweep.method.tuning.starts =
+            GetList<double>(m, "tune_starts", sweep.method.tuning.starts, path, where);
+        sweep.method.tuning.screen_starts = Get<bool>(m, "tune_screen", true, path, where);
         sweep.method.tuning.Validate();
         if (!SweepsSigma(sweep.method.basis.type)) {
           FieldError(path, where + "tune", "width tuning needs basis ggk or ogk");
@@ -235,6 +249,9 @@ std::string ExperimentConfig::CanonicalJson() const {
                             {"tune", m.method.tune ? ToString(m.method.tuning.objective) : ""},
                             {"tune_per_kernel", m.method.tuning.per_kernel},
                             {"tune_rounds", m.method.tune_rounds},
+                            {"tune_folds", m.method.tuning.folds},
+                            {"tune_starts", m.method.tuning.starts},
+                            {"tune_screen", m.method.tuning.screen_starts},
                             {"sigma", m.sigmas},
                             {"kernels", m.kernels}});
   }
