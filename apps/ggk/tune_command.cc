@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -28,7 +29,10 @@ struct TuneFlags {
   int folds = 5;
   std::vector<double> starts = WidthTuner::Options().starts;
   bool all_starts = false;
+  double min_sigma = WidthTuner::Options().min_sigma;
+  double max_sigma = WidthTuner::Options().max_sigma;
   int rounds = 3;
+  int scan = 0;
   bool json = false;
 };
 
@@ -47,11 +51,18 @@ void Run(const TuneFlags& flags) {
   tuning.folds = flags.folds;
   tuning.starts = flags.starts;
   tuning.screen_starts = !flags.all_starts;
+  tuning.min_sigma = flags.min_sigma;
+  tuning.max_sigma = flags.max_sigma;
   tuning.seed = flags.sampling.seed;
   const double gamma = 0.9;
   const ExactSolution exact = SolveExactly(domain->TrueMdp(gamma), ExactSolverOptions());
+  std::vector<double> scan;
+  for (int i = 0; i < flags.scan; ++i) {  // log-spaced over the bounds
+    const double u = flags.scan == 1 ? 0.5 : static_cast<double>(i) / (flags.scan - 1);
+    scan.push_back(tuning.min_sigma * std::pow(tuning.max_sigma / tuning.min_sigma, u));
+  }
   const TunedTrialResult r = RunTunedTrial(method, tuning, *domain, samples, exact, gamma,
-                                           flags.sampling.seed, 0, flags.rounds);
+                                           flags.sampling.seed, 0, flags.rounds, scan);
   std::vector<double> sorted = r.sigmas;
   std::sort(sorted.begin(), sorted.end());
   const double sigma =
@@ -68,6 +79,7 @@ void Run(const TuneFlags& flags) {
                         {"tune_ms", r.tune_ms},
                         {"lspi_ms", r.trial.lspi_ms}};
     if (flags.per_kernel) j["sigmas"] = r.sigmas;
+    if (!r.scan.empty()) j["scan"] = r.scan;
     std::cout << j.dump() << '\n';
     return;
   }
@@ -85,6 +97,11 @@ void Run(const TuneFlags& flags) {
       r.objective_before, r.objective_after, r.ceres_report, r.trial.metrics.fraction_optimal,
       r.trial.metrics.mse, r.tune_ms, r.evaluations, r.tune_ms / std::max(r.trial.lspi_ms, 1e-9),
       r.trial.lspi_ms);
+  if (!r.scan.empty()) {
+    std::cout << "objective of the last round's policy (one global width):\n";
+    for (const auto& [width, value] : r.scan)
+      std::cout << fmt::format("  {:8.4g}  {:.6g}\n", width, value);
+  }
 }
 
 }  // namespace
@@ -120,11 +137,20 @@ void AddTuneCommand(CLI::App& app) {
                    "Starting widths, comma-separated; the one of smallest objective is run")
       ->delimiter(',')
       ->capture_default_str();
+  command->add_option("--min-sigma", flags->min_sigma, "Lower bound on the widths")
+      ->capture_default_str();
+  command->add_option("--max-sigma", flags->max_sigma, "Upper bound on the widths")
+      ->capture_default_str();
   command->add_flag("--all-starts", flags->all_starts,
                     "Run Levenberg-Marquardt from every start and keep the best end");
   command->add_option("--rounds", flags->rounds, "Rounds of tune-then-LSPI")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--scan", flags->scan,
+                   "Also print the objective at this many log-spaced widths over the bounds, for "
+                   "the policy of the last round")
+      ->check(CLI::NonNegativeNumber);
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->callback([flags] { Run(*flags); });
 }

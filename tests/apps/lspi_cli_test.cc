@@ -129,6 +129,24 @@ TEST(GgkTune, ReportsTheTunedWidthsAndTheirPolicy) {
   ASSERT_EQ(text.status, 0) << text.err;
   EXPECT_THAT(text.out, ::testing::HasSubstr("tuned one width by mspbe"));
   EXPECT_THAT(text.out, ::testing::HasSubstr("objective evaluations"));
+  const testing::CommandResult bounded =
+      testing::Ggk(base + " --min-sigma 2 --max-sigma 9 --starts 3,8 --all-starts");
+  ASSERT_EQ(bounded.status, 0) << bounded.err;
+  const double sigma = nlohmann::json::parse(bounded.out)["sigma"].get<double>();
+  EXPECT_GE(sigma, 2.0);
+  EXPECT_LE(sigma, 9.0);
+  const testing::CommandResult scanned =
+      testing::Ggk(base + " --min-sigma 2 --max-sigma 8 --starts 3,6 --scan 3 --objective mspbe");
+  ASSERT_EQ(scanned.status, 0) << scanned.err;
+  const nlohmann::json scan = nlohmann::json::parse(scanned.out)["scan"];
+  ASSERT_EQ(scan.size(), 3u);
+  EXPECT_DOUBLE_EQ(scan[0][0].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(scan[1][0].get<double>(), 4.0);
+  EXPECT_DOUBLE_EQ(scan[2][0].get<double>(), 8.0);
+  for (const auto& point : scan) EXPECT_GT(point[1].get<double>(), 0.0);
+  const testing::CommandResult outside = testing::Ggk(base + " --min-sigma 2 --starts 1");
+  EXPECT_EQ(outside.status, 2);
+  EXPECT_THAT(outside.err, ::testing::HasSubstr("start 1 is outside [2, 30]"));
   EXPECT_EQ(testing::Ggk(base + " --basis gle").status, 2);
   EXPECT_EQ(testing::Ggk(base + " --objective msbe").status, 2);
   EXPECT_EQ(testing::Ggk(base + " --folds 1").status, 2);

@@ -150,10 +150,11 @@ ExperimentConfig ExperimentConfig::FromFile(const std::string& path) {
     const std::string where = fmt::format("methods[{}].", i);
     if (!m.is_object()) FieldError(path, where, "each method must be a JSON object");
     static const std::vector<std::string> kMethodKeys = {
-        "name",       "basis", "extension",      "centers",         "weights",
-        "normalized", "levels", "precision",     "solver",          "ridge",
-        "form",       "max_iterations", "tune",  "tune_per_kernel", "tune_rounds",
-        "tune_folds", "tune_starts",    "tune_screen", "sigma",     "kernels"};
+        "name",       "basis",          "extension",   "centers",         "weights",
+        "normalized", "levels",         "precision",   "solver",          "ridge",
+        "form",       "max_iterations", "tune",        "tune_per_kernel", "tune_rounds",
+        "tune_folds", "tune_starts",    "tune_screen", "tune_min_sigma",  "tune_max_sigma",
+        "sigma",      "kernels"};
     for (const auto& [key, value] : m.items()) {
       if (std::find(kMethodKeys.begin(), kMethodKeys.end(), key) == kMethodKeys.end()) {
         FieldError(path, where + key,
@@ -196,6 +197,10 @@ ExperimentConfig ExperimentConfig::FromFile(const std::string& path) {
         sweep.method.tuning.starts =
             GetList<double>(m, "tune_starts", sweep.method.tuning.starts, path, where);
         sweep.method.tuning.screen_starts = Get<bool>(m, "tune_screen", true, path, where);
+        sweep.method.tuning.min_sigma =
+            Get<double>(m, "tune_min_sigma", sweep.method.tuning.min_sigma, path, where);
+        sweep.method.tuning.max_sigma =
+            Get<double>(m, "tune_max_sigma", sweep.method.tuning.max_sigma, path, where);
         sweep.method.tuning.Validate();
         if (!SweepsSigma(sweep.method.basis.type)) {
           FieldError(path, where + "tune", "width tuning needs basis ggk or ogk");
@@ -252,6 +257,8 @@ std::string ExperimentConfig::CanonicalJson() const {
                             {"tune_folds", m.method.tuning.folds},
                             {"tune_starts", m.method.tuning.starts},
                             {"tune_screen", m.method.tuning.screen_starts},
+                            {"tune_min_sigma", m.method.tuning.min_sigma},
+                            {"tune_max_sigma", m.method.tuning.max_sigma},
                             {"sigma", m.sigmas},
                             {"kernels", m.kernels}});
   }

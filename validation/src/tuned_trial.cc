@@ -22,7 +22,8 @@ double Ms(Clock::time_point start) {
 TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Options& tuning,
                                const Domain& domain, const SampleSet& samples,
                                const ExactSolution& exact, double gamma, std::uint64_t seed,
-                               std::uint64_t trial, int max_rounds) {
+                               std::uint64_t trial, int max_rounds,
+                               const std::vector<double>& scan) {
   const BasisType type = method.basis.type;
   if (type != BasisType::kGeodesicGaussian && type != BasisType::kOrdinaryGaussian) {
     throw InvalidArgument(fmt::format("width tuning needs ggk or ogk, not {}", ToString(type)));
@@ -84,8 +85,10 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
   TrialResult current = learn(out.sigmas);
   const WidthTuner tuner(options);
   double tune_ms = 0.0;
+  std::vector<ActionId> tuned_for;
   for (int round = 0; round < max_rounds; ++round) {
     WidthTuner::Summary summary;
+    tuned_for = current.lspi.policy;
     const auto t0 = Clock::now();
     // Later rounds retune for a policy that changed little: one start, from the last widths.
     const std::vector<double> tuned =
@@ -107,6 +110,13 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
     if (moved < 0.01) break;
   }
   out.tune_ms = tune_ms;
+  const int params = options.per_kernel ? p : 1;
+  for (const double sigma : scan) {
+    if (!(sigma > 0.0)) throw InvalidArgument(fmt::format("scan width {} must be > 0", sigma));
+    out.scan.emplace_back(
+        sigma,
+        tuner.Evaluate(problem, tuned_for, Eigen::VectorXd::Constant(params, std::log(sigma))));
+  }
   out.trial = current;
   out.trial.total_ms = Ms(started);
   return out;

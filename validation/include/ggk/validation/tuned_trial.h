@@ -4,6 +4,7 @@
 /// policy, until the widths settle (issue 6).
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ggk/solvers/width_tuner.h"
@@ -22,6 +23,9 @@ struct TunedTrialResult {
   int evaluations = 0;
   double tune_ms = 0.0;
   std::string ceres_report;
+  /// (sigma, objective) at the requested scan widths, one global width each, for the policy the
+  /// last round tuned for: the landscape the tuner saw.
+  std::vector<std::pair<double, double>> scan;
   /// LSPI with the final widths, scored against the exact solution.
   TrialResult trial;
 };
@@ -29,11 +33,13 @@ struct TunedTrialResult {
 /// For a GGK or OGK `method` (centers, p, starting sigma, extension, LSPI options): distances from
 /// the centers (shortest paths on the sample graph, or Euclidean), LSPI at the starting width,
 /// then up to `max_rounds` of (tune for the current policy, LSPI with the tuned widths), stopping
-/// early when no width moves by more than 1%.
+/// early when no width moves by more than 1%. Later rounds start from the previous widths only.
+/// `scan`: global widths at which to report the objective of the last round's policy.
 /// \throws InvalidArgument for a family other than GGK and OGK.
 TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Options& tuning,
                                const Domain& domain, const SampleSet& samples,
                                const ExactSolution& exact, double gamma, std::uint64_t seed,
-                               std::uint64_t trial, int max_rounds = 3);
+                               std::uint64_t trial, int max_rounds = 3,
+                               const std::vector<double>& scan = {});
 
 }  // namespace ggk
