@@ -25,6 +25,7 @@ struct TuneFlags {
   int kernels = 10;
   double sigma = 5.0;
   bool per_kernel = false;
+  double shrinkage = 0.0;
   std::string objective = "cv-td";
   int folds = 5;
   std::vector<double> starts = WidthTuner::Options().starts;
@@ -48,6 +49,7 @@ void Run(const TuneFlags& flags) {
   WidthTuner::Options tuning;
   tuning.objective = WidthObjectiveFromString(flags.objective);
   tuning.per_kernel = flags.per_kernel;
+  tuning.shrinkage = flags.shrinkage;
   tuning.folds = flags.folds;
   tuning.starts = flags.starts;
   tuning.screen_starts = !flags.all_starts;
@@ -123,6 +125,10 @@ void AddTuneCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   command->add_flag("--per-kernel", flags->per_kernel,
                     "Tune one width per kernel instead of one global width");
+  command
+      ->add_option("--shrinkage", flags->shrinkage,
+                   "With --per-kernel: penalty pulling the log-widths toward their mean")
+      ->capture_default_str();
   command
       ->add_option(
           "--objective", flags->objective,

@@ -32,6 +32,7 @@ struct Rows {
   std::vector<std::vector<Eigen::Index>> train;     // rows of the other folds
   std::vector<double> fold_samples;                 // samples of each fold
   double reward_spread = 0.0;
+  double reward_square_mean = 0.0;  // mean r^2 over the samples
   double num_samples = 0.0;
 };
 
@@ -66,6 +67,7 @@ Rows Compress(const SampleSet& samples, int folds, std::uint64_t seed) {
   for (std::size_t u = 0; u < rows.s.size(); ++u) {
     rows.reward_spread +=
         reward_squares[u] - rows.reward_sum[u] * rows.reward_sum[u] / rows.count[u];
+    rows.reward_square_mean += reward_squares[u] / static_cast<double>(t);
     const auto v = static_cast<Eigen::Index>(u);
     const auto fold = static_cast<std::size_t>(row_fold[u]);
     rows.held_out[fold].push_back(v);
@@ -274,10 +276,7 @@ class Objective {
   }
 
   int num_params() const { return options_.per_kernel ? p_ : 1; }
-  int num_residuals() const {
-    return options_.objective == WidthObjective::kOracleMse ? static_cast<int>(scored_.size())
-                                                            : static_cast<int>(rows_.s.size());
-  }
+  int num_residuals() const { return num_data_residuals() + (shrinks() ? p_ : 0); }
   // What the residuals cannot see: the reward spread within merged rows (kCvTd only).
   double constant() const {
     return options_.objective == WidthObjective::kCvTd ? rows_.reward_spread / rows_.num_samples
@@ -314,6 +313,7 @@ class Objective {
       b_all += b[k];
     }
     const bool derivative = jacobian != nullptr;
+    if (shrinks()) Shrinkage(log_sigmas, residuals, jacobian);
     if (options_.objective == WidthObjective::kOracleMse) {
       const Solution sol = Solve(a_all, b_all, f, rows_, rows_.train[0], options_.ridge,
                                  options_.per_kernel, derivative);
@@ -332,6 +332,26 @@ class Objective {
   }
 
  private:
+  int num_data_residuals() const {
+    return options_.objective == WidthObjective::kOracleMse ? static_cast<int>(scored_.size())
+                                                            : static_cast<int>(rows_.s.size());
+  }
+  bool shrinks() const { return options_.per_kernel && options_.shrinkage > 0.0; }
+
+  // sqrt(shrinkage mean(r^2)) (theta_j - mean theta), after the data residuals.
+  void Shrinkage(const Eigen::VectorXd& theta, Eigen::VectorXd* residuals,
+                 Eigen::MatrixXd* jacobian) const {
+    const double scale = std::sqrt(options_.shrinkage * rows_.reward_square_mean);
+    const double mean = theta.mean();
+    const int base = num_data_residuals();
+    for (int j = 0; j < p_; ++j) {
+      (*residuals)[base + j] = scale * (theta[j] - mean);
+      if (jacobian == nullptr) continue;
+      for (int q = 0; q < p_; ++q)
+        (*jacobian)(base + j, q) = scale * ((j == q ? 1.0 : 0.0) - 1.0 / p_);
+    }
+  }
+
   // sqrt(c_v / t) (rbar_v - z_v^T w): squared, the held-out TD errors of the row's samples less
   // their spread around the row's mean.
   void CvTd(const RowFeatures& f, const std::vector<Eigen::Index>& fold, const Solution& sol,
@@ -532,6 +552,9 @@ void WidthTuner::Options::Validate() const {
     throw InvalidArgument(
         fmt::format("WidthTuner: projection_ridge = {} must be finite and > 0", projection_ridge));
   }
+  if (!(shrinkage >= 0.0) || !std::isfinite(shrinkage))
+    throw InvalidArgument(
+        fmt::format("WidthTuner: shrinkage = {} must be finite and >= 0", shrinkage));
   if (max_iterations < 1)
     throw InvalidArgument(
         fmt::format("WidthTuner: max_iterations = {} must be >= 1", max_iterations));

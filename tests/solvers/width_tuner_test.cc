@@ -126,6 +126,38 @@ INSTANTIATE_TEST_SUITE_P(
              ToString(param_info.param.extension);
     });
 
+// The shrinkage penalty adds exactly shrinkage * mean(r^2) * sum_j (theta_j - mean)^2, and its
+// gradient still matches finite differences.
+TEST(WidthTuner, ShrinkageAddsItsPenaltyWithAnExactGradient) {
+  const MazeProblem maze;
+  const WidthTuner::Problem problem = maze.Problem(ActionExtension::kShift);
+  WidthTuner::Options plain;
+  plain.per_kernel = true;
+  WidthTuner::Options shrunk = plain;
+  shrunk.shrinkage = 0.3;
+  Eigen::VectorXd theta(6);
+  theta << 0.1, 0.5, 1.0, 1.5, 2.0, 2.5;
+  double r2 = 0.0;
+  for (const Sample& x : maze.samples) r2 += x.r * x.r / static_cast<double>(maze.samples.size());
+  ASSERT_GT(r2, 0.0);
+  const double penalty = 0.3 * r2 * (theta.array() - theta.mean()).square().sum();
+  Eigen::VectorXd gradient;
+  const double value = WidthTuner(shrunk).Evaluate(problem, maze.policy, theta, &gradient);
+  EXPECT_NEAR(value, WidthTuner(plain).Evaluate(problem, maze.policy, theta) + penalty,
+              1e-12 * value);
+  const WidthTuner tuner(shrunk);
+  for (Eigen::Index q = 0; q < theta.size(); ++q) {
+    const double h = 1e-5;
+    Eigen::VectorXd up = theta, down = theta;
+    up[q] += h;
+    down[q] -= h;
+    const double numeric =
+        (tuner.Evaluate(problem, maze.policy, up) - tuner.Evaluate(problem, maze.policy, down)) /
+        (2 * h);
+    EXPECT_NEAR(gradient[q], numeric, 1e-5 * std::max(1.0, std::abs(numeric)) + 1e-9) << q;
+  }
+}
+
 // The sample-based objectives computed the slow way, from their definitions: dense t x k feature
 // matrices from StateActionBasis, one LSTD-Q solve per fold on that fold's complement, held-out
 // TD errors sample by sample (no merging, no blocks, no fold subtraction).
@@ -313,6 +345,9 @@ TEST(WidthTuner, IsDeterministicAndRejectsBadOptions) {
   EXPECT_THROW(tuner.Evaluate(problem, maze.policy, Eigen::VectorXd::Zero(3)), InvalidArgument);
   EXPECT_THROW(WidthObjectiveFromString("msbe"), InvalidArgument);
   EXPECT_EQ(WidthObjectiveFromString("mspbe"), WidthObjective::kMspbe);
+  bad = WidthTuner::Options();
+  bad.shrinkage = -1.0;
+  EXPECT_THROW(WidthTuner{bad}, InvalidArgument);
   bad = WidthTuner::Options();
   bad.projection_ridge = 0.0;
   EXPECT_THAT([&] { WidthTuner{bad}; },

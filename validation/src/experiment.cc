@@ -150,11 +150,11 @@ ExperimentConfig ExperimentConfig::FromFile(const std::string& path) {
     const std::string where = fmt::format("methods[{}].", i);
     if (!m.is_object()) FieldError(path, where, "each method must be a JSON object");
     static const std::vector<std::string> kMethodKeys = {
-        "name",       "basis",          "extension",   "centers",         "weights",
-        "normalized", "levels",         "precision",   "solver",          "ridge",
-        "form",       "max_iterations", "tune",        "tune_per_kernel", "tune_rounds",
-        "tune_folds", "tune_starts",    "tune_screen", "tune_min_sigma",  "tune_max_sigma",
-        "sigma",      "kernels"};
+        "name",           "basis",          "extension",   "centers",         "weights",
+        "normalized",     "levels",         "precision",   "solver",          "ridge",
+        "form",           "max_iterations", "tune",        "tune_per_kernel", "tune_rounds",
+        "tune_shrinkage", "tune_folds",     "tune_starts", "tune_screen",     "tune_min_sigma",
+        "tune_max_sigma", "sigma",          "kernels"};
     for (const auto& [key, value] : m.items()) {
       if (std::find(kMethodKeys.begin(), kMethodKeys.end(), key) == kMethodKeys.end()) {
         FieldError(path, where + key,
@@ -191,6 +191,7 @@ ExperimentConfig ExperimentConfig::FromFile(const std::string& path) {
         sweep.method.tuning.objective =
             WidthObjectiveFromString(Get<std::string>(m, "tune", "cv-td", path, where));
         sweep.method.tuning.per_kernel = Get<bool>(m, "tune_per_kernel", false, path, where);
+        sweep.method.tuning.shrinkage = Get<double>(m, "tune_shrinkage", 0.0, path, where);
         sweep.method.tuning.seed = Get<std::uint64_t>(root, "seed", 1, path, "");
         sweep.method.tune_rounds = Get<int>(m, "tune_rounds", 3, path, where);
         sweep.method.tuning.folds = Get<int>(m, "tune_folds", 5, path, where);
@@ -253,6 +254,7 @@ std::string ExperimentConfig::CanonicalJson() const {
                             {"max_iterations", m.method.lspi.max_iterations},
                             {"tune", m.method.tune ? ToString(m.method.tuning.objective) : ""},
                             {"tune_per_kernel", m.method.tuning.per_kernel},
+                            {"tune_shrinkage", m.method.tuning.shrinkage},
                             {"tune_rounds", m.method.tune_rounds},
                             {"tune_folds", m.method.tuning.folds},
                             {"tune_starts", m.method.tuning.starts},

@@ -52,6 +52,10 @@ class WidthTuner {
     WidthObjective objective = WidthObjective::kCvTd;
     /// One global width (false) or one per kernel (true).
     bool per_kernel = false;
+    /// Per kernel only, >= 0: adds shrinkage * mean(r^2) * sum_j (log sigma_j - mean log
+    /// sigma)^2 to the objective, pulling the widths toward a common one (mean(r^2) over the
+    /// samples makes it independent of the reward scale). 0: no penalty.
+    double shrinkage = 0.0;
     /// Bounds on sigma, 0 < min_sigma < max_sigma.
     double min_sigma = 0.25;
     double max_sigma = 30.0;
