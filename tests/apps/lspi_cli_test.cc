@@ -105,7 +105,7 @@ TEST(GgkTune, ReportsTheTunedWidthsAndTheirPolicy) {
                            " --kernels 10 --walks 10 --length 200 --json";
   for (const char* flags :
        {"", " --per-kernel", " --objective mspbe", " --objective mspbe --per-kernel",
-        " --objective oracle-mse", " --basis ogk"}) {
+        " --per-kernel --shrinkage 0.1", " --objective oracle-mse", " --basis ogk"}) {
     const testing::CommandResult run = testing::Ggk(base + flags);
     ASSERT_EQ(run.status, 0) << flags << ": " << run.err;
     const nlohmann::json j = nlohmann::json::parse(run.out);
