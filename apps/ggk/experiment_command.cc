@@ -99,9 +99,9 @@ void PrintTuningTable(const ExperimentConfig& config, const std::vector<SummaryR
     if (!header) {
       std::cout << fmt::format(
           "\n  tuned widths against the best grid width in hindsight\n"
-          "  {:<11} {:<17} {:>4} {:>11} {:>13} {:>12} {:>13} {:>7} {:>13}\n",
-          "goal", "method", "p", "best sigma", "best optimal", "tuned sigma", "tuned optimal",
-          "share", "tune/LSPI run");
+          "  {:<11} {:<17} {:>4} {:>11} {:>17} {:>12} {:>17} {:>7} {:>13}\n",
+          "goal", "method", "p", "best sigma", "best optimal(se)", "tuned sigma",
+          "tuned optimal(se)", "share", "tune/LSPI run");
       header = true;
     }
     for (const SummaryRow& t : rows) {
@@ -115,9 +115,10 @@ void PrintTuningTable(const ExperimentConfig& config, const std::vector<SummaryR
       }
       if (best == nullptr) continue;
       std::cout << fmt::format(
-          "  {:<11} {:<17} {:>4} {:>11g} {:>13.3f} {:>12.3g} {:>13.3f} {:>6.0f}% {:>13.1f}\n",
-          t.goal, t.method, t.kernels, best->sigma, best->optimal_mean, t.tuned_sigma_mean,
-          t.optimal_mean,
+          "  {:<11} {:<17} {:>4} {:>11g} {:>17} {:>12.3g} {:>17} {:>6.0f}% {:>13.1f}\n", t.goal,
+          t.method, t.kernels, best->sigma,
+          fmt::format("{:.3f}({:.3f})", best->optimal_mean, best->optimal_se), t.tuned_sigma_mean,
+          fmt::format("{:.3f}({:.3f})", t.optimal_mean, t.optimal_se),
           best->optimal_mean > 0 ? 100.0 * t.optimal_mean / best->optimal_mean : 0.0,
           t.lspi_ms_mean > 0 ? t.tune_ms_mean / t.lspi_ms_mean : 0.0);
     }
