@@ -78,6 +78,23 @@ std::string NameOf(WidthObjective objective) {
   return name;
 }
 
+// Each component of `gradient` against the central difference of Evaluate (step 1e-5).
+void ExpectCentralDifferences(const WidthTuner& tuner, const WidthTuner::Problem& problem,
+                              const std::vector<ActionId>& policy, const Eigen::VectorXd& theta,
+                              const Eigen::VectorXd& gradient) {
+  ASSERT_EQ(gradient.size(), theta.size());
+  for (Eigen::Index q = 0; q < theta.size(); ++q) {
+    const double h = 1e-5;
+    Eigen::VectorXd up = theta, down = theta;
+    up[q] += h;
+    down[q] -= h;
+    const double numeric =
+        (tuner.Evaluate(problem, policy, up) - tuner.Evaluate(problem, policy, down)) / (2 * h);
+    EXPECT_NEAR(gradient[q], numeric, 1e-5 * std::max(1.0, std::abs(numeric)) + 1e-9)
+        << "parameter " << q;
+  }
+}
+
 class WidthTunerGradient : public ::testing::TestWithParam<GradientCase> {};
 
 TEST_P(WidthTunerGradient, EqualsCentralFiniteDifferences) {
@@ -96,17 +113,7 @@ TEST_P(WidthTunerGradient, EqualsCentralFiniteDifferences) {
   ASSERT_TRUE(std::isfinite(value));
   ASSERT_GT(value, 0.0);
   ASSERT_GT(gradient.cwiseAbs().maxCoeff(), 1e-6);  // a real slope, not a flat spot
-  for (Eigen::Index q = 0; q < theta.size(); ++q) {
-    const double h = 1e-5;
-    Eigen::VectorXd up = theta, down = theta;
-    up[q] += h;
-    down[q] -= h;
-    const double numeric =
-        (tuner.Evaluate(problem, maze.policy, up) - tuner.Evaluate(problem, maze.policy, down)) /
-        (2 * h);
-    EXPECT_NEAR(gradient[q], numeric, 1e-5 * std::max(1.0, std::abs(numeric)) + 1e-9)
-        << "parameter " << q;
-  }
+  ExpectCentralDifferences(tuner, problem, maze.policy, theta, gradient);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -145,17 +152,7 @@ TEST(WidthTuner, ShrinkageAddsItsPenaltyWithAnExactGradient) {
   const double value = WidthTuner(shrunk).Evaluate(problem, maze.policy, theta, &gradient);
   EXPECT_NEAR(value, WidthTuner(plain).Evaluate(problem, maze.policy, theta) + penalty,
               1e-12 * value);
-  const WidthTuner tuner(shrunk);
-  for (Eigen::Index q = 0; q < theta.size(); ++q) {
-    const double h = 1e-5;
-    Eigen::VectorXd up = theta, down = theta;
-    up[q] += h;
-    down[q] -= h;
-    const double numeric =
-        (tuner.Evaluate(problem, maze.policy, up) - tuner.Evaluate(problem, maze.policy, down)) /
-        (2 * h);
-    EXPECT_NEAR(gradient[q], numeric, 1e-5 * std::max(1.0, std::abs(numeric)) + 1e-9) << q;
-  }
+  ExpectCentralDifferences(WidthTuner(shrunk), problem, maze.policy, theta, gradient);
 }
 
 // The sample-based objectives computed the slow way, from their definitions: dense t x k feature
