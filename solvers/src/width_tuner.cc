@@ -579,6 +579,11 @@ double WidthTuner::Evaluate(const Problem& problem, const std::vector<ActionId>&
   Eigen::VectorXd r;
   Eigen::MatrixXd jac;
   objective.Residuals(policy, log_sigmas, &r, gradient != nullptr ? &jac : nullptr);
+  if (!r.allFinite() || (gradient != nullptr && !jac.allFinite())) {
+    throw NumericalError(
+        "WidthTuner: the objective is not finite at these widths (is LSTD-Q's A singular? "
+        "set a ridge > 0)");
+  }
   if (gradient != nullptr) *gradient = 2.0 * jac.transpose() * r;
   return r.squaredNorm() + objective.constant();
 }
@@ -626,6 +631,7 @@ std::vector<double> WidthTuner::Tune(const Problem& problem, const std::vector<A
     starts = {chosen};
   }
   double best_cost = std::numeric_limits<double>::infinity();
+  std::string failure;
   for (Eigen::VectorXd theta : starts) {
     ceres::Problem ceres_problem;
     ceres_problem.AddResidualBlock(new TunerCost(objective, policy, &s.evaluations), nullptr,
@@ -643,8 +649,9 @@ std::vector<double> WidthTuner::Tune(const Problem& problem, const std::vector<A
     solver.num_threads = 1;
     ceres::Solver::Summary report;
     ceres::Solve(solver, &ceres_problem, &report);
-    if (!report.IsSolutionUsable()) {
-      throw NumericalError(fmt::format("WidthTuner: Ceres failed: {}", report.BriefReport()));
+    if (!report.IsSolutionUsable()) {  // a start where the objective is not finite
+      failure = report.BriefReport();
+      continue;
     }
     // Ceres' cost is half the squared residual norm.
     const double after = 2.0 * report.final_cost + objective.constant();
@@ -660,6 +667,10 @@ std::vector<double> WidthTuner::Tune(const Problem& problem, const std::vector<A
             std::clamp(std::exp(theta[q]), options_.min_sigma, options_.max_sigma);
       }
     }
+  }
+  if (s.sigmas.empty()) {
+    throw NumericalError(
+        fmt::format("WidthTuner: the objective is not finite from any start: {}", failure));
   }
   s.time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();

@@ -5,6 +5,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <limits>
 
 #include "ggk/bases/gaussian_kernel_basis.h"
 #include "ggk/bases/state_action_basis.h"
@@ -319,6 +320,26 @@ TEST(WidthTuner, MultiStartKeepsTheBestEndAndScreeningRunsTheBestStart) {
   const std::vector<double> from = {options.starts[best_start]};
   WidthTuner(full).Tune(problem, maze.policy, &warm, from);
   EXPECT_EQ(warm.sigmas, single[best_start].sigmas);
+}
+
+// Kernels that reach no state give A = 0; without a ridge the derivative through A^-1 is not
+// finite anywhere, which must be an error, not a NaN width.
+TEST(WidthTuner, RefusesAnObjectiveThatIsNotFinite) {
+  const MazeProblem maze;
+  const Eigen::MatrixXd unreachable =
+      Eigen::MatrixXd::Constant(maze.maze.num_states(), 2, std::numeric_limits<double>::infinity());
+  WidthTuner::Problem problem = maze.Problem(ActionExtension::kCopy);
+  problem.distances = &unreachable;
+  WidthTuner::Options options;
+  options.ridge = 0.0;
+  const WidthTuner tuner(options);
+  Eigen::VectorXd gradient;
+  EXPECT_THROW(tuner.Evaluate(problem, maze.policy, Eigen::VectorXd::Zero(1), &gradient),
+               NumericalError);
+  EXPECT_THAT([&] { tuner.Tune(problem, maze.policy); },
+              ::testing::ThrowsMessage<NumericalError>(::testing::HasSubstr("from any start")));
+  options.screen_starts = false;
+  EXPECT_THROW(WidthTuner(options).Tune(problem, maze.policy), NumericalError);
 }
 
 TEST(WidthTuner, IsDeterministicAndRejectsBadOptions) {

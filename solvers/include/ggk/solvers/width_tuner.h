@@ -113,12 +113,14 @@ class WidthTuner {
 
   /// The objective at log-widths `log_sigmas` (size 1 or p) for the fixed `policy`, and its exact
   /// gradient when `gradient` is given.
+  /// \throws NumericalError when it is not finite (a singular LSTD-Q system without a ridge).
   double Evaluate(const Problem& problem, const std::vector<ActionId>& policy,
                   const Eigen::VectorXd& log_sigmas, Eigen::VectorXd* gradient = nullptr) const;
 
   /// Minimises the objective for `policy`; returns the widths (size 1 or p). With `warm_start`
   /// (widths of size 1 or p, within the bounds) a single start from those widths replaces the
   /// multi-start, as when retuning for a slightly changed policy.
+  /// \throws NumericalError when the objective is not finite from any start.
   std::vector<double> Tune(const Problem& problem, const std::vector<ActionId>& policy,
                            Summary* summary = nullptr,
                            std::span<const double> warm_start = {}) const;
