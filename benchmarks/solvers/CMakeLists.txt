@@ -1,2 +1,5 @@
 add_executable(exact_solver_benchmark exact_solver_benchmark.cc)
 target_link_libraries(exact_solver_benchmark PRIVATE ggk::ggk benchmark::benchmark ggk_build_flags)
+add_executable(width_tuner_benchmark width_tuner_benchmark.cc)
+target_link_libraries(width_tuner_benchmark PRIVATE ggk::ggk benchmark::benchmark ggk_build_flags)
+target_compile_definitions(width_tuner_benchmark PRIVATE GGK_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
