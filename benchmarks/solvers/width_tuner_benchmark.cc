@@ -54,7 +54,8 @@ struct Setup {
     ggk::CenterOptions options;
     options.num_centers = p;
     centers = ggk::SelectCenters(options, maze, graph, center_rng);
-    const ggk::GeodesicGaussianBasis geodesic(graph, centers, ggk::GeodesicGaussianBasis::Options());
+    const ggk::GeodesicGaussianBasis geodesic(graph, centers,
+                                              ggk::GeodesicGaussianBasis::Options());
     distances.resize(maze.num_states(), p);
     for (int j = 0; j < p; ++j) {
       for (ggk::StateId s = 0; s < maze.num_states(); ++s)
@@ -65,8 +66,8 @@ struct Setup {
 
   ggk::Lspi::Result Lspi(double sigma) const {
     auto basis = std::make_shared<ggk::GaussianKernelBasis>(
-        ggk::BasisType::kGeodesicGaussian, distances,
-        std::vector<double>(centers.size(), sigma), centers);
+        ggk::BasisType::kGeodesicGaussian, distances, std::vector<double>(centers.size(), sigma),
+        centers);
     const ggk::StateActionBasis features(basis, maze.num_actions(), ggk::ActionExtension::kShift,
                                          model.get());
     return ggk::Lspi(ggk::Lspi::Options()).Run(features, samples, maze, 0.9);
@@ -109,9 +110,8 @@ void BM_Evaluate(benchmark::State& state) {
   const auto problem = setup.Problem();
   Eigen::VectorXd gradient;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(tuner.Evaluate(problem, setup.policy,
-                                            Eigen::VectorXd::Constant(1, std::log(10.0)),
-                                            &gradient));
+    benchmark::DoNotOptimize(tuner.Evaluate(
+        problem, setup.policy, Eigen::VectorXd::Constant(1, std::log(10.0)), &gradient));
   }
   state.SetLabel(ggk::ToString(static_cast<ggk::WidthObjective>(state.range(1))));
 }
@@ -128,9 +128,7 @@ void BM_Tune(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Lspi)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Evaluate)
-    ->ArgsProduct({{10, 20, 40}, {0, 1, 2}})
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Evaluate)->ArgsProduct({{10, 20, 40}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Tune)->ArgsProduct({{10, 20, 40}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 
 }  // namespace

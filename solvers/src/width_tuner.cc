@@ -555,6 +555,10 @@ void WidthTuner::Options::Validate() const {
   if (!(shrinkage >= 0.0) || !std::isfinite(shrinkage))
     throw InvalidArgument(
         fmt::format("WidthTuner: shrinkage = {} must be finite and >= 0", shrinkage));
+  if (shrinkage > 0.0 && !per_kernel) {
+    throw InvalidArgument(fmt::format(
+        "WidthTuner: shrinkage = {} acts on per-kernel widths only: set per_kernel", shrinkage));
+  }
   if (max_iterations < 1)
     throw InvalidArgument(
         fmt::format("WidthTuner: max_iterations = {} must be >= 1", max_iterations));

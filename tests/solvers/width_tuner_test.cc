@@ -366,6 +366,11 @@ TEST(WidthTuner, IsDeterministicAndRejectsBadOptions) {
   bad = WidthTuner::Options();
   bad.shrinkage = -1.0;
   EXPECT_THROW(WidthTuner{bad}, InvalidArgument);
+  bad.shrinkage = 0.5;
+  EXPECT_THAT([&] { WidthTuner{bad}; },
+              ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr("per-kernel")));
+  bad.per_kernel = true;
+  EXPECT_NO_THROW(WidthTuner{bad});
   bad = WidthTuner::Options();
   bad.projection_ridge = 0.0;
   EXPECT_THAT([&] { WidthTuner{bad}; },
