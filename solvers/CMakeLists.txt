@@ -6,6 +6,7 @@ ggk_add_module(solvers
     src/lstdq.cc
     src/policy_iteration.cc
     src/value_iteration.cc
+    src/width_objective.cc
     src/width_tuner.cc
   DEPENDS ggk::bases
   PRIVATE_DEPENDS SuiteSparse::UMFPACK SuiteSparse::SPQR Ceres::ceres)
