@@ -65,10 +65,7 @@ void Run(const TuneFlags& flags) {
   }
   const TunedTrialResult r = RunTunedTrial(method, tuning, *domain, samples, exact, gamma,
                                            flags.sampling.seed, 0, flags.rounds, scan);
-  std::vector<double> sorted = r.sigmas;
-  std::sort(sorted.begin(), sorted.end());
-  const double sigma =
-      sorted[sorted.size() / 2];  // the global width, or the median per-kernel width
+  const double sigma = r.median_sigma();
   if (flags.json) {
     nlohmann::json j = {{"sigma", sigma},
                         {"objective", flags.objective},

@@ -338,9 +338,7 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
                       RunTunedTrial(method, method.tuning, domain, samples, exact[g], config.gamma,
                                     config.seed, static_cast<std::uint64_t>(t), method.tune_rounds);
                   r = tuned.trial;
-                  std::vector<double> sorted = tuned.sigmas;
-                  std::sort(sorted.begin(), sorted.end());
-                  r.tuned_sigma = sorted[sorted.size() / 2];
+                  r.tuned_sigma = tuned.median_sigma();
                   r.tune_ms = tuned.tune_ms;
                 } else {
                   r = RunTrial(method, domain, samples, exact[g], config.gamma, config.seed,

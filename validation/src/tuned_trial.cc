@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -19,6 +20,13 @@ double Ms(Clock::time_point start) {
 }
 }  // namespace
 
+double TunedTrialResult::median_sigma() const {
+  GGK_CHECK(!sigmas.empty());
+  std::vector<double> sorted = sigmas;
+  std::sort(sorted.begin(), sorted.end());
+  return sorted[sorted.size() / 2];
+}
+
 TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Options& tuning,
                                const Domain& domain, const SampleSet& samples,
                                const ExactSolution& exact, double gamma, std::uint64_t seed,
@@ -30,6 +38,9 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
   }
   if (max_rounds < 1)
     throw InvalidArgument(fmt::format("max_rounds = {} must be >= 1", max_rounds));
+  for (const double sigma : scan) {
+    if (!(sigma > 0.0)) throw InvalidArgument(fmt::format("scan width {} must be > 0", sigma));
+  }
   const auto started = Clock::now();
   SampleGraphOptions graph_options;
   graph_options.weights = method.weights;
@@ -112,7 +123,6 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
   out.tune_ms = tune_ms;
   const int params = options.per_kernel ? p : 1;
   for (const double sigma : scan) {
-    if (!(sigma > 0.0)) throw InvalidArgument(fmt::format("scan width {} must be > 0", sigma));
     out.scan.emplace_back(
         sigma,
         tuner.Evaluate(problem, tuned_for, Eigen::VectorXd::Constant(params, std::log(sigma))));

@@ -28,6 +28,9 @@ struct TunedTrialResult {
   std::vector<std::pair<double, double>> scan;
   /// LSPI with the final widths, scored against the exact solution.
   TrialResult trial;
+
+  /// The global width, or the median of the per-kernel widths (the upper one for an even count).
+  double median_sigma() const;
 };
 
 /// For a GGK or OGK `method` (centers, p, starting sigma, extension, LSPI options): distances from
