@@ -8,6 +8,7 @@ ggk_add_module(core
     src/estimated_model.cc
     src/goal_convention.cc
     src/grid_world.cc
+    src/json_value.cc
     src/mdp.cc
     src/random.cc
     src/random_maze.cc

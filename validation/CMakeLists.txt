@@ -1,9 +1,12 @@
 ggk_add_module(validation
   SOURCES
     src/experiment.cc
+    src/experiment_config.cc
+    src/experiment_summary.cc
     src/policy_metrics.cc
     src/state_table.cc
     src/trial.cc
+    src/trial_table.cc
     src/tuned_trial.cc
   DEPENDS ggk::solvers
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)

@@ -29,6 +29,7 @@ struct ExperimentFlags {
   std::string data = GGK_DATA_DIR;
   int jobs = 1;
   bool quick = false;
+  bool keys = false;
 };
 
 // The reproductions of the paper's figures and the configs each runs.
@@ -125,12 +126,33 @@ void PrintTuningTable(const ExperimentConfig& config, const std::vector<SummaryR
   }
 }
 
+// Progress on stderr: one line per event.
+void PrintProgress(const std::string& name, const ExperimentEvent& e) {
+  switch (e.kind) {
+    case ExperimentEvent::Kind::kTrialFinished:
+      std::cerr << fmt::format("{}: trial {} done ({}/{}, {:.1f} s)\n", name, e.trial, e.done,
+                               e.total, e.seconds);
+      break;
+    case ExperimentEvent::Kind::kTrialKept:
+      break;  // resumed trials are counted in the next finished line
+    case ExperimentEvent::Kind::kTrialIncomplete:
+      std::cerr << fmt::format("{}: trial {}'s file is incomplete ({}); running it again\n", name,
+                               e.trial, e.message);
+      break;
+    case ExperimentEvent::Kind::kStaleFilesRemoved:
+      std::cerr << fmt::format("{}: removed {} temporary file(s) of an interrupted run\n", name,
+                               e.count);
+      break;
+  }
+}
+
 void RunOne(const std::string& path, const std::string& out, int jobs, bool quick) {
   const ExperimentConfig config = ExperimentConfig::FromFile(path);
   ExperimentOptions options;
   options.out_folder = out.empty() ? (fs::path("results") / config.name).string() : out;
   options.jobs = jobs;
   options.quick = quick;
+  options.progress = [name = config.name](const ExperimentEvent& e) { PrintProgress(name, e); };
   const auto rows = RunExperiment(config, options);
   PrintTable(config, rows);
   PrintTuningTable(config, rows);
@@ -143,17 +165,26 @@ void AddExperimentCommands(CLI::App& app) {
   auto flags = std::make_shared<ExperimentFlags>();
   CLI::App* experiment = app.add_subcommand(
       "experiment", "Run an experiment config: trials -> trials.csv, summary.csv");
-  experiment
-      ->add_option("config", flags->config, "Experiment config (JSON), see docs/experiments.md")
-      ->required();
+  experiment->add_option("config", flags->config,
+                         "Experiment config (JSON), see docs/experiments.md");
+  experiment->add_flag("--keys", flags->keys,
+                       "Print the tables of config keys (type, rule, default) and exit");
   experiment->add_option("--out", flags->out,
                          "Output folder (default results/<name>); reruns resume there");
   experiment
       ->add_option("--jobs", flags->jobs, "Trials run in parallel; results do not depend on it")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, ExperimentOptions::kMaxJobs));
   experiment->add_flag("--quick", flags->quick, "Run the config's quick_trials instead of trials");
-  experiment->callback([flags] { RunOne(flags->config, flags->out, flags->jobs, flags->quick); });
+  experiment->callback([flags] {
+    if (flags->keys) {
+      std::cout << ConfigKeysMarkdown();
+      return;
+    }
+    if (flags->config.empty())
+      throw InvalidArgument("experiment: a config file is required (or --keys)");
+    RunOne(flags->config, flags->out, flags->jobs, flags->quick);
+  });
 
   auto rflags = std::make_shared<ExperimentFlags>();
   CLI::App* reproduce = app.add_subcommand("reproduce",
@@ -167,7 +198,7 @@ void AddExperimentCommands(CLI::App& app) {
       ->capture_default_str();
   reproduce->add_option("--jobs", rflags->jobs, "Trials run in parallel")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, ExperimentOptions::kMaxJobs));
   reproduce->add_flag("--quick", rflags->quick,
                       "Fewer trials (each config's quick_trials), same figures");
   reproduce->callback([rflags] {

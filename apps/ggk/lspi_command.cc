@@ -51,10 +51,10 @@ void Run(const LspiFlags& flags) {
       CenterStrategyFromString(!flags.center_strategy.empty() ? flags.center_strategy
                                : ggk_prime                    ? "uniform"
                                                               : "goals-uniform");
-  const bool shift_default = method.basis.type == BasisType::kGeodesicGaussian && !ggk_prime;
-  method.extension = ActionExtensionFromString(!flags.extension.empty() ? flags.extension
-                                               : shift_default          ? "shift"
-                                                                        : "copy");
+  // GGK' is the paper's uniform-centers, copy-extension variant.
+  method.extension = !flags.extension.empty() ? ActionExtensionFromString(flags.extension)
+                     : ggk_prime              ? ActionExtension::kCopy
+                                              : DefaultExtension(method.basis.type);
   method.lspi.max_iterations = flags.max_iterations;
   method.lspi.lstd.solver = LinearSolverTypeFromString(flags.solver);
   method.lspi.lstd.ridge = flags.ridge;

@@ -44,8 +44,7 @@ void Run(const TuneFlags& flags) {
   method.basis.type = BasisTypeFromString(flags.basis);
   method.basis.num_features = flags.kernels;
   method.basis.sigma = flags.sigma;
-  method.extension = method.basis.type == BasisType::kGeodesicGaussian ? ActionExtension::kShift
-                                                                       : ActionExtension::kCopy;
+  method.extension = DefaultExtension(method.basis.type);
   WidthTuner::Options tuning;
   tuning.objective = WidthObjectiveFromString(flags.objective);
   tuning.per_kernel = flags.per_kernel;

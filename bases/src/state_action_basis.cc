@@ -16,6 +16,10 @@ ActionExtension ActionExtensionFromString(std::string_view text) {
   throw InvalidArgument(fmt::format("action extension '{}' is unknown: use copy or shift", text));
 }
 
+ActionExtension DefaultExtension(BasisType type) {
+  return type == BasisType::kGeodesicGaussian ? ActionExtension::kShift : ActionExtension::kCopy;
+}
+
 Eigen::SparseMatrix<double, Eigen::RowMajor> BlockFeatures::ToSparse() const {
   const auto t = static_cast<Eigen::Index>(blocks.rows());
   const auto p = static_cast<int>(blocks.cols());

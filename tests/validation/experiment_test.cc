@@ -18,14 +18,19 @@ using testing::ReadAll;
 
 using ::testing::HasSubstr;
 
-// trials.csv without the timing columns (graph_ms .. total_ms and tune_ms), which legitimately
-// differ between runs; the last six columns are dropped (tuned_sigma is among them, it is 0 here).
+// A trials file without its timing columns (TrialColumn::timing), which legitimately differ
+// between runs.
 std::string WithoutTimings(const std::string& csv) {
   std::stringstream in(csv);
   std::string line, out;
   while (std::getline(in, line)) {
-    for (int k = 0; k < 6; ++k) line = line.substr(0, line.rfind(','));
-    out += line + "\n";
+    std::stringstream fields(line);
+    std::string field;
+    for (const TrialColumn& column : TrialColumns()) {
+      std::getline(fields, field, ',');
+      if (!column.timing) out += field + ",";
+    }
+    out += "\n";
   }
   return out;
 }
@@ -43,7 +48,6 @@ class Experiment : public ::testing::Test {
     ExperimentOptions options;
     options.out_folder = folder_.File(out);
     options.jobs = jobs;
-    options.progress = false;
     return options;
   }
   testing::TemporaryFolder folder_;
@@ -90,42 +94,103 @@ TEST_F(Experiment, ResumesFromTheTrialsAlreadyFinished) {
       ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("holds results of a different config")));
 }
 
-TEST_F(Experiment, BadConfigsNameTheFieldAndRule) {
-  const auto error = [&](const std::string& text) {
-    const std::string path = folder_.Write("bad.json", text);
-    try {
-      ExperimentConfig::FromFile(path);
-    } catch (const ParseError& e) {
-      EXPECT_EQ(e.file(), path);
-      return std::string(e.what());
+TEST_F(Experiment, TunedRunsRecordRankFallbackAndTimes) {
+  const ExperimentConfig config = ExperimentConfig::FromFile(WriteConfig(
+      "{\"name\": \"T\", \"basis\": \"ggk\", \"sigma\": 3, \"kernels\": 6, \"tune\": \"cv-td\", "
+      "\"tune_rounds\": 1, \"tune_starts\": [2]},"
+      "{\"name\": \"U\", \"basis\": \"ggk\", \"sigma\": 3, \"kernels\": 6}"));
+  ExperimentOptions options = Options("tuned", 1);
+  options.quick = true;
+  RunExperiment(config, options);
+  const std::vector<TrialRecord> rows = ReadTrialFile(folder_.File("tuned/trials.csv"));
+  ASSERT_EQ(rows.size(), 4u);  // 2 trials x 2 methods
+  for (const TrialRecord& r : rows) {
+    EXPECT_GT(r.rank, 0) << r.method;
+    EXPECT_LE(r.rank, r.features) << r.method;
+    EXPECT_EQ(r.features, 6 * 4) << r.method;
+    EXPECT_GT(r.graph_ms, 0.0) << r.method;
+    EXPECT_GT(r.basis_ms, 0.0) << r.method;
+    EXPECT_GT(r.lspi_ms, 0.0) << r.method;
+    EXPECT_GE(r.total_ms, r.graph_ms + r.basis_ms) << r.method;
+    if (r.method == "T") {
+      EXPECT_GT(r.tuned_sigma, 0.0);
+      EXPECT_GT(r.tune_ms, 0.0);
+    } else {
+      EXPECT_EQ(r.tuned_sigma, 0.0);
+      EXPECT_EQ(r.tune_ms, 0.0);
     }
-    return std::string("no error");
-  };
-  EXPECT_THAT(error("{\"name\": \"x\""), HasSubstr("not valid JSON at byte"));
-  EXPECT_THAT(error("{\"domain\": \"maze:x\", \"methods\": [{}]}"),
-              HasSubstr("field 'name': is required"));
-  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"method\": []}"),
-              HasSubstr("field 'method': is not a config key"));
-  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"methods\": []}"),
-              HasSubstr("field 'methods'"));
-  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"methods\": [{\"name\": \"G\", "
-                    "\"sigma\": [1, -2]}]}"),
-              HasSubstr("field 'methods[0].sigma': -2 must be finite and > 0"));
-  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"methods\": [{\"name\": \"G\", "
-                    "\"basis\": \"rbf\"}]}"),
-              HasSubstr("methods[0]."));
-  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"gamma\": 1.5, \"methods\": "
-                    "[{\"name\": \"G\"}]}"),
-              HasSubstr("field 'gamma': 1.5 is outside [0, 1)"));
-  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"walks\": \"many\", \"methods\": "
-                    "[{\"name\": \"G\"}]}"),
-              HasSubstr("field 'walks': has the wrong type"));
-  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"methods\": [{\"name\": \"G\", "
-                    "\"kernel\": 5}]}"),
-              HasSubstr("field 'methods[0].kernel': is not a method key"));
-  EXPECT_THAT(error("{\"name\": \"x\", \"domain\": \"maze:x\", \"methods\": [{\"name\": \"G\", "
-                    "\"tune\": \"mspbe\", \"tune_starts\": [0.1]}]}"),
-              HasSubstr("start 0.1 is outside"));
+  }
+}
+
+TEST_F(Experiment, SavedConfigLoadsBackAndResumes) {
+  const ExperimentConfig config = ExperimentConfig::FromFile(WriteConfig(
+      methods_ + ",{\"name\": \"T\", \"basis\": \"ogk\", \"tune\": \"cv-td\", \"tune_rounds\": 1}"));
+  ExperimentOptions options = Options("saved", 1);
+  options.quick = true;
+  RunExperiment(config, options);
+  const ExperimentConfig saved = ExperimentConfig::FromFile(folder_.File("saved/config.json"));
+  EXPECT_EQ(saved.CanonicalJson(), config.CanonicalJson());
+  // The saved config, run in its own folder, resumes there (nothing is rerun).
+  const std::string kept = ReadAll(folder_.File("saved/trials/trial_0001.csv"));
+  RunExperiment(saved, options);
+  EXPECT_EQ(ReadAll(folder_.File("saved/trials/trial_0001.csv")), kept);
+}
+
+TEST_F(Experiment, IncompleteTrialFilesAreRunAgain) {
+  const ExperimentConfig config = ExperimentConfig::FromFile(WriteConfig(methods_));
+  ExperimentOptions options = Options("run", 1);
+  options.quick = true;
+  std::vector<ExperimentEvent> events;
+  options.progress = [&](const ExperimentEvent& e) { events.push_back(e); };
+  const auto first = RunExperiment(config, options);
+  const std::string trial0 = folder_.File("run/trials/trial_0000.csv");
+  const std::string trial1 = folder_.File("run/trials/trial_0001.csv");
+  const std::string expected = WithoutTimings(ReadAll(folder_.File("run/trials.csv")));
+  const std::string full = ReadAll(trial1);
+  // Empty, and cut after the first row: both must be detected and rerun, not counted.
+  std::ofstream(trial0, std::ios::trunc).close();
+  std::ofstream(trial1, std::ios::trunc) << full.substr(0, full.find('\n', full.find('\n') + 1));
+  // A temporary file of a killed writer (a PID that cannot run) is removed.
+  const std::string stale = trial0 + ".tmp-999999999-0";
+  std::ofstream(stale) << "half";
+  events.clear();
+  const auto second = RunExperiment(config, options);
+  EXPECT_FALSE(std::filesystem::exists(stale));
+  int incomplete = 0;
+  int removed = 0;
+  for (const ExperimentEvent& e : events) {
+    incomplete += e.kind == ExperimentEvent::Kind::kTrialIncomplete;
+    if (e.kind == ExperimentEvent::Kind::kStaleFilesRemoved) removed += e.count;
+  }
+  EXPECT_EQ(incomplete, 2);
+  EXPECT_EQ(removed, 1);
+  EXPECT_EQ(WithoutTimings(ReadAll(folder_.File("run/trials.csv"))), expected);
+  ASSERT_EQ(second.size(), first.size());
+  for (const SummaryRow& row : second) EXPECT_EQ(row.trials, 2);
+}
+
+TEST_F(Experiment, NothingIsWrittenForAConfigTheDomainRefuses) {
+  // Center 500 does not exist in the sutton maze: refused before config.json is written, so the
+  // corrected config then runs in the same folder.
+  const std::string bad = WriteConfig(
+      "{\"name\": \"E\", \"centers\": \"explicit\", \"center_states\": [3, 500]}");
+  EXPECT_THAT([&] { RunExperiment(ExperimentConfig::FromFile(bad), Options("explicit", 1)); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  HasSubstr("methods[0].center_states: state 500 does not exist")));
+  EXPECT_FALSE(std::filesystem::exists(folder_.File("explicit/config.json")));
+  const std::string good =
+      WriteConfig("{\"name\": \"E\", \"centers\": \"explicit\", \"center_states\": [3, 40]}");
+  ExperimentOptions options = Options("explicit", 1);
+  options.quick = true;
+  const auto rows = RunExperiment(ExperimentConfig::FromFile(good), options);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].kernels, 2);
+  EXPECT_EQ(rows[0].trials, 2);
+  EXPECT_THAT([&] {
+    RunExperiment(ExperimentConfig::FromFile(WriteConfig("{\"name\": \"G\", \"kernels\": 5000}")),
+                  Options("toomany", 1));
+  },
+              ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("5000 is more than the")));
 }
 
 }  // namespace

@@ -12,27 +12,15 @@ double Ms(Clock::time_point start) {
 }
 }  // namespace
 
-TrialResult RunTrial(const MethodSpec& method, const Domain& domain, const SampleSet& samples,
-                     const ExactSolution& exact, double gamma, std::uint64_t seed,
-                     std::uint64_t trial) {
+TrialResult LearnAndScore(const MethodSpec& method, const StateActionBasis& features,
+                          const Domain& domain, const SampleSet& samples,
+                          const ExactSolution& exact, double gamma) {
   TrialResult result;
   const auto started = Clock::now();
-  SampleGraphOptions graph_options;
-  graph_options.weights = method.weights;
-  const Graph graph = BuildSampleGraph(samples, domain, graph_options);
-  result.graph_ms = Ms(started);
-
-  const auto basis_started = Clock::now();
-  Rng centers = Rng::ForStream(seed, trial, StreamPurpose::kCenters);
-  std::shared_ptr<const StateBasis> basis = CreateStateBasis(method.basis, domain, graph, centers);
-  const EstimatedModel model(samples, domain.num_states(), domain.num_actions());
-  const StateActionBasis features(basis, domain.num_actions(), method.extension, &model);
-  result.basis_ms = Ms(basis_started);
-
-  const auto lspi_started = Clock::now();
   Lspi::Summary summary;
   result.lspi = Lspi(method.lspi).Run(features, samples, domain, gamma, &summary);
-  result.lspi_ms = Ms(lspi_started);
+  result.lspi_ms = Ms(started);
+  result.num_features = features.num_features();
   result.lspi_iterations = summary.iterations;
   result.termination = summary.termination;
   result.history = summary.history;
@@ -42,6 +30,28 @@ TrialResult RunTrial(const MethodSpec& method, const Domain& domain, const Sampl
       result.fallback_used = result.fallback_used || it.lstd.fallback_used;
   }
   result.metrics = EvaluatePolicy(domain, exact, result.lspi.q, result.lspi.policy);
+  return result;
+}
+
+TrialResult RunTrial(const MethodSpec& method, const Domain& domain, const SampleSet& samples,
+                     const ExactSolution& exact, double gamma, std::uint64_t seed,
+                     std::uint64_t trial) {
+  const auto started = Clock::now();
+  SampleGraphOptions graph_options;
+  graph_options.weights = method.weights;
+  const Graph graph = BuildSampleGraph(samples, domain, graph_options);
+  const double graph_ms = Ms(started);
+
+  const auto basis_started = Clock::now();
+  Rng centers = Rng::ForStream(seed, trial, StreamPurpose::kCenters);
+  std::shared_ptr<const StateBasis> basis = CreateStateBasis(method.basis, domain, graph, centers);
+  const EstimatedModel model(samples, domain.num_states(), domain.num_actions());
+  const StateActionBasis features(basis, domain.num_actions(), method.extension, &model);
+  const double basis_ms = Ms(basis_started);
+
+  TrialResult result = LearnAndScore(method, features, domain, samples, exact, gamma);
+  result.graph_ms = graph_ms;
+  result.basis_ms = basis_ms;
   result.total_ms = Ms(started);
   return result;
 }

@@ -45,6 +45,8 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
   SampleGraphOptions graph_options;
   graph_options.weights = method.weights;
   const Graph graph = BuildSampleGraph(samples, domain, graph_options);
+  const double graph_ms = Ms(started);
+  const auto basis_started = Clock::now();
   Rng center_rng = Rng::ForStream(seed, trial, StreamPurpose::kCenters);
   CenterOptions centers = method.basis.centers;
   centers.num_centers = method.basis.num_features;
@@ -66,20 +68,12 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
     }
   }
   const EstimatedModel model(samples, n, domain.num_actions());
+  const double basis_ms = Ms(basis_started);
   const auto learn = [&](const std::vector<double>& sigmas) {
     std::vector<double> widths = sigmas.size() == 1 ? std::vector<double>(p, sigmas[0]) : sigmas;
     auto basis = std::make_shared<GaussianKernelBasis>(type, distances, widths, chosen);
     const StateActionBasis features(basis, domain.num_actions(), method.extension, &model);
-    Lspi::Summary summary;
-    TrialResult r;
-    const auto t0 = Clock::now();
-    r.lspi = Lspi(method.lspi).Run(features, samples, domain, gamma, &summary);
-    r.lspi_ms = Ms(t0);
-    r.lspi_iterations = summary.iterations;
-    r.termination = summary.termination;
-    r.history = summary.history;
-    r.metrics = EvaluatePolicy(domain, exact, r.lspi.q, r.lspi.policy);
-    return r;
+    return LearnAndScore(method, features, domain, samples, exact, gamma);
   };
 
   WidthTuner::Problem problem;
@@ -128,6 +122,10 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
         tuner.Evaluate(problem, tuned_for, Eigen::VectorXd::Constant(params, std::log(sigma))));
   }
   out.trial = current;
+  out.trial.graph_ms = graph_ms;
+  out.trial.basis_ms = basis_ms;
+  out.trial.tuned_sigma = out.median_sigma();
+  out.trial.tune_ms = out.tune_ms;
   out.trial.total_ms = Ms(started);
   return out;
 }

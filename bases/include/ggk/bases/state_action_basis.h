@@ -22,6 +22,9 @@ enum class ActionExtension { kCopy, kShift };
 std::string ToString(ActionExtension extension);
 /// "copy" or "shift".
 ActionExtension ActionExtensionFromString(std::string_view text);
+/// The extension a family uses unless told otherwise: shift for GGK (the paper's GGK runs use
+/// Eq. 17), copy for every other family (OGK, GLE, DW and tabular use Eq. 14 in the paper).
+ActionExtension DefaultExtension(BasisType type);
 
 /// Feature rows in block form: row i is zero except in the block of actions[i], which holds
 /// blocks.row(i) (p values). actions[i] == kNoAction marks a zero row (an absorbing sample's next

@@ -18,4 +18,9 @@ namespace ggk {
 std::unique_ptr<Domain> LoadDomain(std::string_view spec, GoalConvention convention,
                                    const std::string& base_folder = "");
 
+/// `spec` with its path made absolute and normal (relative paths taken against `base_folder`, or
+/// the working folder when that is empty), so that it names the same file from any folder.
+/// \throws InvalidArgument for an unknown kind or an empty path.
+std::string ResolveDomainSpec(std::string_view spec, const std::string& base_folder = "");
+
 }  // namespace ggk

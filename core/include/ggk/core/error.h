@@ -5,8 +5,10 @@
 /// rule it broke and how to fix it. Expected outcomes (no convergence, singular system) are not
 /// errors: they are reported in a solver's Summary.
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace ggk {
 
@@ -59,6 +61,10 @@ class InternalError : public Error {
  public:
   explicit InternalError(const std::string& message) : Error(message) {}
 };
+
+/// `text` made safe to quote in a one-line message: bytes that are not printable ASCII are written
+/// as \xNN (a newline as \n), and a text longer than `max_length` is cut there with "...".
+std::string Printable(std::string_view text, std::size_t max_length = 60);
 
 namespace internal {
 [[noreturn]] void CheckFailed(const char* condition, const char* file, int line);

@@ -38,6 +38,8 @@ struct MethodSpec {
 /// What one trial produced.
 struct TrialResult {
   PolicyMetrics metrics;
+  /// k = m p state-action features of the basis LSPI ran on.
+  int num_features = 0;
   int lspi_iterations = 0;
   Lspi::Termination termination = Lspi::Termination::kMaxIterations;
   int rank = 0;
@@ -54,6 +56,13 @@ struct TrialResult {
   /// Q-hat and the greedy policy, for per-state outputs.
   Lspi::Result lspi;
 };
+
+/// LSPI with `method.lspi` on `features`, then the metrics against `exact`: the learning-and-scoring
+/// step that RunTrial and RunTunedTrial share. Fills every field but graph_ms, basis_ms,
+/// total_ms and the tuning fields.
+TrialResult LearnAndScore(const MethodSpec& method, const StateActionBasis& features,
+                          const Domain& domain, const SampleSet& samples,
+                          const ExactSolution& exact, double gamma);
 
 /// Runs `method` on `samples` of `domain` and scores it against `exact`. Centers are drawn from
 /// Rng::ForStream(seed, trial, kCenters), so two methods of one trial with the same center options

@@ -1,0 +1,87 @@
+#pragma once
+/// \file
+/// Experiment configs: one typed schema (a table of keys with type, rule, default, meaning and the
+/// result column each produces) that the parser, the canonical writer and the key tables of
+/// docs/experiments.md (`ggk experiment --keys`) all read.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ggk/core/goal_convention.h"
+#include "ggk/core/random_walk_sampler.h"
+#include "ggk/validation/trial.h"
+
+namespace ggk {
+
+/// One method of a config with the values its sweep takes.
+struct MethodSweep {
+  MethodSpec method;
+  /// Widths to sweep (kernel bases), distinct; a single unused 0 for GLE, DW and tabular.
+  std::vector<double> sigmas = {5.0};
+  /// Numbers of state functions p to sweep, distinct.
+  std::vector<int> kernels = {10};
+};
+
+/// A parsed, validated experiment config (docs/experiments.md lists every key).
+///
+/// Rules beyond each key's type and range: keys are known and given once per object; lists are
+/// non-empty and hold distinct values (goals, sigma, kernels, method names), so no two runs of a
+/// trial share a row of the summary; keys that apply only to some methods (sigma to kernel
+/// bases, tune_* to tuned methods, levels to DW...) are refused elsewhere; integers are exact.
+struct ExperimentConfig {
+  std::string name;
+  std::string description;
+  /// "maze:PATH" with PATH absolute: a relative path in the file is resolved against the config
+  /// file's folder when it is read, so the canonical JSON loads back from anywhere.
+  std::string domain;
+  std::vector<GoalConvention> goals = {GoalConvention::kAbsorbing};
+  double gamma = 0.9;
+  RandomWalkSampler::Options sampling;
+  int trials = 100;
+  int quick_trials = 5;
+  std::uint64_t seed = 1;
+  /// Write per-state V-hat and policies of trial 0 (for value and policy figures).
+  bool save_states = false;
+  std::vector<MethodSweep> methods;
+
+  /// Runs of one trial: goals x sum over methods of |sigmas| x |kernels|.
+  int RunsPerTrial() const;
+
+  /// \throws ParseError naming the file, the JSON path (`methods[2].kernels[0]`) and line:column.
+  static ExperimentConfig FromFile(const std::string& path);
+  /// Parses `text` as if read from `source`; relative maze paths are resolved against
+  /// `base_folder`.
+  static ExperimentConfig FromText(std::string_view text, const std::string& source,
+                                   const std::string& base_folder);
+  /// Every key that applies, in the schema's order, as JSON that FromText reads back to an equal
+  /// config. `with_trial_counts` false leaves out trials and quick_trials (what resuming
+  /// compares: a run may be extended with more trials in the same folder).
+  std::string CanonicalJson(bool with_trial_counts = true) const;
+};
+
+/// The documentation view of one key of the schema.
+struct ConfigKey {
+  std::string_view key;
+  /// "string", "integer", "number", "boolean", "list of ..." (a list key also takes one value).
+  std::string_view type;
+  /// The rule a value must follow (range, choices).
+  std::string rule;
+  /// Default, or "required".
+  std::string_view default_value;
+  /// The methods or settings it applies to ("" for all).
+  std::string_view applies_to;
+  /// Column of trials.csv it produces ("" if none).
+  std::string_view column;
+  std::string_view meaning;
+};
+
+/// Keys of the config object, then of each methods[] object, in the order the writer uses.
+std::vector<ConfigKey> ExperimentConfigKeys();
+std::vector<ConfigKey> MethodConfigKeys();
+
+/// The two key tables as Markdown, as docs/experiments.md shows them (a test compares).
+std::string ConfigKeysMarkdown();
+
+}  // namespace ggk

@@ -1,0 +1,33 @@
+#pragma once
+/// \file
+/// summary.csv: trials.csv aggregated per goal convention, method, sigma and p.
+
+#include <string>
+#include <vector>
+
+#include "ggk/validation/trial_table.h"
+
+namespace ggk {
+
+/// One row of summary.csv. Standard deviations are sample ones (n - 1); se = std / sqrt(n).
+struct SummaryRow {
+  std::string goal;
+  std::string method;
+  double sigma = 0.0;
+  int kernels = 0;
+  int trials = 0;
+  double mse_mean = 0, mse_std = 0, mse_se = 0;
+  double optimal_mean = 0, optimal_std = 0, optimal_se = 0;
+  double local_mean = 0;
+  double total_ms_mean = 0, basis_ms_mean = 0, lspi_ms_mean = 0;
+  /// Tuned methods: mean tuned width and tuning time.
+  double tuned_sigma_mean = 0, tune_ms_mean = 0;
+};
+
+/// Groups `records` by (goal, method, sigma, kernels), in order of first appearance.
+std::vector<SummaryRow> Summarize(const std::vector<TrialRecord>& records);
+
+/// summary.csv's text: a header line, then one line per row.
+std::string SummaryCsv(const std::vector<SummaryRow>& rows);
+
+}  // namespace ggk

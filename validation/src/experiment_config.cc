@@ -1,0 +1,531 @@
+// The experiment-config schema: every key once, with its reader, writer and documentation.
+
+#include "ggk/validation/experiment_config.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "ggk/core/domain_spec.h"
+#include "ggk/core/error.h"
+#include "ggk/core/json_value.h"
+
+namespace ggk {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// Upper bounds that keep every allocation a config drives within reason; each is far above what
+// the paper's protocols use (20 walks x 500, 100 trials, 40 kernels).
+constexpr std::int64_t kMaxWalks = 1'000'000;
+constexpr std::int64_t kMaxLength = 100'000'000;
+constexpr std::int64_t kMaxSamplesPerTrial = 50'000'000;  // about 1.2 GB of samples
+constexpr std::int64_t kMaxTrials = 1'000'000;
+constexpr std::int64_t kMaxKernels = 100'000;
+constexpr std::int64_t kMaxRunsPerTrial = 100'000;
+
+// One key: documentation, reader, writer, and when it applies (nullptr: always).
+template <typename Target>
+struct Key {
+  ConfigKey doc;
+  std::function<void(const JsonField&, Target&)> read;
+  std::function<Json(const Target&)> write;
+  std::function<bool(const Target&)> applies;
+};
+
+template <typename Enum>
+std::string Choices(std::initializer_list<Enum> values) {
+  std::vector<std::string> names;
+  for (Enum v : values) names.push_back(ToString(v));
+  return "one of " + fmt::format("{}", fmt::join(names, ", "));
+}
+
+// Reads an enum through its FromString, turning its InvalidArgument into a field error.
+template <typename Enum>
+Enum ReadEnum(const JsonField& f, Enum (*from_string)(std::string_view)) {
+  const std::string& text = f.String(64);
+  try {
+    return from_string(text);
+  } catch (const InvalidArgument& e) {
+    f.Fail(e.what());
+  }
+}
+
+// A list (or one value) of distinct items read by `item`.
+template <typename T>
+std::vector<T> ReadDistinct(const JsonField& f, const std::function<T(const JsonField&)>& item) {
+  std::vector<T> out;
+  for (const JsonField& entry : f.ListOrOne()) {
+    T value = item(entry);
+    if (std::find(out.begin(), out.end(), value) != out.end())
+      entry.Fail("repeats an earlier value (each value may appear once)");
+    out.push_back(std::move(value));
+  }
+  return out;
+}
+
+bool IsKernel(const MethodSweep& m) {
+  return m.method.basis.type == BasisType::kGeodesicGaussian ||
+         m.method.basis.type == BasisType::kOrdinaryGaussian;
+}
+bool IsTuned(const MethodSweep& m) { return m.method.tune; }
+bool IsGle(const MethodSweep& m) { return m.method.basis.type == BasisType::kLaplacianEigen; }
+bool IsDw(const MethodSweep& m) { return m.method.basis.type == BasisType::kDiffusionWavelet; }
+bool IsExplicit(const MethodSweep& m) {
+  return IsKernel(m) && m.method.basis.centers.strategy == CenterStrategy::kExplicit;
+}
+
+const std::string kBasisChoices =
+    Choices({BasisType::kOrdinaryGaussian, BasisType::kGeodesicGaussian, BasisType::kLaplacianEigen,
+             BasisType::kDiffusionWavelet, BasisType::kTabular});
+
+const std::vector<Key<MethodSweep>>& MethodKeys() {
+  using K = Key<MethodSweep>;
+  static const std::vector<K> keys = {
+      {{"name", "string", "1 to 64 characters, no comma; distinct across methods", "required", "",
+        "method", "label in the tables"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.name = f.String(64);
+         if (m.method.name.empty()) f.Fail("must not be empty");
+         if (m.method.name.find_first_of(",\n\r\"") != std::string::npos)
+           f.Fail("must not contain a comma, a quote or a line break (it is a CSV field)");
+       },
+       [](const MethodSweep& m) { return Json(m.method.name); }, nullptr},
+      {{"basis", "string", kBasisChoices, "ggk", "", "basis", "the state-basis family"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.basis.type = ReadEnum(f, &BasisTypeFromString);
+       },
+       [](const MethodSweep& m) { return Json(ToString(m.method.basis.type)); }, nullptr},
+      {{"extension", "string", Choices({ActionExtension::kCopy, ActionExtension::kShift}),
+        "shift for ggk, else copy", "", "extension", "Eq. 14 (copy) or Eq. 17 (shift)"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.extension = ReadEnum(f, &ActionExtensionFromString);
+       },
+       [](const MethodSweep& m) { return Json(ToString(m.method.extension)); }, nullptr},
+      {{"centers", "string",
+        Choices({CenterStrategy::kGoalsPlusUniform, CenterStrategy::kUniform,
+                 CenterStrategy::kEvenlySpaced, CenterStrategy::kExplicit}),
+        "goals-uniform", "ogk, ggk", "", "where the kernel centers go"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.basis.centers.strategy = ReadEnum(f, &CenterStrategyFromString);
+       },
+       [](const MethodSweep& m) { return Json(ToString(m.method.basis.centers.strategy)); },
+       IsKernel},
+      {{"center_states", "list of integers", "distinct state ids, 0 to states - 1",
+        "required with explicit", "centers explicit", "",
+        "the centers, in order; kernels defaults to their number and must equal it"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.basis.centers.centers = ReadDistinct<StateId>(f, [](const JsonField& e) {
+           return static_cast<StateId>(e.Integer(0, std::numeric_limits<StateId>::max() - 1));
+         });
+       },
+       [](const MethodSweep& m) { return Json(m.method.basis.centers.centers); }, IsExplicit},
+      {{"weights", "string", Choices({EdgeWeights::kUnit, EdgeWeights::kEuclidean}), "unit", "",
+        "", "sample-graph edge weights"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.weights = ReadEnum(f, &EdgeWeightsFromString);
+       },
+       [](const MethodSweep& m) { return Json(ToString(m.method.weights)); }, nullptr},
+      {{"normalized", "boolean", "true or false", "false", "gle", "",
+        "GLE on the normalized Laplacian"},
+       [](const JsonField& f, MethodSweep& m) { m.method.basis.gle.normalized = f.Boolean(); },
+       [](const MethodSweep& m) { return Json(m.method.basis.gle.normalized); }, IsGle},
+      {{"levels", "integer", "1 to 64", "10", "dw", "", "levels of the diffusion-wavelet tree"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.basis.dw.levels = static_cast<int>(f.Integer(1, 64));
+       },
+       [](const MethodSweep& m) { return Json(m.method.basis.dw.levels); }, IsDw},
+      {{"precision", "number", "> 0 and < 1", "1e-10", "dw", "",
+        "diffusion-wavelet compression precision"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.basis.dw.precision = f.Number(std::numeric_limits<double>::min(), 1.0, true);
+       },
+       [](const MethodSweep& m) { return Json(m.method.basis.dw.precision); }, IsDw},
+      {{"solver", "string",
+        Choices({LinearSolverType::kDenseQr, LinearSolverType::kDenseLu,
+                 LinearSolverType::kSparseLu, LinearSolverType::kSparseQr}),
+        "dense-qr", "", "", "LSTD-Q back-end"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.lspi.lstd.solver = ReadEnum(f, &LinearSolverTypeFromString);
+       },
+       [](const MethodSweep& m) { return Json(ToString(m.method.lspi.lstd.solver)); }, nullptr},
+      {{"ridge", "number", "0 to 1e6", "0", "", "", "ridge added to LSTD-Q's A"},
+       [](const JsonField& f, MethodSweep& m) { m.method.lspi.lstd.ridge = f.Number(0.0, 1e6); },
+       [](const MethodSweep& m) { return Json(m.method.lspi.lstd.ridge); }, nullptr},
+      {{"form", "string", Choices({LstdForm::kFixedPoint, LstdForm::kBellmanResidual}),
+        "fixed-point", "", "", "LSTD-Q fixed point or Bellman-residual minimisation"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.lspi.lstd.form = ReadEnum(f, &LstdFormFromString);
+       },
+       [](const MethodSweep& m) { return Json(ToString(m.method.lspi.lstd.form)); }, nullptr},
+      {{"max_iterations", "integer", "1 to 10000", "20", "", "iterations",
+        "cap on LSPI's policy-evaluation steps"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.lspi.max_iterations = static_cast<int>(f.Integer(1, 10000));
+       },
+       [](const MethodSweep& m) { return Json(m.method.lspi.max_iterations); }, nullptr},
+      {{"tune", "string",
+        Choices({WidthObjective::kCvTd, WidthObjective::kMspbe, WidthObjective::kOracleMse}),
+        "none (untuned)", "ogk, ggk", "tuned_sigma, tune_ms",
+        "tune the width in every trial, starting LSPI from sigma (docs/tuning.md)"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.tune = true;
+         m.method.tuning.objective = ReadEnum(f, &WidthObjectiveFromString);
+       },
+       [](const MethodSweep& m) { return Json(ToString(m.method.tuning.objective)); },
+       [](const MethodSweep& m) { return IsKernel(m) && m.method.tune; }},
+      {{"tune_per_kernel", "boolean", "true or false", "false", "tuned", "",
+        "one width per kernel instead of one global width"},
+       [](const JsonField& f, MethodSweep& m) { m.method.tuning.per_kernel = f.Boolean(); },
+       [](const MethodSweep& m) { return Json(m.method.tuning.per_kernel); }, IsTuned},
+      {{"tune_shrinkage", "number", "0 to 1e6", "0", "tuned", "",
+        "penalty pulling per-kernel log-widths toward their mean"},
+       [](const JsonField& f, MethodSweep& m) { m.method.tuning.shrinkage = f.Number(0.0, 1e6); },
+       [](const MethodSweep& m) { return Json(m.method.tuning.shrinkage); }, IsTuned},
+      {{"tune_rounds", "integer", "1 to 100", "3", "tuned", "", "tune-then-LSPI rounds"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.tune_rounds = static_cast<int>(f.Integer(1, 100));
+       },
+       [](const MethodSweep& m) { return Json(m.method.tune_rounds); }, IsTuned},
+      {{"tune_folds", "integer", "2 to 100", "5", "tuned", "", "cross-validation folds"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.tuning.folds = static_cast<int>(f.Integer(2, 100));
+       },
+       [](const MethodSweep& m) { return Json(m.method.tuning.folds); }, IsTuned},
+      {{"tune_starts", "list of numbers", "distinct, within the sigma bounds", "[1, 4, 12]",
+        "tuned", "", "starting widths of the multi-start"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.tuning.starts = ReadDistinct<double>(
+             f, [](const JsonField& e) { return e.Number(0.0, 1e300); });
+       },
+       [](const MethodSweep& m) { return Json(m.method.tuning.starts); }, IsTuned},
+      {{"tune_screen", "boolean", "true or false", "true", "tuned", "",
+        "run only the start of smallest objective (true) or all starts"},
+       [](const JsonField& f, MethodSweep& m) { m.method.tuning.screen_starts = f.Boolean(); },
+       [](const MethodSweep& m) { return Json(m.method.tuning.screen_starts); }, IsTuned},
+      {{"tune_min_sigma", "number", "> 0, below tune_max_sigma", "0.25", "tuned", "",
+        "lower bound on the tuned widths"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.tuning.min_sigma = f.Number(std::numeric_limits<double>::min(), 1e300);
+       },
+       [](const MethodSweep& m) { return Json(m.method.tuning.min_sigma); }, IsTuned},
+      {{"tune_max_sigma", "number", "above tune_min_sigma", "30", "tuned", "",
+        "upper bound on the tuned widths"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.tuning.max_sigma = f.Number(std::numeric_limits<double>::min(), 1e300);
+       },
+       [](const MethodSweep& m) { return Json(m.method.tuning.max_sigma); }, IsTuned},
+      {{"sigma", "list of numbers", "distinct, > 0, at most 1e6", "5", "ogk, ggk", "sigma",
+        "kernel widths to sweep (the starting width of a tuned method)"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.sigmas = ReadDistinct<double>(f, [](const JsonField& e) {
+           const double sigma = e.Number(0.0, 1e6);
+           if (!(sigma > 0.0)) e.Fail("a kernel width must be > 0");
+           return sigma;
+         });
+       },
+       [](const MethodSweep& m) { return Json(m.sigmas); }, IsKernel},
+      {{"kernels", "list of integers", fmt::format("distinct, 1 to {}", kMaxKernels), "10", "all but tabular",
+        "kernels, features", "numbers of state functions p to sweep"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.kernels = ReadDistinct<int>(
+             f, [](const JsonField& e) { return static_cast<int>(e.Integer(1, kMaxKernels)); });
+       },
+       [](const MethodSweep& m) { return Json(m.kernels); },
+       [](const MethodSweep& m) { return m.method.basis.type != BasisType::kTabular; }},
+  };
+  return keys;
+}
+
+const std::vector<Key<ExperimentConfig>>& TopKeys() {
+  using K = Key<ExperimentConfig>;
+  static const std::vector<K> keys = {
+      {{"name", "string", "1 to 100 letters, digits, '.', '_' or '-'", "required", "", "",
+        "label of the experiment and of its default output folder results/<name>"},
+       [](const JsonField& f, ExperimentConfig& c) {
+         c.name = f.String(100);
+         if (c.name.empty()) f.Fail("must not be empty");
+         for (char ch : c.name) {
+           if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '_' ||
+                 ch == '-'))
+             f.Fail("may hold only letters, digits, '.', '_' and '-' (it names a folder)");
+         }
+       },
+       [](const ExperimentConfig& c) { return Json(c.name); }, nullptr},
+      {{"description", "string", "at most 4096 bytes", "\"\"", "", "", "free text"},
+       [](const JsonField& f, ExperimentConfig& c) { c.description = f.String(4096); },
+       [](const ExperimentConfig& c) { return Json(c.description); }, nullptr},
+      {{"domain", "string", "maze:PATH", "required", "", "",
+        "the domain; a relative PATH is relative to the config file"},
+       nullptr,  // read by FromText: needs the base folder
+       [](const ExperimentConfig& c) { return Json(c.domain); }, nullptr},
+      {{"goals", "list of strings",
+        "distinct, " + Choices({GoalConvention::kAbsorbing, GoalConvention::kContinuing}),
+        "[\"absorbing\"]", "", "goal", "goal conventions; each trial runs under each"},
+       [](const JsonField& f, ExperimentConfig& c) {
+         c.goals = ReadDistinct<GoalConvention>(
+             f, [](const JsonField& e) { return ReadEnum(e, &GoalConventionFromString); });
+       },
+       [](const ExperimentConfig& c) {
+         Json list = Json::array();
+         for (GoalConvention g : c.goals) list.push_back(ToString(g));
+         return list;
+       },
+       nullptr},
+      {{"gamma", "number", ">= 0 and < 1", "0.9", "", "", "discount factor"},
+       [](const JsonField& f, ExperimentConfig& c) { c.gamma = f.Number(0.0, 1.0, true); },
+       [](const ExperimentConfig& c) { return Json(c.gamma); }, nullptr},
+      {{"walks", "integer", fmt::format("1 to {}", kMaxWalks), "20", "", "",
+        "random-walk series N per trial"},
+       [](const JsonField& f, ExperimentConfig& c) {
+         c.sampling.num_walks = static_cast<int>(f.Integer(1, kMaxWalks));
+       },
+       [](const ExperimentConfig& c) { return Json(c.sampling.num_walks); }, nullptr},
+      {{"length", "integer",
+        fmt::format("1 to {}, and walks x length at most {}", kMaxLength, kMaxSamplesPerTrial),
+        "300", "", "", "transitions L per series"},
+       [](const JsonField& f, ExperimentConfig& c) {
+         c.sampling.walk_length = static_cast<int>(f.Integer(1, kMaxLength));
+       },
+       [](const ExperimentConfig& c) { return Json(c.sampling.walk_length); }, nullptr},
+      {{"trials", "integer", fmt::format("1 to {}", kMaxTrials), "100", "", "trial",
+        "trials of a full run"},
+       [](const JsonField& f, ExperimentConfig& c) {
+         c.trials = static_cast<int>(f.Integer(1, kMaxTrials));
+       },
+       [](const ExperimentConfig& c) { return Json(c.trials); }, nullptr},
+      {{"quick_trials", "integer", fmt::format("1 to {}", kMaxTrials), "5", "", "trial",
+        "trials of a --quick run"},
+       [](const JsonField& f, ExperimentConfig& c) {
+         c.quick_trials = static_cast<int>(f.Integer(1, kMaxTrials));
+       },
+       [](const ExperimentConfig& c) { return Json(c.quick_trials); }, nullptr},
+      {{"seed", "integer", "0 to 18446744073709551615", "1", "", "",
+        "one seed for the whole run (every trial's streams derive from it)"},
+       [](const JsonField& f, ExperimentConfig& c) {
+         c.seed = f.Unsigned(0, std::numeric_limits<std::uint64_t>::max());
+       },
+       [](const ExperimentConfig& c) { return Json(c.seed); }, nullptr},
+      {{"save_states", "boolean", "true or false", "false", "", "",
+        "write trial 0's per-state V-hat and policy of every run to states/"},
+       [](const JsonField& f, ExperimentConfig& c) { c.save_states = f.Boolean(); },
+       [](const ExperimentConfig& c) { return Json(c.save_states); }, nullptr},
+      {{"methods", "list of objects", "at least one; distinct names", "required", "", "",
+        "the methods and their sweeps (keys below)"},
+       nullptr,  // read by FromText: nested schema
+       nullptr, nullptr},
+  };
+  return keys;
+}
+
+template <typename Target>
+const Key<Target>* FindKey(const std::vector<Key<Target>>& keys, std::string_view name) {
+  for (const Key<Target>& k : keys) {
+    if (k.doc.key == name) return &k;
+  }
+  return nullptr;
+}
+
+template <typename Target>
+std::string KeyNames(const std::vector<Key<Target>>& keys) {
+  std::vector<std::string_view> names;
+  for (const Key<Target>& k : keys) names.push_back(k.doc.key);
+  return fmt::format("{}", fmt::join(names, ", "));
+}
+
+// Reads the members of `object` into `target` in the schema's order (so a key's reader can rely
+// on the keys above it, for example extension on basis), refusing unknown keys, then refuses keys
+// that were given but do not apply to the result.
+template <typename Target>
+void ReadObject(const JsonField& object, const std::vector<Key<Target>>& keys, Target& target,
+                const std::function<void(const JsonField&, const Key<Target>&)>& special) {
+  object.RequireObject();
+  for (const JsonValue::Member& m : object.value().members()) {
+    if (FindKey(keys, m.key) == nullptr) {
+      object.Member(m).Fail(fmt::format("is not a known key (known: {})", KeyNames(keys)));
+    }
+  }
+  for (const Key<Target>& k : keys) {
+    for (const JsonValue::Member& m : object.value().members()) {
+      if (m.key != k.doc.key) continue;
+      if (k.read) {
+        k.read(object.Member(m), target);
+      } else {
+        special(object.Member(m), k);
+      }
+    }
+  }
+  for (const JsonValue::Member& m : object.value().members()) {
+    const Key<Target>& k = *FindKey(keys, m.key);
+    if (k.applies && !k.applies(target)) {
+      object.Member(m).Fail(
+          fmt::format("applies only to {}; remove it here", k.doc.applies_to));
+    }
+  }
+}
+
+void Require(const JsonField& object, std::string_view key) {
+  if (object.value().Find(key) == nullptr)
+    object.Fail(fmt::format("the key '{}' is required", key));
+}
+
+MethodSweep ReadMethod(const JsonField& f, std::uint64_t seed) {
+  MethodSweep m;
+  f.RequireObject();
+  Require(f, "name");
+  // Defaults that depend on other keys are applied before the dependent key is read.
+  if (const JsonValue* basis = f.value().Find("basis")) {
+    FindKey(MethodKeys(), "basis")->read(JsonField(*basis, f.source(), f.path() + ".basis"), m);
+  }
+  m.method.extension = DefaultExtension(m.method.basis.type);
+  ReadObject<MethodSweep>(f, MethodKeys(), m, nullptr);
+  if (!IsKernel(m)) m.sigmas = {0.0};
+  if (m.method.basis.type == BasisType::kTabular) m.kernels = {0};  // p is the number of states
+  if (IsExplicit(m)) {
+    Require(f, "center_states");
+    const int count = static_cast<int>(m.method.basis.centers.centers.size());
+    if (f.value().Find("kernels") == nullptr) {
+      m.kernels = {count};
+    } else if (m.kernels != std::vector<int>{count}) {
+      JsonField(*f.value().Find("kernels"), f.source(), f.path() + ".kernels")
+          .Fail(fmt::format("must be [{}], the number of center_states", count));
+    }
+  }
+  m.method.tuning.seed = seed;
+  try {
+    m.method.lspi.Validate();
+    if (m.method.tune) m.method.tuning.Validate();
+  } catch (const InvalidArgument& e) {
+    f.Fail(e.what());
+  }
+  return m;
+}
+
+std::string MarkdownTable(const std::vector<ConfigKey>& keys) {
+  std::string out = "| key | type | rule | default | applies to | column | meaning |\n";
+  out += "|---|---|---|---|---|---|---|\n";
+  for (const ConfigKey& k : keys) {
+    out += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} |\n", k.key, k.type, k.rule,
+                       k.default_value, k.applies_to.empty() ? "all" : k.applies_to,
+                       k.column.empty() ? "" : fmt::format("`{}`", k.column), k.meaning);
+  }
+  return out;
+}
+
+ExperimentConfig FromJson(const JsonValue& root_value, const std::string& source,
+                          const std::string& base_folder) {
+  const JsonField root(root_value, source, "");
+  if (root_value.kind() != JsonValue::Kind::kObject)
+    throw ParseError(source, root_value.line(), root_value.column(),
+                     "the config must be a JSON object {...}");
+  for (std::string_view key : {"name", "domain", "methods"}) {
+    if (root_value.Find(key) == nullptr)
+      throw ParseError(source, 0, 0, fmt::format("field '{}': is required", key));
+  }
+  ExperimentConfig c;
+  ReadObject<ExperimentConfig>(
+      root, TopKeys(), c, [&](const JsonField& f, const Key<ExperimentConfig>& k) {
+        if (k.doc.key == "domain") {
+          try {
+            c.domain = ResolveDomainSpec(f.String(), base_folder);
+          } catch (const InvalidArgument& e) {
+            f.Fail(e.what());
+          }
+        } else if (k.doc.key == "methods") {
+          std::set<std::string> names;
+          for (const JsonField& m : f.List(1)) {
+            c.methods.push_back(ReadMethod(m, c.seed));
+            if (!names.insert(c.methods.back().method.name).second) {
+              JsonField(*m.value().Find("name"), source, m.path() + ".name")
+                  .Fail(fmt::format("'{}' is the name of an earlier method (names must differ: "
+                                    "they key the summary rows)",
+                                    c.methods.back().method.name));
+            }
+          }
+        }
+      });
+  const std::int64_t samples =
+      static_cast<std::int64_t>(c.sampling.num_walks) * c.sampling.walk_length;
+  if (samples > kMaxSamplesPerTrial) {
+    const JsonValue* length = root_value.Find("length");
+    JsonField(length != nullptr ? *length : root_value, source, "length")
+        .Fail(fmt::format("walks x length = {} samples per trial is more than the {} allowed",
+                          samples, kMaxSamplesPerTrial));
+  }
+  std::int64_t runs = 0;
+  for (const MethodSweep& m : c.methods)
+    runs += static_cast<std::int64_t>(m.sigmas.size() * m.kernels.size());
+  if (runs * static_cast<std::int64_t>(c.goals.size()) > kMaxRunsPerTrial) {
+    throw ParseError(source, 0, 0,
+                     fmt::format("field 'methods': {} runs per trial is more than the {} allowed",
+                                 runs * static_cast<std::int64_t>(c.goals.size()),
+                                 kMaxRunsPerTrial));
+  }
+  return c;
+}
+
+}  // namespace
+
+int ExperimentConfig::RunsPerTrial() const {
+  int runs = 0;
+  for (const MethodSweep& m : methods)
+    runs += static_cast<int>(m.sigmas.size() * m.kernels.size());
+  return runs * static_cast<int>(goals.size());
+}
+
+ExperimentConfig ExperimentConfig::FromText(std::string_view text, const std::string& source,
+                                            const std::string& base_folder) {
+  return FromJson(JsonValue::Parse(text, source), source, base_folder);
+}
+
+ExperimentConfig ExperimentConfig::FromFile(const std::string& path) {
+  return FromJson(JsonValue::ParseFile(path), path,
+                  std::filesystem::path(path).parent_path().string());
+}
+
+std::string ExperimentConfig::CanonicalJson(bool with_trial_counts) const {
+  Json root = Json::object();
+  for (const Key<ExperimentConfig>& k : TopKeys()) {
+    if (!with_trial_counts && (k.doc.key == "trials" || k.doc.key == "quick_trials")) continue;
+    if (k.doc.key == "methods") {
+      Json list = Json::array();
+      for (const MethodSweep& m : methods) {
+        Json object = Json::object();
+        for (const Key<MethodSweep>& mk : MethodKeys()) {
+          if (mk.applies && !mk.applies(m)) continue;
+          object[std::string(mk.doc.key)] = mk.write(m);
+        }
+        list.push_back(std::move(object));
+      }
+      root["methods"] = std::move(list);
+    } else {
+      root[std::string(k.doc.key)] = k.write(*this);
+    }
+  }
+  return root.dump(2) + "\n";
+}
+
+std::vector<ConfigKey> ExperimentConfigKeys() {
+  std::vector<ConfigKey> out;
+  for (const auto& k : TopKeys()) out.push_back(k.doc);
+  return out;
+}
+
+std::vector<ConfigKey> MethodConfigKeys() {
+  std::vector<ConfigKey> out;
+  for (const auto& k : MethodKeys()) out.push_back(k.doc);
+  return out;
+}
+
+std::string ConfigKeysMarkdown() {
+  return "Config keys:\n\n" + MarkdownTable(ExperimentConfigKeys()) +
+         "\nKeys of each `methods[]` object:\n\n" + MarkdownTable(MethodConfigKeys());
+}
+
+}  // namespace ggk

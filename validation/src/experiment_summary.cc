@@ -1,0 +1,83 @@
+#include "ggk/validation/experiment_summary.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+#include <tuple>
+
+namespace ggk {
+namespace {
+
+double Mean(const std::vector<double>& x) {
+  double s = 0.0;
+  for (double v : x) s += v;
+  return x.empty() ? 0.0 : s / static_cast<double>(x.size());
+}
+
+double StdDev(const std::vector<double>& x) {
+  if (x.size() < 2) return 0.0;
+  const double m = Mean(x);
+  double s = 0.0;
+  for (double v : x) s += (v - m) * (v - m);
+  return std::sqrt(s / static_cast<double>(x.size() - 1));
+}
+
+}  // namespace
+
+std::vector<SummaryRow> Summarize(const std::vector<TrialRecord>& records) {
+  using GroupKey = std::tuple<std::string, std::string, double, int>;
+  std::map<GroupKey, std::vector<const TrialRecord*>> groups;
+  std::vector<GroupKey> order;
+  for (const TrialRecord& r : records) {
+    const GroupKey key{r.goal, r.method, r.sigma, r.kernels};
+    auto [it, inserted] = groups.try_emplace(key);
+    if (inserted) order.push_back(key);
+    it->second.push_back(&r);
+  }
+  std::vector<SummaryRow> summary;
+  for (const GroupKey& key : order) {
+    const auto& group = groups[key];
+    const auto column = [&](double TrialRecord::*member) {
+      std::vector<double> x;
+      for (const TrialRecord* r : group) x.push_back(r->*member);
+      return x;
+    };
+    SummaryRow row;
+    std::tie(row.goal, row.method, row.sigma, row.kernels) = key;
+    row.trials = static_cast<int>(group.size());
+    const double root_n = std::sqrt(static_cast<double>(row.trials));
+    const std::vector<double> mse = column(&TrialRecord::mse);
+    const std::vector<double> optimal = column(&TrialRecord::fraction_optimal);
+    row.mse_mean = Mean(mse);
+    row.mse_std = StdDev(mse);
+    row.mse_se = row.mse_std / root_n;
+    row.optimal_mean = Mean(optimal);
+    row.optimal_std = StdDev(optimal);
+    row.optimal_se = row.optimal_std / root_n;
+    row.local_mean = Mean(column(&TrialRecord::fraction_locally_optimal));
+    row.total_ms_mean = Mean(column(&TrialRecord::total_ms));
+    row.basis_ms_mean = Mean(column(&TrialRecord::basis_ms));
+    row.lspi_ms_mean = Mean(column(&TrialRecord::lspi_ms));
+    row.tuned_sigma_mean = Mean(column(&TrialRecord::tuned_sigma));
+    row.tune_ms_mean = Mean(column(&TrialRecord::tune_ms));
+    summary.push_back(row);
+  }
+  return summary;
+}
+
+std::string SummaryCsv(const std::vector<SummaryRow>& rows) {
+  std::string out =
+      "goal,method,sigma,kernels,trials,mse_mean,mse_std,mse_se,fraction_optimal_mean,"
+      "fraction_optimal_std,fraction_optimal_se,fraction_locally_optimal_mean,total_ms_mean,"
+      "basis_ms_mean,lspi_ms_mean,tuned_sigma_mean,tune_ms_mean\n";
+  for (const SummaryRow& r : rows) {
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.goal, r.method,
+                       r.sigma, r.kernels, r.trials, r.mse_mean, r.mse_std, r.mse_se,
+                       r.optimal_mean, r.optimal_std, r.optimal_se, r.local_mean, r.total_ms_mean,
+                       r.basis_ms_mean, r.lspi_ms_mean, r.tuned_sigma_mean, r.tune_ms_mean);
+  }
+  return out;
+}
+
+}  // namespace ggk
