@@ -5,6 +5,7 @@ ggk_add_module(bases
     src/gaussian_kernel_basis.cc
     src/geodesic_gaussian_basis.cc
     src/graph_operators.cc
+    src/kernel_distances.cc
     src/laplacian_eigen_basis.cc
     src/ordinary_gaussian_basis.cc
     src/spectra_eigensolver.cc

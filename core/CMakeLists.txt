@@ -8,8 +8,10 @@ ggk_add_module(core
     src/estimated_model.cc
     src/goal_convention.cc
     src/grid_world.cc
+    src/input_file.cc
     src/json_value.cc
     src/mdp.cc
+    src/memory_budget.cc
     src/random.cc
     src/random_maze.cc
     src/random_walk_sampler.cc

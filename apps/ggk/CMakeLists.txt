@@ -3,6 +3,7 @@ add_executable(ggk_cli
   basis_command.cc
   domain_flags.cc
   experiment_command.cc
+  flag_checks.cc
   graph_command.cc
   lspi_command.cc
   sample_command.cc

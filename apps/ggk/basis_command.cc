@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "command.h"
+#include "flag_checks.h"
 #include "domain_flags.h"
 #include "ggk/bases/state_basis_factory.h"
 #include "ggk/core/atomic_file.h"
@@ -22,6 +23,7 @@ namespace {
 struct BasisFlags {
   DomainFlags domain;
   std::string samples;
+  bool samples_unchecked = false;
   std::string weights = "unit";
   std::string basis = "ggk";
   int kernels = 10;
@@ -41,7 +43,7 @@ struct BasisFlags {
 void Run(const BasisFlags& flags) {
   const auto started = std::chrono::steady_clock::now();
   const std::unique_ptr<Domain> domain = flags.domain.Load();
-  const SampleSet samples = SampleSet::ReadCsv(flags.samples, domain.get());
+  const SampleSet samples = SampleSet::ReadCsv(flags.samples, domain.get(), !flags.samples_unchecked);
   SampleGraphOptions graph_options;
   graph_options.weights = EdgeWeightsFromString(flags.weights);
   const Graph graph = BuildSampleGraph(samples, *domain, graph_options);
@@ -138,6 +140,8 @@ void AddBasisCommand(CLI::App& app) {
   flags->domain.Add(command);
   command->add_option("--samples", flags->samples, "Sample CSV (s,a,r,s_next,absorbing)")
       ->required();
+  command->add_flag("--samples-unchecked", flags->samples_unchecked,
+                    "Do not check that the domain can make each sampled transition");
   command->add_option("--weights", flags->weights, "Sample graph edge weights: unit or euclidean")
       ->capture_default_str()
       ->check(CLI::IsMember({"unit", "euclidean"}));
@@ -161,7 +165,7 @@ void AddBasisCommand(CLI::App& app) {
       ->add_option("--centers", flags->centers,
                    "Explicit centers, 0-based state ids, comma separated")
       ->delimiter(',');
-  command->add_option("--seed", flags->seed, "Seed of the center choice")->capture_default_str();
+  AddSeedOption(command, flags->seed, "Seed of the center choice");
   command
       ->add_option("--engine", flags->engine,
                    "GGK shortest paths: auto, naive, binary, binary-lazy, fibonacci, alt, bfs")

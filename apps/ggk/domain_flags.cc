@@ -1,5 +1,7 @@
 #include "domain_flags.h"
 
+#include "flag_checks.h"
+
 #include <fmt/format.h>
 
 #include "ggk/core/domain_spec.h"
@@ -29,17 +31,20 @@ std::unique_ptr<Domain> DomainFlags::Load() const {
 void SampleSourceFlags::Add(CLI::App* command) {
   command->add_option("--samples", samples,
                       "Sample CSV; without it, random walks are drawn (--walks, --length, --seed)");
+  command->add_flag("--samples-unchecked", samples_unchecked,
+                    "Check --samples only for ranges and allowed actions, not that the domain "
+                    "can make each transition (for samples of another model)");
   command->add_option("--walks", walks, "Random-walk series N")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option("--length", length, "Transitions per series L")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  command->add_option("--seed", seed, "Seed of samples, centers and folds")->capture_default_str();
+  AddSeedOption(command, seed, "Seed of samples, centers and folds");
 }
 
 SampleSet SampleSourceFlags::Load(const Domain& domain) const {
-  if (!samples.empty()) return SampleSet::ReadCsv(samples, &domain);
+  if (!samples.empty()) return SampleSet::ReadCsv(samples, &domain, !samples_unchecked);
   RandomWalkSampler::Options protocol;
   protocol.num_walks = walks;
   protocol.walk_length = length;

@@ -24,6 +24,7 @@ struct DomainFlags {
 /// --samples FILE, or random walks drawn with --walks, --length and --seed.
 struct SampleSourceFlags {
   std::string samples;
+  bool samples_unchecked = false;
   int walks = 20;
   int length = 300;
   std::uint64_t seed = 1;

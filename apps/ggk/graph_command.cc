@@ -8,6 +8,7 @@
 #include <string>
 
 #include "command.h"
+#include "flag_checks.h"
 #include "domain_flags.h"
 #include "ggk/core/error.h"
 #include "ggk/graph/graph_file.h"
@@ -28,6 +29,7 @@ struct GraphFlags {
   int k = 8;
   std::uint64_t seed = 1;
   std::string samples;
+  bool samples_unchecked = false;
   std::string weights = "unit";
   bool directed = false;
   std::string out;
@@ -76,7 +78,7 @@ void Run(const GraphFlags& flags) {
   }
   if (flags.samples.empty()) throw InvalidArgument("--domain needs --samples FILE.csv");
   const std::unique_ptr<Domain> domain = flags.domain.Load();
-  const SampleSet samples = SampleSet::ReadCsv(flags.samples, domain.get());
+  const SampleSet samples = SampleSet::ReadCsv(flags.samples, domain.get(), !flags.samples_unchecked);
   SampleGraphOptions options;
   options.weights = EdgeWeightsFromString(flags.weights);
   options.directed = flags.directed;
@@ -115,6 +117,8 @@ void AddGraphCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::IsMember({"absorbing", "continuing"}));
   command->add_option("--samples", flags->samples, "Sample CSV (s,a,r,s_next,absorbing)");
+  command->add_flag("--samples-unchecked", flags->samples_unchecked,
+                    "Do not check that the domain can make each sampled transition");
   command->add_option("--random-grid", flags->random_grid,
                       "Instead: a random grid maze WIDTHxHEIGHT (largest component, 4-neighbour)");
   command
@@ -132,7 +136,7 @@ void AddGraphCommand(CLI::App& app) {
   command->add_option("--dimension", flags->dimension, "kNN: dimension of the points")
       ->capture_default_str();
   command->add_option("--k", flags->k, "kNN: neighbours per point")->capture_default_str();
-  command->add_option("--seed", flags->seed, "Seed of generated graphs")->capture_default_str();
+  AddSeedOption(command, flags->seed, "Seed of generated graphs");
   command->add_option("--weights", flags->weights, "Edge weights: unit or euclidean")
       ->capture_default_str()
       ->check(CLI::IsMember({"unit", "euclidean"}));

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "command.h"
+#include "flag_checks.h"
 #include "domain_flags.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
@@ -120,9 +121,7 @@ void AddLspiCommand(CLI::App& app) {
       "lspi", "Learn a policy by LSPI with one basis; score it against the exact solution");
   flags->domain.Add(command);
   flags->sampling.Add(command);
-  command->add_option("--gamma", flags->gamma, "Discount factor")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 0.999999999999));
+  AddGammaOption(command, flags->gamma);
   command
       ->add_option("--basis", flags->basis,
                    "ggk, ggk-copy (GGK': uniform centers, copy), ogk, gle, dw or tabular")

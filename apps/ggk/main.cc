@@ -4,9 +4,31 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <new>
+#include <string>
 
 #include "command.h"
+#include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
+
+namespace {
+
+// Messages are one line of at most about 300 characters, with unprintable bytes escaped.
+constexpr std::size_t kMaxMessage = 290;
+
+void PrintError(const std::string& message) {
+  std::cerr << "ggk: " << ggk::Printable(message, kMaxMessage) << "\n";
+}
+
+// The deepest subcommand that was parsed, for "run 'ggk <command> --help'".
+std::string HelpHint(const CLI::App& app) {
+  for (const CLI::App* sub : app.get_subcommands()) {
+    if (sub->parsed()) return "run 'ggk " + sub->get_name() + " --help'";
+  }
+  return "run 'ggk --help'";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -22,17 +44,36 @@ int main(int argc, char** argv) {
   ggk::cli::AddLspiCommand(app);
   ggk::cli::AddExperimentCommands(app);
   ggk::cli::AddTuneCommand(app);
+  ggk::RemoveTemporaryFilesOnSignal();
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string name = argv[1];
+    bool known = false;
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == name;
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      PrintError("'" + name + "' is not a command (commands: " + names + "; run 'ggk --help')");
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    std::cerr << "ggk: " << e.what() << " (run 'ggk --help')\n";
+    PrintError(std::string(e.what()) + " (" + HelpHint(app) + ")");
     return 2;
   } catch (const ggk::Error& e) {
-    std::cerr << "ggk: " << e.what() << "\n";
+    PrintError(e.what());
     return 2;
+  } catch (const std::bad_alloc&) {
+    PrintError(
+        "out of memory: the input needs more memory than this machine has free (use a smaller "
+        "input, or lower the sizes it asks for)");
+    return 3;
   } catch (const std::exception& e) {
-    std::cerr << "ggk: unexpected error: " << e.what() << "\n";
+    PrintError(std::string("unexpected error: ") + e.what());
     return 1;
   }
   return 0;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "command.h"
+#include "flag_checks.h"
 #include "domain_flags.h"
 #include "ggk/core/random_walk_sampler.h"
 
@@ -71,8 +72,7 @@ void AddSampleCommand(CLI::App& app) {
   command->add_option("--length", flags->length, "Transitions per series L")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  command->add_option("--seed", flags->seed, "Seed; one seed gives one sample set")
-      ->capture_default_str();
+  AddSeedOption(command, flags->seed, "Seed; one seed gives one sample set");
   command->add_option("--out", flags->out, "Output CSV file")->required();
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->callback([flags] { Run(*flags); });

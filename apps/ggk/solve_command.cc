@@ -9,6 +9,7 @@
 #include <string>
 
 #include "command.h"
+#include "flag_checks.h"
 #include "domain_flags.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
@@ -135,9 +136,7 @@ void AddSolveCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "solve", "Solve a domain's true MDP exactly: V*, Q* and the optimal policy");
   flags->domain.Add(command);
-  command->add_option("--gamma", flags->gamma, "Discount factor in [0, 1)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 0.999999999999));
+  AddGammaOption(command, flags->gamma);
   command
       ->add_option("--method", flags->method,
                    "Exact method: vi (value iteration) or pi (policy iteration)")

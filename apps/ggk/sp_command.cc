@@ -8,9 +8,11 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "command.h"
+#include "flag_checks.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
 #include "ggk/graph/graph_file.h"
@@ -39,6 +41,7 @@ struct SpFlags {
   int threads = 1;
   std::string out;
   bool json = false;
+  bool force = false;
 };
 
 void Run(const SpFlags& flags) {
@@ -54,12 +57,24 @@ void Run(const SpFlags& flags) {
   const NodeId n = graph.num_nodes();
   if (n == 0) throw InvalidArgument(fmt::format("{}: the graph has no nodes", flags.graph));
 
+  if (flags.num_sources > n) {
+    throw InvalidArgument(fmt::format(
+        "--num-sources {} is more than the {} nodes of {} (each source is a distinct node)",
+        flags.num_sources, n, flags.graph));
+  }
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  if (static_cast<unsigned>(flags.threads) > 4 * cores) {
+    throw InvalidArgument(fmt::format(
+        "--threads {} is more than 4 x the {} hardware threads of this machine (0 uses all)",
+        flags.threads, cores));
+  }
   ShortestPathEngine::Options options;
   options.algorithm = ShortestPathAlgorithmFromString(flags.engine);
   options.landmarks.num_landmarks = flags.landmarks;
   options.landmarks.strategy = LandmarkStrategyFromString(flags.landmark_strategy);
   options.landmarks.seed = flags.seed;
   options.num_threads = flags.threads;
+  options.allow_slow = flags.force;
   const auto engine = ShortestPathEngine::Create(options);
   started = Clock::now();
   engine->Preprocess(graph);
@@ -196,8 +211,7 @@ void AddSpCommand(CLI::App& app) {
   command
       ->add_option("--random-pairs", flags->random_pairs, "N uniformly random point-to-point pairs")
       ->check(CLI::PositiveNumber);
-  command->add_option("--seed", flags->seed, "Seed of random pairs and landmark selection")
-      ->capture_default_str();
+  AddSeedOption(command, flags->seed, "Seed of random pairs and landmark selection");
   command->add_option("--landmarks", flags->landmarks, "ALT: number of landmarks, 1..64")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
@@ -213,6 +227,8 @@ void AddSpCommand(CLI::App& app) {
       "--out", flags->out,
       "CSV of distances: node,d_<source>... (one-to-all) or source,target,distance");
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
+  command->add_flag("--force", flags->force,
+                    "Run the naive engine even on graphs where it takes minutes");
   command->callback([flags] { Run(*flags); });
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "command.h"
+#include "flag_checks.h"
 #include "domain_flags.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/tuned_trial.h"
@@ -34,6 +35,7 @@ struct TuneFlags {
   double max_sigma = WidthTuner::Options().max_sigma;
   int rounds = 3;
   int scan = 0;
+  double gamma = 0.9;
   bool json = false;
 };
 
@@ -55,7 +57,7 @@ void Run(const TuneFlags& flags) {
   tuning.min_sigma = flags.min_sigma;
   tuning.max_sigma = flags.max_sigma;
   tuning.seed = flags.sampling.seed;
-  const double gamma = 0.9;
+  const double gamma = flags.gamma;
   const ExactSolution exact = SolveExactly(domain->TrueMdp(gamma), ExactSolverOptions());
   std::vector<double> scan;
   for (int i = 0; i < flags.scan; ++i) {  // log-spaced over the bounds
@@ -152,7 +154,8 @@ void AddTuneCommand(CLI::App& app) {
       ->add_option("--scan", flags->scan,
                    "Also print the objective at this many log-spaced widths over the bounds, for "
                    "the policy of the last round")
-      ->check(CLI::NonNegativeNumber);
+      ->check(IntegerIn(0, 10000));
+  AddGammaOption(command, flags->gamma);
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->callback([flags] { Run(*flags); });
 }

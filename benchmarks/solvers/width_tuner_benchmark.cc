@@ -18,6 +18,7 @@
 #include "ggk/bases/center_selection.h"
 #include "ggk/bases/gaussian_kernel_basis.h"
 #include "ggk/bases/geodesic_gaussian_basis.h"
+#include "ggk/bases/kernel_distances.h"
 #include "ggk/core/estimated_model.h"
 #include "ggk/core/grid_world.h"
 #include "ggk/core/random_walk_sampler.h"
@@ -54,13 +55,7 @@ struct Setup {
     ggk::CenterOptions options;
     options.num_centers = p;
     centers = ggk::SelectCenters(options, maze, graph, center_rng);
-    const ggk::GeodesicGaussianBasis geodesic(graph, centers,
-                                              ggk::GeodesicGaussianBasis::Options());
-    distances.resize(maze.num_states(), p);
-    for (int j = 0; j < p; ++j) {
-      for (ggk::StateId s = 0; s < maze.num_states(); ++s)
-        distances(s, j) = geodesic.distances().at(j, s);
-    }
+    distances = ggk::GeodesicDistances(graph, centers, ggk::GeodesicDistanceOptions());
     policy = Lspi(10.0).policy;
   }
 

@@ -6,10 +6,13 @@
 #include <cmath>
 
 #include "ggk/core/error.h"
+#include "ggk/core/input_file.h"
 
 namespace ggk {
 
-CsvReader::CsvReader(const std::string& path) : path_(path), in_(path) {
+CsvReader::CsvReader(const std::string& path) : path_(path) {
+  CheckInputFile(path, "file for reading");
+  in_.open(path);
   if (!in_) throw ParseError(path, 0, 0, "cannot open file for reading (does it exist?)");
 }
 

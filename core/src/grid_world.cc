@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "ggk/core/error.h"
+#include "ggk/core/input_file.h"
 
 namespace ggk {
 namespace {
@@ -18,6 +19,10 @@ constexpr const char* kActionNames[4] = {"up", "down", "left", "right"};
 }  // namespace
 
 GridWorld GridWorld::FromFile(const std::string& path, const Options& options) {
+  if (CheckInputFile(path, "maze file") > kMaxFileBytes) {
+    throw ParseError(path, 0, 0,
+                     fmt::format("is larger than the {} bytes a maze file may have", kMaxFileBytes));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ParseError(path, 0, 0, "cannot open maze file (does it exist?)");
   std::ostringstream text;
@@ -172,6 +177,12 @@ Transition GridWorld::Step(StateId s, ActionId a, Rng& /*rng*/) const {
   t.reward = is_goal_[next] ? 1.0 : 0.0;
   t.absorbing = options_.goal_convention == GoalConvention::kAbsorbing && is_goal_[next];
   return t;
+}
+
+bool GridWorld::CanProduce(StateId s, ActionId a, const Transition& t) const {
+  Rng unused(0);
+  const Transition step = Step(s, a, unused);  // deterministic
+  return step.next == t.next && step.reward == t.reward && step.absorbing == t.absorbing;
 }
 
 Mdp GridWorld::TrueMdp(double gamma) const {

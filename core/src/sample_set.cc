@@ -17,7 +17,7 @@ constexpr std::array<std::string_view, 5> kColumns = {"s", "a", "r", "s_next", "
 constexpr std::string_view kHeader = "s,a,r,s_next,absorbing";
 
 // Returns an empty string when the sample fits the domain, else the rule it breaks.
-std::string CheckAgainst(const Sample& x, const Domain& domain) {
+std::string CheckAgainst(const Sample& x, const Domain& domain, bool check_transitions) {
   const int n = domain.num_states();
   const int m = domain.num_actions();
   if (x.s < 0 || x.s >= n) return fmt::format("state s = {} is outside [0, {})", x.s, n);
@@ -29,12 +29,19 @@ std::string CheckAgainst(const Sample& x, const Domain& domain) {
     return fmt::format("action a = {} ({}) is not allowed in state s = {} of {}", x.a,
                        domain.ActionName(x.a), x.s, domain.name());
   }
+  if (check_transitions && !domain.CanProduce(x.s, x.a, {x.s_next, x.r, x.absorbing})) {
+    return fmt::format(
+        "the transition s = {}, a = {} ({}) -> s_next = {}, r = {}, absorbing = {} cannot happen "
+        "in {} (samples of another model: skip this check, --samples-unchecked)",
+        x.s, x.a, domain.ActionName(x.a), x.s_next, x.r, x.absorbing ? 1 : 0, domain.name());
+  }
   return {};
 }
 
 }  // namespace
 
-SampleSet SampleSet::ReadCsv(const std::string& path, const Domain* domain) {
+SampleSet SampleSet::ReadCsv(const std::string& path, const Domain* domain,
+                             bool check_transitions) {
   CsvReader reader(path);
   if (!reader.NextRow()) {
     throw ParseError(path, 1, 1, fmt::format("file is empty; expected the header '{}'", kHeader));
@@ -87,7 +94,7 @@ SampleSet SampleSet::ReadCsv(const std::string& path, const Domain* domain) {
     }
     x.absorbing = flag == 1;
     if (domain != nullptr) {
-      const std::string broken = CheckAgainst(x, *domain);
+      const std::string broken = CheckAgainst(x, *domain, check_transitions);
       if (!broken.empty()) throw ParseError(path, reader.line(), 1, broken);
     }
     set.push_back(x);
@@ -115,7 +122,7 @@ void SampleSet::Validate(const Domain& domain) const {
       throw InvalidArgument(
           fmt::format("sample {}: reward r = {} is not finite", i, samples_[i].r));
     }
-    const std::string broken = CheckAgainst(samples_[i], domain);
+    const std::string broken = CheckAgainst(samples_[i], domain, false);
     if (!broken.empty()) throw InvalidArgument(fmt::format("sample {}: {}", i, broken));
   }
 }

@@ -27,9 +27,11 @@ Graph ReadDimacs(const std::string& path) {
       n = in.Unsigned(2, "node count");
       m = in.Unsigned(3, "arc count");
       if (n >= kNoNode) in.Fail(t[2].column, fmt::format("{} nodes exceed the 32-bit id range", n));
+      in.CheckNodeCount(2, n);
+      in.CheckEntryCount(3, m, 8, "arcs");  // "a 1 2 0\n"
       have_problem = true;
       problem_line = in.line();
-      arcs.reserve(std::min<std::uint64_t>(m, 1u << 26));
+      arcs.reserve(m);
       continue;
     }
     if (kind == "a") {

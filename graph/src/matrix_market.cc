@@ -73,9 +73,11 @@ Graph ReadMatrixMarket(const std::string& path) {
   if (rows != cols)
     in.Fail(1, fmt::format("matrix is {} x {}; a graph needs a square matrix", rows, cols));
   if (rows >= kNoNode) in.Fail(1, fmt::format("{} nodes exceed the 32-bit id range", rows));
+  in.CheckNodeCount(0, rows);
+  in.CheckEntryCount(2, entries, 4, "entries");  // "1 2\n"
 
   std::vector<Arc> arcs;
-  arcs.reserve(std::min<std::uint64_t>(entries, 1u << 26) * (symmetric ? 2 : 1));
+  arcs.reserve(entries * (symmetric ? 2 : 1));
   std::uint64_t seen = 0;
   const std::size_t expected_fields = pattern ? 2 : 3;
   while (in.Next()) {

@@ -16,7 +16,16 @@ template <class Query>
 class PlainEngine final : public ShortestPathEngine {
  public:
   explicit PlainEngine(const Options& options) : ShortestPathEngine(options) {}
-  void Preprocess(const Graph& graph) override { graph_ = &graph; }
+  void Preprocess(const Graph& graph) override {
+    if (options_.algorithm == ShortestPathAlgorithm::kNaive && !options_.allow_slow &&
+        graph.num_nodes() > kMaxNaiveNodes) {
+      throw InvalidArgument(fmt::format(
+          "engine naive on {} nodes: one O(n^2) query would take minutes; it is refused above {} "
+          "nodes unless forced (--force)",
+          graph.num_nodes(), kMaxNaiveNodes));
+    }
+    graph_ = &graph;
+  }
   std::unique_ptr<ShortestPathQuery> CreateQuery() const override {
     GGK_CHECK(graph_ != nullptr);
     return std::make_unique<Query>(*graph_);

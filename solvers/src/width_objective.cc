@@ -10,6 +10,7 @@
 #include <tuple>
 #include <utility>
 
+#include "ggk/bases/gaussian_kernel_basis.h"
 #include "ggk/core/error.h"
 #include "ggk/solvers/lstdq.h"
 
@@ -74,7 +75,7 @@ class Blocks {
       const double s2 = sigmas[j] * sigmas[j];
       for (Eigen::Index s = 0; s < d.rows(); ++s) {
         const double dist2 = d(s, j) * d(s, j);
-        const double value = std::exp(-dist2 / (2.0 * s2));  // exp(-inf) = 0 for unreachable
+        const double value = GaussianKernel(d(s, j), sigmas[j]);  // 0 for unreachable
         k_(s, j) = value;
         dk_(s, j) = value == 0.0 ? 0.0 : value * dist2 / s2;
       }

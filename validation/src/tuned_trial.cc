@@ -9,6 +9,7 @@
 #include "ggk/bases/center_selection.h"
 #include "ggk/bases/gaussian_kernel_basis.h"
 #include "ggk/bases/geodesic_gaussian_basis.h"
+#include "ggk/bases/kernel_distances.h"
 #include "ggk/core/error.h"
 #include "ggk/core/estimated_model.h"
 
@@ -53,20 +54,10 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
   const std::vector<StateId> chosen = SelectCenters(centers, domain, graph, center_rng);
   const int n = domain.num_states();
   const int p = static_cast<int>(chosen.size());
-  Eigen::MatrixXd distances(n, p);
-  if (type == BasisType::kGeodesicGaussian) {
-    // The basis already knows how to measure SP(s, c_j) (engine choice, reversed graph when
-    // directed); its width does not matter here, only its distance table.
-    const GeodesicGaussianBasis geodesic(graph, chosen, method.basis.ggk);
-    for (int j = 0; j < p; ++j) {
-      for (StateId s = 0; s < n; ++s) distances(s, j) = geodesic.distances().at(j, s);
-    }
-  } else {
-    for (int j = 0; j < p; ++j) {
-      const Eigen::VectorXd c = domain.Coordinates(chosen[j]);
-      for (StateId s = 0; s < n; ++s) distances(s, j) = (domain.Coordinates(s) - c).norm();
-    }
-  }
+  const Eigen::MatrixXd distances =
+      type == BasisType::kGeodesicGaussian
+          ? GeodesicDistances(graph, chosen, method.basis.ggk.distances())
+          : EuclideanDistances(domain, chosen);
   const EstimatedModel model(samples, n, domain.num_actions());
   const double basis_ms = Ms(basis_started);
   const auto learn = [&](const std::vector<double>& sigmas) {

@@ -4,23 +4,20 @@
 
 #include <vector>
 
-#include "ggk/bases/state_basis.h"
+#include "ggk/bases/gaussian_kernel_basis.h"
 #include "ggk/core/domain.h"
 
 namespace ggk {
 
 /// f_j(s) = exp(-ED(s, c_j)^2 / (2 sigma^2)), ED the Euclidean distance between the states'
-/// coordinates (Domain::Coordinates). Complexity O(n p d).
-class OrdinaryGaussianBasis final : public StateBasis {
+/// coordinates (Domain::Coordinates): a GaussianKernelBasis on EuclideanDistances with one width.
+/// Complexity O(n p d).
+class OrdinaryGaussianBasis final : public GaussianKernelBasis {
  public:
-  /// \throws InvalidArgument when sigma is not finite and > 0, there is no center, or a center is
-  ///   out of range.
+  /// \throws InvalidArgument when sigma is outside [kMinKernelWidth, kMaxKernelWidth], there is
+  ///   no center, or a center is out of range.
   OrdinaryGaussianBasis(const Domain& domain, std::vector<StateId> centers, double sigma);
-  BasisType type() const override { return BasisType::kOrdinaryGaussian; }
-  double sigma() const { return sigma_; }
-
- private:
-  double sigma_;
+  double sigma() const { return sigmas().front(); }
 };
 
 }  // namespace ggk

@@ -50,6 +50,10 @@ class Domain {
   /// Takes allowed action a in s. Deterministic domains ignore rng.
   /// \throws InvalidArgument when s is out of range or a is not allowed in s.
   virtual Transition Step(StateId s, ActionId a, Rng& rng) const = 0;
+  /// Whether Step(s, a, ...) can return `t` (next state, reward and absorbing flag, exactly):
+  /// how samples read from a file are checked against the domain. s and a must be in range and
+  /// a allowed in s.
+  virtual bool CanProduce(StateId s, ActionId a, const Transition& t) const = 0;
 
   /// The true MDP with discount gamma, for exact solvers and metrics only.
   virtual Mdp TrueMdp(double gamma) const = 0;

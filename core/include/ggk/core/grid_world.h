@@ -31,6 +31,9 @@ class GridWorld : public Domain {
   static constexpr ActionId kRight = 3;
   static constexpr int kNumActions = 4;
 
+  /// Largest maze file read, in bytes (16 MB: a 4096 x 4096 maze).
+  static constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
+
   struct Options {
     /// How goals are modelled; kAbsorbing is the reconstruction that matches the paper (RECON).
     GoalConvention goal_convention = GoalConvention::kAbsorbing;
@@ -60,6 +63,7 @@ class GridWorld : public Domain {
   std::span<const StateId> goals() const override { return goals_; }
   GoalConvention goal_convention() const override { return options_.goal_convention; }
   Transition Step(StateId s, ActionId a, Rng& rng) const override;
+  bool CanProduce(StateId s, ActionId a, const Transition& t) const override;
   Mdp TrueMdp(double gamma) const override;
   std::span<const int> DistanceToGoal() const override { return distance_to_goal_; }
 

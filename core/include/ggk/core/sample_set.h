@@ -44,17 +44,22 @@ class SampleSet {
   std::vector<Sample>::const_iterator end() const { return samples_.end(); }
   const std::vector<Sample>& samples() const { return samples_; }
 
-  /// Reads a sample CSV file. When `domain` is given, every sample is also checked against it.
+  /// Reads a sample CSV file. When `domain` is given, every sample is also checked against it:
+  /// states and actions in range and allowed, and (unless `check_transitions` is false, for
+  /// samples of another model of the same state space) a transition the domain can make
+  /// (Domain::CanProduce: the next state, the reward and the absorbing flag).
   /// \throws ParseError naming file, line and column for: a missing file (line 0), a wrong header,
   ///   a wrong number of fields, a non-numeric or non-finite field, an absorbing flag other than
-  ///   0/1, and (with a domain) a state or action out of range or an action not allowed in s.
-  static SampleSet ReadCsv(const std::string& path, const Domain* domain = nullptr);
+  ///   0/1, and (with a domain) a sample that breaks one of the rules above.
+  static SampleSet ReadCsv(const std::string& path, const Domain* domain = nullptr,
+                           bool check_transitions = true);
 
   /// Writes the CSV file atomically (temporary file, then rename).
   /// \throws IoError when the file cannot be written.
   void WriteCsv(const std::string& path) const;
 
-  /// Checks every sample against `domain`; throws InvalidArgument naming the sample index.
+  /// Checks every sample against `domain` (finite reward, states and actions in range and allowed;
+  /// not the transition itself); throws InvalidArgument naming the sample index.
   void Validate(const Domain& domain) const;
 
   friend bool operator==(const SampleSet&, const SampleSet&) = default;

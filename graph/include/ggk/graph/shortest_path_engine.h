@@ -63,9 +63,16 @@ class ShortestPathEngine {
     LandmarkIndex::Options landmarks;
     /// Threads of ManyToAll; 0 = all hardware threads. Results do not depend on it.
     int num_threads = 0;
+    /// The naive O(n^2) engine refuses graphs of more than kMaxNaiveNodes nodes, where one query
+    /// takes minutes, unless this is true (`--force` on the command line).
+    bool allow_slow = false;
     /// Throws InvalidArgument naming the field, value and rule.
     void Validate() const;
   };
+
+  /// Largest graph the naive engine accepts without Options::allow_slow (one query is about
+  /// n^2 = 1e10 steps there).
+  static constexpr NodeId kMaxNaiveNodes = 100'000;
 
   virtual ~ShortestPathEngine() = default;
   /// Validates options and creates an engine; call Preprocess before querying.

@@ -1,0 +1,89 @@
+#include "flag_checks.h"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+
+#include "ggk/core/error.h"
+
+namespace ggk::cli {
+namespace {
+
+bool ParseNumber(const std::string& text, double& value) {
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return !text.empty() && ec == std::errc() && end == text.data() + text.size() &&
+         std::isfinite(value);
+}
+
+}  // namespace
+
+CLI::Validator IntegerIn(std::int64_t min, std::int64_t max) {
+  return CLI::Validator(
+      [min, max](std::string& text) -> std::string {
+        std::int64_t value = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || ec == std::errc::invalid_argument ||
+            end != text.data() + text.size()) {
+          return fmt::format("'{}' is not an integer", Printable(text, 40));
+        }
+        if (ec == std::errc::result_out_of_range || value < min || value > max)
+          return fmt::format("{} is outside the range {} to {}", Printable(text, 40), min, max);
+        return "";
+      },
+      fmt::format("INT in [{}, {}]", min, max));
+}
+
+CLI::Validator HalfOpen(double min, double max) {
+  return CLI::Validator(
+      [min, max](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!ParseNumber(text, value))
+          return fmt::format("'{}' is not a finite number", Printable(text, 40));
+        if (!(value >= min && value < max))
+          return fmt::format("{} must be >= {} and < {}", Printable(text, 40), min, max);
+        return "";
+      },
+      fmt::format("NUMBER in [{}, {})", min, max));
+}
+
+CLI::Validator ClosedRange(double min, double max) {
+  return CLI::Validator(
+      [min, max](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!ParseNumber(text, value))
+          return fmt::format("'{}' is not a finite number", Printable(text, 40));
+        if (!(value >= min && value <= max))
+          return fmt::format("{} is outside the range {} to {}", Printable(text, 40), min, max);
+        return "";
+      },
+      fmt::format("NUMBER in [{}, {}]", min, max));
+}
+
+CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t& seed,
+                           const std::string& description) {
+  const CLI::Validator exact(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || text[0] == '-' || text[0] == '+' || ec == std::errc::invalid_argument ||
+            end != text.data() + text.size()) {
+          return fmt::format("'{}' is not a decimal integer 0 to 18446744073709551615",
+                             Printable(text, 40));
+        }
+        if (ec == std::errc::result_out_of_range)
+          return fmt::format("{} is above 18446744073709551615", Printable(text, 40));
+        return "";
+      },
+      "UINT64");
+  return command->add_option("--seed", seed, description)->capture_default_str()->check(exact);
+}
+
+CLI::Option* AddGammaOption(CLI::App* command, double& gamma) {
+  return command->add_option("--gamma", gamma, "Discount factor, 0 <= gamma < 1")
+      ->capture_default_str()
+      ->check(HalfOpen(0.0, 1.0));
+}
+
+}  // namespace ggk::cli

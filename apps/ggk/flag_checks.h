@@ -1,0 +1,27 @@
+#pragma once
+// Validators shared by the subcommands' flags: exact integers, half-open ranges, seeds; every one
+// names the rule it enforces in its message.
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+
+namespace ggk::cli {
+
+/// An integer literal (digits, optional leading '-') in [min, max]; refuses 1.5, 1e3 and
+/// out-of-range values instead of letting them wrap or truncate.
+CLI::Validator IntegerIn(std::int64_t min, std::int64_t max);
+
+/// A finite number x with min <= x < max.
+CLI::Validator HalfOpen(double min, double max);
+
+/// A finite number x with min <= x <= max.
+CLI::Validator ClosedRange(double min, double max);
+
+/// Adds `--seed` (a decimal integer 0 .. 2^64-1, exactly; -1, 2^64 and 1e23 are refused).
+CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description);
+
+/// Adds `--gamma` (0 <= gamma < 1, default 0.9 shown).
+CLI::Option* AddGammaOption(CLI::App* command, double& gamma);
+
+}  // namespace ggk::cli

@@ -1,0 +1,40 @@
+#pragma once
+/// \file
+/// Distances from every state to each kernel center, in the one layout every Gaussian kernel
+/// uses: an n x p matrix, column j the distances to center j, +infinity when unreachable.
+
+#include <Eigen/Core>
+#include <span>
+
+#include "ggk/core/domain.h"
+#include "ggk/graph/graph.h"
+#include "ggk/graph/shortest_path_engine.h"
+
+namespace ggk {
+
+/// How GeodesicDistances chooses and runs its shortest-path engine.
+struct GeodesicDistanceOptions {
+  /// Default: BFS when every weight is 1, else the binary heap (ChooseEngine).
+  bool automatic_engine = true;
+  ShortestPathAlgorithm engine = ShortestPathAlgorithm::kBinaryHeap;
+  /// Threads of the many-to-all query (0 = all hardware threads); results do not depend on it.
+  int num_threads = 1;
+  /// \throws InvalidArgument when num_threads < 0.
+  void Validate() const;
+  /// The engine these options run on `graph`.
+  ShortestPathAlgorithm ChooseEngine(const Graph& graph) const;
+};
+
+/// SP(s, c_j): the shortest-path distance from each node s to each center c_j (paper Eq. 16),
+/// from one many-to-all query from the centers, on the reversed graph when the graph is directed
+/// (so that SP is measured toward the center). Complexity: p shortest-path queries plus O(n p).
+/// \throws InvalidArgument for a center out of range.
+Eigen::MatrixXd GeodesicDistances(const Graph& graph, std::span<const StateId> centers,
+                                  const GeodesicDistanceOptions& options);
+
+/// ED(s, c_j): the Euclidean distance between the coordinates of each state and each center
+/// (paper Eqs. 12-13). Complexity O(n p d).
+/// \throws InvalidArgument for a center out of range.
+Eigen::MatrixXd EuclideanDistances(const Domain& domain, std::span<const StateId> centers);
+
+}  // namespace ggk
