@@ -1,3 +1,17 @@
 add_subdirectory(solvers)
 add_subdirectory(graph)
 add_subdirectory(bases)
+
+# Smoke runs (ctest label smoke): every benchmark family once, at its smallest size, for one short
+# repetition, so the programs cannot rot. Measurements are made by hand (docs/performance.md).
+if(GGK_BUILD_TESTS)
+  function(ggk_benchmark_smoke target filter)
+    add_test(NAME smoke_${target}
+      COMMAND $<TARGET_FILE:${target}> --benchmark_min_time=0.001 "--benchmark_filter=${filter}")
+    set_tests_properties(smoke_${target} PROPERTIES LABELS smoke TIMEOUT 300)
+  endfunction()
+  ggk_benchmark_smoke(basis_benchmark "^BM_Basis_[A-Za-z_]+/(1000/10|300/40|300)$")
+  ggk_benchmark_smoke(exact_solver_benchmark "/10000$")
+  ggk_benchmark_smoke(width_tuner_benchmark ".")
+  ggk_benchmark_smoke(shortest_path_benchmark "/grid30_")
+endif()

@@ -3,6 +3,19 @@
 
 add_library(ggk_build_flags INTERFACE)
 target_compile_options(ggk_build_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+# __FILE__ (GGK_CHECK messages) and debug info name files relative to the checkout, so no absolute
+# path of the build machine ends up in a binary (tests/install/run.sh checks).
+target_compile_options(ggk_build_flags INTERFACE
+  -ffile-prefix-map=${PROJECT_SOURCE_DIR}/= -ffile-prefix-map=${PROJECT_BINARY_DIR}/=)
+if(GGK_FUZZ)
+  # Coverage for libFuzzer in every ggk library; the harnesses link -fsanitize=fuzzer.
+  target_compile_options(ggk_build_flags INTERFACE -O1 -g
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+  target_link_options(ggk_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+if(GGK_WERROR)
+  target_compile_options(ggk_build_flags INTERFACE -Werror)
+endif()
 if(GGK_SANITIZE)
   # -O1 as the sanitizer documentation recommends: Eigen at -O0 makes the dense tests 10x slower.
   target_compile_options(ggk_build_flags INTERFACE -O1

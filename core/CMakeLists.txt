@@ -11,6 +11,7 @@ ggk_add_module(core
     src/input_file.cc
     src/json_value.cc
     src/mdp.cc
+    src/merged_transitions.cc
     src/memory_budget.cc
     src/random.cc
     src/random_maze.cc

@@ -13,4 +13,11 @@ add_executable(ggk_cli
 set_target_properties(ggk_cli PROPERTIES OUTPUT_NAME ggk RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(ggk_cli PRIVATE ggk::ggk CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   ggk_build_flags)
-target_compile_definitions(ggk_cli PRIVATE GGK_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# The binary finds the paper's mazes and configs at <its folder>/../share/ggk/data: installed, that
+# is PREFIX/share/ggk/data; in the build tree a link to the source tree's data/. No absolute path
+# is compiled in.
+install(TARGETS ggk_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/mazes ${PROJECT_SOURCE_DIR}/data/experiments
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/ggk/data)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/ggk)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data ${PROJECT_BINARY_DIR}/share/ggk/data SYMBOLIC)

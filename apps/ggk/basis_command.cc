@@ -10,11 +10,12 @@
 #include <vector>
 
 #include "command.h"
-#include "flag_checks.h"
 #include "domain_flags.h"
+#include "flag_checks.h"
 #include "ggk/bases/state_basis_factory.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
+#include "ggk/core/stopwatch.h"
 #include "ggk/graph/sample_graph.h"
 
 namespace ggk::cli {
@@ -41,9 +42,10 @@ struct BasisFlags {
 };
 
 void Run(const BasisFlags& flags) {
-  const auto started = std::chrono::steady_clock::now();
+  const Stopwatch started;
   const std::unique_ptr<Domain> domain = flags.domain.Load();
-  const SampleSet samples = SampleSet::ReadCsv(flags.samples, domain.get(), !flags.samples_unchecked);
+  const SampleSet samples =
+      SampleSet::ReadCsv(flags.samples, domain.get(), !flags.samples_unchecked);
   SampleGraphOptions graph_options;
   graph_options.weights = EdgeWeightsFromString(flags.weights);
   const Graph graph = BuildSampleGraph(samples, *domain, graph_options);
@@ -68,8 +70,7 @@ void Run(const BasisFlags& flags) {
   options.dw.order = DiffusionWaveletOrderFromString(flags.dw_order);
   Rng rng = Rng::ForStream(flags.seed, 0, StreamPurpose::kCenters);
   const std::unique_ptr<StateBasis> basis = CreateStateBasis(options, *domain, graph, rng);
-  const double time_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  const double time_ms = started.ElapsedMs();
 
   const int n = basis->num_states();
   const int p = basis->num_features();

@@ -1,9 +1,8 @@
 #include "domain_flags.h"
 
-#include "flag_checks.h"
-
 #include <fmt/format.h>
 
+#include "flag_checks.h"
 #include "ggk/core/domain_spec.h"
 #include "ggk/core/error.h"
 #include "ggk/core/random_walk_sampler.h"

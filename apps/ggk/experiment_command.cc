@@ -13,10 +13,6 @@
 #include "ggk/core/error.h"
 #include "ggk/validation/experiment.h"
 
-#ifndef GGK_DATA_DIR
-#define GGK_DATA_DIR "data"
-#endif
-
 namespace ggk::cli {
 namespace {
 
@@ -26,11 +22,25 @@ struct ExperimentFlags {
   std::string config;
   std::string name;
   std::string out;
-  std::string data = GGK_DATA_DIR;
+  std::string data;
   int jobs = 1;
   bool quick = false;
   bool keys = false;
 };
+
+// The data folder next to the binary: <folder of ggk>/../share/ggk/data (installed, or the build
+// tree's link to the sources' data/).
+std::string DefaultDataFolder() {
+  std::error_code error;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const fs::path data = exe.parent_path().parent_path() / "share" / "ggk" / "data";
+    if (fs::is_directory(data / "experiments", error)) return data.string();
+  }
+  throw InvalidArgument(
+      "cannot find ggk's data folder (expected next to the binary in ../share/ggk/data); give "
+      "it with --data, for example --data data in a checkout");
+}
 
 // The reproductions of the paper's figures and the configs each runs.
 // In the order `all` runs them: the width study first, so the paper's headline comparison
@@ -194,8 +204,9 @@ void AddExperimentCommands(CLI::App& app) {
       ->required()
       ->check(CLI::IsMember({"fig1-4", "fig6-7", "fig8-9", "fig10", "sensitivity", "all"}));
   reproduce->add_option("--out", rflags->out, "Parent folder of the results (default results/)");
-  reproduce->add_option("--data", rflags->data, "Folder with experiments/*.json and mazes/")
-      ->capture_default_str();
+  reproduce->add_option("--data", rflags->data,
+                        "Folder with experiments/*.json and mazes/ (default: the data installed "
+                        "beside ggk, ../share/ggk/data)");
   reproduce->add_option("--jobs", rflags->jobs, "Trials run in parallel")
       ->capture_default_str()
       ->check(CLI::Range(1, ExperimentOptions::kMaxJobs));
@@ -209,8 +220,9 @@ void AddExperimentCommands(CLI::App& app) {
         if (std::find(configs.begin(), configs.end(), c) == configs.end()) configs.push_back(c);
       }
     }
+    const std::string data = rflags->data.empty() ? DefaultDataFolder() : rflags->data;
     for (const std::string& c : configs) {
-      const std::string path = (fs::path(rflags->data) / "experiments" / (c + ".json")).string();
+      const std::string path = (fs::path(data) / "experiments" / (c + ".json")).string();
       const std::string parent = rflags->out.empty() ? "results" : rflags->out;
       const std::string folder = (fs::path(parent) / (rflags->quick ? c + "-quick" : c)).string();
       RunOne(path, folder, rflags->jobs, rflags->quick);

@@ -24,8 +24,7 @@ CLI::Validator IntegerIn(std::int64_t min, std::int64_t max) {
       [min, max](std::string& text) -> std::string {
         std::int64_t value = 0;
         const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-        if (text.empty() || ec == std::errc::invalid_argument ||
-            end != text.data() + text.size()) {
+        if (text.empty() || ec == std::errc::invalid_argument || end != text.data() + text.size()) {
           return fmt::format("'{}' is not an integer", Printable(text, 40));
         }
         if (ec == std::errc::result_out_of_range || value < min || value > max)
@@ -48,21 +47,7 @@ CLI::Validator HalfOpen(double min, double max) {
       fmt::format("NUMBER in [{}, {})", min, max));
 }
 
-CLI::Validator ClosedRange(double min, double max) {
-  return CLI::Validator(
-      [min, max](std::string& text) -> std::string {
-        double value = 0.0;
-        if (!ParseNumber(text, value))
-          return fmt::format("'{}' is not a finite number", Printable(text, 40));
-        if (!(value >= min && value <= max))
-          return fmt::format("{} is outside the range {} to {}", Printable(text, 40), min, max);
-        return "";
-      },
-      fmt::format("NUMBER in [{}, {}]", min, max));
-}
-
-CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t& seed,
-                           const std::string& description) {
+CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description) {
   const CLI::Validator exact(
       [](std::string& text) -> std::string {
         std::uint64_t value = 0;

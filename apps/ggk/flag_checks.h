@@ -15,9 +15,6 @@ CLI::Validator IntegerIn(std::int64_t min, std::int64_t max);
 /// A finite number x with min <= x < max.
 CLI::Validator HalfOpen(double min, double max);
 
-/// A finite number x with min <= x <= max.
-CLI::Validator ClosedRange(double min, double max);
-
 /// Adds `--seed` (a decimal integer 0 .. 2^64-1, exactly; -1, 2^64 and 1e23 are refused).
 CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description);
 

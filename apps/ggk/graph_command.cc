@@ -8,8 +8,8 @@
 #include <string>
 
 #include "command.h"
-#include "flag_checks.h"
 #include "domain_flags.h"
+#include "flag_checks.h"
 #include "ggk/core/error.h"
 #include "ggk/graph/graph_file.h"
 #include "ggk/graph/grid_graph.h"
@@ -78,7 +78,8 @@ void Run(const GraphFlags& flags) {
   }
   if (flags.samples.empty()) throw InvalidArgument("--domain needs --samples FILE.csv");
   const std::unique_ptr<Domain> domain = flags.domain.Load();
-  const SampleSet samples = SampleSet::ReadCsv(flags.samples, domain.get(), !flags.samples_unchecked);
+  const SampleSet samples =
+      SampleSet::ReadCsv(flags.samples, domain.get(), !flags.samples_unchecked);
   SampleGraphOptions options;
   options.weights = EdgeWeightsFromString(flags.weights);
   options.directed = flags.directed;

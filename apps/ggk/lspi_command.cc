@@ -8,8 +8,8 @@
 #include <string>
 
 #include "command.h"
-#include "flag_checks.h"
 #include "domain_flags.h"
+#include "flag_checks.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
 #include "ggk/solvers/exact_solver.h"

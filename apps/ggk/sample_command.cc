@@ -9,8 +9,8 @@
 #include <string>
 
 #include "command.h"
-#include "flag_checks.h"
 #include "domain_flags.h"
+#include "flag_checks.h"
 #include "ggk/core/random_walk_sampler.h"
 
 namespace ggk::cli {

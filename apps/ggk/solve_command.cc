@@ -9,8 +9,8 @@
 #include <string>
 
 #include "command.h"
-#include "flag_checks.h"
 #include "domain_flags.h"
+#include "flag_checks.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
 #include "ggk/core/grid_world.h"

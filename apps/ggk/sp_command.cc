@@ -15,18 +15,13 @@
 #include "flag_checks.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
+#include "ggk/core/stopwatch.h"
 #include "ggk/graph/graph_file.h"
 #include "ggk/graph/node_pairs.h"
 #include "ggk/graph/shortest_path_engine.h"
 
 namespace ggk::cli {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double MillisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 struct SpFlags {
   std::string graph;
@@ -51,9 +46,9 @@ void Run(const SpFlags& flags) {
     throw InvalidArgument(
         "give at most one of --sources, --num-sources, --pairs and --random-pairs");
   }
-  auto started = Clock::now();
+  Stopwatch started;
   const Graph graph = ReadGraphFile(flags.graph);
-  const double load_ms = MillisecondsSince(started);
+  const double load_ms = started.ElapsedMs();
   const NodeId n = graph.num_nodes();
   if (n == 0) throw InvalidArgument(fmt::format("{}: the graph has no nodes", flags.graph));
 
@@ -76,9 +71,9 @@ void Run(const SpFlags& flags) {
   options.num_threads = flags.threads;
   options.allow_slow = flags.force;
   const auto engine = ShortestPathEngine::Create(options);
-  started = Clock::now();
+  started.Restart();
   engine->Preprocess(graph);
-  const double preprocess_ms = MillisecondsSince(started);
+  const double preprocess_ms = started.ElapsedMs();
 
   const bool point_to_point = !flags.pairs.empty() || flags.random_pairs > 0;
   QueryStats stats;
@@ -95,10 +90,10 @@ void Run(const SpFlags& flags) {
     }
     std::vector<double> distances(pairs.size());
     const auto query = engine->CreateQuery();
-    started = Clock::now();
+    started.Restart();
     for (std::size_t i = 0; i < pairs.size(); ++i)
       distances[i] = query->PointToPoint(pairs[i].first, pairs[i].second);
-    query_ms = MillisecondsSince(started);
+    query_ms = started.ElapsedMs();
     stats = query->stats();
     queries = pairs.size();
     for (double d : distances) {
@@ -125,9 +120,9 @@ void Run(const SpFlags& flags) {
       const std::uint64_t k = flags.num_sources > 0 ? flags.num_sources : 1;
       for (std::uint64_t i = 0; i < k; ++i) sources.push_back(static_cast<NodeId>(i * n / k));
     }
-    started = Clock::now();
+    started.Restart();
     const DistanceTable table = engine->ManyToAll(sources, &stats);
-    query_ms = MillisecondsSince(started);
+    query_ms = started.ElapsedMs();
     queries = sources.size();
     for (std::size_t i = 0; i < table.num_sources(); ++i) {
       for (double d : table.Row(i)) {

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "command.h"
-#include "flag_checks.h"
 #include "domain_flags.h"
+#include "flag_checks.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/tuned_trial.h"
 

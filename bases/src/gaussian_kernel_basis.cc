@@ -17,8 +17,8 @@ GaussianKernelBasis::GaussianKernelBasis(BasisType type, Eigen::MatrixXd distanc
                                          const std::vector<double>& sigmas,
                                          std::vector<StateId> centers)
     : type_(type), sigmas_(sigmas), distances_(std::move(distances)) {
-  const char* owner = type == BasisType::kGeodesicGaussian ? "GeodesicGaussianBasis"
-                                                           : "OrdinaryGaussianBasis";
+  const char* owner =
+      type == BasisType::kGeodesicGaussian ? "GeodesicGaussianBasis" : "OrdinaryGaussianBasis";
   if (centers.empty()) throw InvalidArgument(fmt::format("{}: needs at least one center", owner));
   if (static_cast<Eigen::Index>(sigmas.size()) != distances_.cols() ||
       centers.size() != sigmas.size()) {

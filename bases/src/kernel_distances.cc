@@ -25,7 +25,8 @@ void GeodesicDistanceOptions::Validate() const {
 
 ShortestPathAlgorithm GeodesicDistanceOptions::ChooseEngine(const Graph& graph) const {
   if (!automatic_engine) return engine;
-  return graph.has_unit_weights() ? ShortestPathAlgorithm::kBfs : ShortestPathAlgorithm::kBinaryHeap;
+  return graph.has_unit_weights() ? ShortestPathAlgorithm::kBfs
+                                  : ShortestPathAlgorithm::kBinaryHeap;
 }
 
 Eigen::MatrixXd GeodesicDistances(const Graph& graph, std::span<const StateId> centers,

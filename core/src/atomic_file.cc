@@ -61,8 +61,8 @@ void Sync(const std::string& path, bool folder) {
   const int fd = ::open(path.c_str(), folder ? (O_RDONLY | O_DIRECTORY) : O_RDONLY);
   if (fd < 0) {
     if (folder) return;
-    throw IoError(fmt::format("{}: cannot open it to sync it to disk ({})", path,
-                              std::strerror(errno)));
+    throw IoError(
+        fmt::format("{}: cannot open it to sync it to disk ({})", path, std::strerror(errno)));
   }
   const int rc = ::fsync(fd);
   const int saved = errno;

@@ -22,8 +22,7 @@ std::string ResolveDomainSpec(std::string_view spec, const std::string& base_fol
   if (spec.substr(0, kMaze.size()) != kMaze) UnknownKind(spec);
   std::filesystem::path path(spec.substr(kMaze.size()));
   if (path.empty()) throw InvalidArgument("domain 'maze:' names no file: use maze:PATH");
-  if (path.is_relative() && !base_folder.empty())
-    path = std::filesystem::path(base_folder) / path;
+  if (path.is_relative() && !base_folder.empty()) path = std::filesystem::path(base_folder) / path;
   return std::string(kMaze) + std::filesystem::absolute(path).lexically_normal().string();
 }
 

@@ -20,8 +20,8 @@ constexpr const char* kActionNames[4] = {"up", "down", "left", "right"};
 
 GridWorld GridWorld::FromFile(const std::string& path, const Options& options) {
   if (CheckInputFile(path, "maze file") > kMaxFileBytes) {
-    throw ParseError(path, 0, 0,
-                     fmt::format("is larger than the {} bytes a maze file may have", kMaxFileBytes));
+    throw ParseError(
+        path, 0, 0, fmt::format("is larger than the {} bytes a maze file may have", kMaxFileBytes));
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ParseError(path, 0, 0, "cannot open maze file (does it exist?)");

@@ -210,14 +210,30 @@ class JsonParser {
       const char e = Peek();
       Advance();
       switch (e) {
-        case '"': out += '"'; break;
-        case '\\': out += '\\'; break;
-        case '/': out += '/'; break;
-        case 'b': out += '\b'; break;
-        case 'f': out += '\f'; break;
-        case 'n': out += '\n'; break;
-        case 'r': out += '\r'; break;
-        case 't': out += '\t'; break;
+        case '"':
+          out += '"';
+          break;
+        case '\\':
+          out += '\\';
+          break;
+        case '/':
+          out += '/';
+          break;
+        case 'b':
+          out += '\b';
+          break;
+        case 'f':
+          out += '\f';
+          break;
+        case 'n':
+          out += '\n';
+          break;
+        case 'r':
+          out += '\r';
+          break;
+        case 't':
+          out += '\t';
+          break;
         case 'u': {
           unsigned code = ParseHex4();
           if (code >= 0xd800 && code <= 0xdbff) {
@@ -292,8 +308,8 @@ JsonValue JsonValue::ParseFile(const std::string& path) {
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
     text.append(buffer, static_cast<std::size_t>(in.gcount()));
     if (text.size() > kMaxBytes) {
-      throw ParseError(path, 0, 0,
-                       fmt::format("is larger than the {} bytes a JSON config may have", kMaxBytes));
+      throw ParseError(
+          path, 0, 0, fmt::format("is larger than the {} bytes a JSON config may have", kMaxBytes));
     }
   }
   if (in.bad()) throw ParseError(path, 0, 0, "cannot read the file");
@@ -309,12 +325,18 @@ const JsonValue* JsonValue::Find(std::string_view key) const {
 
 std::string_view ToString(JsonValue::Kind kind) {
   switch (kind) {
-    case JsonValue::Kind::kNull: return "null";
-    case JsonValue::Kind::kBoolean: return "boolean";
-    case JsonValue::Kind::kNumber: return "number";
-    case JsonValue::Kind::kString: return "string";
-    case JsonValue::Kind::kArray: return "list";
-    case JsonValue::Kind::kObject: return "object";
+    case JsonValue::Kind::kNull:
+      return "null";
+    case JsonValue::Kind::kBoolean:
+      return "boolean";
+    case JsonValue::Kind::kNumber:
+      return "number";
+    case JsonValue::Kind::kString:
+      return "string";
+    case JsonValue::Kind::kArray:
+      return "list";
+    case JsonValue::Kind::kObject:
+      return "object";
   }
   return "?";
 }
@@ -323,10 +345,14 @@ namespace {
 // The value as it appears in a message: strings quoted, numbers as written, containers by kind.
 std::string Shown(const JsonValue& v) {
   switch (v.kind()) {
-    case JsonValue::Kind::kString: return "\"" + Printable(v.text()) + "\"";
-    case JsonValue::Kind::kNumber: return Printable(v.text(), 40);
-    case JsonValue::Kind::kBoolean: return v.boolean() ? "true" : "false";
-    default: return std::string(ToString(v.kind()));
+    case JsonValue::Kind::kString:
+      return fmt::format("\"{}\"", Printable(v.text()));
+    case JsonValue::Kind::kNumber:
+      return Printable(v.text(), 40);
+    case JsonValue::Kind::kBoolean:
+      return v.boolean() ? "true" : "false";
+    default:
+      return std::string(ToString(v.kind()));
   }
 }
 }  // namespace
@@ -336,32 +362,28 @@ void JsonField::Fail(const std::string& message) const {
                    fmt::format("field '{}': {}", Printable(path_, 80), Printable(message, 240)));
 }
 
-std::int64_t JsonField::Integer(std::int64_t min, std::int64_t max) const {
-  const JsonValue& v = *value_;
+// An integer literal of type T in [min, max]; from_chars refuses a '-' for unsigned T.
+template <typename T>
+T ReadInteger(const JsonField& f, T min, T max) {
+  const JsonValue& v = f.value();
   if (v.kind() != JsonValue::Kind::kNumber)
-    Fail(fmt::format("must be an integer, not a {} ({})", ToString(v.kind()), Shown(v)));
+    f.Fail(fmt::format("must be an integer, not a {} ({})", ToString(v.kind()), Shown(v)));
   const std::string& t = v.text();
   if (t.find_first_of(".eE") != std::string::npos)
-    Fail(fmt::format("{} must be an integer (no fraction or exponent)", Shown(v)));
-  std::int64_t out = 0;
+    f.Fail(fmt::format("{} must be an integer (no fraction or exponent)", Shown(v)));
+  T out = 0;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
   if (ec != std::errc() || end != t.data() + t.size() || out < min || out > max)
-    Fail(fmt::format("{} is outside the range {} to {}", Shown(v), min, max));
+    f.Fail(fmt::format("{} is outside the range {} to {}", Shown(v), min, max));
   return out;
 }
 
+std::int64_t JsonField::Integer(std::int64_t min, std::int64_t max) const {
+  return ReadInteger(*this, min, max);
+}
+
 std::uint64_t JsonField::Unsigned(std::uint64_t min, std::uint64_t max) const {
-  const JsonValue& v = *value_;
-  if (v.kind() != JsonValue::Kind::kNumber)
-    Fail(fmt::format("must be an integer, not a {} ({})", ToString(v.kind()), Shown(v)));
-  const std::string& t = v.text();
-  if (t.find_first_of(".eE") != std::string::npos)
-    Fail(fmt::format("{} must be an integer (no fraction or exponent)", Shown(v)));
-  std::uint64_t out = 0;
-  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
-  if (t[0] == '-' || ec != std::errc() || end != t.data() + t.size() || out < min || out > max)
-    Fail(fmt::format("{} is outside the range {} to {}", Shown(v), min, max));
-  return out;
+  return ReadInteger(*this, min, max);
 }
 
 double JsonField::Number(double min, double max, bool max_exclusive) const {
@@ -379,7 +401,8 @@ double JsonField::Number(double min, double max, bool max_exclusive) const {
     Fail(fmt::format("{} is not a finite double-precision number", Shown(v)));
   if (max_exclusive && (out < min || out >= max))
     Fail(fmt::format("{} must be >= {} and < {}", Shown(v), min, max));
-  if (out < min || out > max) Fail(fmt::format("{} is outside the range {} to {}", Shown(v), min, max));
+  if (out < min || out > max)
+    Fail(fmt::format("{} is outside the range {} to {}", Shown(v), min, max));
   return out;
 }
 

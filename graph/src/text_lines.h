@@ -26,7 +26,8 @@ struct Token {
 /// Reads a text file line by line, splitting each line into whitespace-separated tokens.
 class TextLines {
  public:
-  explicit TextLines(const std::string& path) : path_(path), file_bytes_(CheckInputFile(path, "file for reading")) {
+  explicit TextLines(const std::string& path)
+      : path_(path), file_bytes_(CheckInputFile(path, "file for reading")) {
     in_.open(path, std::ios::binary);
     if (!in_) throw ParseError(path, 0, 0, "cannot open file for reading (does it exist?)");
   }

@@ -33,16 +33,9 @@ std::vector<ActionId> GreedyPolicy(const Mdp& mdp, const Eigen::MatrixXd& q, dou
   GGK_CHECK(q.rows() == n && q.cols() == m);
   std::vector<ActionId> policy(n, kNoAction);
   for (StateId s = 0; s < n; ++s) {
-    double best = -std::numeric_limits<double>::infinity();
-    for (ActionId a = 0; a < m; ++a) {
-      if (mdp.is_allowed(s, a) && q(s, a) > best) best = q(s, a);
-    }
-    for (ActionId a = 0; a < m; ++a) {
-      if (mdp.is_allowed(s, a) && q(s, a) >= best - tie_tolerance) {
-        policy[s] = a;
-        break;
-      }
-    }
+    policy[s] = GreedyAction(
+        m, [&](ActionId a) { return mdp.is_allowed(s, a); }, [&](ActionId a) { return q(s, a); },
+        tie_tolerance);
   }
   return policy;
 }

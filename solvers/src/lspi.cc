@@ -9,6 +9,9 @@
 #include <tuple>
 
 #include "ggk/core/error.h"
+#include "ggk/core/merged_transitions.h"
+#include "ggk/core/stopwatch.h"
+#include "ggk/solvers/greedy_policy.h"
 
 namespace ggk {
 namespace {
@@ -18,16 +21,9 @@ std::vector<ActionId> Greedy(const Eigen::MatrixXd& q, const std::vector<std::ui
   const auto n = static_cast<int>(q.rows());
   std::vector<ActionId> policy(n, kNoAction);
   for (int s = 0; s < n; ++s) {
-    double best = -std::numeric_limits<double>::infinity();
-    for (ActionId a = 0; a < m; ++a) {
-      if (allowed[static_cast<std::size_t>(s) * m + a] && q(s, a) > best) best = q(s, a);
-    }
-    for (ActionId a = 0; a < m; ++a) {
-      if (allowed[static_cast<std::size_t>(s) * m + a] && q(s, a) >= best - tie_tolerance) {
-        policy[s] = a;
-        break;
-      }
-    }
+    policy[s] = GreedyAction(
+        m, [&](ActionId a) { return allowed[static_cast<std::size_t>(s) * m + a] != 0; },
+        [&](ActionId a) { return q(s, a); }, tie_tolerance);
   }
   return policy;
 }
@@ -78,7 +74,7 @@ Eigen::MatrixXd Lspi::QValues(const StateActionBasis& basis, const Eigen::Vector
 
 Lspi::Result Lspi::Run(const StateActionBasis& basis, const SampleSet& samples,
                        const Domain& domain, double gamma, Summary* summary) const {
-  const auto started = std::chrono::steady_clock::now();
+  const Stopwatch started;
   const int n = domain.num_states();
   const int m = domain.num_actions();
   if (basis.num_actions() != m || basis.state_basis().num_states() != n) {
@@ -93,35 +89,17 @@ Lspi::Result Lspi::Run(const StateActionBasis& basis, const SampleSet& samples,
     for (ActionId a = 0; a < m; ++a)
       allowed[static_cast<std::size_t>(s) * m + a] = domain.IsAllowed(s, a);
   }
-  // Repeated transitions (s, a, s', absorbing) are merged into one row with a count and the sum
-  // of their rewards: A and b are the same sums, with far fewer rows (a deterministic maze has
-  // a few hundred distinct transitions among thousands of samples).
-  std::map<std::tuple<StateId, ActionId, StateId, bool>, std::size_t> index;
-  std::vector<StateId> states;
-  std::vector<ActionId> actions;
-  std::vector<StateId> next_states;
-  std::vector<bool> absorbing;
-  std::vector<double> reward_sums;
-  std::vector<double> multiplicity;
-  for (const Sample& x : samples) {
-    const auto key = std::make_tuple(x.s, x.a, x.s_next, x.absorbing);
-    const auto [it, inserted] = index.emplace(key, states.size());
-    if (inserted) {
-      states.push_back(x.s);
-      actions.push_back(x.a);
-      next_states.push_back(x.s_next);
-      absorbing.push_back(x.absorbing);
-      reward_sums.push_back(0.0);
-      multiplicity.push_back(0.0);
-    }
-    reward_sums[it->second] += x.r;
-    multiplicity[it->second] += 1.0;
-  }
-  const std::size_t t = states.size();
+  // Repeated transitions are merged into one row with a count and the sum of their rewards.
+  const MergedTransitions rows = MergedTransitions::Of(samples);
+  const std::vector<StateId>& states = rows.s;
+  const std::vector<ActionId>& actions = rows.a;
+  const std::vector<StateId>& next_states = rows.s_next;
+  const std::vector<bool>& absorbing = rows.absorbing;
+  const std::size_t t = rows.size();
   const Eigen::VectorXd rewards =
-      Eigen::Map<const Eigen::VectorXd>(reward_sums.data(), static_cast<Eigen::Index>(t));
+      Eigen::Map<const Eigen::VectorXd>(rows.reward_sum.data(), static_cast<Eigen::Index>(t));
   const Eigen::VectorXd counts =
-      Eigen::Map<const Eigen::VectorXd>(multiplicity.data(), static_cast<Eigen::Index>(t));
+      Eigen::Map<const Eigen::VectorXd>(rows.count.data(), static_cast<Eigen::Index>(t));
   // Phi(s_i, a_i) does not depend on the policy: built once.
   const BlockFeatures phi = basis.Assemble(states, actions);
   const LstdQ lstd(options_.lstd);
@@ -165,8 +143,7 @@ Lspi::Result Lspi::Run(const StateActionBasis& basis, const SampleSet& samples,
   }
   result.q = std::move(q);
   result.policy = std::move(policy);
-  s.time_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  s.time_ms = started.ElapsedMs();
   s.message = fmt::format("LSPI stopped ({}) after {} iterations, last weight change {:.3g}",
                           ToString(s.termination), s.iterations,
                           s.history.empty() ? 0.0 : s.history.back().weight_change);

@@ -11,14 +11,10 @@
 #include <cmath>
 
 #include "ggk/core/error.h"
+#include "ggk/core/stopwatch.h"
 
 namespace ggk {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double Ms(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // G[a * m + b] += sum over rows i with left.actions[i] = a and right.actions[i] = b of
 // left.blocks.row(i)^T * right.blocks.row(i): one GEMM per (a, b) group.
@@ -116,9 +112,9 @@ void LstdQ::Options::Validate() const {
 
 LstdQ::LstdQ(const Options& options) : options_(options) { options_.Validate(); }
 
-void LstdQ::Assemble(const BlockFeatures& phi, const BlockFeatures& phi_next,
-                     const Eigen::VectorXd& rewards, double gamma, Eigen::MatrixXd* a,
-                     Eigen::VectorXd* b, const Eigen::VectorXd* counts) const {
+void AssembleLstdQ(const BlockFeatures& phi, const BlockFeatures& phi_next,
+                   const Eigen::VectorXd& rewards, double gamma, LstdForm form, Eigen::MatrixXd* a,
+                   Eigen::VectorXd* b, const Eigen::VectorXd* counts) {
   const int m = phi.num_actions;
   const auto p = phi.blocks.cols();
   const int k = phi.num_features();
@@ -126,7 +122,7 @@ void LstdQ::Assemble(const BlockFeatures& phi, const BlockFeatures& phi_next,
   GGK_CHECK(phi_next.num_actions == m && phi_next.blocks.cols() == p);
   std::vector<Eigen::MatrixXd> blocks(static_cast<std::size_t>(m) * m, Eigen::MatrixXd::Zero(p, p));
   b->setZero(k);
-  if (options_.form == LstdForm::kFixedPoint) {
+  if (form == LstdForm::kFixedPoint) {
     AddCrossBlocks(phi, phi, 1.0, blocks, counts);
     AddCrossBlocks(phi, phi_next, -gamma, blocks, counts);
     AddRewardBlocks(phi, rewards, 1.0, *b);
@@ -152,7 +148,7 @@ void LstdQ::Assemble(const BlockFeatures& phi, const BlockFeatures& phi_next,
 
 Eigen::VectorXd LstdQ::SolveSystem(const Eigen::MatrixXd& a_in, const Eigen::VectorXd& b,
                                    Summary* summary) const {
-  const auto started = Clock::now();
+  const Stopwatch started;
   const auto k = static_cast<int>(a_in.rows());
   Eigen::MatrixXd a = a_in;
   if (options_.ridge > 0.0) a.diagonal().array() += options_.ridge;
@@ -229,7 +225,7 @@ Eigen::VectorXd LstdQ::SolveSystem(const Eigen::MatrixXd& a_in, const Eigen::Vec
   } else {
     s.condition_estimate = -1.0;
   }
-  s.solve_ms = Ms(started);
+  s.solve_ms = started.ElapsedMs();
   for (Eigen::Index i = 0; i < w.size(); ++i) {
     if (!std::isfinite(w[i])) {
       throw NumericalError(
@@ -243,11 +239,11 @@ Eigen::VectorXd LstdQ::SolveSystem(const Eigen::MatrixXd& a_in, const Eigen::Vec
 Eigen::VectorXd LstdQ::Solve(const BlockFeatures& phi, const BlockFeatures& phi_next,
                              const Eigen::VectorXd& rewards, double gamma, Summary* summary,
                              const Eigen::VectorXd* counts) const {
-  const auto started = Clock::now();
+  const Stopwatch started;
   Eigen::MatrixXd a;
   Eigen::VectorXd b;
-  Assemble(phi, phi_next, rewards, gamma, &a, &b, counts);
-  const double assemble_ms = Ms(started);
+  AssembleLstdQ(phi, phi_next, rewards, gamma, options_.form, &a, &b, counts);
+  const double assemble_ms = started.ElapsedMs();
   Summary local;
   Summary& s = summary != nullptr ? *summary : local;
   Eigen::VectorXd w = SolveSystem(a, b, &s);

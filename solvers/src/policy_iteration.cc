@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "ggk/core/error.h"
+#include "ggk/core/stopwatch.h"
 
 namespace ggk {
 
@@ -29,7 +30,7 @@ PolicyIteration::PolicyIteration(const Options& options) : options_(options) {
 }
 
 ExactSolution PolicyIteration::Solve(const Mdp& mdp, ExactSolverSummary* summary) const {
-  const auto started = std::chrono::steady_clock::now();
+  const Stopwatch started;
   const int n = mdp.num_states();
   const double gamma = mdp.gamma();
 
@@ -96,9 +97,7 @@ ExactSolution PolicyIteration::Solve(const Mdp& mdp, ExactSolverSummary* summary
     summary->iterations = iterations;
     summary->residual = BellmanResidual(mdp, solution.v);
     summary->converged = stable;
-    summary->time_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
-            .count();
+    summary->time_ms = started.ElapsedMs();
     summary->message =
         stable ? fmt::format(
                      "policy iteration converged: policy stable after {} evaluations, "

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "ggk/core/error.h"
+#include "ggk/core/stopwatch.h"
 
 namespace ggk {
 namespace {
@@ -98,7 +99,7 @@ void ValueIteration::Options::Validate() const {
 ValueIteration::ValueIteration(const Options& options) : options_(options) { options_.Validate(); }
 
 ExactSolution ValueIteration::Solve(const Mdp& mdp, ExactSolverSummary* summary) const {
-  const auto started = std::chrono::steady_clock::now();
+  const Stopwatch started;
   const int n = mdp.num_states();
   const int m = mdp.num_actions();
   const double gamma = mdp.gamma();
@@ -160,9 +161,7 @@ ExactSolution ValueIteration::Solve(const Mdp& mdp, ExactSolverSummary* summary)
     summary->iterations = iterations;
     summary->residual = delta;
     summary->converged = delta < options_.tolerance;
-    summary->time_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
-            .count();
+    summary->time_ms = started.ElapsedMs();
     summary->message =
         summary->converged
             ? fmt::format(

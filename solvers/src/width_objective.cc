@@ -12,6 +12,8 @@
 
 #include "ggk/bases/gaussian_kernel_basis.h"
 #include "ggk/core/error.h"
+#include "ggk/core/merged_transitions.h"
+#include "ggk/solvers/greedy_policy.h"
 #include "ggk/solvers/lstdq.h"
 
 namespace ggk::width_tuning {
@@ -22,27 +24,9 @@ Rows Compress(const SampleSet& samples, int folds, std::uint64_t seed) {
   const std::size_t t = samples.size();
   const std::vector<int> fold_of = folds > 1 ? AssignFolds(t, folds, seed) : std::vector<int>(t, 0);
   Rows rows;
-  std::vector<int> row_fold;
-  std::map<std::tuple<int, StateId, ActionId, StateId, bool>, std::size_t> index;
-  std::vector<double> reward_squares;
-  for (std::size_t i = 0; i < t; ++i) {
-    const Sample& x = samples[i];
-    const auto [it, inserted] =
-        index.emplace(std::make_tuple(fold_of[i], x.s, x.a, x.s_next, x.absorbing), rows.s.size());
-    if (inserted) {
-      row_fold.push_back(fold_of[i]);
-      rows.s.push_back(x.s);
-      rows.a.push_back(x.a);
-      rows.s_next.push_back(x.s_next);
-      rows.absorbing.push_back(x.absorbing);
-      rows.count.push_back(0.0);
-      rows.reward_sum.push_back(0.0);
-      reward_squares.push_back(0.0);
-    }
-    rows.count[it->second] += 1.0;
-    rows.reward_sum[it->second] += x.r;
-    reward_squares[it->second] += x.r * x.r;
-  }
+  static_cast<MergedTransitions&>(rows) = MergedTransitions::Of(samples, fold_of);
+  const std::vector<int>& row_fold = rows.group;
+  const std::vector<double>& reward_squares = rows.reward_square_sum;
   rows.held_out.resize(static_cast<std::size_t>(folds));
   rows.train.resize(static_cast<std::size_t>(folds));
   rows.fold_samples.assign(static_cast<std::size_t>(folds), 0.0);
@@ -188,7 +172,7 @@ void Assemble(const RowFeatures& f, const Rows& rows, const std::vector<Eigen::I
     sums[i] = rows.reward_sum[v];
     counts[i] = rows.count[v];
   }
-  LstdQ(LstdQ::Options()).Assemble(phi, next, sums, f.gamma, a, b, &counts);
+  AssembleLstdQ(phi, next, sums, f.gamma, LstdForm::kFixedPoint, a, b, &counts);
 }
 
 std::pair<int, int> KernelsOf(int q, bool per_kernel, int p) {
@@ -400,23 +384,22 @@ void Objective::Oracle(const Blocks& blocks, const Solution& sol, Eigen::VectorX
   const Domain& domain = *problem_.domain;
   const double scale = 1.0 / std::sqrt(static_cast<double>(scored_.size()));
   Eigen::VectorXd block, dblock, best_block, best_dblock;
+  std::vector<double> q_hat(static_cast<std::size_t>(m_));
   for (std::size_t i = 0; i < scored_.size(); ++i) {
     const StateId s = scored_[i];
-    ActionId best = kNoAction;
-    double best_q = -std::numeric_limits<double>::infinity();
+    const auto allowed = [&](ActionId a) { return domain.IsAllowed(s, a); };
     for (ActionId a = 0; a < m_; ++a) {
-      if (!domain.IsAllowed(s, a)) continue;
+      if (!allowed(a)) continue;
       blocks.Of(s, a, block, dblock);
       double q = 0.0;
       for (int j = 0; j < p_; ++j) q += block[j] * sol.w[a + j * m_];
-      if (q > best_q + kDefaultTieTolerance || best == kNoAction) {
-        best = a;
-        best_q = q;
-        best_block = block;
-        best_dblock = dblock;
-      }
+      q_hat[static_cast<std::size_t>(a)] = q;
     }
-    const double v_hat = best == kNoAction ? 0.0 : best_q;
+    // LSPI's greedy rule, so the oracle scores the policy LSPI would act with.
+    const ActionId best =
+        GreedyAction(m_, allowed, [&](ActionId a) { return q_hat[static_cast<std::size_t>(a)]; });
+    if (best != kNoAction) blocks.Of(s, best, best_block, best_dblock);
+    const double v_hat = best == kNoAction ? 0.0 : q_hat[static_cast<std::size_t>(best)];
     const auto row = static_cast<Eigen::Index>(i);
     (*residuals)[row] = scale * (v_hat - problem_.exact->v[s]);
     if (jacobian == nullptr || best == kNoAction) continue;

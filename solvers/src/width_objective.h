@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "ggk/core/merged_transitions.h"
 #include "ggk/solvers/width_tuner.h"
 
 namespace ggk::width_tuning {
@@ -14,11 +15,8 @@ namespace ggk::width_tuning {
 // Samples merged by (fold, s, a, s', absorbing): counts, reward sums, the rows of each fold, and
 // the constant part of the squared TD error that the rows cannot see (the spread of rewards
 // inside a row). With one fold (no cross-validation) the only fold both trains and scores.
-struct Rows {
-  std::vector<StateId> s, s_next;
-  std::vector<ActionId> a;
-  std::vector<bool> absorbing;
-  std::vector<double> count, reward_sum;
+// The merged transitions (group = fold) with the fold bookkeeping.
+struct Rows : MergedTransitions {
   std::vector<std::vector<Eigen::Index>> held_out;  // rows of each fold
   std::vector<std::vector<Eigen::Index>> train;     // rows of the other folds
   std::vector<double> fold_samples;                 // samples of each fold

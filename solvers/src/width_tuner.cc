@@ -11,6 +11,7 @@
 
 #include "ggk/core/error.h"
 #include "ggk/core/random.h"
+#include "ggk/core/stopwatch.h"
 #include "width_objective.h"
 
 namespace ggk {
@@ -149,7 +150,7 @@ double WidthTuner::Evaluate(const Problem& problem, const std::vector<ActionId>&
 
 std::vector<double> WidthTuner::Tune(const Problem& problem, const std::vector<ActionId>& policy,
                                      Summary* summary, std::span<const double> warm_start) const {
-  const auto started = std::chrono::steady_clock::now();
+  const Stopwatch started;
   const Objective objective(options_, problem);
   const int params = objective.num_params();
   std::vector<Eigen::VectorXd> starts;
@@ -231,8 +232,7 @@ std::vector<double> WidthTuner::Tune(const Problem& problem, const std::vector<A
     throw NumericalError(
         fmt::format("WidthTuner: the objective is not finite from any start: {}", failure));
   }
-  s.time_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  s.time_ms = started.ElapsedMs();
   return s.sigmas;
 }
 

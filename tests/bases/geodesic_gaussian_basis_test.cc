@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "ggk/bases/kernel_distances.h"
 #include "ggk/bases/ordinary_gaussian_basis.h"
 #include "ggk/core/error.h"
 #include "ggk/core/random_walk_sampler.h"
@@ -113,6 +114,54 @@ TEST(OrdinaryGaussianBasis, IsTheGaussianOfEuclideanDistance) {
     const double dx = maze.x(s) - 1.0;
     const double dy = maze.y(s) - 1.0;
     EXPECT_DOUBLE_EQ(ogk.values()(s, 0), std::exp(-(dx * dx + dy * dy) / (2 * 1.5 * 1.5)));
+  }
+}
+
+// One kernel formula: GGK and OGK are GaussianKernelBasis on their distance tables, bit for bit,
+// so a tuned run at a global width learns on exactly the features of the untuned run.
+TEST(GaussianKernelBasis, GgkAndOgkAreItsThinWrappers) {
+  const GridWorld maze = GridWorld::FromFile(testing::MazePath("three_room"));
+  const Graph graph = BuildGridGraph(maze);
+  const std::vector<StateId> centers = {0, 40, 91};
+  GeodesicGaussianBasis::Options options;
+  options.sigma = 2.5;
+  const GeodesicGaussianBasis ggk(graph, centers, options);
+  const GaussianKernelBasis same(BasisType::kGeodesicGaussian,
+                                 GeodesicDistances(graph, centers, options.distances()),
+                                 {2.5, 2.5, 2.5}, centers);
+  EXPECT_EQ(ggk.values(), same.values());
+  EXPECT_EQ(ggk.distances(), same.distances());
+  EXPECT_EQ(ggk.engine(), ShortestPathAlgorithm::kBfs);  // unit weights: the automatic choice
+  const OrdinaryGaussianBasis ogk(maze, centers, 2.5);
+  const GaussianKernelBasis euclid(BasisType::kOrdinaryGaussian, EuclideanDistances(maze, centers),
+                                   {2.5, 2.5, 2.5}, centers);
+  EXPECT_EQ(ogk.values(), euclid.values());
+  for (StateId s = 0; s < maze.num_states(); ++s) {
+    const double dx = maze.x(s) - maze.x(40);
+    const double dy = maze.y(s) - maze.y(40);
+    EXPECT_EQ(ogk.distances()(s, 1), std::sqrt(dx * dx + dy * dy));
+    EXPECT_EQ(ogk.values()(s, 1), GaussianKernel(std::sqrt(dx * dx + dy * dy), 2.5));
+  }
+}
+
+TEST(GaussianKernelBasis, ExtremeWidthsNeverGiveNaN) {
+  const Eigen::MatrixXd d =
+      (Eigen::MatrixXd(4, 1) << 0.0, 1.0, 1e200, std::numeric_limits<double>::infinity())
+          .finished();
+  for (double sigma : {kMinKernelWidth, 1.0, kMaxKernelWidth}) {
+    const GaussianKernelBasis basis(BasisType::kGeodesicGaussian, d, {sigma}, {0});
+    EXPECT_EQ(basis.values()(0, 0), 1.0) << sigma;
+    EXPECT_EQ(basis.values()(3, 0), 0.0) << sigma;
+    EXPECT_FALSE(basis.values().hasNaN()) << sigma;
+  }
+  EXPECT_EQ(
+      GaussianKernelBasis(BasisType::kGeodesicGaussian, d, {kMaxKernelWidth}, {0}).values()(1, 0),
+      1.0);
+  for (double sigma : {1e-300, 1e300, 0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    EXPECT_THAT([&] { GaussianKernelBasis(BasisType::kGeodesicGaussian, d, {sigma}, {0}); },
+                ::testing::ThrowsMessage<InvalidArgument>(
+                    ::testing::HasSubstr("must be between 1e-100 and 1e+100")))
+        << sigma;
   }
 }
 

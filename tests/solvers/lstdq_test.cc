@@ -76,11 +76,9 @@ TEST(LstdQ, BlockedAssemblyEqualsPerSampleOuterProducts) {
   const BlockFeatures phi = features.Assemble(problem.states, problem.actions);
   const BlockFeatures next = features.Assemble(problem.next_states, problem.NextActions(policy));
   for (LstdForm form : {LstdForm::kFixedPoint, LstdForm::kBellmanResidual}) {
-    LstdQ::Options lstd_options;
-    lstd_options.form = form;
     Eigen::MatrixXd a, a_oracle;
     Eigen::VectorXd b, b_oracle;
-    LstdQ(lstd_options).Assemble(phi, next, problem.rewards, 0.9, &a, &b);
+    AssembleLstdQ(phi, next, problem.rewards, 0.9, form, &a, &b);
     DenseSums(phi.ToDense(), next.ToDense(), problem.rewards, 0.9, form, &a_oracle, &b_oracle);
     EXPECT_LT((a - a_oracle).cwiseAbs().maxCoeff(), 1e-9 * a_oracle.cwiseAbs().maxCoeff())
         << ToString(form);

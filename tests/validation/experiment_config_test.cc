@@ -76,8 +76,9 @@ TEST_F(ExperimentConfigTest, DuplicatesAreRefused) {
   EXPECT_THAT(Error(Config("{\"name\": \"G\", \"kernels\": [5, 5]}")),
               HasSubstr("field 'methods[0].kernels[1]': repeats an earlier value"));
   // A repeated key is refused at its position, whatever the nesting.
-  EXPECT_THAT(Error("{\"name\": \"x\",\n \"name\": \"y\", \"domain\": \"maze:m\", \"methods\": []}"),
-              HasSubstr("bad.json:2:2: key 'name' appears twice in one object"));
+  EXPECT_THAT(
+      Error("{\"name\": \"x\",\n \"name\": \"y\", \"domain\": \"maze:m\", \"methods\": []}"),
+      HasSubstr("bad.json:2:2: key 'name' appears twice in one object"));
   EXPECT_THAT(Error(Config("{\"name\": \"G\", \"sigma\": 1, \"sigma\": 2}")),
               HasSubstr("key 'sigma' appears twice"));
 }
@@ -134,9 +135,9 @@ TEST_F(ExperimentConfigTest, ExplicitCentersAreGivenByCenterStates) {
       Error(Config("{\"name\": \"G\", \"centers\": \"explicit\", \"center_states\": [1, 4], "
                    "\"kernels\": [3]}")),
       HasSubstr("field 'methods[0].kernels': must be [2], the number of center_states"));
-  EXPECT_THAT(Error(Config(
-                  "{\"name\": \"G\", \"centers\": \"explicit\", \"center_states\": [1, 1]}")),
-              HasSubstr("field 'methods[0].center_states[1]': repeats an earlier value"));
+  EXPECT_THAT(
+      Error(Config("{\"name\": \"G\", \"centers\": \"explicit\", \"center_states\": [1, 1]}")),
+      HasSubstr("field 'methods[0].center_states[1]': repeats an earlier value"));
   const ExperimentConfig c = ExperimentConfig::FromText(
       Config("{\"name\": \"G\", \"centers\": \"explicit\", \"center_states\": [7, 2, 5]}"),
       "ok.json", "");
@@ -146,10 +147,10 @@ TEST_F(ExperimentConfigTest, ExplicitCentersAreGivenByCenterStates) {
 }
 
 TEST_F(ExperimentConfigTest, DefaultsFollowTheSchema) {
-  const ExperimentConfig c = ExperimentConfig::FromText(
-      Config("{\"name\": \"G\"}, {\"name\": \"O\", \"basis\": \"ogk\"}, "
-             "{\"name\": \"T\", \"basis\": \"tabular\"}"),
-      "ok.json", "/some/folder");
+  const ExperimentConfig c =
+      ExperimentConfig::FromText(Config("{\"name\": \"G\"}, {\"name\": \"O\", \"basis\": \"ogk\"}, "
+                                        "{\"name\": \"T\", \"basis\": \"tabular\"}"),
+                                 "ok.json", "/some/folder");
   EXPECT_EQ(c.domain, "maze:/some/folder/m.txt");
   EXPECT_EQ(c.gamma, 0.9);
   EXPECT_EQ(c.sampling.num_walks, 20);

@@ -124,7 +124,8 @@ TEST_F(Experiment, TunedRunsRecordRankFallbackAndTimes) {
 
 TEST_F(Experiment, SavedConfigLoadsBackAndResumes) {
   const ExperimentConfig config = ExperimentConfig::FromFile(WriteConfig(
-      methods_ + ",{\"name\": \"T\", \"basis\": \"ogk\", \"tune\": \"cv-td\", \"tune_rounds\": 1}"));
+      methods_ +
+      ",{\"name\": \"T\", \"basis\": \"ogk\", \"tune\": \"cv-td\", \"tune_rounds\": 1}"));
   ExperimentOptions options = Options("saved", 1);
   options.quick = true;
   RunExperiment(config, options);
@@ -172,8 +173,8 @@ TEST_F(Experiment, IncompleteTrialFilesAreRunAgain) {
 TEST_F(Experiment, NothingIsWrittenForAConfigTheDomainRefuses) {
   // Center 500 does not exist in the sutton maze: refused before config.json is written, so the
   // corrected config then runs in the same folder.
-  const std::string bad = WriteConfig(
-      "{\"name\": \"E\", \"centers\": \"explicit\", \"center_states\": [3, 500]}");
+  const std::string bad =
+      WriteConfig("{\"name\": \"E\", \"centers\": \"explicit\", \"center_states\": [3, 500]}");
   EXPECT_THAT([&] { RunExperiment(ExperimentConfig::FromFile(bad), Options("explicit", 1)); },
               ::testing::ThrowsMessage<InvalidArgument>(
                   HasSubstr("methods[0].center_states: state 500 does not exist")));
@@ -186,11 +187,13 @@ TEST_F(Experiment, NothingIsWrittenForAConfigTheDomainRefuses) {
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].kernels, 2);
   EXPECT_EQ(rows[0].trials, 2);
-  EXPECT_THAT([&] {
-    RunExperiment(ExperimentConfig::FromFile(WriteConfig("{\"name\": \"G\", \"kernels\": 5000}")),
-                  Options("toomany", 1));
-  },
-              ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("5000 is more than the")));
+  EXPECT_THAT(
+      [&] {
+        RunExperiment(
+            ExperimentConfig::FromFile(WriteConfig("{\"name\": \"G\", \"kernels\": 5000}")),
+            Options("toomany", 1));
+      },
+      ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("5000 is more than the")));
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/domain_spec.h"
 #include "ggk/core/error.h"
+#include "ggk/core/stopwatch.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/state_table.h"
 #include "ggk/validation/tuned_trial.h"
@@ -33,9 +34,9 @@ void CheckAgainstDomain(const ExperimentConfig& config, const Domain& domain) {
     if (m.method.basis.type == BasisType::kTabular) continue;
     for (int p : m.kernels) {
       if (p > n) {
-        throw InvalidArgument(fmt::format(
-            "config '{}': methods[{}].kernels: {} is more than the {} states of {}", config.name, i,
-            p, n, config.domain));
+        throw InvalidArgument(
+            fmt::format("config '{}': methods[{}].kernels: {} is more than the {} states of {}",
+                        config.name, i, p, n, config.domain));
       }
     }
     for (StateId c : m.method.basis.centers.centers) {
@@ -130,10 +131,8 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
     std::lock_guard<std::mutex> lock(mutex);
     return failure != nullptr;
   };
-  const auto started = std::chrono::steady_clock::now();
-  const auto seconds = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  };
+  const Stopwatch started;
+  const auto seconds = [&] { return started.ElapsedSeconds(); };
   const auto work = [&] {
     for (int t = next.fetch_add(1); t < trials && !failed(); t = next.fetch_add(1)) {
       try {
@@ -160,15 +159,13 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
                 method.basis.sigma = sigma > 0 ? sigma : 5.0;
                 method.basis.num_features = std::max(kernels, 1);
                 const TrialResult r =
-                    method.tune
-                        ? RunTunedTrial(method, method.tuning, domain, samples, exact[g],
-                                        config.gamma, config.seed, static_cast<std::uint64_t>(t),
-                                        method.tune_rounds)
-                              .trial
-                        : RunTrial(method, domain, samples, exact[g], config.gamma, config.seed,
-                                   static_cast<std::uint64_t>(t));
-                rows += FormatTrialRecord(
-                    TrialRecord::Of(t, goal, method, sigma, kernels, r));
+                    method.tune ? RunTunedTrial(method, method.tuning, domain, samples, exact[g],
+                                                config.gamma, config.seed,
+                                                static_cast<std::uint64_t>(t), method.tune_rounds)
+                                      .trial
+                                : RunTrial(method, domain, samples, exact[g], config.gamma,
+                                           config.seed, static_cast<std::uint64_t>(t));
+                rows += FormatTrialRecord(TrialRecord::Of(t, goal, method, sigma, kernels, r));
                 if (config.save_states && t == 0) {
                   const std::string label =
                       fmt::format("{}_{}_s{}_p{}", goal, sweep.method.name, sigma, kernels);
@@ -205,9 +202,10 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
     std::string reason;
     auto rows = ReadCompleteTrialFile(trial_file(t), t, rows_per_trial, &reason);
     if (!rows) {
-      throw IoError(fmt::format("{}: trial {} is incomplete after the run ({}); was the folder "
-                                "changed meanwhile?",
-                                trial_file(t), t, reason));
+      throw IoError(
+          fmt::format("{}: trial {} is incomplete after the run ({}); was the folder "
+                      "changed meanwhile?",
+                      trial_file(t), t, reason));
     }
     records.insert(records.end(), rows->begin(), rows->end());
   }

@@ -96,18 +96,21 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
          if (m.method.name.find_first_of(",\n\r\"") != std::string::npos)
            f.Fail("must not contain a comma, a quote or a line break (it is a CSV field)");
        },
-       [](const MethodSweep& m) { return Json(m.method.name); }, nullptr},
+       [](const MethodSweep& m) { return Json(m.method.name); },
+       nullptr},
       {{"basis", "string", kBasisChoices, "ggk", "", "basis", "the state-basis family"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.basis.type = ReadEnum(f, &BasisTypeFromString);
        },
-       [](const MethodSweep& m) { return Json(ToString(m.method.basis.type)); }, nullptr},
+       [](const MethodSweep& m) { return Json(ToString(m.method.basis.type)); },
+       nullptr},
       {{"extension", "string", Choices({ActionExtension::kCopy, ActionExtension::kShift}),
         "shift for ggk, else copy", "", "extension", "Eq. 14 (copy) or Eq. 17 (shift)"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.extension = ReadEnum(f, &ActionExtensionFromString);
        },
-       [](const MethodSweep& m) { return Json(ToString(m.method.extension)); }, nullptr},
+       [](const MethodSweep& m) { return Json(ToString(m.method.extension)); },
+       nullptr},
       {{"centers", "string",
         Choices({CenterStrategy::kGoalsPlusUniform, CenterStrategy::kUniform,
                  CenterStrategy::kEvenlySpaced, CenterStrategy::kExplicit}),
@@ -125,28 +128,33 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
            return static_cast<StateId>(e.Integer(0, std::numeric_limits<StateId>::max() - 1));
          });
        },
-       [](const MethodSweep& m) { return Json(m.method.basis.centers.centers); }, IsExplicit},
-      {{"weights", "string", Choices({EdgeWeights::kUnit, EdgeWeights::kEuclidean}), "unit", "",
-        "", "sample-graph edge weights"},
+       [](const MethodSweep& m) { return Json(m.method.basis.centers.centers); },
+       IsExplicit},
+      {{"weights", "string", Choices({EdgeWeights::kUnit, EdgeWeights::kEuclidean}), "unit", "", "",
+        "sample-graph edge weights"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.weights = ReadEnum(f, &EdgeWeightsFromString);
        },
-       [](const MethodSweep& m) { return Json(ToString(m.method.weights)); }, nullptr},
+       [](const MethodSweep& m) { return Json(ToString(m.method.weights)); },
+       nullptr},
       {{"normalized", "boolean", "true or false", "false", "gle", "",
         "GLE on the normalized Laplacian"},
        [](const JsonField& f, MethodSweep& m) { m.method.basis.gle.normalized = f.Boolean(); },
-       [](const MethodSweep& m) { return Json(m.method.basis.gle.normalized); }, IsGle},
+       [](const MethodSweep& m) { return Json(m.method.basis.gle.normalized); },
+       IsGle},
       {{"levels", "integer", "1 to 64", "10", "dw", "", "levels of the diffusion-wavelet tree"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.basis.dw.levels = static_cast<int>(f.Integer(1, 64));
        },
-       [](const MethodSweep& m) { return Json(m.method.basis.dw.levels); }, IsDw},
+       [](const MethodSweep& m) { return Json(m.method.basis.dw.levels); },
+       IsDw},
       {{"precision", "number", "> 0 and < 1", "1e-10", "dw", "",
         "diffusion-wavelet compression precision"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.basis.dw.precision = f.Number(std::numeric_limits<double>::min(), 1.0, true);
        },
-       [](const MethodSweep& m) { return Json(m.method.basis.dw.precision); }, IsDw},
+       [](const MethodSweep& m) { return Json(m.method.basis.dw.precision); },
+       IsDw},
       {{"solver", "string",
         Choices({LinearSolverType::kDenseQr, LinearSolverType::kDenseLu,
                  LinearSolverType::kSparseLu, LinearSolverType::kSparseQr}),
@@ -154,22 +162,26 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        [](const JsonField& f, MethodSweep& m) {
          m.method.lspi.lstd.solver = ReadEnum(f, &LinearSolverTypeFromString);
        },
-       [](const MethodSweep& m) { return Json(ToString(m.method.lspi.lstd.solver)); }, nullptr},
+       [](const MethodSweep& m) { return Json(ToString(m.method.lspi.lstd.solver)); },
+       nullptr},
       {{"ridge", "number", "0 to 1e6", "0", "", "", "ridge added to LSTD-Q's A"},
        [](const JsonField& f, MethodSweep& m) { m.method.lspi.lstd.ridge = f.Number(0.0, 1e6); },
-       [](const MethodSweep& m) { return Json(m.method.lspi.lstd.ridge); }, nullptr},
+       [](const MethodSweep& m) { return Json(m.method.lspi.lstd.ridge); },
+       nullptr},
       {{"form", "string", Choices({LstdForm::kFixedPoint, LstdForm::kBellmanResidual}),
         "fixed-point", "", "", "LSTD-Q fixed point or Bellman-residual minimisation"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.lspi.lstd.form = ReadEnum(f, &LstdFormFromString);
        },
-       [](const MethodSweep& m) { return Json(ToString(m.method.lspi.lstd.form)); }, nullptr},
+       [](const MethodSweep& m) { return Json(ToString(m.method.lspi.lstd.form)); },
+       nullptr},
       {{"max_iterations", "integer", "1 to 10000", "20", "", "iterations",
         "cap on LSPI's policy-evaluation steps"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.lspi.max_iterations = static_cast<int>(f.Integer(1, 10000));
        },
-       [](const MethodSweep& m) { return Json(m.method.lspi.max_iterations); }, nullptr},
+       [](const MethodSweep& m) { return Json(m.method.lspi.max_iterations); },
+       nullptr},
       {{"tune", "string",
         Choices({WidthObjective::kCvTd, WidthObjective::kMspbe, WidthObjective::kOracleMse}),
         "none (untuned)", "ogk, ggk", "tuned_sigma, tune_ms",
@@ -183,44 +195,52 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
       {{"tune_per_kernel", "boolean", "true or false", "false", "tuned", "",
         "one width per kernel instead of one global width"},
        [](const JsonField& f, MethodSweep& m) { m.method.tuning.per_kernel = f.Boolean(); },
-       [](const MethodSweep& m) { return Json(m.method.tuning.per_kernel); }, IsTuned},
+       [](const MethodSweep& m) { return Json(m.method.tuning.per_kernel); },
+       IsTuned},
       {{"tune_shrinkage", "number", "0 to 1e6", "0", "tuned", "",
         "penalty pulling per-kernel log-widths toward their mean"},
        [](const JsonField& f, MethodSweep& m) { m.method.tuning.shrinkage = f.Number(0.0, 1e6); },
-       [](const MethodSweep& m) { return Json(m.method.tuning.shrinkage); }, IsTuned},
+       [](const MethodSweep& m) { return Json(m.method.tuning.shrinkage); },
+       IsTuned},
       {{"tune_rounds", "integer", "1 to 100", "3", "tuned", "", "tune-then-LSPI rounds"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.tune_rounds = static_cast<int>(f.Integer(1, 100));
        },
-       [](const MethodSweep& m) { return Json(m.method.tune_rounds); }, IsTuned},
+       [](const MethodSweep& m) { return Json(m.method.tune_rounds); },
+       IsTuned},
       {{"tune_folds", "integer", "2 to 100", "5", "tuned", "", "cross-validation folds"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.tuning.folds = static_cast<int>(f.Integer(2, 100));
        },
-       [](const MethodSweep& m) { return Json(m.method.tuning.folds); }, IsTuned},
+       [](const MethodSweep& m) { return Json(m.method.tuning.folds); },
+       IsTuned},
       {{"tune_starts", "list of numbers", "distinct, within the sigma bounds", "[1, 4, 12]",
         "tuned", "", "starting widths of the multi-start"},
        [](const JsonField& f, MethodSweep& m) {
-         m.method.tuning.starts = ReadDistinct<double>(
-             f, [](const JsonField& e) { return e.Number(0.0, 1e300); });
+         m.method.tuning.starts =
+             ReadDistinct<double>(f, [](const JsonField& e) { return e.Number(0.0, 1e300); });
        },
-       [](const MethodSweep& m) { return Json(m.method.tuning.starts); }, IsTuned},
+       [](const MethodSweep& m) { return Json(m.method.tuning.starts); },
+       IsTuned},
       {{"tune_screen", "boolean", "true or false", "true", "tuned", "",
         "run only the start of smallest objective (true) or all starts"},
        [](const JsonField& f, MethodSweep& m) { m.method.tuning.screen_starts = f.Boolean(); },
-       [](const MethodSweep& m) { return Json(m.method.tuning.screen_starts); }, IsTuned},
+       [](const MethodSweep& m) { return Json(m.method.tuning.screen_starts); },
+       IsTuned},
       {{"tune_min_sigma", "number", "> 0, below tune_max_sigma", "0.25", "tuned", "",
         "lower bound on the tuned widths"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.tuning.min_sigma = f.Number(std::numeric_limits<double>::min(), 1e300);
        },
-       [](const MethodSweep& m) { return Json(m.method.tuning.min_sigma); }, IsTuned},
+       [](const MethodSweep& m) { return Json(m.method.tuning.min_sigma); },
+       IsTuned},
       {{"tune_max_sigma", "number", "above tune_min_sigma", "30", "tuned", "",
         "upper bound on the tuned widths"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.tuning.max_sigma = f.Number(std::numeric_limits<double>::min(), 1e300);
        },
-       [](const MethodSweep& m) { return Json(m.method.tuning.max_sigma); }, IsTuned},
+       [](const MethodSweep& m) { return Json(m.method.tuning.max_sigma); },
+       IsTuned},
       {{"sigma", "list of numbers", "distinct, > 0, at most 1e6", "5", "ogk, ggk", "sigma",
         "kernel widths to sweep (the starting width of a tuned method)"},
        [](const JsonField& f, MethodSweep& m) {
@@ -230,9 +250,10 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
            return sigma;
          });
        },
-       [](const MethodSweep& m) { return Json(m.sigmas); }, IsKernel},
-      {{"kernels", "list of integers", fmt::format("distinct, 1 to {}", kMaxKernels), "10", "all but tabular",
-        "kernels, features", "numbers of state functions p to sweep"},
+       [](const MethodSweep& m) { return Json(m.sigmas); },
+       IsKernel},
+      {{"kernels", "list of integers", fmt::format("distinct, 1 to {}", kMaxKernels), "10",
+        "all but tabular", "kernels, features", "numbers of state functions p to sweep"},
        [](const JsonField& f, MethodSweep& m) {
          m.kernels = ReadDistinct<int>(
              f, [](const JsonField& e) { return static_cast<int>(e.Integer(1, kMaxKernels)); });
@@ -257,14 +278,17 @@ const std::vector<Key<ExperimentConfig>>& TopKeys() {
              f.Fail("may hold only letters, digits, '.', '_' and '-' (it names a folder)");
          }
        },
-       [](const ExperimentConfig& c) { return Json(c.name); }, nullptr},
+       [](const ExperimentConfig& c) { return Json(c.name); },
+       nullptr},
       {{"description", "string", "at most 4096 bytes", "\"\"", "", "", "free text"},
        [](const JsonField& f, ExperimentConfig& c) { c.description = f.String(4096); },
-       [](const ExperimentConfig& c) { return Json(c.description); }, nullptr},
+       [](const ExperimentConfig& c) { return Json(c.description); },
+       nullptr},
       {{"domain", "string", "maze:PATH", "required", "", "",
         "the domain; a relative PATH is relative to the config file"},
        nullptr,  // read by FromText: needs the base folder
-       [](const ExperimentConfig& c) { return Json(c.domain); }, nullptr},
+       [](const ExperimentConfig& c) { return Json(c.domain); },
+       nullptr},
       {{"goals", "list of strings",
         "distinct, " + Choices({GoalConvention::kAbsorbing, GoalConvention::kContinuing}),
         "[\"absorbing\"]", "", "goal", "goal conventions; each trial runs under each"},
@@ -280,46 +304,54 @@ const std::vector<Key<ExperimentConfig>>& TopKeys() {
        nullptr},
       {{"gamma", "number", ">= 0 and < 1", "0.9", "", "", "discount factor"},
        [](const JsonField& f, ExperimentConfig& c) { c.gamma = f.Number(0.0, 1.0, true); },
-       [](const ExperimentConfig& c) { return Json(c.gamma); }, nullptr},
+       [](const ExperimentConfig& c) { return Json(c.gamma); },
+       nullptr},
       {{"walks", "integer", fmt::format("1 to {}", kMaxWalks), "20", "", "",
         "random-walk series N per trial"},
        [](const JsonField& f, ExperimentConfig& c) {
          c.sampling.num_walks = static_cast<int>(f.Integer(1, kMaxWalks));
        },
-       [](const ExperimentConfig& c) { return Json(c.sampling.num_walks); }, nullptr},
+       [](const ExperimentConfig& c) { return Json(c.sampling.num_walks); },
+       nullptr},
       {{"length", "integer",
         fmt::format("1 to {}, and walks x length at most {}", kMaxLength, kMaxSamplesPerTrial),
         "300", "", "", "transitions L per series"},
        [](const JsonField& f, ExperimentConfig& c) {
          c.sampling.walk_length = static_cast<int>(f.Integer(1, kMaxLength));
        },
-       [](const ExperimentConfig& c) { return Json(c.sampling.walk_length); }, nullptr},
+       [](const ExperimentConfig& c) { return Json(c.sampling.walk_length); },
+       nullptr},
       {{"trials", "integer", fmt::format("1 to {}", kMaxTrials), "100", "", "trial",
         "trials of a full run"},
        [](const JsonField& f, ExperimentConfig& c) {
          c.trials = static_cast<int>(f.Integer(1, kMaxTrials));
        },
-       [](const ExperimentConfig& c) { return Json(c.trials); }, nullptr},
+       [](const ExperimentConfig& c) { return Json(c.trials); },
+       nullptr},
       {{"quick_trials", "integer", fmt::format("1 to {}", kMaxTrials), "5", "", "trial",
         "trials of a --quick run"},
        [](const JsonField& f, ExperimentConfig& c) {
          c.quick_trials = static_cast<int>(f.Integer(1, kMaxTrials));
        },
-       [](const ExperimentConfig& c) { return Json(c.quick_trials); }, nullptr},
+       [](const ExperimentConfig& c) { return Json(c.quick_trials); },
+       nullptr},
       {{"seed", "integer", "0 to 18446744073709551615", "1", "", "",
         "one seed for the whole run (every trial's streams derive from it)"},
        [](const JsonField& f, ExperimentConfig& c) {
          c.seed = f.Unsigned(0, std::numeric_limits<std::uint64_t>::max());
        },
-       [](const ExperimentConfig& c) { return Json(c.seed); }, nullptr},
+       [](const ExperimentConfig& c) { return Json(c.seed); },
+       nullptr},
       {{"save_states", "boolean", "true or false", "false", "", "",
         "write trial 0's per-state V-hat and policy of every run to states/"},
        [](const JsonField& f, ExperimentConfig& c) { c.save_states = f.Boolean(); },
-       [](const ExperimentConfig& c) { return Json(c.save_states); }, nullptr},
+       [](const ExperimentConfig& c) { return Json(c.save_states); },
+       nullptr},
       {{"methods", "list of objects", "at least one; distinct names", "required", "", "",
         "the methods and their sweeps (keys below)"},
        nullptr,  // read by FromText: nested schema
-       nullptr, nullptr},
+       nullptr,
+       nullptr},
   };
   return keys;
 }
@@ -364,8 +396,7 @@ void ReadObject(const JsonField& object, const std::vector<Key<Target>>& keys, T
   for (const JsonValue::Member& m : object.value().members()) {
     const Key<Target>& k = *FindKey(keys, m.key);
     if (k.applies && !k.applies(target)) {
-      object.Member(m).Fail(
-          fmt::format("applies only to {}; remove it here", k.doc.applies_to));
+      object.Member(m).Fail(fmt::format("applies only to {}; remove it here", k.doc.applies_to));
     }
   }
 }
@@ -462,10 +493,10 @@ ExperimentConfig FromJson(const JsonValue& root_value, const std::string& source
   for (const MethodSweep& m : c.methods)
     runs += static_cast<std::int64_t>(m.sigmas.size() * m.kernels.size());
   if (runs * static_cast<std::int64_t>(c.goals.size()) > kMaxRunsPerTrial) {
-    throw ParseError(source, 0, 0,
-                     fmt::format("field 'methods': {} runs per trial is more than the {} allowed",
-                                 runs * static_cast<std::int64_t>(c.goals.size()),
-                                 kMaxRunsPerTrial));
+    throw ParseError(
+        source, 0, 0,
+        fmt::format("field 'methods': {} runs per trial is more than the {} allowed",
+                    runs * static_cast<std::int64_t>(c.goals.size()), kMaxRunsPerTrial));
   }
   return c;
 }
@@ -474,8 +505,7 @@ ExperimentConfig FromJson(const JsonValue& root_value, const std::string& source
 
 int ExperimentConfig::RunsPerTrial() const {
   int runs = 0;
-  for (const MethodSweep& m : methods)
-    runs += static_cast<int>(m.sigmas.size() * m.kernels.size());
+  for (const MethodSweep& m : methods) runs += static_cast<int>(m.sigmas.size() * m.kernels.size());
   return runs * static_cast<int>(goals.size());
 }
 

@@ -3,23 +3,17 @@
 #include <chrono>
 
 #include "ggk/core/estimated_model.h"
+#include "ggk/core/stopwatch.h"
 
 namespace ggk {
-namespace {
-using Clock = std::chrono::steady_clock;
-double Ms(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-}  // namespace
-
 TrialResult LearnAndScore(const MethodSpec& method, const StateActionBasis& features,
                           const Domain& domain, const SampleSet& samples,
                           const ExactSolution& exact, double gamma) {
   TrialResult result;
-  const auto started = Clock::now();
+  const Stopwatch started;
   Lspi::Summary summary;
   result.lspi = Lspi(method.lspi).Run(features, samples, domain, gamma, &summary);
-  result.lspi_ms = Ms(started);
+  result.lspi_ms = started.ElapsedMs();
   result.num_features = features.num_features();
   result.lspi_iterations = summary.iterations;
   result.termination = summary.termination;
@@ -36,23 +30,23 @@ TrialResult LearnAndScore(const MethodSpec& method, const StateActionBasis& feat
 TrialResult RunTrial(const MethodSpec& method, const Domain& domain, const SampleSet& samples,
                      const ExactSolution& exact, double gamma, std::uint64_t seed,
                      std::uint64_t trial) {
-  const auto started = Clock::now();
+  const Stopwatch started;
   SampleGraphOptions graph_options;
   graph_options.weights = method.weights;
   const Graph graph = BuildSampleGraph(samples, domain, graph_options);
-  const double graph_ms = Ms(started);
+  const double graph_ms = started.ElapsedMs();
 
-  const auto basis_started = Clock::now();
+  const Stopwatch basis_started;
   Rng centers = Rng::ForStream(seed, trial, StreamPurpose::kCenters);
   std::shared_ptr<const StateBasis> basis = CreateStateBasis(method.basis, domain, graph, centers);
   const EstimatedModel model(samples, domain.num_states(), domain.num_actions());
   const StateActionBasis features(basis, domain.num_actions(), method.extension, &model);
-  const double basis_ms = Ms(basis_started);
+  const double basis_ms = basis_started.ElapsedMs();
 
   TrialResult result = LearnAndScore(method, features, domain, samples, exact, gamma);
   result.graph_ms = graph_ms;
   result.basis_ms = basis_ms;
-  result.total_ms = Ms(started);
+  result.total_ms = started.ElapsedMs();
   return result;
 }
 

@@ -160,8 +160,8 @@ std::vector<TrialRecord> ReadTrialFile(const std::string& path) {
   const std::vector<Column>& columns = Columns();
   const int width = static_cast<int>(columns.size());
   if (in.num_fields() != width) {
-    in.Fail(0, fmt::format("the header has {} columns; a trials file has {} ({})",
-                           in.num_fields(), width, Printable(TrialHeader(), 80)));
+    in.Fail(0, fmt::format("the header has {} columns; a trials file has {} ({})", in.num_fields(),
+                           width, Printable(TrialHeader(), 80)));
   }
   for (int i = 0; i < width; ++i) {
     if (in.field(i) != columns[i].doc.name) {

@@ -12,15 +12,9 @@
 #include "ggk/bases/kernel_distances.h"
 #include "ggk/core/error.h"
 #include "ggk/core/estimated_model.h"
+#include "ggk/core/stopwatch.h"
 
 namespace ggk {
-namespace {
-using Clock = std::chrono::steady_clock;
-double Ms(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-}  // namespace
-
 double TunedTrialResult::median_sigma() const {
   GGK_CHECK(!sigmas.empty());
   std::vector<double> sorted = sigmas;
@@ -42,12 +36,12 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
   for (const double sigma : scan) {
     if (!(sigma > 0.0)) throw InvalidArgument(fmt::format("scan width {} must be > 0", sigma));
   }
-  const auto started = Clock::now();
+  const Stopwatch started;
   SampleGraphOptions graph_options;
   graph_options.weights = method.weights;
   const Graph graph = BuildSampleGraph(samples, domain, graph_options);
-  const double graph_ms = Ms(started);
-  const auto basis_started = Clock::now();
+  const double graph_ms = started.ElapsedMs();
+  const Stopwatch basis_started;
   Rng center_rng = Rng::ForStream(seed, trial, StreamPurpose::kCenters);
   CenterOptions centers = method.basis.centers;
   centers.num_centers = method.basis.num_features;
@@ -59,7 +53,7 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
           ? GeodesicDistances(graph, chosen, method.basis.ggk.distances())
           : EuclideanDistances(domain, chosen);
   const EstimatedModel model(samples, n, domain.num_actions());
-  const double basis_ms = Ms(basis_started);
+  const double basis_ms = basis_started.ElapsedMs();
   const auto learn = [&](const std::vector<double>& sigmas) {
     std::vector<double> widths = sigmas.size() == 1 ? std::vector<double>(p, sigmas[0]) : sigmas;
     auto basis = std::make_shared<GaussianKernelBasis>(type, distances, widths, chosen);
@@ -85,12 +79,12 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
   for (int round = 0; round < max_rounds; ++round) {
     WidthTuner::Summary summary;
     tuned_for = current.lspi.policy;
-    const auto t0 = Clock::now();
+    const Stopwatch t0;
     // Later rounds retune for a policy that changed little: one start, from the last widths.
     const std::vector<double> tuned =
         round == 0 ? tuner.Tune(problem, current.lspi.policy, &summary)
                    : tuner.Tune(problem, current.lspi.policy, &summary, out.sigmas);
-    tune_ms += Ms(t0);
+    tune_ms += t0.ElapsedMs();
     out.evaluations += summary.evaluations;
     if (round == 0) out.objective_before = summary.objective_before;
     out.objective_after = summary.objective_after;
@@ -117,7 +111,7 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
   out.trial.basis_ms = basis_ms;
   out.trial.tuned_sigma = out.median_sigma();
   out.trial.tune_ms = out.tune_ms;
-  out.trial.total_ms = Ms(started);
+  out.trial.total_ms = started.ElapsedMs();
   return out;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Where kernel centers go (paper sections 4-5; REFERENCE section 3, "Centers").
+/// Where kernel centers go (paper sections 4-5; docs/notation.md, "Bases").
 
 #include <cstdint>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Diffusion wavelets (Coifman & Maggioni 2006; paper section 4.4; REFERENCE section 3).
+/// Diffusion wavelets (Coifman & Maggioni 2006; paper section 4.4; docs/notation.md, "Bases").
 
 #include <Eigen/Core>
 #include <string>

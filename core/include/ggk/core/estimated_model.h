@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The transition model estimated from samples by counting (REFERENCE section 1, "Model estimate").
+/// The transition model estimated from samples by counting (docs/notation.md, "Samples").
 
 #include <cstdint>
 #include <span>

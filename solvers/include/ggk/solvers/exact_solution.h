@@ -8,11 +8,9 @@
 
 #include "ggk/core/mdp.h"
 #include "ggk/core/types.h"
+#include "ggk/solvers/greedy_policy.h"
 
 namespace ggk {
-
-/// Default tolerance under which two Q values count as tied in GreedyPolicy().
-inline constexpr double kDefaultTieTolerance = 1e-9;
 
 /// V*, Q* and a greedy optimal policy.
 struct ExactSolution {

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// Least-squares policy iteration (Lagoudakis & Parr 2003; paper section 2.2; REFERENCE section 4).
+/// Least-squares policy iteration (Lagoudakis & Parr 2003; paper section 2.2; docs/notation.md,
+/// "LSPI").
 
 #include <Eigen/Core>
 #include <string>

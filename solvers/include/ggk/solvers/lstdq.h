@@ -34,6 +34,15 @@ LstdForm LstdFormFromString(std::string_view text);
 /// Assembles and solves LSTD-Q. A and b are built from the block structure of the features:
 /// samples are grouped by (a_i, a'_i) and each group contributes p x p GEMM products to one block
 /// pair, never a per-sample outer product of length-k vectors. Cost O(t p^2 + k^3).
+/// LSTD-Q's A (k x k) and b (k) in `form` from features of the samples (phi), of their next
+/// states under the policy (phi_next; zero rows for absorbing samples) and the rewards: block by
+/// block (each sample touches only its action's block). With `counts`, row i stands for
+/// counts[i] identical samples and rewards[i] is the sum of their rewards (MergedTransitions:
+/// the sums are the same, the work is not). The one assembly of LSPI and the width tuner.
+void AssembleLstdQ(const BlockFeatures& phi, const BlockFeatures& phi_next,
+                   const Eigen::VectorXd& rewards, double gamma, LstdForm form, Eigen::MatrixXd* a,
+                   Eigen::VectorXd* b, const Eigen::VectorXd* counts = nullptr);
+
 class LstdQ {
  public:
   struct Options {
@@ -62,18 +71,11 @@ class LstdQ {
 
   explicit LstdQ(const Options& options);
 
-  /// A (k x k) and b (k) from features of the samples (phi), of their next states under the
-  /// policy (phi_next; zero rows for absorbing samples) and the rewards. With `counts`, row i
-  /// stands for counts[i] identical samples and rewards[i] is the sum of their rewards (LSPI
-  /// merges repeated transitions this way: the sums are the same, the work is not).
-  void Assemble(const BlockFeatures& phi, const BlockFeatures& phi_next,
-                const Eigen::VectorXd& rewards, double gamma, Eigen::MatrixXd* a,
-                Eigen::VectorXd* b, const Eigen::VectorXd* counts = nullptr) const;
   /// Solves A w = b with the chosen back-end.
   /// \throws NumericalError when the result is not finite.
   Eigen::VectorXd SolveSystem(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
                               Summary* summary) const;
-  /// Assemble + SolveSystem.
+  /// AssembleLstdQ with options.form, then SolveSystem.
   Eigen::VectorXd Solve(const BlockFeatures& phi, const BlockFeatures& phi_next,
                         const Eigen::VectorXd& rewards, double gamma, Summary* summary = nullptr,
                         const Eigen::VectorXd* counts = nullptr) const;

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// Tuning Gaussian kernel widths from samples with Ceres (issue 6; the paper's section 7 leaves
-/// the width open).
+/// Tuning Gaussian kernel widths from samples with Ceres (docs/tuning.md; the paper's section 7
+/// leaves the width open).
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Scores of an approximate solution against the exact one (REFERENCE section 2).
+/// Scores of an approximate solution against the exact one (docs/experiments.md, "Outputs").
 
 #include <Eigen/Core>
 #include <vector>

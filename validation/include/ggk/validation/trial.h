@@ -57,9 +57,9 @@ struct TrialResult {
   Lspi::Result lspi;
 };
 
-/// LSPI with `method.lspi` on `features`, then the metrics against `exact`: the learning-and-scoring
-/// step that RunTrial and RunTunedTrial share. Fills every field but graph_ms, basis_ms,
-/// total_ms and the tuning fields.
+/// LSPI with `method.lspi` on `features`, then the metrics against `exact`: the
+/// learning-and-scoring step that RunTrial and RunTunedTrial share. Fills every field but graph_ms,
+/// basis_ms, total_ms and the tuning fields.
 TrialResult LearnAndScore(const MethodSpec& method, const StateActionBasis& features,
                           const Domain& domain, const SampleSet& samples,
                           const ExactSolution& exact, double gamma);

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// LSPI with tuned kernel widths: tune for the current policy, run LSPI, retune for the new
-/// policy, until the widths settle (issue 6).
+/// policy, until the widths settle (docs/tuning.md).
 
 #include <string>
 #include <utility>

@@ -1,0 +1,188 @@
+// Regression tests of the hardening issue: every defect a careful user found, through the binary
+// as they met it. Each asserts the exit status and the one-line reason.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "testing/cli_runner.h"
+#include "testing/test_support.h"
+
+namespace ggk {
+namespace {
+
+using testing::CommandResult;
+using testing::Ggk;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+const std::string& Maze() {
+  static const std::string maze = "--domain maze:" + testing::MazePath("sutton");
+  return maze;
+}
+
+// One line on stderr, at most about 300 characters.
+void ExpectOneLine(const CommandResult& run) {
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_LE(run.err.size(), 310u) << run.err;
+}
+
+TEST(GgkHardening, EmptyGoalListIsAnErrorNotACrash) {
+  testing::TemporaryFolder folder;
+  const std::string config =
+      folder.Write("c.json", "{\"name\": \"x\", \"domain\": \"maze:" + testing::MazePath("sutton") +
+                                 "\", \"goals\": [], \"methods\": [{\"name\": \"G\"}]}");
+  const CommandResult run = Ggk("experiment " + config + " --out " + folder.File("out"));
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("field 'goals': has 0 items; at least 1 needed"));
+  ExpectOneLine(run);
+  EXPECT_FALSE(std::filesystem::exists(folder.File("out/config.json")));
+}
+
+TEST(GgkHardening, SeedsAreExactIntegers) {
+  testing::TemporaryFolder folder;
+  for (const char* seed : {"-1", "18446744073709551616", "1e23", "1.5", "0x10"}) {
+    const CommandResult run = Ggk("sample " + Maze() + " --walks 1 --length 5 --seed " + seed +
+                                  " --out " + folder.File("s.csv"));
+    EXPECT_EQ(run.status, 2) << seed;
+    EXPECT_THAT(run.err, HasSubstr("--seed")) << seed;
+    EXPECT_THAT(run.err, HasSubstr("run 'ggk sample --help'")) << seed;
+    ExpectOneLine(run);
+  }
+  const CommandResult max =
+      Ggk("sample " + Maze() + " --walks 1 --length 5 --seed 18446744073709551615 --out " +
+          folder.File("s.csv"));
+  EXPECT_EQ(max.status, 0) << max.err;
+}
+
+TEST(GgkHardening, GammaOneSaysTheRangeIsOpen) {
+  const CommandResult run = Ggk("solve " + Maze() + " --gamma 1");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr("1 must be >= 0 and < 1"));
+  EXPECT_THAT(run.err, HasSubstr("run 'ggk solve --help'"));
+}
+
+TEST(GgkHardening, UnknownCommandIsNamed) {
+  const CommandResult run = Ggk("solv " + Maze());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr("'solv' is not a command (commands: solve, sample"));
+  ExpectOneLine(run);
+}
+
+TEST(GgkHardening, FoldersAreNotFiles) {
+  testing::TemporaryFolder folder;
+  const CommandResult maze = Ggk("solve --domain maze:" + folder.File(""));
+  EXPECT_EQ(maze.status, 2);
+  EXPECT_THAT(maze.err, HasSubstr("is a folder, not a maze file"));
+  const std::string graph = folder.File("g.gr");
+  std::ofstream(graph) << "p sp 2 1\na 1 2 1\n";
+  const CommandResult pairs = Ggk("sp --graph " + graph + " --pairs " + folder.File(""));
+  EXPECT_EQ(pairs.status, 2) << pairs.out;
+  EXPECT_THAT(pairs.err, HasSubstr("is a folder, not a file"));
+  const CommandResult config = Ggk("experiment " + folder.File(""));
+  EXPECT_EQ(config.status, 2);
+  EXPECT_THAT(config.err, HasSubstr("is a folder"));
+}
+
+TEST(GgkHardening, SpRefusesMoreSourcesThanNodesAndAbsurdThreadCounts) {
+  testing::TemporaryFolder folder;
+  const std::string graph = folder.File("g.gr");
+  std::ofstream(graph) << "p sp 3 2\na 1 2 1\na 2 3 1\n";
+  const CommandResult sources = Ggk("sp --graph " + graph + " --num-sources 4");
+  EXPECT_EQ(sources.status, 2);
+  EXPECT_THAT(sources.err, HasSubstr("--num-sources 4 is more than the 3 nodes"));
+  const CommandResult threads = Ggk("sp --graph " + graph + " --threads 100000");
+  EXPECT_EQ(threads.status, 2);
+  EXPECT_THAT(threads.err, HasSubstr("--threads 100000 is more than 4 x the"));
+}
+
+TEST(GgkHardening, TuneScanIsBoundedAndTuneTakesGamma) {
+  const CommandResult scan = Ggk("tune " + Maze() + " --walks 2 --length 50 --scan 100000000");
+  EXPECT_EQ(scan.status, 2);
+  EXPECT_THAT(scan.err, HasSubstr("100000000 is outside the range 0 to 10000"));
+  const CommandResult gamma = Ggk("tune " + Maze() + " --gamma 1.5");
+  EXPECT_EQ(gamma.status, 2);
+  EXPECT_THAT(gamma.err, HasSubstr("1.5 must be >= 0 and < 1"));
+}
+
+TEST(GgkHardening, TinyWidthIsRefusedNotNaN) {
+  testing::TemporaryFolder folder;
+  const std::string samples = folder.File("s.csv");
+  ASSERT_EQ(Ggk("sample " + Maze() + " --walks 2 --length 50 --out " + samples).status, 0);
+  const CommandResult run =
+      Ggk("basis " + Maze() + " --samples " + samples +
+          " --basis ggk --kernels 3 --sigma 1e-300 --out " + folder.File("b.csv"));
+  EXPECT_EQ(run.status, 2) << run.out;
+  EXPECT_THAT(run.err, HasSubstr("sigma = 1e-300 must be between 1e-100 and 1e+100"));
+  EXPECT_FALSE(std::filesystem::exists(folder.File("b.csv")));
+}
+
+TEST(GgkHardening, SamplesAreCheckedAgainstTheDomainsTransitions) {
+  testing::TemporaryFolder folder;
+  const std::string samples = folder.File("s.csv");
+  ASSERT_EQ(Ggk("sample " + Maze() + " --walks 1 --length 20 --seed 4 --out " + samples).status, 0);
+  std::ifstream in(samples);
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  in.close();
+  // The first sample's next state replaced by a state two cells away, and by a reward never given.
+  const auto rewrite = [&](const std::string& name, const std::string& line) {
+    return folder.Write(name, header + "\n" + line + "\n");
+  };
+  std::vector<std::string> f;
+  std::stringstream fields(row);
+  for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+  ASSERT_EQ(f.size(), 5u);
+  const int s = std::stoi(f[0]);
+  const std::string jump =
+      rewrite("jump.csv", f[0] + "," + f[1] + ",0," + std::to_string((s + 20) % 47) + ",0");
+  const std::string reward = rewrite("reward.csv", f[0] + "," + f[1] + ",7," + f[3] + "," + f[4]);
+  for (const std::string& bad : {jump, reward}) {
+    const CommandResult run =
+        Ggk("lspi " + Maze() + " --samples " + bad + " --basis ggk --kernels 3");
+    EXPECT_EQ(run.status, 2) << bad;
+    EXPECT_THAT(run.err, HasSubstr(":2:1: the transition s = " + f[0])) << run.err;
+    EXPECT_THAT(run.err, HasSubstr("cannot happen in"));
+    const CommandResult unchecked = Ggk("lspi " + Maze() + " --samples " + bad +
+                                        " --samples-unchecked --basis ggk --kernels 3");
+    EXPECT_EQ(unchecked.status, 0) << unchecked.err;
+  }
+}
+
+TEST(GgkHardening, GraphHeadersCannotAskForGigabytes) {
+  testing::TemporaryFolder folder;
+  const std::string dimacs = folder.Write("big.gr", "p sp 4000000000 3\na 1 2 1\n");
+  const CommandResult nodes = Ggk("sp --graph " + dimacs);
+  EXPECT_EQ(nodes.status, 2);
+  EXPECT_THAT(nodes.err, HasSubstr("nodes declared in a file of"));
+  const std::string arcs = folder.Write("arcs.gr", "p sp 3 9000000000\na 1 2 1\n");
+  const CommandResult many = Ggk("sp --graph " + arcs);
+  EXPECT_EQ(many.status, 2);
+  EXPECT_THAT(many.err, HasSubstr("9000000000 arcs declared, but a file of"));
+  const std::string mtx = folder.Write(
+      "big.mtx", "%%MatrixMarket matrix coordinate real general\n3000000 3000000 1\n1 2 1\n");
+  const CommandResult rows = Ggk("sp --graph " + mtx);
+  EXPECT_EQ(rows.status, 2);
+  EXPECT_THAT(rows.err, HasSubstr("3000000 nodes declared"));
+  // Within the plausibility rule, the memory budget still applies.
+  const std::string budget = folder.Write("budget.gr", "p sp 1000000 1\na 1 2 1\n");
+  const CommandResult limited =
+      testing::Shell("GGK_MEMORY_LIMIT=1M " + std::string(GGK_BINARY) + " sp --graph " + budget);
+  EXPECT_EQ(limited.status, 2);
+  EXPECT_THAT(limited.err, HasSubstr("more than the 1048576 bytes ggk may use"));
+}
+
+TEST(GgkHardening, NaiveEngineNeedsForceOnLargeGraphs) {
+  testing::TemporaryFolder folder;
+  const std::string graph = folder.File("grid.gr");
+  ASSERT_EQ(Ggk("graph --random-grid 400x400 --out " + graph).status, 0);
+  const CommandResult refused = Ggk("sp --graph " + graph + " --engine naive");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.err, HasSubstr("unless forced (--force)"));
+}
+
+}  // namespace
+}  // namespace ggk

@@ -1,0 +1,30 @@
+# Fuzz harnesses of the parsers (docs/reliability.md). Each harness is one LLVMFuzzerTestOneInput:
+# - in every build, fuzz_<name>_replay links it with replay_main.cc and ctest runs it on its seed
+#   corpus (label fuzz-corpus), so the corpora are regression tests;
+# - with -DGGK_FUZZ=ON and clang (scripts/fuzz), fuzz_<name> links it with libFuzzer under
+#   ASan/UBSan for coverage-guided fuzzing.
+set(_ggk_fuzz_corpora
+  "experiment_config|${PROJECT_SOURCE_DIR}/data/experiments"
+  "maze|${PROJECT_SOURCE_DIR}/data/mazes"
+  "graph_files|${PROJECT_SOURCE_DIR}/data/fuzz/dimacs ${PROJECT_SOURCE_DIR}/data/fuzz/matrix_market"
+  "pairs|${PROJECT_SOURCE_DIR}/data/fuzz/pairs"
+  "sample_csv|${PROJECT_SOURCE_DIR}/data/fuzz/samples")
+foreach(entry IN LISTS _ggk_fuzz_corpora)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 corpus)
+  separate_arguments(corpus)
+  if(GGK_FUZZ)
+    add_executable(fuzz_${name} fuzz_${name}.cc)
+    target_link_libraries(fuzz_${name} PRIVATE ggk::ggk ggk_build_flags)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(fuzz_${name}_replay fuzz_${name}.cc replay_main.cc)
+    target_link_libraries(fuzz_${name}_replay PRIVATE ggk::ggk ggk_build_flags)
+    if(GGK_BUILD_TESTS)
+      add_test(NAME fuzz_corpus_${name} COMMAND fuzz_${name}_replay ${corpus})
+      set_tests_properties(fuzz_corpus_${name} PROPERTIES LABELS fuzz-corpus)
+    endif()
+  endif()
+  set_property(GLOBAL APPEND PROPERTY GGK_FUZZ_CORPORA "${name}=${corpus}")
+endforeach()
