@@ -70,9 +70,8 @@ void Run(const SpFlags& flags) {
   options.landmarks.seed = flags.seed;
   options.num_threads = flags.threads;
   options.allow_slow = flags.force;
-  const auto engine = ShortestPathEngine::Create(options);
   started.Restart();
-  engine->Preprocess(graph);
+  const auto engine = ShortestPathEngine::Create(graph, options);
   const double preprocess_ms = started.ElapsedMs();
 
   const bool point_to_point = !flags.pairs.empty() || flags.random_pairs > 0;

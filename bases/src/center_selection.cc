@@ -23,8 +23,7 @@ std::vector<StateId> FarthestPoint(const Domain& domain, const Graph& graph, std
   ShortestPathEngine::Options options;
   options.algorithm =
       graph.has_unit_weights() ? ShortestPathAlgorithm::kBfs : ShortestPathAlgorithm::kBinaryHeap;
-  auto engine = ShortestPathEngine::Create(options);
-  engine->Preprocess(graph);
+  auto engine = ShortestPathEngine::Create(graph, options);
   const auto query = engine->CreateQuery();
   std::vector<double> nearest(n, kUnreachable);  // distance to the nearest chosen center
   std::vector<double> dist(n);

@@ -37,10 +37,9 @@ Eigen::MatrixXd GeodesicDistances(const Graph& graph, std::span<const StateId> c
   ShortestPathEngine::Options engine_options;
   engine_options.algorithm = options.ChooseEngine(graph);
   engine_options.num_threads = options.num_threads;
-  auto engine = ShortestPathEngine::Create(engine_options);
   const bool symmetric = graph.is_symmetric();
   const Graph reversed = symmetric ? Graph() : graph.Reversed();
-  engine->Preprocess(symmetric ? graph : reversed);
+  auto engine = ShortestPathEngine::Create(symmetric ? graph : reversed, engine_options);
   const std::vector<NodeId> sources(centers.begin(), centers.end());
   const DistanceTable table = engine->ManyToAll(sources);
   const auto p = static_cast<Eigen::Index>(centers.size());

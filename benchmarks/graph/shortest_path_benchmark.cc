@@ -94,14 +94,13 @@ void Count(benchmark::State& state, const ggk::QueryStats& stats) {
   state.counters["nodes"] = static_cast<double>(0);
 }
 
-std::unique_ptr<ggk::ShortestPathEngine> Prepared(ShortestPathAlgorithm algorithm,
-                                                  const Graph& graph) {
+std::unique_ptr<const ggk::ShortestPathEngine> Prepared(ShortestPathAlgorithm algorithm,
+                                                        const Graph& graph) {
   ggk::ShortestPathEngine::Options options;
   options.algorithm = algorithm;
   options.num_threads = 1;
   options.landmarks.num_landmarks = 16;
-  auto engine = ggk::ShortestPathEngine::Create(options);
-  engine->Preprocess(graph);
+  auto engine = ggk::ShortestPathEngine::Create(graph, options);
   return engine;
 }
 

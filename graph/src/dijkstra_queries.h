@@ -23,7 +23,8 @@ template <class Heap>
 class HeapQuery final : public ShortestPathQuery {
  public:
   explicit HeapQuery(const Graph& graph, const LandmarkIndex* landmarks = nullptr)
-      : graph_(graph),
+      : ShortestPathQuery(graph.num_nodes()),
+        graph_(graph),
         landmarks_(landmarks),
         heap_(graph.num_nodes()),
         dist_(graph.num_nodes(), kInf),
@@ -31,7 +32,7 @@ class HeapQuery final : public ShortestPathQuery {
     touched_.reserve(1024);
   }
 
-  void OneToAll(NodeId source, std::span<double> distances) override {
+  void RunOneToAll(NodeId source, std::span<double> distances) override {
     std::fill(distances.begin(), distances.end(), kInf);
     distances[source] = 0.0;
     heap_.Push(source, 0.0);
@@ -64,7 +65,7 @@ class HeapQuery final : public ShortestPathQuery {
     }
   }
 
-  double PointToPoint(NodeId s, NodeId t) override {
+  double RunPointToPoint(NodeId s, NodeId t) override {
     ++stats_.queries;
     const bool astar = landmarks_ != nullptr;
     double result = kInf;
@@ -133,15 +134,18 @@ class HeapQuery final : public ShortestPathQuery {
 class LazyHeapQuery final : public ShortestPathQuery {
  public:
   explicit LazyHeapQuery(const Graph& graph)
-      : graph_(graph), dist_(graph.num_nodes(), kInf), settled_(graph.num_nodes(), 0) {}
+      : ShortestPathQuery(graph.num_nodes()),
+        graph_(graph),
+        dist_(graph.num_nodes(), kInf),
+        settled_(graph.num_nodes(), 0) {}
 
-  void OneToAll(NodeId source, std::span<double> distances) override {
+  void RunOneToAll(NodeId source, std::span<double> distances) override {
     std::fill(distances.begin(), distances.end(), kInf);
     Run(source, kNoNode, distances.data());
     for (NodeId v : touched_) settled_[v] = 0;
     touched_.clear();
   }
-  double PointToPoint(NodeId s, NodeId t) override {
+  double RunPointToPoint(NodeId s, NodeId t) override {
     const double d = Run(s, t, dist_.data());
     for (NodeId v : touched_) {
       settled_[v] = 0;
@@ -214,13 +218,16 @@ class LazyHeapQuery final : public ShortestPathQuery {
 class NaiveQuery final : public ShortestPathQuery {
  public:
   explicit NaiveQuery(const Graph& graph)
-      : graph_(graph), dist_(graph.num_nodes(), kInf), settled_(graph.num_nodes(), 0) {}
+      : ShortestPathQuery(graph.num_nodes()),
+        graph_(graph),
+        dist_(graph.num_nodes(), kInf),
+        settled_(graph.num_nodes(), 0) {}
 
-  void OneToAll(NodeId source, std::span<double> distances) override {
+  void RunOneToAll(NodeId source, std::span<double> distances) override {
     std::fill(distances.begin(), distances.end(), kInf);
     Run(source, kNoNode, distances.data());
   }
-  double PointToPoint(NodeId s, NodeId t) override {
+  double RunPointToPoint(NodeId s, NodeId t) override {
     std::fill(dist_.begin(), dist_.end(), kInf);
     return Run(s, t, dist_.data());
   }
@@ -270,15 +277,16 @@ class NaiveQuery final : public ShortestPathQuery {
 /// Breadth-first search for unit weights; a FIFO queue replaces the heap.
 class BfsQuery final : public ShortestPathQuery {
  public:
-  explicit BfsQuery(const Graph& graph) : graph_(graph), dist_(graph.num_nodes(), kInf) {
+  explicit BfsQuery(const Graph& graph)
+      : ShortestPathQuery(graph.num_nodes()), graph_(graph), dist_(graph.num_nodes(), kInf) {
     queue_.resize(graph.num_nodes());
   }
 
-  void OneToAll(NodeId source, std::span<double> distances) override {
+  void RunOneToAll(NodeId source, std::span<double> distances) override {
     std::fill(distances.begin(), distances.end(), kInf);
     Run(source, kNoNode, distances.data(), nullptr);
   }
-  double PointToPoint(NodeId s, NodeId t) override {
+  double RunPointToPoint(NodeId s, NodeId t) override {
     std::size_t visited = 0;
     const double d = Run(s, t, dist_.data(), &visited);
     // Every labelled node is in queue_[0, visited): reset exactly those.

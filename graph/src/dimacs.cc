@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "arc_lines.h"
 #include "ggk/core/atomic_file.h"
 #include "text_lines.h"
 
@@ -62,19 +63,7 @@ Graph ReadDimacs(const std::string& path) {
 void WriteDimacs(const Graph& graph, const std::string& path) {
   WriteFileAtomically(path, [&](std::ostream& out) {
     out << "c graph written by ggk\np sp " << graph.num_nodes() << ' ' << graph.num_arcs() << '\n';
-    fmt::memory_buffer buffer;
-    for (NodeId u = 0; u < graph.num_nodes(); ++u) {
-      const auto heads = graph.Neighbors(u);
-      const auto weights = graph.Weights(u);
-      for (std::size_t k = 0; k < heads.size(); ++k) {
-        fmt::format_to(std::back_inserter(buffer), "a {} {} {}\n", u + 1, heads[k] + 1, weights[k]);
-      }
-      if (buffer.size() > (1 << 16)) {
-        out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-        buffer.clear();
-      }
-    }
-    out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    internal::WriteArcLines(graph, "a ", out);
   });
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "arc_lines.h"
 #include "ggk/core/atomic_file.h"
 #include "text_lines.h"
 
@@ -116,19 +117,7 @@ void WriteMatrixMarket(const Graph& graph, const std::string& path) {
     out << "%%MatrixMarket matrix coordinate real general\n% graph written by ggk: entry (i, j, w) "
            "is the arc i -> j\n";
     out << graph.num_nodes() << ' ' << graph.num_nodes() << ' ' << graph.num_arcs() << '\n';
-    fmt::memory_buffer buffer;
-    for (NodeId u = 0; u < graph.num_nodes(); ++u) {
-      const auto heads = graph.Neighbors(u);
-      const auto weights = graph.Weights(u);
-      for (std::size_t k = 0; k < heads.size(); ++k) {
-        fmt::format_to(std::back_inserter(buffer), "{} {} {}\n", u + 1, heads[k] + 1, weights[k]);
-      }
-      if (buffer.size() > (1 << 16)) {
-        out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-        buffer.clear();
-      }
-    }
-    out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    internal::WriteArcLines(graph, "", out);
   });
 }
 

@@ -16,7 +16,7 @@ template <class Query>
 class PlainEngine final : public ShortestPathEngine {
  public:
   explicit PlainEngine(const Options& options) : ShortestPathEngine(options) {}
-  void Preprocess(const Graph& graph) override {
+  void Prepare(const Graph& graph) override {
     if (options_.algorithm == ShortestPathAlgorithm::kNaive && !options_.allow_slow &&
         graph.num_nodes() > kMaxNaiveNodes) {
       throw InvalidArgument(fmt::format(
@@ -24,10 +24,8 @@ class PlainEngine final : public ShortestPathEngine {
           "nodes unless forced (--force)",
           graph.num_nodes(), kMaxNaiveNodes));
     }
-    graph_ = &graph;
   }
   std::unique_ptr<ShortestPathQuery> CreateQuery() const override {
-    GGK_CHECK(graph_ != nullptr);
     return std::make_unique<Query>(*graph_);
   }
 };
@@ -35,7 +33,7 @@ class PlainEngine final : public ShortestPathEngine {
 class BfsEngine final : public ShortestPathEngine {
  public:
   explicit BfsEngine(const Options& options) : ShortestPathEngine(options) {}
-  void Preprocess(const Graph& graph) override {
+  void Prepare(const Graph& graph) override {
     if (!graph.has_unit_weights()) {
       for (NodeId u = 0; u < graph.num_nodes(); ++u) {
         const auto weights = graph.Weights(u);
@@ -49,10 +47,8 @@ class BfsEngine final : public ShortestPathEngine {
         }
       }
     }
-    graph_ = &graph;
   }
   std::unique_ptr<ShortestPathQuery> CreateQuery() const override {
-    GGK_CHECK(graph_ != nullptr);
     return std::make_unique<internal::BfsQuery>(*graph_);
   }
 };
@@ -60,12 +56,10 @@ class BfsEngine final : public ShortestPathEngine {
 class AltEngine final : public ShortestPathEngine {
  public:
   explicit AltEngine(const Options& options) : ShortestPathEngine(options) {}
-  void Preprocess(const Graph& graph) override {
+  void Prepare(const Graph& graph) override {
     index_ = LandmarkIndex::Build(graph, options_.landmarks);
-    graph_ = &graph;
   }
   std::unique_ptr<ShortestPathQuery> CreateQuery() const override {
-    GGK_CHECK(graph_ != nullptr);
     return std::make_unique<AltQuery>(*graph_, index_);
   }
   const LandmarkIndex* landmark_index() const override { return &index_; }
@@ -75,12 +69,12 @@ class AltEngine final : public ShortestPathEngine {
   class AltQuery final : public ShortestPathQuery {
    public:
     AltQuery(const Graph& graph, const LandmarkIndex& index)
-        : dijkstra_(graph), astar_(graph, &index) {}
-    void OneToAll(NodeId source, std::span<double> distances) override {
+        : ShortestPathQuery(graph.num_nodes()), dijkstra_(graph), astar_(graph, &index) {}
+    void RunOneToAll(NodeId source, std::span<double> distances) override {
       dijkstra_.OneToAll(source, distances);
       Collect(dijkstra_);
     }
-    double PointToPoint(NodeId s, NodeId t) override {
+    double RunPointToPoint(NodeId s, NodeId t) override {
       const double d = astar_.PointToPoint(s, t);
       Collect(astar_);
       return d;
@@ -137,29 +131,56 @@ void ShortestPathEngine::Options::Validate() const {
   if (algorithm == ShortestPathAlgorithm::kAlt) landmarks.Validate();
 }
 
-std::unique_ptr<ShortestPathEngine> ShortestPathEngine::Create(const Options& options) {
+void ShortestPathQuery::OneToAll(NodeId source, std::span<double> distances) {
+  if (source >= num_nodes_ || distances.size() != num_nodes_) {
+    throw InvalidArgument(
+        fmt::format("one-to-all query: source {} must be in [0, {}) and the output must have {} "
+                    "entries, not {}",
+                    source, num_nodes_, num_nodes_, distances.size()));
+  }
+  RunOneToAll(source, distances);
+}
+
+double ShortestPathQuery::PointToPoint(NodeId s, NodeId t) {
+  if (s >= num_nodes_ || t >= num_nodes_) {
+    throw InvalidArgument(
+        fmt::format("point-to-point query {} -> {}: nodes are in [0, {})", s, t, num_nodes_));
+  }
+  return RunPointToPoint(s, t);
+}
+
+std::unique_ptr<const ShortestPathEngine> ShortestPathEngine::Create(const Graph& graph,
+                                                                     const Options& options) {
   options.Validate();
+  std::unique_ptr<ShortestPathEngine> engine;
   switch (options.algorithm) {
     case ShortestPathAlgorithm::kNaive:
-      return std::make_unique<PlainEngine<internal::NaiveQuery>>(options);
+      engine = std::make_unique<PlainEngine<internal::NaiveQuery>>(options);
+      break;
     case ShortestPathAlgorithm::kBinaryHeap:
-      return std::make_unique<PlainEngine<internal::HeapQuery<BinaryHeap>>>(options);
+      engine = std::make_unique<PlainEngine<internal::HeapQuery<BinaryHeap>>>(options);
+      break;
     case ShortestPathAlgorithm::kBinaryHeapLazy:
-      return std::make_unique<PlainEngine<internal::LazyHeapQuery>>(options);
+      engine = std::make_unique<PlainEngine<internal::LazyHeapQuery>>(options);
+      break;
     case ShortestPathAlgorithm::kFibonacciHeap:
-      return std::make_unique<PlainEngine<internal::HeapQuery<FibonacciHeap>>>(options);
+      engine = std::make_unique<PlainEngine<internal::HeapQuery<FibonacciHeap>>>(options);
+      break;
     case ShortestPathAlgorithm::kAlt:
-      return std::make_unique<AltEngine>(options);
+      engine = std::make_unique<AltEngine>(options);
+      break;
     case ShortestPathAlgorithm::kBfs:
-      return std::make_unique<BfsEngine>(options);
+      engine = std::make_unique<BfsEngine>(options);
+      break;
   }
-  GGK_CHECK(false);
-  return nullptr;
+  GGK_CHECK(engine != nullptr);
+  engine->graph_ = &graph;
+  engine->Prepare(graph);
+  return engine;
 }
 
 DistanceTable ShortestPathEngine::ManyToAll(std::span<const NodeId> sources,
                                             QueryStats* stats) const {
-  GGK_CHECK(graph_ != nullptr);
   const NodeId n = graph_->num_nodes();
   for (std::size_t i = 0; i < sources.size(); ++i) {
     if (sources[i] >= n) {

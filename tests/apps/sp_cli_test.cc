@@ -45,8 +45,7 @@ class GgkSp : public ::testing::Test {
 TEST_F(GgkSp, EveryEngineReportsTheSameChecksumAsTheLibrary) {
   const Graph graph = ReadGraphFile(folder_.File("g.mtx"));
   EXPECT_EQ(graph, ReadGraphFile(folder_.File("g.gr")));
-  auto engine = ShortestPathEngine::Create(ShortestPathEngine::Options());
-  engine->Preprocess(graph);
+  auto engine = ShortestPathEngine::Create(graph, ShortestPathEngine::Options());
   std::vector<NodeId> sources;
   for (NodeId k = 0; k < 5; ++k) sources.push_back(k * graph.num_nodes() / 5);
   const DistanceTable table = engine->ManyToAll(sources);
@@ -74,8 +73,7 @@ TEST_F(GgkSp, EveryEngineReportsTheSameChecksumAsTheLibrary) {
 
 TEST_F(GgkSp, WritesDistanceTablesAndPairDistances) {
   const Graph graph = ReadGraphFile(folder_.File("g.gr"));
-  auto engine = ShortestPathEngine::Create(ShortestPathEngine::Options());
-  engine->Preprocess(graph);
+  auto engine = ShortestPathEngine::Create(graph, ShortestPathEngine::Options());
   const auto query = engine->CreateQuery();
   ASSERT_EQ(
       Ggk("sp --graph " + folder_.File("g.gr") + " --sources 3,10 --out " + folder_.File("d.csv"))

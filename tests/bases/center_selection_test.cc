@@ -57,8 +57,7 @@ TEST_F(Centers, EvenlySpacedIsFarthestPointSampling) {
   ASSERT_EQ(centers.size(), 6u);
   EXPECT_EQ(centers[0], maze_.goals()[0]);
   // Brute-force oracle: each next center maximises the distance to the chosen ones.
-  auto engine = ShortestPathEngine::Create(ShortestPathEngine::Options());
-  engine->Preprocess(graph_);
+  auto engine = ShortestPathEngine::Create(graph_, ShortestPathEngine::Options());
   std::vector<NodeId> all(graph_.num_nodes());
   for (NodeId v = 0; v < graph_.num_nodes(); ++v) all[v] = v;
   const DistanceTable d = engine->ManyToAll(all);

@@ -63,8 +63,7 @@ TEST(BuildGridGraph, DistancesEqualTheMazeBfs) {
     const Graph graph = BuildGridGraph(maze);
     ShortestPathEngine::Options options;
     options.algorithm = ShortestPathAlgorithm::kBfs;
-    auto engine = ShortestPathEngine::Create(options);
-    engine->Preprocess(graph);
+    auto engine = ShortestPathEngine::Create(graph, options);
     const std::vector<NodeId> goal = {static_cast<NodeId>(maze.goals()[0])};
     const DistanceTable table = engine->ManyToAll(goal);
     for (StateId s = 0; s < maze.num_states(); ++s) {
@@ -87,8 +86,7 @@ TEST(GenerateRandomGridGraph, IsConnectedSymmetricAndDeterministic) {
     EXPECT_LE(w, 100.0);
     EXPECT_EQ(w, std::floor(w));
   }
-  auto engine = ShortestPathEngine::Create(ShortestPathEngine::Options());
-  engine->Preprocess(g);
+  auto engine = ShortestPathEngine::Create(g, ShortestPathEngine::Options());
   const std::vector<NodeId> source = {0};
   const DistanceTable table = engine->ManyToAll(source);
   for (double d : table.Row(0)) EXPECT_LT(d, kUnreachable);

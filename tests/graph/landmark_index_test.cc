@@ -12,14 +12,13 @@ namespace {
 
 class EveryStrategy : public ::testing::TestWithParam<LandmarkStrategy> {};
 
-std::unique_ptr<ShortestPathEngine> Engine(ShortestPathAlgorithm algorithm, const Graph& graph,
-                                           LandmarkStrategy strategy) {
+std::unique_ptr<const ShortestPathEngine> Engine(ShortestPathAlgorithm algorithm,
+                                                 const Graph& graph, LandmarkStrategy strategy) {
   ShortestPathEngine::Options options;
   options.algorithm = algorithm;
   options.landmarks.strategy = strategy;
   options.landmarks.num_landmarks = 16;
-  auto engine = ShortestPathEngine::Create(options);
-  engine->Preprocess(graph);
+  auto engine = ShortestPathEngine::Create(graph, options);
   return engine;
 }
 

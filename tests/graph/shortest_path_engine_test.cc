@@ -12,14 +12,13 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::unique_ptr<ShortestPathEngine> Engine(ShortestPathAlgorithm algorithm, const Graph& graph,
-                                           int threads = 1) {
+std::unique_ptr<const ShortestPathEngine> Engine(ShortestPathAlgorithm algorithm,
+                                                 const Graph& graph, int threads = 1) {
   ShortestPathEngine::Options options;
   options.algorithm = algorithm;
   options.num_threads = threads;
   options.landmarks.num_landmarks = 4;
-  auto engine = ShortestPathEngine::Create(options);
-  engine->Preprocess(graph);
+  auto engine = ShortestPathEngine::Create(graph, options);
   return engine;
 }
 
@@ -123,29 +122,54 @@ TEST(BfsEngine, EqualsDijkstraOnUnitGraphs) {
 
 TEST(BfsEngine, RefusesWeightedGraphsNamingTheArc) {
   const Graph graph = Graph::Directed(3, {{0, 1, 1.0}, {1, 2, 2.5}});
-  auto engine = ShortestPathEngine::Create({ShortestPathAlgorithm::kBfs, {}, 1});
+  const ShortestPathEngine::Options bfs{ShortestPathAlgorithm::kBfs, {}, 1};
   try {
-    engine->Preprocess(graph);
+    ShortestPathEngine::Create(graph, bfs);
     FAIL();
   } catch (const InvalidArgument& e) {
     EXPECT_THAT(e.what(), HasSubstr("arc 1 -> 2 has weight 2.5"));
     EXPECT_THAT(e.what(), HasSubstr("binary"));
   }
   const Graph zero = Graph::Directed(2, {{0, 1, 0.0}});
-  EXPECT_THROW(engine->Preprocess(zero), InvalidArgument);
+  EXPECT_THROW(ShortestPathEngine::Create(zero, bfs), InvalidArgument);
+}
+
+// Every query checks its nodes once: out of range is an error, not a wild read.
+TEST(ShortestPathQuery, ChecksItsNodesOnce) {
+  const Graph graph = Graph::Directed(3, {{0, 1, 1.0}, {1, 2, 1.0}});
+  for (auto algorithm :
+       {ShortestPathAlgorithm::kNaive, ShortestPathAlgorithm::kBinaryHeap,
+        ShortestPathAlgorithm::kBinaryHeapLazy, ShortestPathAlgorithm::kFibonacciHeap,
+        ShortestPathAlgorithm::kAlt, ShortestPathAlgorithm::kBfs}) {
+    ShortestPathEngine::Options options;
+    options.algorithm = algorithm;
+    options.landmarks.num_landmarks = 1;
+    const auto engine = ShortestPathEngine::Create(graph, options);
+    const auto query = engine->CreateQuery();
+    std::vector<double> d(3);
+    EXPECT_THROW(query->OneToAll(3, d), InvalidArgument) << ToString(algorithm);
+    std::vector<double> short_output(2);
+    EXPECT_THROW(query->OneToAll(0, short_output), InvalidArgument) << ToString(algorithm);
+    EXPECT_THROW(query->PointToPoint(0, 3), InvalidArgument) << ToString(algorithm);
+    EXPECT_THROW(query->PointToPoint(7, 0), InvalidArgument) << ToString(algorithm);
+    EXPECT_EQ(query->PointToPoint(0, 2), 2.0) << ToString(algorithm);
+    query->OneToAll(1, d);
+    EXPECT_EQ(d[2], 1.0) << ToString(algorithm);
+    EXPECT_EQ(engine->graph().num_nodes(), 3u);
+  }
 }
 
 TEST(ShortestPathEngine, RejectsInvalidOptionsAndSources) {
+  const Graph graph = Graph::Directed(2, {{0, 1, 1.0}});
   ShortestPathEngine::Options options;
   options.num_threads = -1;
-  EXPECT_THROW(ShortestPathEngine::Create(options), InvalidArgument);
+  EXPECT_THROW(ShortestPathEngine::Create(graph, options), InvalidArgument);
   options.num_threads = 1;
   options.algorithm = ShortestPathAlgorithm::kAlt;
   options.landmarks.num_landmarks = 0;
-  EXPECT_THROW(ShortestPathEngine::Create(options), InvalidArgument);
+  EXPECT_THROW(ShortestPathEngine::Create(graph, options), InvalidArgument);
   EXPECT_THROW(ShortestPathAlgorithmFromString("dial"), InvalidArgument);
   EXPECT_EQ(ShortestPathAlgorithmFromString("fibonacci"), ShortestPathAlgorithm::kFibonacciHeap);
-  const Graph graph = Graph::Directed(2, {{0, 1, 1.0}});
   const auto engine = Engine(ShortestPathAlgorithm::kBinaryHeap, graph);
   const std::vector<NodeId> bad = {0, 5};
   try {

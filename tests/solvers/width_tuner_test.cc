@@ -36,8 +36,7 @@ struct MazeProblem {
     protocol.walk_length = 200;
     samples = RandomWalkSampler(protocol).Sample(maze, rng);
     const Graph graph = BuildSampleGraph(samples, maze);
-    auto engine = ShortestPathEngine::Create(ShortestPathEngine::Options());
-    engine->Preprocess(graph);
+    auto engine = ShortestPathEngine::Create(graph, ShortestPathEngine::Options());
     centers = {maze.goals()[0], 3, 12, 20, 33, 44};
     const DistanceTable table =
         engine->ManyToAll(std::vector<NodeId>(centers.begin(), centers.end()));

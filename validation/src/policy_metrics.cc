@@ -8,6 +8,21 @@
 
 namespace ggk {
 
+double ValueEstimate(const Domain& domain, const Eigen::MatrixXd& q_hat, StateId s) {
+  double v_hat = 0.0;
+  bool any = false;
+  for (ActionId a = 0; a < domain.num_actions(); ++a) {
+    if (!domain.IsAllowed(s, a)) continue;
+    v_hat = any ? std::max(v_hat, q_hat(s, a)) : q_hat(s, a);
+    any = true;
+  }
+  return v_hat;
+}
+
+bool IsActionOptimal(const ExactSolution& exact, StateId s, ActionId a) {
+  return a != kNoAction && exact.q(s, a) >= exact.v[s] - 1e-9 * std::max(1.0, std::abs(exact.v[s]));
+}
+
 PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact,
                              const Eigen::MatrixXd& q_hat, const std::vector<ActionId>& policy) {
   const int n = domain.num_states();
@@ -27,16 +42,12 @@ PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact,
   int locally = 0;
   Rng rng(0);  // the roll-outs run on the true dynamics; deterministic domains ignore rng
   for (StateId s = 0; s < n; ++s) {
-    double v_hat = 0.0;
-    bool any = false;
     for (ActionId a = 0; a < m; ++a) {
-      if (!domain.IsAllowed(s, a)) continue;
-      if (std::isnan(q_hat(s, a))) {
+      if (domain.IsAllowed(s, a) && std::isnan(q_hat(s, a))) {
         throw NumericalError(fmt::format("EvaluatePolicy: Q-hat({}, {}) is NaN", s, a));
       }
-      v_hat = any ? std::max(v_hat, q_hat(s, a)) : q_hat(s, a);
-      any = true;
     }
+    const double v_hat = ValueEstimate(domain, q_hat, s);
     const bool goal = domain.IsGoal(s);
     if (all_states || !goal) {
       squared += (v_hat - exact.v[s]) * (v_hat - exact.v[s]);
@@ -44,9 +55,7 @@ PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact,
     }
     if (goal) continue;
     ++metrics.num_states;
-    const ActionId a = policy[s];
-    if (a != kNoAction && exact.q(s, a) >= exact.v[s] - 1e-9 * std::max(1.0, std::abs(exact.v[s])))
-      ++locally;
+    if (IsActionOptimal(exact, s, policy[s])) ++locally;
     if (distance[s] < 1) continue;
     StateId x = s;
     int steps = 0;

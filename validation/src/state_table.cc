@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ggk/core/atomic_file.h"
+#include "ggk/validation/policy_metrics.h"
 
 namespace ggk {
 
@@ -17,17 +18,9 @@ void WriteStateTable(const std::string& path, const Domain& domain, const ExactS
     };
     for (StateId s = 0; s < domain.num_states(); ++s) {
       const Eigen::VectorXd c = domain.Coordinates(s);
-      double v_hat = 0.0;
-      bool any = false;
-      for (ActionId a = 0; a < domain.num_actions(); ++a) {
-        if (domain.IsAllowed(s, a)) {
-          v_hat = any ? std::max(v_hat, q_hat(s, a)) : q_hat(s, a);
-          any = true;
-        }
-      }
+      const double v_hat = ValueEstimate(domain, q_hat, s);
       const ActionId a = policy[s];
-      const bool optimal = a != kNoAction &&
-                           exact.q(s, a) >= exact.v[s] - 1e-9 * std::max(1.0, std::abs(exact.v[s]));
+      const bool optimal = IsActionOptimal(exact, s, a);
       out << fmt::format("{},{},{},{},{},{},{},{},{}\n", s, c.size() > 0 ? c[0] : 0.0,
                          c.size() > 1 ? c[1] : 0.0, domain.IsGoal(s) ? 1 : 0, exact.v[s], v_hat,
                          name(a), name(exact.policy[s]), optimal ? 1 : 0);

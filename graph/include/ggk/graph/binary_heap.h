@@ -89,22 +89,6 @@ class BinaryHeap {
     items_[i] = moving;
     position_[moving.id] = static_cast<std::uint32_t>(i);
   }
-  void SiftDown(std::size_t i) {
-    const Item moving = items_[i];
-    const std::size_t n = items_.size();
-    while (true) {
-      std::size_t child = 2 * i + 1;
-      if (child >= n) break;
-      if (child + 1 < n && items_[child + 1].key < items_[child].key) ++child;
-      if (!(items_[child].key < moving.key)) break;
-      items_[i] = items_[child];
-      position_[items_[i].id] = static_cast<std::uint32_t>(i);
-      i = child;
-    }
-    items_[i] = moving;
-    position_[moving.id] = static_cast<std::uint32_t>(i);
-  }
-
   std::vector<Item> items_;
   std::vector<std::uint32_t> position_;
 };

@@ -39,8 +39,8 @@ class LandmarkIndex {
 
   LandmarkIndex() = default;
   /// Selects landmarks and stores d(L, v) for every node, and d(v, L) when the graph is directed
-  /// (not symmetric). Cost: about L (plus L for kAvoid) Dijkstra runs. `graph` must outlive the
-  /// index.
+  /// (not symmetric). Cost: about L (plus L for kAvoid) Dijkstra runs. The index keeps its own
+  /// distance arrays and no reference to `graph`.
   static LandmarkIndex Build(const Graph& graph, const Options& options);
 
   const std::vector<NodeId>& landmarks() const { return landmarks_; }

@@ -38,23 +38,36 @@ ShortestPathAlgorithm ShortestPathAlgorithmFromString(std::string_view text);
 
 /// A per-thread query object: owns the workspace (distance labels, heap) sized once for the
 /// graph and reused by every query; never allocates per query. Not thread-safe: one per thread.
+/// Each query checks its arguments once, then runs the engine's loop (one virtual call a query).
 class ShortestPathQuery {
  public:
   virtual ~ShortestPathQuery() = default;
   /// Distances from `source` to every node into `distances` (size num_nodes).
-  virtual void OneToAll(NodeId source, std::span<double> distances) = 0;
+  /// \throws InvalidArgument when source is out of range or distances has the wrong size.
+  void OneToAll(NodeId source, std::span<double> distances);
   /// Distance from s to t (+infinity when unreachable); stops as soon as t is settled.
-  virtual double PointToPoint(NodeId s, NodeId t) = 0;
+  /// \throws InvalidArgument when s or t is out of range.
+  double PointToPoint(NodeId s, NodeId t);
   /// Counters accumulated since construction or the last ResetStats().
   const QueryStats& stats() const { return stats_; }
   void ResetStats() { stats_ = QueryStats(); }
+  NodeId num_nodes() const { return num_nodes_; }
 
  protected:
+  explicit ShortestPathQuery(NodeId num_nodes) : num_nodes_(num_nodes) {}
+  /// The engine's loops; arguments are already checked.
+  virtual void RunOneToAll(NodeId source, std::span<double> distances) = 0;
+  virtual double RunPointToPoint(NodeId s, NodeId t) = 0;
   QueryStats stats_;
+
+ private:
+  NodeId num_nodes_;
 };
 
 /// Preprocessed, immutable state of one engine on one graph (shape of Ceres' linear solvers:
-/// enum, validated Options, factory). Preprocess once, then create one query object per thread.
+/// enum, validated Options, factory; RoutingKit's split of an immutable index from per-thread
+/// queries). Built in one step by Create, never changed after; create one query object per
+/// thread.
 class ShortestPathEngine {
  public:
   struct Options {
@@ -75,12 +88,13 @@ class ShortestPathEngine {
   static constexpr NodeId kMaxNaiveNodes = 100'000;
 
   virtual ~ShortestPathEngine() = default;
-  /// Validates options and creates an engine; call Preprocess before querying.
-  static std::unique_ptr<ShortestPathEngine> Create(const Options& options);
+  /// Validates options and builds the engine for `graph`, which must outlive the engine: ALT
+  /// selects its landmarks here.
+  /// \throws InvalidArgument for invalid options, BFS on a graph with a weight other than 1
+  ///   (naming the arc), or the naive engine on a graph above kMaxNaiveNodes without allow_slow.
+  static std::unique_ptr<const ShortestPathEngine> Create(const Graph& graph,
+                                                          const Options& options);
 
-  /// Prepares for queries on `graph` (which must outlive the engine): ALT selects landmarks; BFS
-  /// throws InvalidArgument when a weight is not 1, naming the arc.
-  virtual void Preprocess(const Graph& graph) = 0;
   /// A new query object with its own workspace. Thread-safe.
   virtual std::unique_ptr<ShortestPathQuery> CreateQuery() const = 0;
 
@@ -90,13 +104,15 @@ class ShortestPathEngine {
   DistanceTable ManyToAll(std::span<const NodeId> sources, QueryStats* stats = nullptr) const;
 
   const Options& options() const { return options_; }
-  /// The graph passed to Preprocess (nullptr before).
-  const Graph* graph() const { return graph_; }
+  /// The graph the engine was built for.
+  const Graph& graph() const { return *graph_; }
   /// ALT: the landmark index (nullptr for other engines).
   virtual const LandmarkIndex* landmark_index() const { return nullptr; }
 
  protected:
   explicit ShortestPathEngine(const Options& options) : options_(options) {}
+  /// Called once, by Create: the engine's own preprocessing of `graph`.
+  virtual void Prepare(const Graph& graph) = 0;
   Options options_;
   const Graph* graph_ = nullptr;
 };

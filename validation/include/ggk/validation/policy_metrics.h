@@ -25,6 +25,12 @@ struct PolicyMetrics {
   int num_states = 0;
 };
 
+/// V-hat(s) = max over the actions allowed in s of Q-hat(s, a); 0 when none is allowed.
+double ValueEstimate(const Domain& domain, const Eigen::MatrixXd& q_hat, StateId s);
+
+/// Whether action a is optimal in s: Q*(s, a) within a relative 1e-9 of V*(s) (kNoAction never).
+bool IsActionOptimal(const ExactSolution& exact, StateId s, ActionId a);
+
 /// Scores `q_hat` (n x m, -infinity where disallowed) and its greedy `policy` on `domain`.
 /// \throws InvalidArgument when sizes disagree; NumericalError when q_hat has a NaN (naming it).
 PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact,
