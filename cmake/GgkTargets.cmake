@@ -37,16 +37,6 @@ endfunction()
 # ggk::<name>, with public headers in <name>/include/ggk/<name>/.
 function(ggk_add_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;PRIVATE_DEPENDS" ${ARGN})
-  if(NOT ARG_SOURCES)
-    # A module whose issue has not landed yet: headers only, same name and links.
-    add_library(ggk_${name} INTERFACE)
-    add_library(ggk::${name} ALIAS ggk_${name})
-    target_include_directories(ggk_${name} INTERFACE
-      $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-    target_link_libraries(ggk_${name} INTERFACE ${ARG_DEPENDS})
-    ggk_install_module(${name})
-    return()
-  endif()
   add_library(ggk_${name} STATIC ${ARG_SOURCES})
   add_library(ggk::${name} ALIAS ggk_${name})
   target_include_directories(ggk_${name} PUBLIC

@@ -12,6 +12,7 @@
 #include "command.h"
 #include "domain_flags.h"
 #include "flag_checks.h"
+#include "ggk/bases/geodesic_gaussian_basis.h"
 #include "ggk/bases/state_basis_factory.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
@@ -93,8 +94,12 @@ void Run(const BasisFlags& flags) {
     });
   }
   nlohmann::json j = {{"basis", ToString(basis->type())},
-                      {"n", n},
-                      {"p", p},
+                      {"states", n},
+                      {"kernels", p},
+                      {"domain", flags.domain.spec},
+                      {"goal", flags.domain.goal},
+                      {"samples_file", flags.samples},
+                      {"seed", flags.seed},
                       {"graph_arcs", graph.num_arcs()},
                       {"time_ms", time_ms}};
   if (!basis->centers().empty()) {
@@ -102,6 +107,8 @@ void Run(const BasisFlags& flags) {
     j["sigma"] = flags.sigma;
     j["center_strategy"] = flags.center_strategy;
   }
+  if (const auto* ggk = dynamic_cast<const GeodesicGaussianBasis*>(basis.get()))
+    j["engine"] = ToString(ggk->engine());
   std::string detail;
   if (const auto* gle = dynamic_cast<const LaplacianEigenBasis*>(basis.get())) {
     j["eigenvalues"] = gle->eigenvalues();

@@ -27,6 +27,18 @@ std::unique_ptr<Domain> DomainFlags::Load() const {
   return LoadDomain(spec, GoalConventionFromString(goal));
 }
 
+void DomainFlags::Record(nlohmann::json& j) const {
+  j["domain"] = spec;
+  j["goal"] = goal;
+}
+
+void SampleSourceFlags::Record(nlohmann::json& j) const {
+  j["samples_file"] = samples.empty() ? nlohmann::json() : nlohmann::json(samples);
+  j["walks"] = samples.empty() ? nlohmann::json(walks) : nlohmann::json();
+  j["length"] = samples.empty() ? nlohmann::json(length) : nlohmann::json();
+  j["seed"] = seed;
+}
+
 void SampleSourceFlags::Add(CLI::App* command) {
   command->add_option("--samples", samples,
                       "Sample CSV; without it, random walks are drawn (--walks, --length, --seed)");

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "ggk/core/domain.h"
@@ -19,6 +20,8 @@ struct DomainFlags {
   void Add(CLI::App* command);
   /// Loads the domain; throws ggk::Error subtypes with a one-line reason.
   std::unique_ptr<Domain> Load() const;
+  /// Records the inputs in a command's --json object: "domain" (the spec) and "goal".
+  void Record(nlohmann::json& j) const;
 };
 
 /// --samples FILE, or random walks drawn with --walks, --length and --seed.
@@ -32,6 +35,9 @@ struct SampleSourceFlags {
   void Add(CLI::App* command);
   /// Reads the file (checked against `domain`) or draws the walks from stream (seed, 0, sampling).
   SampleSet Load(const Domain& domain) const;
+  /// Records the inputs that determine the samples: "samples_file" (or null), "walks",
+  /// "length" (null with a file) and "seed".
+  void Record(nlohmann::json& j) const;
 };
 
 }  // namespace ggk::cli

@@ -88,15 +88,12 @@ void Run(const GraphFlags& flags) {
   std::size_t isolated = 0;
   for (NodeId u = 0; u < graph.num_nodes(); ++u) isolated += graph.degree(u) == 0 ? 1 : 0;
   if (flags.json) {
-    std::cout << nlohmann::json{{"nodes", graph.num_nodes()},
-                                {"arcs", graph.num_arcs()},
-                                {"isolated_nodes", isolated},
-                                {"samples", samples.size()},
-                                {"weights", flags.weights},
-                                {"directed", flags.directed},
-                                {"out", flags.out}}
-                     .dump()
-              << '\n';
+    nlohmann::json j{{"nodes", graph.num_nodes()},    {"arcs", graph.num_arcs()},
+                     {"isolated_nodes", isolated},    {"samples", samples.size()},
+                     {"samples_file", flags.samples}, {"weights", flags.weights},
+                     {"directed", flags.directed},    {"out", flags.out}};
+    flags.domain.Record(j);
+    std::cout << j.dump() << '\n';
   } else {
     std::cout << fmt::format(
         "{} samples -> {} nodes ({} isolated), {} arcs, {} weights, {}\nwrote {}\n", samples.size(),

@@ -68,26 +68,29 @@ void Run(const LspiFlags& flags) {
 
   if (!flags.out.empty()) WriteStateTable(flags.out, *domain, exact, r.lspi.q, r.lspi.policy);
   if (flags.json) {
-    std::cout << nlohmann::json{{"method", method.name},
-                                {"basis", ToString(method.basis.type)},
-                                {"extension", ToString(method.extension)},
-                                {"kernels", method.basis.num_features},
-                                {"features", method.basis.num_features * domain->num_actions()},
-                                {"sigma", flags.sigma},
-                                {"samples", samples.size()},
-                                {"mse", r.metrics.mse},
-                                {"fraction_optimal", r.metrics.fraction_optimal},
-                                {"fraction_locally_optimal", r.metrics.fraction_locally_optimal},
-                                {"iterations", r.lspi_iterations},
-                                {"termination", ToString(r.termination)},
-                                {"rank", r.rank},
-                                {"fallback_used", r.fallback_used},
-                                {"graph_ms", r.graph_ms},
-                                {"basis_ms", r.basis_ms},
-                                {"lspi_ms", r.lspi_ms},
-                                {"total_ms", r.total_ms}}
-                     .dump()
-              << '\n';
+    nlohmann::json j{{"method", method.name},
+                     {"basis", ToString(method.basis.type)},
+                     {"extension", ToString(method.extension)},
+                     {"kernels", method.basis.num_features},
+                     {"features", r.num_features},
+                     {"sigma", flags.sigma},
+                     {"samples", samples.size()},
+                     {"mse", r.metrics.mse},
+                     {"fraction_optimal", r.metrics.fraction_optimal},
+                     {"fraction_locally_optimal", r.metrics.fraction_locally_optimal},
+                     {"iterations", r.lspi_iterations},
+                     {"termination", ToString(r.termination)},
+                     {"rank", r.rank},
+                     {"fallback_used", r.fallback_used},
+                     {"graph_ms", r.graph_ms},
+                     {"basis_ms", r.basis_ms},
+                     {"lspi_ms", r.lspi_ms},
+                     {"total_ms", r.total_ms}};
+    flags.domain.Record(j);
+    flags.sampling.Record(j);
+    j["gamma"] = flags.gamma;
+    j["solver"] = ToString(method.lspi.lstd.solver);
+    std::cout << j.dump() << '\n';
     return;
   }
   std::cout << fmt::format(

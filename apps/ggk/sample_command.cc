@@ -47,6 +47,8 @@ void Run(const SampleFlags& flags) {
                                 {"visited_states", visited.size()},
                                 {"states", domain->num_states()},
                                 {"seed", flags.seed},
+                                {"walks", flags.walks},
+                                {"length", flags.length},
                                 {"out", flags.out}}
                      .dump()
               << '\n';

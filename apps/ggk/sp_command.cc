@@ -149,7 +149,10 @@ void Run(const SpFlags& flags) {
   const double mean_settled =
       queries > 0 ? static_cast<double>(stats.settled) / static_cast<double>(queries) : 0.0;
   if (flags.json) {
-    nlohmann::json j = {{"nodes", n},
+    nlohmann::json j = {{"graph", flags.graph},
+                        {"seed", flags.seed},
+                        {"threads", flags.threads},
+                        {"nodes", n},
                         {"arcs", graph.num_arcs()},
                         {"engine", ToString(options.algorithm)},
                         {"queries", queries},

@@ -77,7 +77,13 @@ void Run(const TuneFlags& flags) {
                         {"rounds", r.rounds},
                         {"evaluations", r.evaluations},
                         {"tune_ms", r.tune_ms},
-                        {"lspi_ms", r.trial.lspi_ms}};
+                        {"lspi_ms", r.trial.lspi_ms},
+                        {"basis", flags.basis},
+                        {"kernels", flags.kernels},
+                        {"start_sigma", flags.sigma},
+                        {"gamma", gamma}};
+    flags.domain.Record(j);
+    flags.sampling.Record(j);
     if (flags.per_kernel) j["sigmas"] = r.sigmas;
     if (!r.scan.empty()) j["scan"] = r.scan;
     std::cout << j.dump() << '\n';

@@ -188,6 +188,37 @@ class JsonParser {
     }
   }
 
+  // One multi-byte UTF-8 character, checked (RFC 3629: no overlong forms, no surrogates, at most
+  // U+10FFFF): configs are UTF-8 text, and strings are written back as JSON.
+  void AppendUtf8Sequence(std::string& out) {
+    const auto lead = static_cast<unsigned char>(Peek());
+    int follow = 0;
+    unsigned char low = 0x80, high = 0xbf;
+    if (lead >= 0xc2 && lead <= 0xdf) {
+      follow = 1;
+    } else if (lead >= 0xe0 && lead <= 0xef) {
+      follow = 2;
+      if (lead == 0xe0) low = 0xa0;
+      if (lead == 0xed) high = 0x9f;
+    } else if (lead >= 0xf0 && lead <= 0xf4) {
+      follow = 3;
+      if (lead == 0xf0) low = 0x90;
+      if (lead == 0xf4) high = 0x8f;
+    } else {
+      Fail(fmt::format("byte {} is not valid UTF-8", Printable(std::string(1, Peek()))));
+    }
+    out += Peek();
+    Advance();
+    for (int k = 0; k < follow; ++k) {
+      const auto next = static_cast<unsigned char>(Peek());
+      if (AtEnd() || next < low || next > high) Fail("a string holds bytes that are not UTF-8");
+      low = 0x80;
+      high = 0xbf;
+      out += Peek();
+      Advance();
+    }
+  }
+
   std::string ParseString() {
     Advance();  // opening quote
     std::string out;
@@ -200,6 +231,10 @@ class JsonParser {
       }
       if (static_cast<unsigned char>(c) < 0x20)
         Fail("a control character inside a string (write it as an escape such as \\n)");
+      if (static_cast<unsigned char>(c) >= 0x80) {
+        AppendUtf8Sequence(out);
+        continue;
+      }
       if (c != '\\') {
         out += c;
         Advance();

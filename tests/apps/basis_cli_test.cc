@@ -46,8 +46,8 @@ TEST_F(GgkBasis, CsvEqualsTheLibraryForEveryFamily) {
             " --kernels 8 --sigma 3 --seed 5 --out " + csv + " --json");
     ASSERT_EQ(run.status, 0) << run.err;
     const nlohmann::json j = nlohmann::json::parse(run.out);
-    EXPECT_EQ(j["n"], 47);
-    EXPECT_EQ(j["p"], 8);
+    EXPECT_EQ(j["states"], 47);
+    EXPECT_EQ(j["kernels"], 8);
     BasisOptions options;
     options.type = BasisTypeFromString(family);
     options.num_features = 8;

@@ -84,6 +84,16 @@ TEST(JsonValue, RefusesWhatIsNotStrictJson) {
   EXPECT_THAT(Error(std::string(100, '[') + std::string(100, ']')), HasSubstr("nested deeper"));
   EXPECT_THAT(Error("[\"\x01\"]"), HasSubstr("control character"));
   EXPECT_THAT(Error("\x7f"), HasSubstr("unexpected character '\\x7f'"));
+  // Strings must be UTF-8 (a fuzzer found that nlohmann then throws when writing them back).
+  EXPECT_THAT(Error("\"a\x93"
+                    "b\""),
+              HasSubstr("byte \\x93 is not valid UTF-8"));
+  EXPECT_THAT(Error("\"\xc3\""), HasSubstr("not UTF-8"));
+  EXPECT_THAT(Error("\"\xe0\x80\xaf\""), HasSubstr("not UTF-8"));      // overlong
+  EXPECT_THAT(Error("\"\xed\xa0\x80\""), HasSubstr("not UTF-8"));      // a surrogate
+  EXPECT_THAT(Error("\"\xf4\x90\x80\x80\""), HasSubstr("not UTF-8"));  // above U+10FFFF
+  EXPECT_EQ(JsonValue::Parse("\"\xc3\xa9\xe2\x82\xac\xf0\x9f\x98\x80\"", "t").text(),
+            "\xc3\xa9\xe2\x82\xac\xf0\x9f\x98\x80");
 }
 
 TEST(JsonField, TypedReadsAreExact) {

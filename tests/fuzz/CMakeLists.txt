@@ -4,7 +4,7 @@
 # - with -DGGK_FUZZ=ON and clang (scripts/fuzz), fuzz_<name> links it with libFuzzer under
 #   ASan/UBSan for coverage-guided fuzzing.
 set(_ggk_fuzz_corpora
-  "experiment_config|${PROJECT_SOURCE_DIR}/data/experiments"
+  "experiment_config|${PROJECT_SOURCE_DIR}/data/experiments ${PROJECT_SOURCE_DIR}/data/fuzz/experiment_config"
   "maze|${PROJECT_SOURCE_DIR}/data/mazes"
   "graph_files|${PROJECT_SOURCE_DIR}/data/fuzz/dimacs ${PROJECT_SOURCE_DIR}/data/fuzz/matrix_market"
   "pairs|${PROJECT_SOURCE_DIR}/data/fuzz/pairs"
