@@ -22,6 +22,11 @@
 namespace ggk::cli {
 namespace {
 
+std::vector<std::string> WithAuto(std::vector<std::string> names) {
+  names.insert(names.begin(), "auto");
+  return names;
+}
+
 struct BasisFlags {
   DomainFlags domain;
   std::string samples;
@@ -152,7 +157,7 @@ void AddBasisCommand(CLI::App& app) {
                     "Do not check that the domain can make each sampled transition");
   command->add_option("--weights", flags->weights, "Sample graph edge weights: unit or euclidean")
       ->capture_default_str()
-      ->check(CLI::IsMember({"unit", "euclidean"}));
+      ->check(CLI::IsMember(EnumNames(kEdgeWeightsNames)));
   command->add_option("--basis", flags->basis, "Family: ogk, ggk, gle or dw")
       ->capture_default_str()
       ->check(CLI::IsMember({"ogk", "ggk", "gle", "dw"}));
@@ -168,7 +173,7 @@ void AddBasisCommand(CLI::App& app) {
       ->add_option("--center-strategy", flags->center_strategy,
                    "goals-uniform, uniform, evenly-spaced or explicit")
       ->capture_default_str()
-      ->check(CLI::IsMember({"goals-uniform", "uniform", "evenly-spaced", "explicit"}));
+      ->check(CLI::IsMember(EnumNames(kCenterStrategyNames)));
   command
       ->add_option("--centers", flags->centers,
                    "Explicit centers, 0-based state ids, comma separated")
@@ -178,7 +183,7 @@ void AddBasisCommand(CLI::App& app) {
       ->add_option("--engine", flags->engine,
                    "GGK shortest paths: auto, naive, binary, binary-lazy, fibonacci, alt, bfs")
       ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "naive", "binary", "binary-lazy", "fibonacci", "alt", "bfs"}));
+      ->check(CLI::IsMember(WithAuto(EnumNames(kShortestPathAlgorithmNames))));
   command->add_flag("--normalized", flags->normalized,
                     "GLE: normalized Laplacian I - D^-1/2 W D^-1/2");
   command->add_option("--levels", flags->levels, "DW: levels")
@@ -189,7 +194,7 @@ void AddBasisCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   command->add_option("--dw-order", flags->dw_order, "DW: global-first or local-first")
       ->capture_default_str()
-      ->check(CLI::IsMember({"global-first", "local-first"}));
+      ->check(CLI::IsMember(EnumNames(kDiffusionWaveletOrderNames)));
   command->add_option("--out", flags->out, "CSV: state,x,y,f0..f{P-1}");
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->callback([flags] { Run(*flags); });

@@ -15,7 +15,7 @@ void DomainFlags::Add(CLI::App* command) {
       ->add_option("--goal", goal,
                    "Goal convention: absorbing (entering a goal ends the episode) or continuing")
       ->capture_default_str()
-      ->check(CLI::IsMember({"absorbing", "continuing"}));
+      ->check(CLI::IsMember(EnumNames(kGoalConventionNames)));
 }
 
 std::unique_ptr<Domain> DomainFlags::Load() const {

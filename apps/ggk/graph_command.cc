@@ -113,7 +113,7 @@ void AddGraphCommand(CLI::App& app) {
       ->add_option("--goal", flags->domain.goal,
                    "Goal convention of the domain: absorbing or continuing")
       ->capture_default_str()
-      ->check(CLI::IsMember({"absorbing", "continuing"}));
+      ->check(CLI::IsMember(EnumNames(kGoalConventionNames)));
   command->add_option("--samples", flags->samples, "Sample CSV (s,a,r,s_next,absorbing)");
   command->add_flag("--samples-unchecked", flags->samples_unchecked,
                     "Do not check that the domain can make each sampled transition");
@@ -137,7 +137,7 @@ void AddGraphCommand(CLI::App& app) {
   AddSeedOption(command, flags->seed, "Seed of generated graphs");
   command->add_option("--weights", flags->weights, "Edge weights: unit or euclidean")
       ->capture_default_str()
-      ->check(CLI::IsMember({"unit", "euclidean"}));
+      ->check(CLI::IsMember(EnumNames(kEdgeWeightsNames)));
   command->add_flag("--directed", flags->directed,
                     "Keep only observed directions (default: undirected)");
   command->add_option("--out", flags->out, "Output graph: FILE.mtx or FILE.gr")->required();

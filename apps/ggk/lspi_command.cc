@@ -143,18 +143,18 @@ void AddLspiCommand(CLI::App& app) {
   command
       ->add_option("--extension", flags->extension,
                    "copy or shift (default: shift for ggk, copy otherwise)")
-      ->check(CLI::IsMember({"copy", "shift"}));
+      ->check(CLI::IsMember(EnumNames(kActionExtensionNames)));
   command
       ->add_option("--solver", flags->solver,
                    "LSTD-Q solver: dense-qr, dense-lu, sparse-lu, sparse-qr")
       ->capture_default_str()
-      ->check(CLI::IsMember({"dense-qr", "dense-lu", "sparse-lu", "sparse-qr"}));
+      ->check(CLI::IsMember(EnumNames(kLinearSolverTypeNames)));
   command->add_option("--ridge", flags->ridge, "Ridge lambda >= 0")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command->add_option("--form", flags->form, "fixed-point or bellman-residual")
       ->capture_default_str()
-      ->check(CLI::IsMember({"fixed-point", "bellman-residual"}));
+      ->check(CLI::IsMember(EnumNames(kLstdFormNames)));
   command->add_option("--max-iterations", flags->max_iterations, "LSPI iteration cap")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

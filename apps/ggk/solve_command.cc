@@ -146,7 +146,7 @@ void AddSolveCommand(CLI::App& app) {
       ->add_option("--sweep", flags->sweep,
                    "Value iteration sweep order: jacobi, gauss-seidel, gauss-seidel-reward-order")
       ->capture_default_str()
-      ->check(CLI::IsMember({"jacobi", "gauss-seidel", "gauss-seidel-reward-order"}));
+      ->check(CLI::IsMember(EnumNames(kValueIterationSweepNames)));
   command
       ->add_option("--tolerance", flags->tolerance,
                    "Value iteration stops when a sweep changes no value by more than this")

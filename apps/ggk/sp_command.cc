@@ -196,7 +196,7 @@ void AddSpCommand(CLI::App& app) {
       ->add_option("--engine", flags->engine,
                    "Engine: naive, binary, binary-lazy, fibonacci, alt, bfs")
       ->capture_default_str()
-      ->check(CLI::IsMember({"naive", "binary", "binary-lazy", "fibonacci", "alt", "bfs"}));
+      ->check(CLI::IsMember(EnumNames(kShortestPathAlgorithmNames)));
   command->add_option("--sources", flags->sources, "One-to-all sources, 0-based, comma separated")
       ->delimiter(',');
   command
@@ -216,7 +216,7 @@ void AddSpCommand(CLI::App& app) {
       ->add_option("--landmark-strategy", flags->landmark_strategy,
                    "ALT: random, farthest or avoid")
       ->capture_default_str()
-      ->check(CLI::IsMember({"random", "farthest", "avoid"}));
+      ->check(CLI::IsMember(EnumNames(kLandmarkStrategyNames)));
   command->add_option("--threads", flags->threads, "Threads for one-to-all sources (0 = all cores)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

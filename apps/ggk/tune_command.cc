@@ -138,7 +138,7 @@ void AddTuneCommand(CLI::App& app) {
           "--objective", flags->objective,
           "cv-td or mspbe (from samples, cross-validated) or oracle-mse (studies only: uses V*)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"cv-td", "mspbe", "oracle-mse"}));
+      ->check(CLI::IsMember(EnumNames(kWidthObjectiveNames)));
   command->add_option("--folds", flags->folds, "Folds of cv-td and mspbe")
       ->capture_default_str()
       ->check(CLI::Range(2, 100));

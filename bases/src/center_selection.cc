@@ -57,27 +57,11 @@ std::vector<StateId> FarthestPoint(const Domain& domain, const Graph& graph, std
 }  // namespace
 
 std::string ToString(CenterStrategy strategy) {
-  switch (strategy) {
-    case CenterStrategy::kGoalsPlusUniform:
-      return "goals-uniform";
-    case CenterStrategy::kUniform:
-      return "uniform";
-    case CenterStrategy::kEvenlySpaced:
-      return "evenly-spaced";
-    case CenterStrategy::kExplicit:
-      return "explicit";
-  }
-  return "unknown";
+  return EnumToString(kCenterStrategyNames, strategy);
 }
 
 CenterStrategy CenterStrategyFromString(std::string_view text) {
-  for (auto s : {CenterStrategy::kGoalsPlusUniform, CenterStrategy::kUniform,
-                 CenterStrategy::kEvenlySpaced, CenterStrategy::kExplicit}) {
-    if (text == ToString(s)) return s;
-  }
-  throw InvalidArgument(fmt::format(
-      "center strategy '{}' is unknown: use goals-uniform, uniform, evenly-spaced or explicit",
-      text));
+  return EnumFromString(kCenterStrategyNames, text, "center strategy");
 }
 
 std::vector<StateId> SelectCenters(const CenterOptions& options, const Domain& domain,

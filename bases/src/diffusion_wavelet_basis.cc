@@ -43,14 +43,11 @@ void DropSmall(Eigen::MatrixXd& m, double precision) {
 }  // namespace
 
 std::string ToString(DiffusionWaveletOrder order) {
-  return order == DiffusionWaveletOrder::kGlobalFirst ? "global-first" : "local-first";
+  return EnumToString(kDiffusionWaveletOrderNames, order);
 }
 
 DiffusionWaveletOrder DiffusionWaveletOrderFromString(std::string_view text) {
-  if (text == "global-first") return DiffusionWaveletOrder::kGlobalFirst;
-  if (text == "local-first") return DiffusionWaveletOrder::kLocalFirst;
-  throw InvalidArgument(fmt::format(
-      "diffusion wavelet order '{}' is unknown: use global-first or local-first", text));
+  return EnumFromString(kDiffusionWaveletOrderNames, text, "diffusion wavelet order");
 }
 
 void DiffusionWaveletBasis::Options::Validate() const {

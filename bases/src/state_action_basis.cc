@@ -7,13 +7,11 @@
 namespace ggk {
 
 std::string ToString(ActionExtension extension) {
-  return extension == ActionExtension::kCopy ? "copy" : "shift";
+  return EnumToString(kActionExtensionNames, extension);
 }
 
 ActionExtension ActionExtensionFromString(std::string_view text) {
-  if (text == "copy") return ActionExtension::kCopy;
-  if (text == "shift") return ActionExtension::kShift;
-  throw InvalidArgument(fmt::format("action extension '{}' is unknown: use copy or shift", text));
+  return EnumFromString(kActionExtensionNames, text, "action extension");
 }
 
 ActionExtension DefaultExtension(BasisType type) {

@@ -7,14 +7,11 @@
 namespace ggk {
 
 std::string ToString(GoalConvention convention) {
-  return convention == GoalConvention::kAbsorbing ? "absorbing" : "continuing";
+  return EnumToString(kGoalConventionNames, convention);
 }
 
 GoalConvention GoalConventionFromString(std::string_view text) {
-  if (text == "absorbing") return GoalConvention::kAbsorbing;
-  if (text == "continuing") return GoalConvention::kContinuing;
-  throw InvalidArgument(fmt::format(
-      "goal convention '{}' is unknown: use 'absorbing' (the default) or 'continuing'", text));
+  return EnumFromString(kGoalConventionNames, text, "goal convention");
 }
 
 }  // namespace ggk

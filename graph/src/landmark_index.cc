@@ -45,24 +45,11 @@ void ShortestPathTree(const Graph& graph, NodeId root, std::vector<double>& dist
 }  // namespace internal
 
 std::string ToString(LandmarkStrategy strategy) {
-  switch (strategy) {
-    case LandmarkStrategy::kRandom:
-      return "random";
-    case LandmarkStrategy::kFarthest:
-      return "farthest";
-    case LandmarkStrategy::kAvoid:
-      return "avoid";
-  }
-  return "unknown";
+  return EnumToString(kLandmarkStrategyNames, strategy);
 }
 
 LandmarkStrategy LandmarkStrategyFromString(std::string_view text) {
-  for (auto s :
-       {LandmarkStrategy::kRandom, LandmarkStrategy::kFarthest, LandmarkStrategy::kAvoid}) {
-    if (text == ToString(s)) return s;
-  }
-  throw InvalidArgument(
-      fmt::format("landmark strategy '{}' is unknown: use random, farthest or avoid", text));
+  return EnumFromString(kLandmarkStrategyNames, text, "landmark strategy");
 }
 
 void LandmarkIndex::Options::Validate() const {

@@ -6,14 +6,10 @@
 
 namespace ggk {
 
-std::string ToString(EdgeWeights weights) {
-  return weights == EdgeWeights::kUnit ? "unit" : "euclidean";
-}
+std::string ToString(EdgeWeights weights) { return EnumToString(kEdgeWeightsNames, weights); }
 
 EdgeWeights EdgeWeightsFromString(std::string_view text) {
-  if (text == "unit") return EdgeWeights::kUnit;
-  if (text == "euclidean") return EdgeWeights::kEuclidean;
-  throw InvalidArgument(fmt::format("edge weights '{}' are unknown: use unit or euclidean", text));
+  return EnumFromString(kEdgeWeightsNames, text, "edge weights");
 }
 
 Graph BuildSampleGraph(const SampleSet& samples, const Domain& domain,

@@ -95,31 +95,11 @@ class AltEngine final : public ShortestPathEngine {
 }  // namespace
 
 std::string ToString(ShortestPathAlgorithm algorithm) {
-  switch (algorithm) {
-    case ShortestPathAlgorithm::kNaive:
-      return "naive";
-    case ShortestPathAlgorithm::kBinaryHeap:
-      return "binary";
-    case ShortestPathAlgorithm::kBinaryHeapLazy:
-      return "binary-lazy";
-    case ShortestPathAlgorithm::kFibonacciHeap:
-      return "fibonacci";
-    case ShortestPathAlgorithm::kAlt:
-      return "alt";
-    case ShortestPathAlgorithm::kBfs:
-      return "bfs";
-  }
-  return "unknown";
+  return EnumToString(kShortestPathAlgorithmNames, algorithm);
 }
 
 ShortestPathAlgorithm ShortestPathAlgorithmFromString(std::string_view text) {
-  for (auto a : {ShortestPathAlgorithm::kNaive, ShortestPathAlgorithm::kBinaryHeap,
-                 ShortestPathAlgorithm::kBinaryHeapLazy, ShortestPathAlgorithm::kFibonacciHeap,
-                 ShortestPathAlgorithm::kAlt, ShortestPathAlgorithm::kBfs}) {
-    if (text == ToString(a)) return a;
-  }
-  throw InvalidArgument(fmt::format(
-      "engine '{}' is unknown: use naive, binary, binary-lazy, fibonacci, alt or bfs", text));
+  return EnumFromString(kShortestPathAlgorithmNames, text, "engine");
 }
 
 void ShortestPathEngine::Options::Validate() const {

@@ -66,38 +66,16 @@ Eigen::VectorXd MinimumNorm(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, 
 
 }  // namespace
 
-std::string ToString(LinearSolverType type) {
-  switch (type) {
-    case LinearSolverType::kDenseQr:
-      return "dense-qr";
-    case LinearSolverType::kDenseLu:
-      return "dense-lu";
-    case LinearSolverType::kSparseLu:
-      return "sparse-lu";
-    case LinearSolverType::kSparseQr:
-      return "sparse-qr";
-  }
-  return "unknown";
-}
+std::string ToString(LinearSolverType type) { return EnumToString(kLinearSolverTypeNames, type); }
 
 LinearSolverType LinearSolverTypeFromString(std::string_view text) {
-  for (auto t : {LinearSolverType::kDenseQr, LinearSolverType::kDenseLu,
-                 LinearSolverType::kSparseLu, LinearSolverType::kSparseQr}) {
-    if (text == ToString(t)) return t;
-  }
-  throw InvalidArgument(fmt::format(
-      "linear solver '{}' is unknown: use dense-qr, dense-lu, sparse-lu or sparse-qr", text));
+  return EnumFromString(kLinearSolverTypeNames, text, "linear solver");
 }
 
-std::string ToString(LstdForm form) {
-  return form == LstdForm::kFixedPoint ? "fixed-point" : "bellman-residual";
-}
+std::string ToString(LstdForm form) { return EnumToString(kLstdFormNames, form); }
 
 LstdForm LstdFormFromString(std::string_view text) {
-  if (text == "fixed-point") return LstdForm::kFixedPoint;
-  if (text == "bellman-residual") return LstdForm::kBellmanResidual;
-  throw InvalidArgument(
-      fmt::format("LSTD form '{}' is unknown: use fixed-point or bellman-residual", text));
+  return EnumFromString(kLstdFormNames, text, "LSTD form");
 }
 
 void LstdQ::Options::Validate() const {

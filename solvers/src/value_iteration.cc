@@ -65,24 +65,11 @@ std::vector<StateId> RewardOrder(const Mdp& mdp) {
 }  // namespace
 
 std::string ToString(ValueIterationSweep sweep) {
-  switch (sweep) {
-    case ValueIterationSweep::kJacobi:
-      return "jacobi";
-    case ValueIterationSweep::kGaussSeidel:
-      return "gauss-seidel";
-    case ValueIterationSweep::kGaussSeidelRewardOrder:
-      return "gauss-seidel-reward-order";
-  }
-  return "unknown";
+  return EnumToString(kValueIterationSweepNames, sweep);
 }
 
 ValueIterationSweep ValueIterationSweepFromString(std::string_view text) {
-  for (auto sweep : {ValueIterationSweep::kJacobi, ValueIterationSweep::kGaussSeidel,
-                     ValueIterationSweep::kGaussSeidelRewardOrder}) {
-    if (text == ToString(sweep)) return sweep;
-  }
-  throw InvalidArgument(fmt::format(
-      "sweep '{}' is unknown: use jacobi, gauss-seidel or gauss-seidel-reward-order", text));
+  return EnumFromString(kValueIterationSweepNames, text, "sweep");
 }
 
 void ValueIteration::Options::Validate() const {

@@ -58,23 +58,11 @@ class TunerCost final : public ceres::CostFunction {
 }  // namespace
 
 std::string ToString(WidthObjective objective) {
-  switch (objective) {
-    case WidthObjective::kCvTd:
-      return "cv-td";
-    case WidthObjective::kMspbe:
-      return "mspbe";
-    case WidthObjective::kOracleMse:
-      return "oracle-mse";
-  }
-  return "unknown";
+  return EnumToString(kWidthObjectiveNames, objective);
 }
 
 WidthObjective WidthObjectiveFromString(std::string_view text) {
-  if (text == "cv-td") return WidthObjective::kCvTd;
-  if (text == "mspbe") return WidthObjective::kMspbe;
-  if (text == "oracle-mse") return WidthObjective::kOracleMse;
-  throw InvalidArgument(
-      fmt::format("width objective '{}' is unknown: use cv-td, mspbe or oracle-mse", text));
+  return EnumFromString(kWidthObjectiveNames, text, "width objective");
 }
 
 std::vector<int> AssignFolds(std::size_t num_samples, int folds, std::uint64_t seed) {

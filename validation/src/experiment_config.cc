@@ -39,11 +39,9 @@ struct Key {
   std::function<bool(const Target&)> applies;
 };
 
-template <typename Enum>
-std::string Choices(std::initializer_list<Enum> values) {
-  std::vector<std::string> names;
-  for (Enum v : values) names.push_back(ToString(v));
-  return "one of " + fmt::format("{}", fmt::join(names, ", "));
+template <typename Enum, std::size_t N>
+std::string Choices(const std::array<EnumName<Enum>, N>& names) {
+  return "one of " + fmt::format("{}", fmt::join(EnumNames(names), ", "));
 }
 
 // Reads an enum through its FromString, turning its InvalidArgument into a field error.
@@ -81,9 +79,7 @@ bool IsExplicit(const MethodSweep& m) {
   return IsKernel(m) && m.method.basis.centers.strategy == CenterStrategy::kExplicit;
 }
 
-const std::string kBasisChoices =
-    Choices({BasisType::kOrdinaryGaussian, BasisType::kGeodesicGaussian, BasisType::kLaplacianEigen,
-             BasisType::kDiffusionWavelet, BasisType::kTabular});
+const std::string kBasisChoices = Choices(kBasisTypeNames);
 
 const std::vector<Key<MethodSweep>>& MethodKeys() {
   using K = Key<MethodSweep>;
@@ -104,17 +100,15 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        },
        [](const MethodSweep& m) { return Json(ToString(m.method.basis.type)); },
        nullptr},
-      {{"extension", "string", Choices({ActionExtension::kCopy, ActionExtension::kShift}),
-        "shift for ggk, else copy", "", "extension", "Eq. 14 (copy) or Eq. 17 (shift)"},
+      {{"extension", "string", Choices(kActionExtensionNames), "shift for ggk, else copy", "",
+        "extension", "Eq. 14 (copy) or Eq. 17 (shift)"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.extension = ReadEnum(f, &ActionExtensionFromString);
        },
        [](const MethodSweep& m) { return Json(ToString(m.method.extension)); },
        nullptr},
-      {{"centers", "string",
-        Choices({CenterStrategy::kGoalsPlusUniform, CenterStrategy::kUniform,
-                 CenterStrategy::kEvenlySpaced, CenterStrategy::kExplicit}),
-        "goals-uniform", "ogk, ggk", "", "where the kernel centers go"},
+      {{"centers", "string", Choices(kCenterStrategyNames), "goals-uniform", "ogk, ggk", "",
+        "where the kernel centers go"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.basis.centers.strategy = ReadEnum(f, &CenterStrategyFromString);
        },
@@ -130,7 +124,7 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        },
        [](const MethodSweep& m) { return Json(m.method.basis.centers.centers); },
        IsExplicit},
-      {{"weights", "string", Choices({EdgeWeights::kUnit, EdgeWeights::kEuclidean}), "unit", "", "",
+      {{"weights", "string", Choices(kEdgeWeightsNames), "unit", "", "",
         "sample-graph edge weights"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.weights = ReadEnum(f, &EdgeWeightsFromString);
@@ -155,10 +149,7 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        },
        [](const MethodSweep& m) { return Json(m.method.basis.dw.precision); },
        IsDw},
-      {{"solver", "string",
-        Choices({LinearSolverType::kDenseQr, LinearSolverType::kDenseLu,
-                 LinearSolverType::kSparseLu, LinearSolverType::kSparseQr}),
-        "dense-qr", "", "", "LSTD-Q back-end"},
+      {{"solver", "string", Choices(kLinearSolverTypeNames), "dense-qr", "", "", "LSTD-Q back-end"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.lspi.lstd.solver = ReadEnum(f, &LinearSolverTypeFromString);
        },
@@ -168,8 +159,8 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        [](const JsonField& f, MethodSweep& m) { m.method.lspi.lstd.ridge = f.Number(0.0, 1e6); },
        [](const MethodSweep& m) { return Json(m.method.lspi.lstd.ridge); },
        nullptr},
-      {{"form", "string", Choices({LstdForm::kFixedPoint, LstdForm::kBellmanResidual}),
-        "fixed-point", "", "", "LSTD-Q fixed point or Bellman-residual minimisation"},
+      {{"form", "string", Choices(kLstdFormNames), "fixed-point", "", "",
+        "LSTD-Q fixed point or Bellman-residual minimisation"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.lspi.lstd.form = ReadEnum(f, &LstdFormFromString);
        },
@@ -182,9 +173,8 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        },
        [](const MethodSweep& m) { return Json(m.method.lspi.max_iterations); },
        nullptr},
-      {{"tune", "string",
-        Choices({WidthObjective::kCvTd, WidthObjective::kMspbe, WidthObjective::kOracleMse}),
-        "none (untuned)", "ogk, ggk", "tuned_sigma, tune_ms",
+      {{"tune", "string", Choices(kWidthObjectiveNames), "none (untuned)", "ogk, ggk",
+        "tuned_sigma, tune_ms",
         "tune the width in every trial, starting LSPI from sigma (docs/tuning.md)"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.tune = true;
@@ -289,9 +279,8 @@ const std::vector<Key<ExperimentConfig>>& TopKeys() {
        nullptr,  // read by FromText: needs the base folder
        [](const ExperimentConfig& c) { return Json(c.domain); },
        nullptr},
-      {{"goals", "list of strings",
-        "distinct, " + Choices({GoalConvention::kAbsorbing, GoalConvention::kContinuing}),
-        "[\"absorbing\"]", "", "goal", "goal conventions; each trial runs under each"},
+      {{"goals", "list of strings", "distinct, " + Choices(kGoalConventionNames), "[\"absorbing\"]",
+        "", "goal", "goal conventions; each trial runs under each"},
        [](const JsonField& f, ExperimentConfig& c) {
          c.goals = ReadDistinct<GoalConvention>(
              f, [](const JsonField& e) { return ReadEnum(e, &GoalConventionFromString); });

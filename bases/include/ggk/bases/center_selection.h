@@ -2,12 +2,14 @@
 /// \file
 /// Where kernel centers go (paper sections 4-5; docs/notation.md, "Bases").
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "ggk/core/domain.h"
+#include "ggk/core/enum_names.h"
 #include "ggk/core/random.h"
 #include "ggk/graph/graph.h"
 
@@ -23,6 +25,13 @@ namespace ggk {
 ///   nodes (degree 0, states the samples never visited) are taken only when nothing else is left.
 /// - kExplicit: the given list, in order.
 enum class CenterStrategy { kGoalsPlusUniform, kUniform, kEvenlySpaced, kExplicit };
+/// The names of CenterStrategy, in the order the command line and configs list them.
+inline constexpr std::array<EnumName<CenterStrategy>, 4> kCenterStrategyNames = {{
+    {CenterStrategy::kGoalsPlusUniform, "goals-uniform"},
+    {CenterStrategy::kUniform, "uniform"},
+    {CenterStrategy::kEvenlySpaced, "evenly-spaced"},
+    {CenterStrategy::kExplicit, "explicit"},
+}};
 
 /// "goals-uniform", "uniform", "evenly-spaced", "explicit".
 std::string ToString(CenterStrategy strategy);

@@ -3,11 +3,13 @@
 /// Diffusion wavelets (Coifman & Maggioni 2006; paper section 4.4; docs/notation.md, "Bases").
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "ggk/bases/state_basis.h"
+#include "ggk/core/enum_names.h"
 #include "ggk/graph/graph.h"
 
 namespace ggk {
@@ -16,6 +18,11 @@ namespace ggk {
 /// kGlobalFirst (default, RECON reading of "the most global p"): the coarsest scaling functions
 /// Phi_J, then wavelets Psi_J, Psi_{J-1}, ..., Psi_1. kLocalFirst: Psi_1, Psi_2, ..., Psi_J, Phi_J.
 enum class DiffusionWaveletOrder { kGlobalFirst, kLocalFirst };
+/// The names of DiffusionWaveletOrder, in the order the command line lists them.
+inline constexpr std::array<EnumName<DiffusionWaveletOrder>, 2> kDiffusionWaveletOrderNames = {{
+    {DiffusionWaveletOrder::kGlobalFirst, "global-first"},
+    {DiffusionWaveletOrder::kLocalFirst, "local-first"},
+}};
 std::string ToString(DiffusionWaveletOrder order);
 /// "global-first" or "local-first".
 DiffusionWaveletOrder DiffusionWaveletOrderFromString(std::string_view text);

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <array>
 #include <memory>
 #include <span>
 #include <string>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "ggk/bases/state_basis.h"
+#include "ggk/core/enum_names.h"
 #include "ggk/core/estimated_model.h"
 
 namespace ggk {
@@ -19,6 +21,11 @@ namespace ggk {
 /// sum_s' P-hat(s'|s, a) f(s'), with P-hat estimated from the samples; a pair never sampled falls
 /// back to the copy block f(s).
 enum class ActionExtension { kCopy, kShift };
+/// The names of ActionExtension, in the order the command line and configs list them.
+inline constexpr std::array<EnumName<ActionExtension>, 2> kActionExtensionNames = {{
+    {ActionExtension::kCopy, "copy"},
+    {ActionExtension::kShift, "shift"},
+}};
 std::string ToString(ActionExtension extension);
 /// "copy" or "shift".
 ActionExtension ActionExtensionFromString(std::string_view text);

@@ -3,10 +3,12 @@
 /// State bases: p functions on the n states of a discrete domain (paper sections 3-4).
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "ggk/core/enum_names.h"
 #include "ggk/core/types.h"
 
 namespace ggk {
@@ -24,6 +26,14 @@ enum class BasisType {
   kDiffusionWavelet,
   kTabular
 };
+/// The names of BasisType, in the order the command line and configs list them.
+inline constexpr std::array<EnumName<BasisType>, 5> kBasisTypeNames = {{
+    {BasisType::kOrdinaryGaussian, "ogk"},
+    {BasisType::kGeodesicGaussian, "ggk"},
+    {BasisType::kLaplacianEigen, "gle"},
+    {BasisType::kDiffusionWavelet, "dw"},
+    {BasisType::kTabular, "tabular"},
+}};
 
 /// "ogk", "ggk", "gle", "dw", "tabular".
 std::string ToString(BasisType type);

@@ -3,11 +3,13 @@
 /// ALT landmarks (Goldberg & Harrelson 2005): distances from and to a few landmark nodes give
 /// feasible A* potentials.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "ggk/core/enum_names.h"
 #include "ggk/graph/graph.h"
 
 namespace ggk {
@@ -20,6 +22,12 @@ namespace ggk {
 ///   node by how badly the current landmarks bound its distance from the root, descend from the
 ///   heaviest landmark-free subtree to a leaf, and take that leaf.
 enum class LandmarkStrategy { kRandom, kFarthest, kAvoid };
+/// The names of LandmarkStrategy, in the order the command line and configs list them.
+inline constexpr std::array<EnumName<LandmarkStrategy>, 3> kLandmarkStrategyNames = {{
+    {LandmarkStrategy::kRandom, "random"},
+    {LandmarkStrategy::kFarthest, "farthest"},
+    {LandmarkStrategy::kAvoid, "avoid"},
+}};
 
 std::string ToString(LandmarkStrategy strategy);
 /// Parses "random", "farthest" or "avoid".

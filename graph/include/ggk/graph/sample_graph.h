@@ -2,10 +2,12 @@
 /// \file
 /// The graph that sampled transitions induce (paper section 3.2).
 
+#include <array>
 #include <string>
 #include <string_view>
 
 #include "ggk/core/domain.h"
+#include "ggk/core/enum_names.h"
 #include "ggk/core/sample_set.h"
 #include "ggk/graph/graph.h"
 
@@ -14,6 +16,11 @@ namespace ggk {
 /// Edge weights of a sample graph: 1 (mazes, robot arm) or the Euclidean distance between the
 /// states' coordinates (Khepera).
 enum class EdgeWeights { kUnit, kEuclidean };
+/// The names of EdgeWeights, in the order the command line and configs list them.
+inline constexpr std::array<EnumName<EdgeWeights>, 2> kEdgeWeightsNames = {{
+    {EdgeWeights::kUnit, "unit"},
+    {EdgeWeights::kEuclidean, "euclidean"},
+}};
 std::string ToString(EdgeWeights weights);
 /// Parses "unit" or "euclidean".
 EdgeWeights EdgeWeightsFromString(std::string_view text);

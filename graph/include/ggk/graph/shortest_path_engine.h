@@ -2,12 +2,14 @@
 /// \file
 /// Interchangeable shortest-path engines behind one interface.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
 #include <string_view>
 
+#include "ggk/core/enum_names.h"
 #include "ggk/graph/distance_table.h"
 #include "ggk/graph/graph.h"
 #include "ggk/graph/landmark_index.h"
@@ -31,6 +33,15 @@ enum class ShortestPathAlgorithm {
   kAlt,
   kBfs
 };
+/// The names of ShortestPathAlgorithm, in the order the command line and configs list them.
+inline constexpr std::array<EnumName<ShortestPathAlgorithm>, 6> kShortestPathAlgorithmNames = {{
+    {ShortestPathAlgorithm::kNaive, "naive"},
+    {ShortestPathAlgorithm::kBinaryHeap, "binary"},
+    {ShortestPathAlgorithm::kBinaryHeapLazy, "binary-lazy"},
+    {ShortestPathAlgorithm::kFibonacciHeap, "fibonacci"},
+    {ShortestPathAlgorithm::kAlt, "alt"},
+    {ShortestPathAlgorithm::kBfs, "bfs"},
+}};
 
 /// "naive", "binary", "binary-lazy", "fibonacci", "alt", "bfs".
 std::string ToString(ShortestPathAlgorithm algorithm);

@@ -3,10 +3,12 @@
 /// LSTD-Q (Lagoudakis & Parr 2003): the weights of a linear Q^pi from samples.
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <string_view>
 
 #include "ggk/bases/state_action_basis.h"
+#include "ggk/core/enum_names.h"
 
 namespace ggk {
 
@@ -20,6 +22,13 @@ namespace ggk {
 /// at `rank_tolerance`) or its own factorisation fails, and says so in the Summary, so all four
 /// return the same weights up to rounding.
 enum class LinearSolverType { kDenseQr, kDenseLu, kSparseLu, kSparseQr };
+/// The names of LinearSolverType, in the order the command line and configs list them.
+inline constexpr std::array<EnumName<LinearSolverType>, 4> kLinearSolverTypeNames = {{
+    {LinearSolverType::kDenseQr, "dense-qr"},
+    {LinearSolverType::kDenseLu, "dense-lu"},
+    {LinearSolverType::kSparseLu, "sparse-lu"},
+    {LinearSolverType::kSparseQr, "sparse-qr"},
+}};
 /// "dense-qr", "dense-lu", "sparse-lu", "sparse-qr".
 std::string ToString(LinearSolverType type);
 LinearSolverType LinearSolverTypeFromString(std::string_view text);
@@ -27,6 +36,11 @@ LinearSolverType LinearSolverTypeFromString(std::string_view text);
 /// kFixedPoint (default, the paper's choice): A = Phi^T (Phi - gamma Phi'), b = Phi^T r.
 /// kBellmanResidual: A = (Phi - gamma Phi')^T (Phi - gamma Phi'), b = (Phi - gamma Phi')^T r.
 enum class LstdForm { kFixedPoint, kBellmanResidual };
+/// The names of LstdForm, in the order the command line and configs list them.
+inline constexpr std::array<EnumName<LstdForm>, 2> kLstdFormNames = {{
+    {LstdForm::kFixedPoint, "fixed-point"},
+    {LstdForm::kBellmanResidual, "bellman-residual"},
+}};
 /// "fixed-point" or "bellman-residual".
 std::string ToString(LstdForm form);
 LstdForm LstdFormFromString(std::string_view text);

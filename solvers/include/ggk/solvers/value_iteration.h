@@ -2,9 +2,11 @@
 /// \file
 /// Value iteration with a choice of sweep order.
 
+#include <array>
 #include <string>
 #include <string_view>
 
+#include "ggk/core/enum_names.h"
 #include "ggk/core/mdp.h"
 #include "ggk/solvers/exact_solution.h"
 
@@ -19,6 +21,12 @@ namespace ggk {
 ///   states. Values then flow from their sources in one sweep on deterministic shortest-path
 ///   problems such as the mazes, so the sweep count drops from about log(tol)/log(gamma) to a few.
 enum class ValueIterationSweep { kJacobi, kGaussSeidel, kGaussSeidelRewardOrder };
+/// The names of ValueIterationSweep, in the order the command line and configs list them.
+inline constexpr std::array<EnumName<ValueIterationSweep>, 3> kValueIterationSweepNames = {{
+    {ValueIterationSweep::kJacobi, "jacobi"},
+    {ValueIterationSweep::kGaussSeidel, "gauss-seidel"},
+    {ValueIterationSweep::kGaussSeidelRewardOrder, "gauss-seidel-reward-order"},
+}};
 
 std::string ToString(ValueIterationSweep sweep);
 /// Parses "jacobi", "gauss-seidel" or "gauss-seidel-reward-order".

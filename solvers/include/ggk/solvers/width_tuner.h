@@ -4,6 +4,7 @@
 /// leaves the width open).
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -12,6 +13,7 @@
 
 #include "ggk/bases/state_action_basis.h"
 #include "ggk/core/domain.h"
+#include "ggk/core/enum_names.h"
 #include "ggk/core/estimated_model.h"
 #include "ggk/core/sample_set.h"
 #include "ggk/solvers/exact_solution.h"
@@ -32,6 +34,12 @@ namespace ggk {
 /// - kOracleMse: for studies only, never from samples alone: the mean squared error of
 ///   V-hat(s) = Q-hat(s, pi-hat(s)) against V* over non-goal states, w fitted on all samples.
 enum class WidthObjective { kCvTd, kMspbe, kOracleMse };
+/// The names of WidthObjective, in the order the command line and configs list them.
+inline constexpr std::array<EnumName<WidthObjective>, 3> kWidthObjectiveNames = {{
+    {WidthObjective::kCvTd, "cv-td"},
+    {WidthObjective::kMspbe, "mspbe"},
+    {WidthObjective::kOracleMse, "oracle-mse"},
+}};
 /// "cv-td", "mspbe" or "oracle-mse".
 std::string ToString(WidthObjective objective);
 WidthObjective WidthObjectiveFromString(std::string_view text);
