@@ -18,6 +18,24 @@ namespace ggk::internal {
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// The relaxation step every Dijkstra variant shares: for each arc u -> w, the label du + weight;
+/// when it is below dist[w], calls improve(w, label), which updates dist and the variant's queue.
+/// Counts the arcs as relaxed. A template so that `improve` is inlined into the loop.
+template <class Improve>
+inline void RelaxArcs(const Graph& graph, NodeId u, double du, const double* dist,
+                      QueryStats& stats, const Improve& improve) {
+  const auto& offsets = graph.offsets();
+  const NodeId* heads = graph.heads().data();
+  const double* weights = graph.weights().data();
+  const auto end = offsets[u + 1];
+  stats.relaxed += end - offsets[u];
+  for (auto k = offsets[u]; k < end; ++k) {
+    const NodeId w = heads[k];
+    const double nd = du + weights[k];
+    if (nd < dist[w]) improve(w, nd);
+  }
+}
+
 /// Dijkstra (or, with landmarks, A*) over an indexed heap with decrease-key.
 template <class Heap>
 class HeapQuery final : public ShortestPathQuery {
@@ -38,30 +56,20 @@ class HeapQuery final : public ShortestPathQuery {
     heap_.Push(source, 0.0);
     ++stats_.pushes;
     ++stats_.queries;
-    const auto& offsets = graph_.offsets();
-    const NodeId* heads = graph_.heads().data();
-    const double* weights = graph_.weights().data();
     double* dist = distances.data();
     while (!heap_.empty()) {
       const NodeId u = heap_.Pop();
       ++stats_.settled;
-      const double du = dist[u];
-      const std::uint32_t end = offsets[u + 1];
-      stats_.relaxed += end - offsets[u];
-      for (std::uint32_t k = offsets[u]; k < end; ++k) {
-        const NodeId w = heads[k];
-        const double nd = du + weights[k];
-        if (nd < dist[w]) {
-          if (dist[w] == kInf) {
-            heap_.Push(w, nd);
-            ++stats_.pushes;
-          } else {
-            heap_.DecreaseKey(w, nd);
-            ++stats_.decrease_keys;
-          }
-          dist[w] = nd;
+      RelaxArcs(graph_, u, dist[u], dist, stats_, [&](NodeId w, double nd) {
+        if (dist[w] == kInf) {
+          heap_.Push(w, nd);
+          ++stats_.pushes;
+        } else {
+          heap_.DecreaseKey(w, nd);
+          ++stats_.decrease_keys;
         }
-      }
+        dist[w] = nd;
+      });
     }
   }
 
@@ -69,9 +77,6 @@ class HeapQuery final : public ShortestPathQuery {
     ++stats_.queries;
     const bool astar = landmarks_ != nullptr;
     double result = kInf;
-    const auto& offsets = graph_.offsets();
-    const NodeId* heads = graph_.heads().data();
-    const double* weights = graph_.weights().data();
     const auto reach = [&](NodeId v, double d) {
       // First time v gets a label: record it for the reset and compute its potential.
       touched_.push_back(v);
@@ -90,20 +95,14 @@ class HeapQuery final : public ShortestPathQuery {
         result = dist_[t];
         break;
       }
-      const double du = dist_[u];
-      const std::uint32_t end = offsets[u + 1];
-      stats_.relaxed += end - offsets[u];
-      for (std::uint32_t k = offsets[u]; k < end; ++k) {
-        const NodeId w = heads[k];
-        const double nd = du + weights[k];
-        if (!(nd < dist_[w])) continue;
+      RelaxArcs(graph_, u, dist_[u], dist_.data(), stats_, [&](NodeId w, double nd) {
         if (dist_[w] == kInf) {
           reach(w, nd);
         } else {
           dist_[w] = nd;
         }
         const double key = astar ? nd + potential_[w] : nd;
-        if (key == kInf) continue;  // the landmarks prove that t is unreachable from w
+        if (key == kInf) return;  // the landmarks prove that t is unreachable from w
         if (heap_.Contains(w)) {
           heap_.DecreaseKey(w, key);
           ++stats_.decrease_keys;
@@ -112,7 +111,7 @@ class HeapQuery final : public ShortestPathQuery {
           heap_.Push(w, key);
           ++stats_.pushes;
         }
-      }
+      });
     }
     heap_.Clear();
     for (NodeId v : touched_) dist_[v] = kInf;
@@ -164,9 +163,6 @@ class LazyHeapQuery final : public ShortestPathQuery {
 
   double Run(NodeId s, NodeId t, double* dist) {
     ++stats_.queries;
-    const auto& offsets = graph_.offsets();
-    const NodeId* heads = graph_.heads().data();
-    const double* weights = graph_.weights().data();
     heap_.clear();
     dist[s] = 0.0;
     touched_.push_back(s);
@@ -185,24 +181,17 @@ class LazyHeapQuery final : public ShortestPathQuery {
         result = dist[t];
         break;
       }
-      const double du = dist[u];
-      const std::uint32_t end = offsets[u + 1];
-      stats_.relaxed += end - offsets[u];
-      for (std::uint32_t k = offsets[u]; k < end; ++k) {
-        const NodeId w = heads[k];
-        const double nd = du + weights[k];
-        if (nd < dist[w]) {
-          if (dist[w] == kInf) {
-            touched_.push_back(w);
-          } else {
-            ++stats_.decrease_keys;
-          }
-          dist[w] = nd;
-          heap_.push_back({nd, w});
-          std::push_heap(heap_.begin(), heap_.end());
-          ++stats_.pushes;
+      RelaxArcs(graph_, u, dist[u], dist, stats_, [&](NodeId w, double nd) {
+        if (dist[w] == kInf) {
+          touched_.push_back(w);
+        } else {
+          ++stats_.decrease_keys;
         }
-      }
+        dist[w] = nd;
+        heap_.push_back({nd, w});
+        std::push_heap(heap_.begin(), heap_.end());
+        ++stats_.pushes;
+      });
     }
     return result;
   }
@@ -252,20 +241,14 @@ class NaiveQuery final : public ShortestPathQuery {
       settled_[u] = 1;
       ++stats_.settled;
       if (u == t) return dist[t];
-      const auto heads = graph_.Neighbors(u);
-      const auto weights = graph_.Weights(u);
-      stats_.relaxed += heads.size();
-      for (std::size_t k = 0; k < heads.size(); ++k) {
-        const double nd = best + weights[k];
-        if (nd < dist[heads[k]]) {
-          if (dist[heads[k]] == kInf) {
-            ++stats_.pushes;
-          } else {
-            ++stats_.decrease_keys;
-          }
-          dist[heads[k]] = nd;
+      RelaxArcs(graph_, u, best, dist, stats_, [&](NodeId w, double nd) {
+        if (dist[w] == kInf) {
+          ++stats_.pushes;
+        } else {
+          ++stats_.decrease_keys;
         }
-      }
+        dist[w] = nd;
+      });
     }
   }
 
