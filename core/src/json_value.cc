@@ -6,13 +6,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
 #include <unordered_set>
 
 #include "ggk/core/error.h"
+#include "ggk/core/input_file.h"
 
 namespace ggk {
 
@@ -333,9 +333,10 @@ JsonValue JsonValue::Parse(std::string_view text, const std::string& source) {
 }
 
 JsonValue JsonValue::ParseFile(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error))
-    throw ParseError(path, 0, 0, "is a folder, not a JSON file");
+  if (CheckInputFile(path, "JSON file") > kMaxBytes) {
+    throw ParseError(path, 0, 0,
+                     fmt::format("is larger than the {} bytes a JSON config may have", kMaxBytes));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ParseError(path, 0, 0, "cannot open the file (does it exist?)");
   std::string text;

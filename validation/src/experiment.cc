@@ -119,11 +119,13 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
   }
 
   const int trials = options.quick ? config.quick_trials : config.trials;
-  const int rows_per_trial = config.RunsPerTrial();
+  const int rows_per_trial = static_cast<int>(config.RunsPerTrial());
   const auto trial_file = [&](int t) {
     return (out / "trials" / fmt::format("trial_{:04d}.csv", t)).string();
   };
 
+  // Each trial's rows, kept or computed; merged after the run without reading the files again.
+  std::vector<std::vector<TrialRecord>> trial_rows(static_cast<std::size_t>(trials));
   std::atomic<int> next{0};
   std::atomic<int> done{0};
   std::exception_ptr failure;
@@ -137,7 +139,8 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
     for (int t = next.fetch_add(1); t < trials && !failed(); t = next.fetch_add(1)) {
       try {
         std::string reason;
-        if (ReadCompleteTrialFile(trial_file(t), t, rows_per_trial, &reason)) {
+        if (auto kept = ReadCompleteTrialFile(trial_file(t), t, rows_per_trial, &reason)) {
+          trial_rows[static_cast<std::size_t>(t)] = std::move(*kept);
           report({ExperimentEvent::Kind::kTrialKept, t, ++done, trials, 0, seconds(), ""});
           continue;
         }
@@ -145,7 +148,7 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
           report({ExperimentEvent::Kind::kTrialIncomplete, t, done.load(), trials, 0, seconds(),
                   reason});
         }
-        std::string rows = TrialHeader() + "\n";
+        std::vector<TrialRecord> records;
         for (std::size_t g = 0; g < domains.size(); ++g) {
           const Domain& domain = *domains[g];
           const std::string goal = ToString(config.goals[g]);
@@ -165,7 +168,7 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
                                       .trial
                                 : RunTrial(method, domain, samples, exact[g], config.gamma,
                                            config.seed, static_cast<std::uint64_t>(t));
-                rows += FormatTrialRecord(TrialRecord::Of(t, goal, method, sigma, kernels, r));
+                records.push_back(TrialRecord::Of(t, goal, method, sigma, kernels, r));
                 if (config.save_states && t == 0) {
                   const std::string label =
                       fmt::format("{}_{}_s{}_p{}", goal, sweep.method.name, sigma, kernels);
@@ -177,7 +180,11 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
             }
           }
         }
-        WriteFileAtomically(trial_file(t), [&](std::ostream& o) { o << rows; });
+        WriteFileAtomically(trial_file(t), [&](std::ostream& o) {
+          o << TrialHeader() << "\n";
+          for (const TrialRecord& r : records) o << FormatTrialRecord(r);
+        });
+        trial_rows[static_cast<std::size_t>(t)] = std::move(records);
         report({ExperimentEvent::Kind::kTrialFinished, t, ++done, trials, 0, seconds(), ""});
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
@@ -198,17 +205,8 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
 
   // Merge the finished trials in trial order and aggregate.
   std::vector<TrialRecord> records;
-  for (int t = 0; t < trials; ++t) {
-    std::string reason;
-    auto rows = ReadCompleteTrialFile(trial_file(t), t, rows_per_trial, &reason);
-    if (!rows) {
-      throw IoError(
-          fmt::format("{}: trial {} is incomplete after the run ({}); was the folder "
-                      "changed meanwhile?",
-                      trial_file(t), t, reason));
-    }
-    records.insert(records.end(), rows->begin(), rows->end());
-  }
+  for (const std::vector<TrialRecord>& rows : trial_rows)
+    records.insert(records.end(), rows.begin(), rows.end());
   WriteFileAtomically((out / "trials.csv").string(), [&](std::ostream& o) {
     o << TrialHeader() << "\n";
     for (const TrialRecord& r : records) o << FormatTrialRecord(r);

@@ -399,12 +399,10 @@ MethodSweep ReadMethod(const JsonField& f, std::uint64_t seed) {
   MethodSweep m;
   f.RequireObject();
   Require(f, "name");
-  // Defaults that depend on other keys are applied before the dependent key is read.
-  if (const JsonValue* basis = f.value().Find("basis")) {
-    FindKey(MethodKeys(), "basis")->read(JsonField(*basis, f.source(), f.path() + ".basis"), m);
-  }
-  m.method.extension = DefaultExtension(m.method.basis.type);
   ReadObject<MethodSweep>(f, MethodKeys(), m, nullptr);
+  // A default that depends on another key.
+  if (f.value().Find("extension") == nullptr)
+    m.method.extension = DefaultExtension(m.method.basis.type);
   if (!IsKernel(m)) m.sigmas = {0.0};
   if (m.method.basis.type == BasisType::kTabular) m.kernels = {0};  // p is the number of states
   if (IsExplicit(m)) {
@@ -478,24 +476,22 @@ ExperimentConfig FromJson(const JsonValue& root_value, const std::string& source
         .Fail(fmt::format("walks x length = {} samples per trial is more than the {} allowed",
                           samples, kMaxSamplesPerTrial));
   }
-  std::int64_t runs = 0;
-  for (const MethodSweep& m : c.methods)
-    runs += static_cast<std::int64_t>(m.sigmas.size() * m.kernels.size());
-  if (runs * static_cast<std::int64_t>(c.goals.size()) > kMaxRunsPerTrial) {
-    throw ParseError(
-        source, 0, 0,
-        fmt::format("field 'methods': {} runs per trial is more than the {} allowed",
-                    runs * static_cast<std::int64_t>(c.goals.size()), kMaxRunsPerTrial));
+  if (c.RunsPerTrial() > kMaxRunsPerTrial) {
+    throw ParseError(source, 0, 0,
+                     fmt::format("field 'methods': {} runs per trial is more than the {} allowed",
+                                 c.RunsPerTrial(), kMaxRunsPerTrial));
   }
   return c;
 }
 
 }  // namespace
 
-int ExperimentConfig::RunsPerTrial() const {
-  int runs = 0;
-  for (const MethodSweep& m : methods) runs += static_cast<int>(m.sigmas.size() * m.kernels.size());
-  return runs * static_cast<int>(goals.size());
+std::int64_t ExperimentConfig::RunsPerTrial() const {
+  std::int64_t runs = 0;
+  for (const MethodSweep& m : methods)
+    runs +=
+        static_cast<std::int64_t>(m.sigmas.size()) * static_cast<std::int64_t>(m.kernels.size());
+  return runs * static_cast<std::int64_t>(goals.size());
 }
 
 ExperimentConfig ExperimentConfig::FromText(std::string_view text, const std::string& source,

@@ -46,8 +46,9 @@ struct ExperimentConfig {
   bool save_states = false;
   std::vector<MethodSweep> methods;
 
-  /// Runs of one trial: goals x sum over methods of |sigmas| x |kernels|.
-  int RunsPerTrial() const;
+  /// Runs of one trial: goals x sum over methods of |sigmas| x |kernels| (at most 100,000 in a
+  /// parsed config; 64 bits so the parser can bound it before it trusts it).
+  std::int64_t RunsPerTrial() const;
 
   /// \throws ParseError naming the file, the JSON path (`methods[2].kernels[0]`) and line:column.
   static ExperimentConfig FromFile(const std::string& path);
