@@ -1,7 +1,10 @@
 ggk_add_module(core
   SOURCES
+    src/arm_domain.cc
+    src/arm_geometry.cc
     src/atomic_file.cc
     src/csv_reader.cc
+    src/deterministic_domain.cc
     src/domain.cc
     src/domain_spec.cc
     src/error.cc

@@ -82,15 +82,13 @@ void Run(const BasisFlags& flags) {
   const int p = basis->num_features();
   if (!flags.out.empty()) {
     WriteFileAtomically(flags.out, [&](std::ostream& out) {
-      out << "state,x,y";
+      out << "state," << domain->CoordinateHeader();
       for (int j = 0; j < p; ++j) out << ",f" << j;
       out << '\n';
       fmt::memory_buffer line;
       for (StateId s = 0; s < n; ++s) {
         line.clear();
-        const Eigen::VectorXd c = domain->Coordinates(s);
-        fmt::format_to(std::back_inserter(line), "{},{},{}", s, c.size() > 0 ? c[0] : 0.0,
-                       c.size() > 1 ? c[1] : 0.0);
+        fmt::format_to(std::back_inserter(line), "{},{}", s, domain->CoordinateFields(s));
         for (int j = 0; j < p; ++j)
           fmt::format_to(std::back_inserter(line), ",{}", basis->values()(s, j));
         line.push_back('\n');
@@ -195,7 +193,7 @@ void AddBasisCommand(CLI::App& app) {
   command->add_option("--dw-order", flags->dw_order, "DW: global-first or local-first")
       ->capture_default_str()
       ->check(CLI::IsMember(EnumNames(kDiffusionWaveletOrderNames)));
-  command->add_option("--out", flags->out, "CSV: state,x,y,f0..f{P-1}");
+  command->add_option("--out", flags->out, "CSV: state,x,y (theta1,theta2 for the arm),f0..f{P-1}");
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->callback([flags] { Run(*flags); });
 }

@@ -10,7 +10,11 @@
 namespace ggk::cli {
 
 void DomainFlags::Add(CLI::App* command) {
-  command->add_option("--domain", spec, "Domain to use: maze:PATH (a maze text file)")->required();
+  command
+      ->add_option(
+          "--domain", spec,
+          "Domain to use: maze:PATH (a maze text file) or arm:PATH (an arm geometry JSON file)")
+      ->required();
   command
       ->add_option("--goal", goal,
                    "Goal convention: absorbing (entering a goal ends the episode) or continuing")
@@ -19,11 +23,6 @@ void DomainFlags::Add(CLI::App* command) {
 }
 
 std::unique_ptr<Domain> DomainFlags::Load() const {
-  if (spec.rfind("maze:", 0) != 0) {
-    throw InvalidArgument(fmt::format(
-        "--domain '{}' is not understood: use maze:PATH, for example maze:data/mazes/sutton.txt",
-        spec));
-  }
   return LoadDomain(spec, GoalConventionFromString(goal));
 }
 

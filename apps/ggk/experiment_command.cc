@@ -52,6 +52,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& Reproductio
       {"fig6-7", {"fig6-7-sutton", "fig6-7-three_room"}},
       {"fig8-9", {"fig8-9-sutton", "fig8-9-three_room"}},
       {"fig10", {"fig8-9-sutton", "fig8-9-three_room"}},
+      {"arm", {"fig11-13-arm"}},
   };
   return table;
 }
@@ -61,8 +62,11 @@ void PrintTable(const ExperimentConfig& config, const std::vector<SummaryRow>& r
   std::cout << fmt::format("\n{} ({} trials of {} walks x {})\n", config.name,
                            rows.empty() ? 0 : rows.front().trials, config.sampling.num_walks,
                            config.sampling.walk_length);
-  std::cout << fmt::format("  {:<11} {:<10} {:>6} {:>14} {:>12} {:>14} {:>12}\n", "goal", "method",
-                           "sigma", "optimal(mean)", "MSE(mean)", "optimal(max p)", "MSE(max p)");
+  // Domains with a policy test (the arm) add its success rate.
+  const bool success = !rows.empty() && !std::isnan(rows.front().success_mean);
+  std::cout << fmt::format("  {:<11} {:<10} {:>6} {:>14} {:>12} {:>14} {:>12}{}\n", "goal",
+                           "method", "sigma", "optimal(mean)", "MSE(mean)", "optimal(max p)",
+                           "MSE(max p)", success ? "  success(mean)  success(max p)" : "");
   std::map<std::tuple<std::string, std::string, double>, std::vector<const SummaryRow*>> groups;
   std::vector<std::tuple<std::string, std::string, double>> order;
   for (const SummaryRow& r : rows) {
@@ -74,17 +78,20 @@ void PrintTable(const ExperimentConfig& config, const std::vector<SummaryRow>& r
     const auto& g = groups[key];
     double optimal = 0.0;
     double mse = 0.0;
+    double success_mean = 0.0;
     const SummaryRow* last = g.front();
     for (const SummaryRow* r : g) {
+      success_mean += r->success_mean / static_cast<double>(g.size());
       optimal += r->optimal_mean / static_cast<double>(g.size());
       mse += r->mse_mean / static_cast<double>(g.size());
       if (r->kernels > last->kernels) last = r;
     }
     const double sigma = std::get<2>(key);
-    std::cout << fmt::format("  {:<11} {:<10} {:>6} {:>14.3f} {:>12.3e} {:>14.3f} {:>12.3e}\n",
-                             std::get<0>(key), std::get<1>(key),
-                             sigma > 0 ? fmt::format("{:g}", sigma) : "-", optimal, mse,
-                             last->optimal_mean, last->mse_mean);
+    std::cout << fmt::format(
+        "  {:<11} {:<10} {:>6} {:>14.3f} {:>12.3e} {:>14.3f} {:>12.3e}{}\n", std::get<0>(key),
+        std::get<1>(key), sigma > 0 ? fmt::format("{:g}", sigma) : "-", optimal, mse,
+        last->optimal_mean, last->mse_mean,
+        success ? fmt::format("  {:>13.3f}  {:>14.3f}", success_mean, last->success_mean) : "");
   }
 }
 
@@ -199,10 +206,12 @@ void AddExperimentCommands(CLI::App& app) {
   auto rflags = std::make_shared<ExperimentFlags>();
   CLI::App* reproduce = app.add_subcommand("reproduce",
                                            "Reproduce a figure of the paper (fig1-4, fig6-7, "
-                                           "fig8-9, fig10), the width study (sensitivity), or all");
-  reproduce->add_option("name", rflags->name, "fig1-4, fig6-7, fig8-9, fig10, sensitivity or all")
+                                           "fig8-9, fig10, arm = Figures 11-13), the width "
+                                           "study (sensitivity), or all");
+  reproduce
+      ->add_option("name", rflags->name, "fig1-4, fig6-7, fig8-9, fig10, arm, sensitivity or all")
       ->required()
-      ->check(CLI::IsMember({"fig1-4", "fig6-7", "fig8-9", "fig10", "sensitivity", "all"}));
+      ->check(CLI::IsMember({"fig1-4", "fig6-7", "fig8-9", "fig10", "arm", "sensitivity", "all"}));
   reproduce->add_option("--out", rflags->out, "Parent folder of the results (default results/)");
   reproduce->add_option("--data", rflags->data,
                         "Folder with experiments/*.json and mazes/ (default: the data installed "

@@ -108,7 +108,8 @@ void AddGraphCommand(CLI::App& app) {
   auto flags = std::make_shared<GraphFlags>();
   CLI::App* command =
       app.add_subcommand("graph", "Build the graph a sample file induces (paper section 3.2)");
-  command->add_option("--domain", flags->domain.spec, "Domain of the samples: maze:PATH");
+  command->add_option("--domain", flags->domain.spec,
+                      "Domain of the samples: maze:PATH or arm:PATH");
   command
       ->add_option("--goal", flags->domain.goal,
                    "Goal convention of the domain: absorbing or continuing")

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -10,9 +11,11 @@
 #include "command.h"
 #include "domain_flags.h"
 #include "flag_checks.h"
+#include "ggk/core/arm_domain.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
 #include "ggk/solvers/exact_solver.h"
+#include "ggk/validation/policy_metrics.h"
 #include "ggk/validation/state_table.h"
 #include "ggk/validation/trial.h"
 
@@ -35,7 +38,29 @@ struct LspiFlags {
   std::string out;
   bool json = false;
   bool history = false;
+  std::string trajectory_from = "A";
+  std::string trajectory_out;
 };
+
+// The start of --trajectory-from: a state id, or the name of one of the domain's path examples
+// (the arm's A and B).
+StateId TrajectoryStart(const Domain& domain, const std::string& from) {
+  if (const auto* arm = dynamic_cast<const ArmDomain*>(&domain)) {
+    for (const auto& [name, state] : arm->path_examples()) {
+      if (name == from) return state;
+    }
+  }
+  StateId s = -1;
+  const auto [end, ec] = std::from_chars(from.data(), from.data() + from.size(), s);
+  if (from.empty() || ec != std::errc() || end != from.data() + from.size() || s < 0 ||
+      s >= domain.num_states()) {
+    throw InvalidArgument(fmt::format(
+        "--trajectory-from '{}' is neither a state id in [0, {}) nor a path example of the "
+        "domain",
+        Printable(from), domain.num_states()));
+  }
+  return s;
+}
 
 void Run(const LspiFlags& flags) {
   const std::unique_ptr<Domain> domain = flags.domain.Load();
@@ -67,6 +92,14 @@ void Run(const LspiFlags& flags) {
       RunTrial(method, *domain, samples, exact, flags.gamma, flags.sampling.seed, 0);
 
   if (!flags.out.empty()) WriteStateTable(flags.out, *domain, exact, r.lspi.q, r.lspi.policy);
+  const TestProtocol* test = domain->test_protocol();
+  std::vector<StateId> trajectory;
+  if (!flags.trajectory_out.empty()) {
+    const StateId start = TrajectoryStart(*domain, flags.trajectory_from);
+    const int cap = test != nullptr ? test->step_cap : 2 * domain->num_states();
+    trajectory = FollowPolicy(*domain, r.lspi.policy, start, cap);
+    WriteTrajectory(flags.trajectory_out, *domain, trajectory);
+  }
   if (flags.json) {
     nlohmann::json j{{"method", method.name},
                      {"basis", ToString(method.basis.type)},
@@ -90,6 +123,14 @@ void Run(const LspiFlags& flags) {
     flags.sampling.Record(j);
     j["gamma"] = flags.gamma;
     j["solver"] = ToString(method.lspi.lstd.solver);
+    // Domains with a policy test (the arm): the share of its starts that reach a goal.
+    j["success_rate"] = test != nullptr ? nlohmann::json(r.metrics.success_rate) : nlohmann::json();
+    j["test_starts"] = r.metrics.test_starts;
+    j["step_cap"] = test != nullptr ? nlohmann::json(test->step_cap) : nlohmann::json();
+    if (!trajectory.empty()) {
+      j["trajectory_steps"] = trajectory.size() - 1;
+      j["trajectory_reaches_goal"] = domain->IsGoal(trajectory.back());
+    }
     std::cout << j.dump() << '\n';
     return;
   }
@@ -104,6 +145,18 @@ void Run(const LspiFlags& flags) {
       r.fallback_used ? ", minimum-norm fallback used" : "", r.metrics.mse,
       r.metrics.fraction_optimal, r.metrics.fraction_locally_optimal, r.graph_ms, r.basis_ms,
       r.lspi_ms, r.total_ms);
+  if (test != nullptr) {
+    std::cout << fmt::format("success rate {:.4f} over {} test starts ({}, step cap {})\n",
+                             r.metrics.success_rate, r.metrics.test_starts, test->kind,
+                             test->step_cap);
+  }
+  if (!trajectory.empty()) {
+    std::cout << fmt::format(
+        "trajectory from {}: {} moves, {}; wrote {}\n", flags.trajectory_from,
+        trajectory.size() - 1,
+        domain->IsGoal(trajectory.back()) ? "reaches a goal" : "does not reach a goal",
+        flags.trajectory_out);
+  }
   if (flags.history) {
     std::cout << "iteration  weight_change  policy_changes  rank  condition  fallback\n";
     for (std::size_t i = 0; i < r.history.size(); ++i) {
@@ -125,6 +178,14 @@ void AddLspiCommand(CLI::App& app) {
   flags->domain.Add(command);
   flags->sampling.Add(command);
   AddGammaOption(command, flags->gamma);
+  command
+      ->add_option("--trajectory-from", flags->trajectory_from,
+                   "Start of --trajectory-out: a state id or a path example of the domain (the "
+                   "arm's A, B)")
+      ->capture_default_str();
+  command->add_option("--trajectory-out", flags->trajectory_out,
+                      "CSV of the greedy policy's path from --trajectory-from: step,state, the "
+                      "coordinates, is_goal, and the domain's pose columns");
   command
       ->add_option("--basis", flags->basis,
                    "ggk, ggk-copy (GGK': uniform centers, copy), ogk, gle, dw or tabular")
@@ -158,9 +219,9 @@ void AddLspiCommand(CLI::App& app) {
   command->add_option("--max-iterations", flags->max_iterations, "LSPI iteration cap")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  command->add_option(
-      "--out", flags->out,
-      "CSV per state: state,x,y,is_goal,v_star,v_hat,policy,optimal_policy,action_optimal");
+  command->add_option("--out", flags->out,
+                      "CSV per state: state,x,y (theta1,theta2 for the "
+                      "arm),is_goal,v_star,v_hat,policy,optimal_policy,action_optimal");
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->add_flag("--history", flags->history, "Print LSPI's per-iteration history");
   command->callback([flags] { Run(*flags); });

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -11,6 +12,7 @@
 #include "command.h"
 #include "domain_flags.h"
 #include "flag_checks.h"
+#include "ggk/core/arm_domain.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
 #include "ggk/core/grid_world.h"
@@ -34,17 +36,15 @@ struct SolveFlags {
 void WriteSolutionCsv(const std::string& path, const Domain& domain,
                       const ExactSolution& solution) {
   WriteFileAtomically(path, [&](std::ostream& out) {
-    out << "state,x,y,is_goal,distance_to_goal,v_star,policy";
+    out << "state," << domain.CoordinateHeader() << ",is_goal,distance_to_goal,v_star,policy";
     for (ActionId a = 0; a < domain.num_actions(); ++a) out << ",q_" << domain.ActionName(a);
     out << '\n';
     const auto distance = domain.DistanceToGoal();
     fmt::memory_buffer line;
     for (StateId s = 0; s < domain.num_states(); ++s) {
       line.clear();
-      const Eigen::VectorXd c = domain.Coordinates(s);
       auto it = std::back_inserter(line);
-      fmt::format_to(it, "{},{},{},{},", s, c.size() > 0 ? c[0] : 0.0, c.size() > 1 ? c[1] : 0.0,
-                     domain.IsGoal(s) ? 1 : 0);
+      fmt::format_to(it, "{},{},{},", s, domain.CoordinateFields(s), domain.IsGoal(s) ? 1 : 0);
       if (distance[s] >= 0) fmt::format_to(it, "{}", distance[s]);
       fmt::format_to(it, ",{},", solution.v[s]);
       if (solution.policy[s] != kNoAction)
@@ -96,6 +96,14 @@ void Run(const SolveFlags& flags) {
 
   const double v_min = solution.v.minCoeff();
   const double v_max = solution.v.maxCoeff();
+  // What the model looks like: goals, states that cannot reach one, the longest shortest path.
+  int unreachable = 0;
+  int max_distance = 0;
+  for (int d : domain->DistanceToGoal()) {
+    if (d < 0) ++unreachable;
+    max_distance = std::max(max_distance, d);
+  }
+  const auto* arm = dynamic_cast<const ArmDomain*>(domain.get());
   if (flags.json) {
     nlohmann::json j = {{"domain", domain->name()},
                         {"states", mdp.num_states()},
@@ -108,7 +116,16 @@ void Run(const SolveFlags& flags) {
                         {"converged", summary.converged},
                         {"time_ms", summary.time_ms},
                         {"v_min", v_min},
-                        {"v_max", v_max}};
+                        {"v_max", v_max},
+                        {"goals", domain->goals().size()},
+                        {"unreachable_states", unreachable},
+                        {"max_distance_to_goal", max_distance}};
+    if (arm != nullptr) {
+      j["grid"] = {arm->theta1().count, arm->theta2().count};
+      j["colliding_configurations"] = arm->num_colliding();
+      j["test_starts"] = arm->test_protocol()->starts.size();
+      j["step_cap"] = arm->test_protocol()->step_cap;
+    }
     if (!flags.out.empty()) j["out"] = flags.out;
     std::cout << j.dump() << '\n';
   } else {
@@ -119,6 +136,15 @@ void Run(const SolveFlags& flags) {
         domain->name(), mdp.num_states(), mdp.num_actions(), ToString(domain->goal_convention()),
         mdp.gamma(), summary.message, summary.iterations, summary.residual, summary.time_ms, v_min,
         v_max);
+    std::cout << fmt::format("{} goals, {} states that cannot reach a goal, largest distance {}\n",
+                             domain->goals().size(), unreachable, max_distance);
+    if (arm != nullptr) {
+      std::cout << fmt::format(
+          "arm: {} x {} joint grid, {} colliding configurations, test of {} starts with step cap "
+          "{}\n",
+          arm->theta1().count, arm->theta2().count, arm->num_colliding(),
+          arm->test_protocol()->starts.size(), arm->test_protocol()->step_cap);
+    }
     if (!flags.out.empty()) std::cout << "wrote " << flags.out << '\n';
   }
   if (flags.map) {
@@ -156,7 +182,8 @@ void AddSolveCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option("--out", flags->out,
-                      "CSV file: state,x,y,is_goal,distance_to_goal,v_star,policy,q_<action>...");
+                      "CSV file: state,x,y (theta1,theta2 for the "
+                      "arm),is_goal,distance_to_goal,v_star,policy,q_<action>...");
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->add_flag("--map", flags->map, "Print V* and the policy as maps (maze domains)");
   command->callback([flags] { Run(*flags); });

@@ -104,11 +104,9 @@ std::vector<StateId> SelectCenters(const CenterOptions& options, const Domain& d
     case CenterStrategy::kGoalsPlusUniform: {
       const auto goals = domain.goals();
       if (p < static_cast<int>(goals.size())) {
-        throw InvalidArgument(
-            fmt::format("goals-uniform puts a center on each of the {} goals, so p = {} is too "
-                        "small; use p >= {} or "
-                        "--center-strategy uniform",
-                        goals.size(), p, goals.size()));
+        // Fewer centers than goals (the arm's Figure 12 uses 10 kernels and 16 goals): p of the
+        // goals, drawn uniformly, as the paper's "all kernels are put at the goal states".
+        return DrawWithoutReplacement(std::vector<StateId>(goals.begin(), goals.end()), p, rng);
       }
       std::vector<StateId> centers(goals.begin(), goals.end());
       std::vector<StateId> others;

@@ -55,7 +55,9 @@ Eigen::MatrixXd EuclideanDistances(const Domain& domain, std::span<const StateId
   const int n = domain.num_states();
   CheckCenters(centers, n, "EuclideanDistances");
   Eigen::MatrixXd x(n, domain.coordinate_dimension());
-  for (StateId s = 0; s < n; ++s) x.row(s) = domain.Coordinates(s).transpose();
+  // In move units (Domain::coordinate_unit), so that sigma means the same for OGK and GGK.
+  const double unit = domain.coordinate_unit();
+  for (StateId s = 0; s < n; ++s) x.row(s) = domain.Coordinates(s).transpose() / unit;
   const auto p = static_cast<Eigen::Index>(centers.size());
   Eigen::MatrixXd distances(n, p);
   for (Eigen::Index j = 0; j < p; ++j) {

@@ -1,5 +1,8 @@
 #include "ggk/core/domain.h"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 namespace ggk {
 
 std::vector<ActionId> Domain::AllowedActions(StateId s) const {
@@ -8,6 +11,15 @@ std::vector<ActionId> Domain::AllowedActions(StateId s) const {
     if (IsAllowed(s, a)) actions.push_back(a);
   }
   return actions;
+}
+
+std::string Domain::CoordinateHeader() const {
+  return fmt::format("{}", fmt::join(CoordinateNames(), ","));
+}
+
+std::string Domain::CoordinateFields(StateId s) const {
+  const Eigen::VectorXd c = Coordinates(s);
+  return fmt::format("{}", fmt::join(c.data(), c.data() + c.size(), ","));
 }
 
 }  // namespace ggk

@@ -2,42 +2,62 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
 
+#include "ggk/core/arm_domain.h"
 #include "ggk/core/error.h"
 #include "ggk/core/grid_world.h"
 
 namespace ggk {
 namespace {
-constexpr std::string_view kMaze = "maze:";
+
+// The kinds of domain spec: "KIND:PATH".
+constexpr std::array<std::string_view, 2> kKinds = {"maze", "arm"};
 
 [[noreturn]] void UnknownKind(std::string_view spec) {
-  throw InvalidArgument(fmt::format(
-      "domain '{}' is not understood: use maze:PATH, for example maze:data/mazes/sutton.txt",
-      Printable(spec)));
+  throw InvalidArgument(
+      fmt::format("domain '{}' is not understood: use maze:PATH (a maze text file, for example "
+                  "maze:data/mazes/sutton.txt) or arm:PATH (an arm geometry, for example "
+                  "arm:data/arm/paper.json)",
+                  Printable(spec)));
 }
+
+// Splits "KIND:PATH" into the kind and the path taken against base_folder.
+std::pair<std::string_view, std::filesystem::path> Split(std::string_view spec,
+                                                         const std::string& base_folder) {
+  const std::size_t colon = spec.find(':');
+  if (colon == std::string_view::npos) UnknownKind(spec);
+  const std::string_view kind = spec.substr(0, colon);
+  if (std::find(kKinds.begin(), kKinds.end(), kind) == kKinds.end()) UnknownKind(spec);
+  std::filesystem::path path(spec.substr(colon + 1));
+  if (path.empty()) {
+    throw InvalidArgument(fmt::format("domain '{}:' names no file: use {}:PATH", kind, kind));
+  }
+  if (path.is_relative() && !base_folder.empty()) path = std::filesystem::path(base_folder) / path;
+  return {kind, path};
+}
+
 }  // namespace
 
 std::string ResolveDomainSpec(std::string_view spec, const std::string& base_folder) {
-  if (spec.substr(0, kMaze.size()) != kMaze) UnknownKind(spec);
-  std::filesystem::path path(spec.substr(kMaze.size()));
-  if (path.empty()) throw InvalidArgument("domain 'maze:' names no file: use maze:PATH");
-  if (path.is_relative() && !base_folder.empty()) path = std::filesystem::path(base_folder) / path;
-  return std::string(kMaze) + std::filesystem::absolute(path).lexically_normal().string();
+  const auto [kind, path] = Split(spec, base_folder);
+  return fmt::format("{}:{}", kind, std::filesystem::absolute(path).lexically_normal().string());
 }
 
 std::unique_ptr<Domain> LoadDomain(std::string_view spec, GoalConvention convention,
                                    const std::string& base_folder) {
-  if (spec.substr(0, kMaze.size()) == kMaze) {
-    std::filesystem::path path(spec.substr(kMaze.size()));
-    if (path.is_relative() && !base_folder.empty())
-      path = std::filesystem::path(base_folder) / path;
-    GridWorld::Options options;
+  const auto [kind, path] = Split(spec, base_folder);
+  const std::string file = path.lexically_normal().string();
+  if (kind == "arm") {
+    ArmDomain::Options options;
     options.goal_convention = convention;
-    return std::make_unique<GridWorld>(
-        GridWorld::FromFile(path.lexically_normal().string(), options));
+    return std::make_unique<ArmDomain>(ArmDomain::FromFile(file, options));
   }
-  UnknownKind(spec);
+  GridWorld::Options options;
+  options.goal_convention = convention;
+  return std::make_unique<GridWorld>(GridWorld::FromFile(file, options));
 }
 
 }  // namespace ggk

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include <deque>
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -64,6 +64,7 @@ GridWorld GridWorld::FromString(std::string_view text, const std::string& source
   world.width_ = static_cast<int>(rows.front().cells.size());
   world.state_at_.assign(static_cast<std::size_t>(world.width_) * world.height_, -1);
   bool any_free = false;
+  std::vector<std::uint8_t> is_goal;
   for (int r = 0; r < world.height_; ++r) {
     const Row& row = rows[r];
     if (static_cast<int>(row.cells.size()) != world.width_) {
@@ -90,8 +91,7 @@ GridWorld GridWorld::FromString(std::string_view text, const std::string& source
       world.state_at_[static_cast<std::size_t>(r) * world.width_ + c] = s;
       world.cell_x_.push_back(c + 1);
       world.cell_y_.push_back(world.height_ - r);
-      world.is_goal_.push_back(ch == 'G' ? 1 : 0);
-      if (ch == 'G') world.goals_.push_back(s);
+      is_goal.push_back(ch == 'G' ? 1 : 0);
       if (ch == 'S') {
         if (world.start_) {
           throw ParseError(source, row.line, c + 1,
@@ -105,43 +105,25 @@ GridWorld GridWorld::FromString(std::string_view text, const std::string& source
     throw ParseError(source, rows.front().line, 1,
                      "maze has no free cell; mark free cells with '.' and at least one goal 'G'");
   }
-  if (world.goals_.empty()) {
+  if (std::find(is_goal.begin(), is_goal.end(), 1) == is_goal.end()) {
     throw ParseError(source, rows.front().line, 1,
                      "maze has no goal cell; mark at least one free cell with 'G'");
   }
-  world.Finish();
+  world.Finish(std::move(is_goal));
   return world;
 }
 
-void GridWorld::Finish() {
-  const int n = num_states();
-  neighbor_.assign(4 * static_cast<std::size_t>(n), -1);
+void GridWorld::Finish(std::vector<std::uint8_t> is_goal) {
+  const int n = static_cast<int>(cell_x_.size());
+  std::vector<StateId> successor(4 * static_cast<std::size_t>(n), -1);
   for (StateId s = 0; s < n; ++s) {
     for (ActionId a = 0; a < 4; ++a) {
-      neighbor_[4 * static_cast<std::size_t>(s) + a] =
+      successor[4 * static_cast<std::size_t>(s) + a] =
           StateAt(cell_x_[s] + kDx[a], cell_y_[s] + kDy[a]);
     }
   }
-  // BFS from all goals; moves are symmetric, so distances to the nearest goal equal distances from
-  // it. Under the absorbing convention a path may not pass through another goal, which BFS from
-  // the goal set already respects (a goal has distance 0 and is never expanded past).
-  distance_to_goal_.assign(n, -1);
-  std::deque<StateId> queue;
-  for (StateId g : goals_) {
-    distance_to_goal_[g] = 0;
-    queue.push_back(g);
-  }
-  while (!queue.empty()) {
-    const StateId u = queue.front();
-    queue.pop_front();
-    for (ActionId a = 0; a < 4; ++a) {
-      const StateId v = Neighbor(u, a);
-      if (v >= 0 && distance_to_goal_[v] < 0) {
-        distance_to_goal_[v] = distance_to_goal_[u] + 1;
-        queue.push_back(v);
-      }
-    }
-  }
+  DeterministicDomain::Finish(options_.goal_convention, kNumActions, std::move(successor),
+                              std::move(is_goal));
 }
 
 StateId GridWorld::StateAt(int x, int y) const {
@@ -162,59 +144,13 @@ Eigen::VectorXd GridWorld::Coordinates(StateId s) const {
   return c;
 }
 
-bool GridWorld::IsAllowed(StateId s, ActionId a) const {
-  if (options_.goal_convention == GoalConvention::kAbsorbing && is_goal_[s]) return false;
-  return Neighbor(s, a) >= 0;
-}
-
-Transition GridWorld::Step(StateId s, ActionId a, Rng& /*rng*/) const {
-  if (s < 0 || s >= num_states() || a < 0 || a >= kNumActions || !IsAllowed(s, a)) {
-    throw InvalidArgument(fmt::format("{}: action {} is not allowed in state {}", name_, a, s));
-  }
-  const StateId next = Neighbor(s, a);
-  Transition t;
-  t.next = next;
-  t.reward = is_goal_[next] ? 1.0 : 0.0;
-  t.absorbing = options_.goal_convention == GoalConvention::kAbsorbing && is_goal_[next];
-  return t;
-}
-
-bool GridWorld::CanProduce(StateId s, ActionId a, const Transition& t) const {
-  Rng unused(0);
-  const Transition step = Step(s, a, unused);  // deterministic
-  return step.next == t.next && step.reward == t.reward && step.absorbing == t.absorbing;
-}
-
-Mdp GridWorld::TrueMdp(double gamma) const {
-  const int n = num_states();
-  std::vector<Mdp::TransitionMatrix> transitions;
-  Eigen::MatrixXd reward = Eigen::MatrixXd::Zero(n, kNumActions);
-  std::vector<std::uint8_t> allowed(static_cast<std::size_t>(n) * kNumActions, 0);
-  for (ActionId a = 0; a < kNumActions; ++a) {
-    // Build the compressed row-major arrays directly: one entry per allowed row.
-    Mdp::TransitionMatrix p(n, n);
-    std::vector<Eigen::Triplet<double, std::int32_t>> entries;
-    entries.reserve(n);
-    for (StateId s = 0; s < n; ++s) {
-      if (!IsAllowed(s, a)) continue;
-      const StateId next = Neighbor(s, a);
-      entries.emplace_back(s, next, 1.0);
-      allowed[static_cast<std::size_t>(s) * kNumActions + a] = 1;
-      reward(s, a) = is_goal_[next] ? 1.0 : 0.0;
-    }
-    p.setFromTriplets(entries.begin(), entries.end());
-    transitions.push_back(std::move(p));
-  }
-  return Mdp(std::move(transitions), std::move(reward), std::move(allowed), gamma);
-}
-
 std::string GridWorld::ToText() const {
   std::string text;
   text.reserve(static_cast<std::size_t>(width_ + 1) * height_);
   for (int y = height_; y >= 1; --y) {
     for (int x = 1; x <= width_; ++x) {
       const StateId s = StateAt(x, y);
-      text += s < 0 ? '#' : is_goal_[s] ? 'G' : (start_ && *start_ == s) ? 'S' : '.';
+      text += s < 0 ? '#' : IsGoal(s) ? 'G' : (start_ && *start_ == s) ? 'S' : '.';
     }
     text += '\n';
   }

@@ -1,7 +1,9 @@
 #include "ggk/core/json_value.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -479,6 +481,29 @@ void JsonField::RequireObject() const {
 
 JsonField JsonField::Member(const JsonValue::Member& member) const {
   return JsonField(member.value, source_, path_.empty() ? member.key : path_ + "." + member.key);
+}
+
+void JsonField::RequireKeys(std::initializer_list<std::string_view> known) const {
+  RequireObject();
+  for (const JsonValue::Member& m : value_->members()) {
+    if (std::find(known.begin(), known.end(), m.key) == known.end()) {
+      Member(m).Fail(fmt::format("is not a known key (known: {})", fmt::join(known, ", ")));
+    }
+  }
+}
+
+std::optional<JsonField> JsonField::Get(std::string_view key) const {
+  RequireObject();
+  for (const JsonValue::Member& m : value_->members()) {
+    if (m.key == key) return Member(m);
+  }
+  return std::nullopt;
+}
+
+JsonField JsonField::Required(std::string_view key) const {
+  std::optional<JsonField> field = Get(key);
+  if (!field) Fail(fmt::format("the key '{}' is required", key));
+  return *field;
 }
 
 }  // namespace ggk

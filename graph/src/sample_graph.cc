@@ -21,7 +21,8 @@ Graph BuildSampleGraph(const SampleSet& samples, const Domain& domain,
     if (x.s == x.s_next) continue;
     double w = 1.0;
     if (options.weights == EdgeWeights::kEuclidean) {
-      w = (domain.Coordinates(x.s) - domain.Coordinates(x.s_next)).norm();
+      w = (domain.Coordinates(x.s) - domain.Coordinates(x.s_next)).norm() /
+          domain.coordinate_unit();
     }
     arcs.push_back({static_cast<NodeId>(x.s), static_cast<NodeId>(x.s_next), w});
   }

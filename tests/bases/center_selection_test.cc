@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "ggk/core/error.h"
@@ -94,17 +95,36 @@ TEST_F(Centers, ExplicitListIsValidated) {
                   HasSubstr("2 explicit centers given but 3 kernels")));
 }
 
+// Fewer centers than goals: every center is a goal, distinct, and each goal is drawn about equally
+// often (the uniform draw of section 6.1's "all kernels at the goal states").
+TEST_F(Centers, FewerCentersThanGoalsAreDrawnFromTheGoals) {
+  const GridWorld three_goals = GridWorld::FromString("G..\n.G.\n..G\n", "three goals");
+  const Graph graph = BuildGridGraph(three_goals);
+  CenterOptions options;
+  options.num_centers = 2;
+  Rng rng(7);
+  std::map<StateId, int> drawn;
+  constexpr int kDraws = 3000;
+  for (int i = 0; i < kDraws; ++i) {
+    const std::vector<StateId> centers = SelectCenters(options, three_goals, graph, rng);
+    ASSERT_EQ(centers.size(), 2u);
+    EXPECT_NE(centers[0], centers[1]);
+    for (StateId c : centers) {
+      EXPECT_TRUE(three_goals.IsGoal(c));
+      ++drawn[c];
+    }
+  }
+  ASSERT_EQ(drawn.size(), 3u);
+  // Each goal is in a draw with probability 2/3: 2000 of 3000, standard deviation 25.8.
+  for (const auto& [goal, count] : drawn) EXPECT_NEAR(count, 2000, 5 * 25.8) << goal;
+}
+
 TEST_F(Centers, RejectsTooManyOrTooFewCenters) {
   CenterOptions options;
   options.num_centers = 48;
   Rng rng(1);
   EXPECT_THAT([&] { SelectCenters(options, maze_, graph_, rng); },
               ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("p = 48 exceeds the 47 states")));
-  const GridWorld two_goals = GridWorld::FromString("G..\n..G\n", "two goals");
-  options.num_centers = 1;
-  EXPECT_THAT([&] { SelectCenters(options, two_goals, BuildGridGraph(two_goals), rng); },
-              ::testing::ThrowsMessage<InvalidArgument>(
-                  HasSubstr("each of the 2 goals, so p = 1 is too small")));
   options.num_centers = 0;
   EXPECT_THROW(SelectCenters(options, maze_, graph_, rng), InvalidArgument);
   EXPECT_THROW(CenterStrategyFromString("grid"), InvalidArgument);

@@ -274,7 +274,7 @@ const std::vector<Key<ExperimentConfig>>& TopKeys() {
        [](const JsonField& f, ExperimentConfig& c) { c.description = f.String(4096); },
        [](const ExperimentConfig& c) { return Json(c.description); },
        nullptr},
-      {{"domain", "string", "maze:PATH", "required", "", "",
+      {{"domain", "string", "maze:PATH or arm:PATH", "required", "", "",
         "the domain; a relative PATH is relative to the config file"},
        nullptr,  // read by FromText: needs the base folder
        [](const ExperimentConfig& c) { return Json(c.domain); },

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <tuple>
@@ -22,6 +23,9 @@ double StdDev(const std::vector<double>& x) {
   for (double v : x) s += (v - m) * (v - m);
   return std::sqrt(s / static_cast<double>(x.size() - 1));
 }
+
+// Empty for a quantity the domain does not define.
+std::string Optional(double v) { return std::isnan(v) ? std::string() : fmt::format("{}", v); }
 
 }  // namespace
 
@@ -56,6 +60,12 @@ std::vector<SummaryRow> Summarize(const std::vector<TrialRecord>& records) {
     row.optimal_std = StdDev(optimal);
     row.optimal_se = row.optimal_std / root_n;
     row.local_mean = Mean(column(&TrialRecord::fraction_locally_optimal));
+    const std::vector<double> success = column(&TrialRecord::success_rate);
+    if (std::none_of(success.begin(), success.end(), [](double v) { return std::isnan(v); })) {
+      row.success_mean = Mean(success);
+      row.success_std = StdDev(success);
+      row.success_se = row.success_std / root_n;
+    }
     row.total_ms_mean = Mean(column(&TrialRecord::total_ms));
     row.basis_ms_mean = Mean(column(&TrialRecord::basis_ms));
     row.lspi_ms_mean = Mean(column(&TrialRecord::lspi_ms));
@@ -69,13 +79,16 @@ std::vector<SummaryRow> Summarize(const std::vector<TrialRecord>& records) {
 std::string SummaryCsv(const std::vector<SummaryRow>& rows) {
   std::string out =
       "goal,method,sigma,kernels,trials,mse_mean,mse_std,mse_se,fraction_optimal_mean,"
-      "fraction_optimal_std,fraction_optimal_se,fraction_locally_optimal_mean,total_ms_mean,"
-      "basis_ms_mean,lspi_ms_mean,tuned_sigma_mean,tune_ms_mean\n";
+      "fraction_optimal_std,fraction_optimal_se,fraction_locally_optimal_mean,success_rate_mean,"
+      "success_rate_std,success_rate_se,total_ms_mean,basis_ms_mean,lspi_ms_mean,tuned_sigma_mean,"
+      "tune_ms_mean\n";
   for (const SummaryRow& r : rows) {
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.goal, r.method,
-                       r.sigma, r.kernels, r.trials, r.mse_mean, r.mse_std, r.mse_se,
-                       r.optimal_mean, r.optimal_std, r.optimal_se, r.local_mean, r.total_ms_mean,
-                       r.basis_ms_mean, r.lspi_ms_mean, r.tuned_sigma_mean, r.tune_ms_mean);
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.goal,
+                       r.method, r.sigma, r.kernels, r.trials, r.mse_mean, r.mse_std, r.mse_se,
+                       r.optimal_mean, r.optimal_std, r.optimal_se, r.local_mean,
+                       Optional(r.success_mean), Optional(r.success_std), Optional(r.success_se),
+                       r.total_ms_mean, r.basis_ms_mean, r.lspi_ms_mean, r.tuned_sigma_mean,
+                       r.tune_ms_mean);
   }
   return out;
 }

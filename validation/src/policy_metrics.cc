@@ -23,6 +23,32 @@ bool IsActionOptimal(const ExactSolution& exact, StateId s, ActionId a) {
   return a != kNoAction && exact.q(s, a) >= exact.v[s] - 1e-9 * std::max(1.0, std::abs(exact.v[s]));
 }
 
+std::vector<StateId> FollowPolicy(const Domain& domain, const std::vector<ActionId>& policy,
+                                  StateId start, int max_steps) {
+  if (start < 0 || start >= domain.num_states()) {
+    throw InvalidArgument(
+        fmt::format("FollowPolicy: start {} is out of range [0, {})", start, domain.num_states()));
+  }
+  Rng rng(0);  // the roll-outs run on the true dynamics; deterministic domains ignore rng
+  std::vector<StateId> path = {start};
+  StateId x = start;
+  for (int step = 0; step < max_steps && !domain.IsGoal(x) && policy[x] != kNoAction; ++step) {
+    x = domain.Step(x, policy[x], rng).next;
+    path.push_back(x);
+  }
+  return path;
+}
+
+double SuccessRate(const Domain& domain, const std::vector<ActionId>& policy,
+                   const TestProtocol& protocol) {
+  if (protocol.starts.empty()) return std::numeric_limits<double>::quiet_NaN();
+  int successes = 0;
+  for (StateId start : protocol.starts) {
+    if (domain.IsGoal(FollowPolicy(domain, policy, start, protocol.step_cap).back())) ++successes;
+  }
+  return static_cast<double>(successes) / static_cast<double>(protocol.starts.size());
+}
+
 PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact,
                              const Eigen::MatrixXd& q_hat, const std::vector<ActionId>& policy) {
   const int n = domain.num_states();
@@ -40,7 +66,6 @@ PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact,
   int mse_states = 0;
   int optimal = 0;
   int locally = 0;
-  Rng rng(0);  // the roll-outs run on the true dynamics; deterministic domains ignore rng
   for (StateId s = 0; s < n; ++s) {
     for (ActionId a = 0; a < m; ++a) {
       if (domain.IsAllowed(s, a) && std::isnan(q_hat(s, a))) {
@@ -57,19 +82,13 @@ PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact,
     ++metrics.num_states;
     if (IsActionOptimal(exact, s, policy[s])) ++locally;
     if (distance[s] < 1) continue;
-    StateId x = s;
-    int steps = 0;
-    bool reached = false;
-    while (steps < distance[s] && policy[x] != kNoAction) {
-      const Transition t = domain.Step(x, policy[x], rng);
-      ++steps;
-      x = t.next;
-      if (domain.IsGoal(x)) {
-        reached = true;
-        break;
-      }
-    }
-    if (reached && steps == distance[s]) ++optimal;
+    const std::vector<StateId> path = FollowPolicy(domain, policy, s, distance[s]);
+    const int steps = static_cast<int>(path.size()) - 1;
+    if (steps == distance[s] && domain.IsGoal(path.back())) ++optimal;
+  }
+  if (const TestProtocol* test = domain.test_protocol()) {
+    metrics.success_rate = SuccessRate(domain, policy, *test);
+    metrics.test_starts = static_cast<int>(test->starts.size());
   }
   metrics.mse = mse_states > 0 ? squared / mse_states : 0.0;
   metrics.fraction_optimal =

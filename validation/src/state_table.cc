@@ -12,18 +12,43 @@ namespace ggk {
 void WriteStateTable(const std::string& path, const Domain& domain, const ExactSolution& exact,
                      const Eigen::MatrixXd& q_hat, const std::vector<ActionId>& policy) {
   WriteFileAtomically(path, [&](std::ostream& out) {
-    out << "state,x,y,is_goal,v_star,v_hat,policy,optimal_policy,action_optimal\n";
+    // Domains with a policy test add reaches_goal: whether the policy from s enters a goal
+    // within the test's step cap.
+    const TestProtocol* test = domain.test_protocol();
+    out << "state," << domain.CoordinateHeader()
+        << ",is_goal,v_star,v_hat,policy,optimal_policy,action_optimal"
+        << (test != nullptr ? ",reaches_goal\n" : "\n");
     const auto name = [&](ActionId a) {
       return a == kNoAction ? std::string() : domain.ActionName(a);
     };
     for (StateId s = 0; s < domain.num_states(); ++s) {
-      const Eigen::VectorXd c = domain.Coordinates(s);
       const double v_hat = ValueEstimate(domain, q_hat, s);
       const ActionId a = policy[s];
       const bool optimal = IsActionOptimal(exact, s, a);
-      out << fmt::format("{},{},{},{},{},{},{},{},{}\n", s, c.size() > 0 ? c[0] : 0.0,
-                         c.size() > 1 ? c[1] : 0.0, domain.IsGoal(s) ? 1 : 0, exact.v[s], v_hat,
-                         name(a), name(exact.policy[s]), optimal ? 1 : 0);
+      out << fmt::format("{},{},{},{},{},{},{},{}", s, domain.CoordinateFields(s),
+                         domain.IsGoal(s) ? 1 : 0, exact.v[s], v_hat, name(a),
+                         name(exact.policy[s]), optimal ? 1 : 0);
+      if (test != nullptr) {
+        out << (domain.IsGoal(FollowPolicy(domain, policy, s, test->step_cap).back()) ? ",1"
+                                                                                      : ",0");
+      }
+      out << '\n';
+    }
+  });
+}
+
+void WriteTrajectory(const std::string& path, const Domain& domain,
+                     const std::vector<StateId>& states) {
+  const std::vector<std::string> names = domain.DescriptionNames();
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    out << "step,state," << domain.CoordinateHeader() << ",is_goal";
+    for (const std::string& name : names) out << ',' << name;
+    out << '\n';
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      const StateId s = states[i];
+      out << fmt::format("{},{},{},{}", i, s, domain.CoordinateFields(s), domain.IsGoal(s) ? 1 : 0);
+      for (double v : domain.Describe(s)) out << fmt::format(",{}", v);
+      out << '\n';
     }
   });
 }

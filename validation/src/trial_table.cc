@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -48,6 +49,18 @@ Column Real(std::string_view name, Member TrialRecord::*member, bool timing = fa
           }};
 }
 
+// A real that is not defined for every domain: NaN is written as an empty field and read back.
+Column OptionalReal(std::string_view name, double TrialRecord::*member) {
+  return {{name, false},
+          [member](const TrialRecord& r) {
+            return std::isnan(r.*member) ? std::string() : fmt::format("{}", r.*member);
+          },
+          [member, name](const CsvReader& in, int i, TrialRecord& r) {
+            r.*member = in.field(i).empty() ? std::numeric_limits<double>::quiet_NaN()
+                                            : ParseDouble(in, i, name);
+          }};
+}
+
 Column Integer(std::string_view name, int TrialRecord::*member) {
   return {{name, false},
           [member](const TrialRecord& r) { return fmt::format("{}", r.*member); },
@@ -77,6 +90,7 @@ const std::vector<Column>& Columns() {
       Real("mse", &TrialRecord::mse),
       Real("fraction_optimal", &TrialRecord::fraction_optimal),
       Real("fraction_locally_optimal", &TrialRecord::fraction_locally_optimal),
+      OptionalReal("success_rate", &TrialRecord::success_rate),
       Integer("iterations", &TrialRecord::iterations),
       Text("termination", &TrialRecord::termination),
       Integer("rank", &TrialRecord::rank),
@@ -114,6 +128,7 @@ TrialRecord TrialRecord::Of(int trial, std::string goal, const MethodSpec& metho
   r.mse = result.metrics.mse;
   r.fraction_optimal = result.metrics.fraction_optimal;
   r.fraction_locally_optimal = result.metrics.fraction_locally_optimal;
+  r.success_rate = result.metrics.success_rate;
   r.iterations = result.lspi_iterations;
   r.termination = ToString(result.termination);
   r.rank = result.rank;

@@ -17,7 +17,8 @@ namespace ggk {
 
 /// - kGoalsPlusUniform (default, the paper's "GGK"): one center on every goal, the rest drawn
 ///   uniformly without replacement from the other states (RECON reading of "distributed
-///   uniformly").
+///   uniformly"); with fewer centers than goals, p goals drawn uniformly without replacement
+///   (paper section 6.1: "all kernels are put at the goal states").
 /// - kUniform (the paper's "GGK'"): all centers drawn uniformly without replacement.
 /// - kEvenlySpaced: farthest-point sampling on the graph: start at the first goal (or a random
 ///   state when there is none), then repeatedly the state farthest by shortest path from the

@@ -32,7 +32,8 @@ struct GeodesicDistanceOptions {
 Eigen::MatrixXd GeodesicDistances(const Graph& graph, std::span<const StateId> centers,
                                   const GeodesicDistanceOptions& options);
 
-/// ED(s, c_j): the Euclidean distance between the coordinates of each state and each center
+/// ED(s, c_j): the Euclidean distance between the coordinates of each state and each center, in
+/// move units (Domain::coordinate_unit),
 /// (paper Eqs. 12-13). Complexity O(n p d).
 /// \throws InvalidArgument for a center out of range.
 Eigen::MatrixXd EuclideanDistances(const Domain& domain, std::span<const StateId> centers);

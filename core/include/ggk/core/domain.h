@@ -22,6 +22,18 @@ struct Transition {
   bool absorbing = false;
 };
 
+/// How a domain's policies are tested when it defines a test (the arm does, mazes do not): the
+/// greedy policy is followed from each start for at most step_cap moves, and succeeds when it
+/// enters a goal. Deterministic domains and policies make one run per start exact.
+struct TestProtocol {
+  /// The starts, each tested once, in this order.
+  std::vector<StateId> starts;
+  int step_cap = 0;
+  /// How the starts were chosen, for reports: "random-non-goal" (every non-goal state once, the
+  /// exact expectation over a uniformly random non-goal start) or "listed".
+  std::string kind;
+};
+
 /// A discrete environment. Learning code only calls Step() (through samplers); the true model
 /// (TrueMdp, DistanceToGoal) is reserved for exact solvers and validation metrics.
 /// Implementations are immutable after construction and safe to share between threads.
@@ -36,10 +48,23 @@ class Domain {
   /// Lower-case action name used in files and on the command line, for example "up".
   virtual std::string ActionName(ActionId a) const = 0;
 
-  /// Dimension of state coordinates (2 for grid worlds).
+  /// Dimension of state coordinates (2 for grid worlds and the arm).
   virtual int coordinate_dimension() const = 0;
-  /// Coordinates of s, used by ordinary Gaussian kernels and Euclidean edge weights.
+  /// Column names of the coordinates in output tables: {"x", "y"} for mazes, {"theta1",
+  /// "theta2"} for the arm.
+  virtual std::vector<std::string> CoordinateNames() const = 0;
+  /// Coordinates of s in the domain's own units (maze cells, arm joint angles in degrees).
   virtual Eigen::VectorXd Coordinates(StateId s) const = 0;
+  /// The length of one move in coordinate units (1 for mazes, the step in degrees for the arm).
+  /// Ordinary Gaussian kernels and Euclidean edge weights measure Coordinates() / this, so that a
+  /// width sigma spans the same number of moves for geodesic and ordinary kernels.
+  virtual double coordinate_unit() const { return 1.0; }
+  /// Extra per-state quantities for trajectory tables (the arm: elbow and hand positions), empty
+  /// by default; Describe(s) returns one value per name.
+  virtual std::vector<std::string> DescriptionNames() const { return {}; }
+  virtual std::vector<double> Describe(StateId /*s*/) const { return {}; }
+  /// The domain's policy test, or nullptr when it defines none.
+  virtual const TestProtocol* test_protocol() const { return nullptr; }
 
   virtual bool IsAllowed(StateId s, ActionId a) const = 0;
   virtual bool IsGoal(StateId s) const = 0;
@@ -63,6 +88,10 @@ class Domain {
 
   /// Allowed actions of s, ascending.
   std::vector<ActionId> AllowedActions(StateId s) const;
+  /// The coordinate columns of output tables: CoordinateNames() joined by commas ("x,y").
+  std::string CoordinateHeader() const;
+  /// Coordinates(s) as CSV fields, shortest round-trip form ("3,7").
+  std::string CoordinateFields(StateId s) const;
 };
 
 }  // namespace ggk

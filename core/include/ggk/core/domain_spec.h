@@ -11,7 +11,8 @@
 
 namespace ggk {
 
-/// Loads the domain `spec` names: "maze:PATH" (a GridWorld maze file). A relative PATH is taken
+/// Loads the domain `spec` names: "maze:PATH" (a GridWorld maze file) or "arm:PATH" (an
+/// ArmDomain geometry file). A relative PATH is taken
 /// relative to `base_folder` when given (experiment configs name mazes relative to themselves),
 /// else to the working folder.
 /// \throws InvalidArgument for an unknown kind; ParseError for a bad or missing file.

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "ggk/core/domain.h"
+#include "ggk/core/deterministic_domain.h"
 
 namespace ggk {
 
@@ -23,7 +23,7 @@ namespace ggk {
 /// up (0), down (1), left (2), right (3); an action that would enter a wall or leave the grid is
 /// disallowed. Entering a goal gives reward 1; under GoalConvention::kAbsorbing the step is
 /// absorbing and goals have no allowed actions.
-class GridWorld : public Domain {
+class GridWorld : public DeterministicDomain {
  public:
   static constexpr ActionId kUp = 0;
   static constexpr ActionId kDown = 1;
@@ -51,21 +51,12 @@ class GridWorld : public Domain {
     return FromString(text, source, Options());
   }
 
-  // Domain interface.
+  // Domain interface (the model is DeterministicDomain's).
   std::string name() const override { return name_; }
-  int num_states() const override { return static_cast<int>(cell_x_.size()); }
-  int num_actions() const override { return kNumActions; }
   std::string ActionName(ActionId a) const override;
   int coordinate_dimension() const override { return 2; }
+  std::vector<std::string> CoordinateNames() const override { return {"x", "y"}; }
   Eigen::VectorXd Coordinates(StateId s) const override;
-  bool IsAllowed(StateId s, ActionId a) const override;
-  bool IsGoal(StateId s) const override { return is_goal_[s] != 0; }
-  std::span<const StateId> goals() const override { return goals_; }
-  GoalConvention goal_convention() const override { return options_.goal_convention; }
-  Transition Step(StateId s, ActionId a, Rng& rng) const override;
-  bool CanProduce(StateId s, ActionId a, const Transition& t) const override;
-  Mdp TrueMdp(double gamma) const override;
-  std::span<const int> DistanceToGoal() const override { return distance_to_goal_; }
 
   /// Grid size in cells.
   int width() const { return width_; }
@@ -76,9 +67,7 @@ class GridWorld : public Domain {
   /// The state at (x, y), or -1 for a wall or a position outside the grid.
   StateId StateAt(int x, int y) const;
   /// The cell reached by a from s, or -1 when a is disallowed there (ignores goal absorption).
-  StateId Neighbor(StateId s, ActionId a) const {
-    return neighbor_[4 * static_cast<size_t>(s) + a];
-  }
+  StateId Neighbor(StateId s, ActionId a) const { return Successor(s, a); }
   /// The `S` cell, if the file marks one.
   std::optional<StateId> start() const { return start_; }
   /// The maze in file format (without comments).
@@ -86,7 +75,7 @@ class GridWorld : public Domain {
 
  private:
   GridWorld() = default;
-  void Finish();
+  void Finish(std::vector<std::uint8_t> is_goal);
 
   std::string name_;
   Options options_;
@@ -95,10 +84,6 @@ class GridWorld : public Domain {
   std::vector<StateId> state_at_;  // (height - y) * width + (x - 1) -> state or -1
   std::vector<int> cell_x_;
   std::vector<int> cell_y_;
-  std::vector<std::uint8_t> is_goal_;
-  std::vector<StateId> goals_;
-  std::vector<StateId> neighbor_;  // 4 per state: geometric neighbour or -1
-  std::vector<int> distance_to_goal_;
   std::optional<StateId> start_;
 };
 

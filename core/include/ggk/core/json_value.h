@@ -8,6 +8,8 @@
 /// of a bad value; nlohmann keeps no positions. nlohmann is still used for writing.
 
 #include <cstdint>
+#include <initializer_list>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -97,6 +99,12 @@ class JsonField {
   void RequireObject() const;
   /// The member `key` of an object (path `PATH.key`).
   JsonField Member(const JsonValue::Member& member) const;
+  /// Fails unless the value is an object whose keys are all in `known` (the message lists them).
+  void RequireKeys(std::initializer_list<std::string_view> known) const;
+  /// The member `key` of an object, or nullopt when it is absent.
+  std::optional<JsonField> Get(std::string_view key) const;
+  /// The member `key` of an object; fails "the key 'KEY' is required" when it is absent.
+  JsonField Required(std::string_view key) const;
 
   /// Throws ParseError at this value: "field 'PATH': message".
   [[noreturn]] void Fail(const std::string& message) const;

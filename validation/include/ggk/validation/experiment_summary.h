@@ -2,6 +2,7 @@
 /// \file
 /// summary.csv: trials.csv aggregated per goal convention, method, sigma and p.
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ struct SummaryRow {
   double mse_mean = 0, mse_std = 0, mse_se = 0;
   double optimal_mean = 0, optimal_std = 0, optimal_se = 0;
   double local_mean = 0;
+  /// Domains with a policy test (the arm); NaN, written empty, otherwise.
+  double success_mean = NAN, success_std = NAN, success_se = NAN;
   double total_ms_mean = 0, basis_ms_mean = 0, lspi_ms_mean = 0;
   /// Tuned methods: mean tuned width and tuning time.
   double tuned_sigma_mean = 0, tune_ms_mean = 0;

@@ -3,6 +3,7 @@
 /// Scores of an approximate solution against the exact one (docs/experiments.md, "Outputs").
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "ggk/core/domain.h"
@@ -23,7 +24,23 @@ struct PolicyMetrics {
   double fraction_locally_optimal = 0.0;
   /// Non-goal states scored.
   int num_states = 0;
+  /// The domain's policy test (Domain::test_protocol): the share of its starts from which the
+  /// greedy policy enters a goal within the step cap. NaN when the domain defines no test.
+  double success_rate = std::numeric_limits<double>::quiet_NaN();
+  /// Starts of that test (0 without one).
+  int test_starts = 0;
 };
+
+/// The states visited by following `policy` from `start` on the true dynamics: start first, then
+/// one state per move, stopping after entering a goal, at a state without a policy action, or
+/// after `max_steps` moves. \throws InvalidArgument for a start out of range.
+std::vector<StateId> FollowPolicy(const Domain& domain, const std::vector<ActionId>& policy,
+                                  StateId start, int max_steps);
+
+/// The share of `protocol`'s starts from which `policy` enters a goal within its step cap (a
+/// start that is itself a goal counts as a success).
+double SuccessRate(const Domain& domain, const std::vector<ActionId>& policy,
+                   const TestProtocol& protocol);
 
 /// V-hat(s) = max over the actions allowed in s of Q-hat(s, a); 0 when none is allowed.
 double ValueEstimate(const Domain& domain, const Eigen::MatrixXd& q_hat, StateId s);

@@ -3,6 +3,7 @@
 /// The rows of trials.csv as typed records with named columns: one table of columns that the
 /// writer, the reader and the summary share, so no code indexes a CSV field by its position.
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -27,6 +28,9 @@ struct TrialRecord {
   double mse = 0.0;
   double fraction_optimal = 0.0;
   double fraction_locally_optimal = 0.0;
+  /// The domain's policy test (PolicyMetrics::success_rate); NaN, written as an empty field,
+  /// for domains without one (mazes).
+  double success_rate = std::numeric_limits<double>::quiet_NaN();
   int iterations = 0;
   /// ToString(Lspi::Termination).
   std::string termination;

@@ -1,0 +1,54 @@
+#pragma once
+/// \file
+/// The part every deterministic domain shares: a successor table, goals and their convention, the
+/// true model and the distances to the goals. GridWorld and ArmDomain derive from it.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "ggk/core/domain.h"
+
+namespace ggk {
+
+/// A domain whose moves are deterministic: action a in state s leads to Successor(s, a), or is
+/// disallowed (-1). Entering a goal gives reward 1; under GoalConvention::kAbsorbing that step is
+/// absorbing and goals have no allowed actions. Subclasses fill the table once, with Finish().
+class DeterministicDomain : public Domain {
+ public:
+  int num_states() const override { return static_cast<int>(is_goal_.size()); }
+  int num_actions() const override { return num_actions_; }
+  bool IsAllowed(StateId s, ActionId a) const override;
+  bool IsGoal(StateId s) const override { return is_goal_[s] != 0; }
+  std::span<const StateId> goals() const override { return goals_; }
+  GoalConvention goal_convention() const override { return convention_; }
+  Transition Step(StateId s, ActionId a, Rng& rng) const override;
+  bool CanProduce(StateId s, ActionId a, const Transition& t) const override;
+  Mdp TrueMdp(double gamma) const override;
+  std::span<const int> DistanceToGoal() const override { return distance_to_goal_; }
+
+  /// The state that a reaches from s, or -1 when a is disallowed there by the geometry (ignores
+  /// goal absorption).
+  StateId Successor(StateId s, ActionId a) const {
+    return successor_[static_cast<std::size_t>(s) * num_actions_ + a];
+  }
+
+ protected:
+  DeterministicDomain() = default;
+  /// Sets the model: `successor` has num_actions entries per state (-1 = disallowed), `is_goal`
+  /// one flag per state. Computes the goal list and, by breadth-first search over the reversed
+  /// moves, the distances to the nearest goal (a path may end at a goal but never pass through
+  /// one under the absorbing convention).
+  void Finish(GoalConvention convention, int num_actions, std::vector<StateId> successor,
+              std::vector<std::uint8_t> is_goal);
+
+ private:
+  GoalConvention convention_ = GoalConvention::kAbsorbing;
+  int num_actions_ = 0;
+  std::vector<StateId> successor_;
+  std::vector<std::uint8_t> is_goal_;
+  std::vector<StateId> goals_;
+  std::vector<int> distance_to_goal_;
+};
+
+}  // namespace ggk
