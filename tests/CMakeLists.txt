@@ -54,6 +54,7 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/docs/examples ${PROJECT_BINARY_DIR}/docs/
 ggk_add_test(apps sp_cli nlohmann_json::nlohmann_json)
 add_dependencies(apps_sp_cli_test ggk_cli)
 ggk_add_test(apps basis_cli nlohmann_json::nlohmann_json)
+ggk_add_test(apps arm_cli nlohmann_json::nlohmann_json)
 add_dependencies(apps_basis_cli_test ggk_cli)
 ggk_add_test(apps lspi_cli nlohmann_json::nlohmann_json)
 add_dependencies(apps_lspi_cli_test ggk_cli)

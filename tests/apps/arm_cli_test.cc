@@ -1,0 +1,130 @@
+// End-to-end runs of the arm (paper section 6.1) through the command line: solve, lspi with its
+// success rate and trajectory, and a one-trial experiment with the success_rate column.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "ggk/core/arm_domain.h"
+#include "testing/cli_runner.h"
+#include "testing/test_support.h"
+
+namespace ggk {
+namespace {
+
+using testing::CommandResult;
+using testing::Ggk;
+using testing::ReadAll;
+
+std::vector<std::vector<std::string>> Rows(const std::string& path) {
+  std::istringstream in(ReadAll(path));
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::stringstream ls(line);
+    std::string f;
+    while (std::getline(ls, f, ',')) fields.push_back(f);
+    if (!line.empty() && line.back() == ',') fields.push_back("");
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+const std::string kArm = "arm:" + testing::SourcePath("data/arm/paper.json");
+
+TEST(GgkArm, SolveWritesJointAnglesAndCounts) {
+  testing::TemporaryFolder folder;
+  const CommandResult run = Ggk("solve --domain " + kArm + " --json --out " + folder.File("v.csv"));
+  ASSERT_EQ(run.status, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["states"], 1584);
+  EXPECT_EQ(j["goals"], 14);
+  EXPECT_EQ(j["unreachable_states"], 0);
+  EXPECT_EQ(j["colliding_configurations"], 37 * 72 - 1584);
+  const auto rows = Rows(folder.File("v.csv"));
+  ASSERT_EQ(rows.size(), 1585u);
+  EXPECT_EQ(rows[0][1], "theta1");
+  EXPECT_EQ(rows[0][2], "theta2");
+  EXPECT_EQ(rows[0][7], "q_shoulder+");
+  EXPECT_EQ(rows[0][10], "q_elbow-");
+}
+
+// The trajectory is a path of the arm: one step on one joint per row, every pose collision-free
+// by the geometry's own test, ending at a goal exactly when the JSON says so; the success rate is
+// the share of non-goal states whose reaches_goal is 1.
+TEST(GgkArm, LspiReportsSuccessRateAndAValidTrajectory) {
+  testing::TemporaryFolder folder;
+  const CommandResult run = Ggk(
+      "lspi --domain " + kArm +
+      " --walks 20 --length 500 --seed 3 --kernels 20 --sigma 10 --json --out " +
+      folder.File("states.csv") + " --trajectory-from A --trajectory-out " + folder.File("a.csv"));
+  ASSERT_EQ(run.status, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  const double success = j["success_rate"].get<double>();
+  EXPECT_GE(success, 0.0);
+  EXPECT_LE(success, 1.0);
+  EXPECT_EQ(j["test_starts"], 1584 - 14);
+  const auto states = Rows(folder.File("states.csv"));
+  ASSERT_EQ(states[0].back(), "reaches_goal");
+  int reached = 0, starts = 0;
+  for (std::size_t i = 1; i < states.size(); ++i) {
+    if (states[i][3] == "1") continue;
+    ++starts;
+    reached += states[i].back() == "1";
+  }
+  EXPECT_EQ(starts, 1570);
+  EXPECT_DOUBLE_EQ(success, static_cast<double>(reached) / starts);
+
+  const ArmDomain arm =
+      ArmDomain::FromFile(testing::SourcePath("data/arm/paper.json"), ArmDomain::Options());
+  const auto path = Rows(folder.File("a.csv"));
+  ASSERT_GE(path.size(), 2u);  // header and the start
+  EXPECT_EQ(path[0][7], "hand_x");
+  EXPECT_EQ(path[1][2], "10");
+  EXPECT_EQ(path[1][3], "90");
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const double t1 = std::stod(path[i][2]), t2 = std::stod(path[i][3]);
+    EXPECT_FALSE(arm.geometry().Collides(t1, t2)) << i;
+    if (i > 1) {
+      const double d1 = std::abs(t1 - std::stod(path[i - 1][2]));
+      const double d2 = std::abs(t2 - std::stod(path[i - 1][3]));
+      EXPECT_EQ(d1 + d2, 5.0) << "row " << i << " moves one joint by one step";
+    }
+    const ArmPose pose = arm.geometry().Pose(t1, t2);
+    EXPECT_NEAR(std::stod(path[i][7]), pose.hand.x(), 1e-12);
+  }
+  EXPECT_EQ(j["trajectory_reaches_goal"].get<bool>(), path.back()[4] == "1");
+}
+
+TEST(GgkArm, ExperimentWritesTheSuccessRateColumn) {
+  testing::TemporaryFolder folder;
+  std::ofstream(folder.File("arm.json"))
+      << R"({"name": "arm-tiny", "domain": "arm:)" << testing::SourcePath("data/arm/paper.json")
+      << R"(", "walks": 10, "length": 300, "trials": 2, "seed": 5,
+      "methods": [{"name": "GGK", "basis": "ggk", "sigma": 10, "kernels": [16, 20]},
+                  {"name": "OGK", "basis": "ogk", "extension": "copy", "sigma": 10, "kernels": 16}]})";
+  const CommandResult run =
+      Ggk("experiment " + folder.File("arm.json") + " --out " + folder.File("out"));
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto trials = Rows(folder.File("out/trials.csv"));
+  const auto& header = trials[0];
+  const auto column = std::find(header.begin(), header.end(), "success_rate") - header.begin();
+  ASSERT_LT(column, static_cast<long>(header.size()));
+  ASSERT_EQ(trials.size(), 1u + 2u * 3u);
+  for (std::size_t i = 1; i < trials.size(); ++i) {
+    const double v = std::stod(trials[i][column]);
+    EXPECT_GE(v, 0.0);
+    EXPECT_LE(v, 1.0);
+  }
+  const std::string summary = ReadAll(folder.File("out/summary.csv"));
+  EXPECT_THAT(summary, ::testing::HasSubstr("success_rate_mean,success_rate_std,success_rate_se"));
+}
+
+}  // namespace
+}  // namespace ggk
