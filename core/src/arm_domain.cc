@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "ggk/core/error.h"
 #include "ggk/core/input_file.h"
@@ -81,17 +79,16 @@ ArmDomain ArmDomain::FromFile(const std::string& path, const Options& options) {
         path, 0, 0,
         fmt::format("is larger than the {} bytes an arm geometry file may have", kMaxFileBytes));
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path, 0, 0, "cannot open arm geometry file (does it exist?)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ParseError(path, 0, 0, "cannot read arm geometry file");
-  return FromString(text.str(), path, options);
+  return FromJson(JsonValue::ParseFile(path), path, options);
 }
 
 ArmDomain ArmDomain::FromString(std::string_view text, const std::string& source,
                                 const Options& options) {
-  const JsonValue root = JsonValue::Parse(text, source);
+  return FromJson(JsonValue::Parse(text, source), source, options);
+}
+
+ArmDomain ArmDomain::FromJson(const JsonValue& root, const std::string& source,
+                              const Options& options) {
   const JsonField f(root, source, "");
   f.RequireKeys({"description", "links", "link_thickness", "base", "theta1", "theta2", "step_deg",
                  "check_sweep", "sweep_step_deg", "obstacles", "object", "test", "path_examples"});

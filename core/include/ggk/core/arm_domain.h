@@ -22,6 +22,8 @@ namespace ggk {
 /// it leaves the joint range, ends in a collision, or (check_sweep) collides at an intermediate
 /// angle, checked every sweep_step_deg. Goals are the states whose hand touches the object;
 /// rewards and goal conventions are DeterministicDomain's.
+class JsonValue;
+
 class ArmDomain : public DeterministicDomain {
  public:
   static constexpr ActionId kShoulderPlus = 0;
@@ -90,6 +92,8 @@ class ArmDomain : public DeterministicDomain {
 
  private:
   ArmDomain() = default;
+  static ArmDomain FromJson(const JsonValue& root, const std::string& source,
+                            const Options& options);
 
   std::string name_;
   ArmGeometry geometry_;
