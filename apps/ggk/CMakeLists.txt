@@ -17,7 +17,8 @@ target_link_libraries(ggk_cli PRIVATE ggk::ggk CLI11::CLI11 nlohmann_json::nlohm
 # is PREFIX/share/ggk/data; in the build tree a link to the source tree's data/. No absolute path
 # is compiled in.
 install(TARGETS ggk_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/mazes ${PROJECT_SOURCE_DIR}/data/experiments
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/mazes ${PROJECT_SOURCE_DIR}/data/arm
+        ${PROJECT_SOURCE_DIR}/data/experiments
   DESTINATION ${CMAKE_INSTALL_DATADIR}/ggk/data)
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/ggk)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data ${PROJECT_BINARY_DIR}/share/ggk/data SYMBOLIC)
