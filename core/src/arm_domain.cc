@@ -74,7 +74,7 @@ ArmObstacle ReadObstacle(const JsonField& f) {
 }  // namespace
 
 ArmDomain ArmDomain::FromFile(const std::string& path, const Options& options) {
-  if (CheckInputFile(path, "arm geometry file") > kMaxFileBytes) {
+  if (CheckInputFile(path, "JSON geometry file") > kMaxFileBytes) {
     throw ParseError(
         path, 0, 0,
         fmt::format("is larger than the {} bytes an arm geometry file may have", kMaxFileBytes));
@@ -163,23 +163,21 @@ ArmDomain ArmDomain::FromJson(const JsonValue& root, const std::string& source,
   std::vector<StateId> successor(static_cast<std::size_t>(n) * kNumActions, -1);
   for (StateId s = 0; s < n; ++s) {
     for (ActionId a = 0; a < kNumActions; ++a) {
-      const int i1 = arm.index1_[s] + (kJoint[a] == 0 ? kSign[a] : 0);
-      const int i2 = arm.index2_[s] + (kJoint[a] == 1 ? kSign[a] : 0);
-      const StateId next = arm.StateAtIndex(i1, i2);
+      const int d1 = kJoint[a] == 0 ? kSign[a] : 0;  // the move in grid steps
+      const int d2 = kJoint[a] == 1 ? kSign[a] : 0;
+      const StateId next = arm.StateAtIndex(arm.index1_[s] + d1, arm.index2_[s] + d2);
       if (next < 0) continue;
       bool blocked = false;
       for (int k = 1; k < substeps && !blocked; ++k) {
         const double fraction = static_cast<double>(k) / substeps;
-        const double t1 =
-            angle1(arm.index1_[s]) + (kJoint[a] == 0 ? kSign[a] : 0) * fraction * arm.step_deg_;
-        const double t2 =
-            angle2(arm.index2_[s]) + (kJoint[a] == 1 ? kSign[a] : 0) * fraction * arm.step_deg_;
-        blocked = g.Collides(t1, t2);
+        blocked = g.Collides(angle1(arm.index1_[s]) + d1 * fraction * arm.step_deg_,
+                             angle2(arm.index2_[s]) + d2 * fraction * arm.step_deg_);
       }
       if (!blocked) successor[static_cast<std::size_t>(s) * kNumActions + a] = next;
     }
   }
-  arm.Finish(options.goal_convention, kNumActions, std::move(successor), std::move(is_goal));
+  arm.Finish(options.goal_convention, {kActionNames, kActionNames + kNumActions},
+             std::move(successor), std::move(is_goal));
 
   // A configuration named in the file: on the grid, collision-free and (for starts) not a goal.
   const auto read_state = [&](const JsonField& p, bool allow_goal) {
@@ -231,13 +229,6 @@ ArmDomain ArmDomain::FromJson(const JsonValue& root, const std::string& source,
     }
   }
   return arm;
-}
-
-std::string ArmDomain::ActionName(ActionId a) const {
-  if (a < 0 || a >= kNumActions) {
-    throw InvalidArgument(fmt::format("arm: action {} is out of range [0, 4)", a));
-  }
-  return kActionNames[a];
 }
 
 Eigen::VectorXd ArmDomain::Coordinates(StateId s) const {

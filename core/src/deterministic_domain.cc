@@ -8,11 +8,11 @@
 
 namespace ggk {
 
-void DeterministicDomain::Finish(GoalConvention convention, int num_actions,
+void DeterministicDomain::Finish(GoalConvention convention, std::vector<std::string> action_names,
                                  std::vector<StateId> successor,
                                  std::vector<std::uint8_t> is_goal) {
   convention_ = convention;
-  num_actions_ = num_actions;
+  action_names_ = std::move(action_names);
   successor_ = std::move(successor);
   is_goal_ = std::move(is_goal);
   const int n = num_states();
@@ -23,7 +23,7 @@ void DeterministicDomain::Finish(GoalConvention convention, int num_actions,
   // Reversed moves in compressed form: predecessors of v are first[v] .. first[v + 1].
   std::vector<int> first(static_cast<std::size_t>(n) + 1, 0);
   for (StateId s = 0; s < n; ++s) {
-    for (ActionId a = 0; a < num_actions_; ++a) {
+    for (ActionId a = 0; a < num_actions(); ++a) {
       const StateId v = Successor(s, a);
       if (v >= 0) ++first[v + 1];
     }
@@ -32,7 +32,7 @@ void DeterministicDomain::Finish(GoalConvention convention, int num_actions,
   std::vector<StateId> predecessor(static_cast<std::size_t>(first[n]));
   std::vector<int> fill(first.begin(), first.end() - 1);
   for (StateId s = 0; s < n; ++s) {
-    for (ActionId a = 0; a < num_actions_; ++a) {
+    for (ActionId a = 0; a < num_actions(); ++a) {
       const StateId v = Successor(s, a);
       if (v >= 0) predecessor[fill[v]++] = s;
     }
@@ -59,13 +59,21 @@ void DeterministicDomain::Finish(GoalConvention convention, int num_actions,
   }
 }
 
+std::string DeterministicDomain::ActionName(ActionId a) const {
+  if (a < 0 || a >= num_actions()) {
+    throw InvalidArgument(
+        fmt::format("{}: action {} is out of range [0, {})", name(), a, num_actions()));
+  }
+  return action_names_[a];
+}
+
 bool DeterministicDomain::IsAllowed(StateId s, ActionId a) const {
   if (convention_ == GoalConvention::kAbsorbing && is_goal_[s]) return false;
   return Successor(s, a) >= 0;
 }
 
 Transition DeterministicDomain::Step(StateId s, ActionId a, Rng& /*rng*/) const {
-  if (s < 0 || s >= num_states() || a < 0 || a >= num_actions_ || !IsAllowed(s, a)) {
+  if (s < 0 || s >= num_states() || a < 0 || a >= num_actions() || !IsAllowed(s, a)) {
     throw InvalidArgument(fmt::format("{}: action {} is not allowed in state {}", name(), a, s));
   }
   const StateId next = Successor(s, a);
@@ -84,7 +92,7 @@ bool DeterministicDomain::CanProduce(StateId s, ActionId a, const Transition& t)
 
 Mdp DeterministicDomain::TrueMdp(double gamma) const {
   const int n = num_states();
-  const int m = num_actions_;
+  const int m = num_actions();
   std::vector<Mdp::TransitionMatrix> transitions;
   Eigen::MatrixXd reward = Eigen::MatrixXd::Zero(n, m);
   std::vector<std::uint8_t> allowed(static_cast<std::size_t>(n) * m, 0);

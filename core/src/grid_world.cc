@@ -14,7 +14,6 @@ namespace {
 
 constexpr int kDx[4] = {0, 0, -1, 1};  // up, down, left, right in (x, y-from-bottom)
 constexpr int kDy[4] = {1, -1, 0, 0};
-constexpr const char* kActionNames[4] = {"up", "down", "left", "right"};
 
 }  // namespace
 
@@ -59,7 +58,6 @@ GridWorld GridWorld::FromString(std::string_view text, const std::string& source
 
   GridWorld world;
   world.name_ = source;
-  world.options_ = options;
   world.height_ = static_cast<int>(rows.size());
   world.width_ = static_cast<int>(rows.front().cells.size());
   world.state_at_.assign(static_cast<std::size_t>(world.width_) * world.height_, -1);
@@ -109,11 +107,11 @@ GridWorld GridWorld::FromString(std::string_view text, const std::string& source
     throw ParseError(source, rows.front().line, 1,
                      "maze has no goal cell; mark at least one free cell with 'G'");
   }
-  world.Finish(std::move(is_goal));
+  world.Finish(options.goal_convention, std::move(is_goal));
   return world;
 }
 
-void GridWorld::Finish(std::vector<std::uint8_t> is_goal) {
+void GridWorld::Finish(GoalConvention convention, std::vector<std::uint8_t> is_goal) {
   const int n = static_cast<int>(cell_x_.size());
   std::vector<StateId> successor(4 * static_cast<std::size_t>(n), -1);
   for (StateId s = 0; s < n; ++s) {
@@ -122,20 +120,13 @@ void GridWorld::Finish(std::vector<std::uint8_t> is_goal) {
           StateAt(cell_x_[s] + kDx[a], cell_y_[s] + kDy[a]);
     }
   }
-  DeterministicDomain::Finish(options_.goal_convention, kNumActions, std::move(successor),
+  DeterministicDomain::Finish(convention, {"up", "down", "left", "right"}, std::move(successor),
                               std::move(is_goal));
 }
 
 StateId GridWorld::StateAt(int x, int y) const {
   if (x < 1 || x > width_ || y < 1 || y > height_) return -1;
   return state_at_[static_cast<std::size_t>(height_ - y) * width_ + (x - 1)];
-}
-
-std::string GridWorld::ActionName(ActionId a) const {
-  if (a < 0 || a >= kNumActions) {
-    throw InvalidArgument(fmt::format("grid world: action {} is out of range [0, 4)", a));
-  }
-  return kActionNames[a];
 }
 
 Eigen::VectorXd GridWorld::Coordinates(StateId s) const {

@@ -13,7 +13,7 @@ Graph BuildGridGraph(const GridWorld& maze) {
   for (StateId s = 0; s < maze.num_states(); ++s) {
     // Right and down neighbours only: each undirected edge once.
     for (ActionId a : {GridWorld::kDown, GridWorld::kRight}) {
-      const StateId t = maze.Neighbor(s, a);
+      const StateId t = maze.Successor(s, a);
       if (t >= 0) edges.push_back({static_cast<NodeId>(s), static_cast<NodeId>(t), 1.0});
     }
   }

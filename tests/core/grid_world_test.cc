@@ -45,7 +45,7 @@ TEST_P(PaperMaze, DistanceIsOneMoreThanTheBestNeighbour) {
     if (maze.IsGoal(s)) continue;
     int best = 1 << 30;
     for (ActionId a = 0; a < 4; ++a) {
-      if (maze.Neighbor(s, a) >= 0) best = std::min(best, d[maze.Neighbor(s, a)]);
+      if (maze.Successor(s, a) >= 0) best = std::min(best, d[maze.Successor(s, a)]);
     }
     EXPECT_EQ(d[s], best + 1) << "state " << s;
   }

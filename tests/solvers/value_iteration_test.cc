@@ -39,7 +39,7 @@ TEST_P(ValueIterationOnMazes, MatchesTheClosedForm) {
   for (StateId s = 0; s < maze.num_states(); ++s) {
     if (maze.IsGoal(s)) continue;
     ASSERT_NE(solution.policy[s], kNoAction);
-    EXPECT_EQ(d[maze.Neighbor(s, solution.policy[s])], d[s] - 1) << "state " << s;
+    EXPECT_EQ(d[maze.Successor(s, solution.policy[s])], d[s] - 1) << "state " << s;
   }
 }
 

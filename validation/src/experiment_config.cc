@@ -390,15 +390,10 @@ void ReadObject(const JsonField& object, const std::vector<Key<Target>>& keys, T
   }
 }
 
-void Require(const JsonField& object, std::string_view key) {
-  if (object.value().Find(key) == nullptr)
-    object.Fail(fmt::format("the key '{}' is required", key));
-}
-
 MethodSweep ReadMethod(const JsonField& f, std::uint64_t seed) {
   MethodSweep m;
   f.RequireObject();
-  Require(f, "name");
+  f.Required("name");
   ReadObject<MethodSweep>(f, MethodKeys(), m, nullptr);
   // A default that depends on another key.
   if (f.value().Find("extension") == nullptr)
@@ -406,13 +401,12 @@ MethodSweep ReadMethod(const JsonField& f, std::uint64_t seed) {
   if (!IsKernel(m)) m.sigmas = {0.0};
   if (m.method.basis.type == BasisType::kTabular) m.kernels = {0};  // p is the number of states
   if (IsExplicit(m)) {
-    Require(f, "center_states");
+    f.Required("center_states");
     const int count = static_cast<int>(m.method.basis.centers.centers.size());
     if (f.value().Find("kernels") == nullptr) {
       m.kernels = {count};
     } else if (m.kernels != std::vector<int>{count}) {
-      JsonField(*f.value().Find("kernels"), f.source(), f.path() + ".kernels")
-          .Fail(fmt::format("must be [{}], the number of center_states", count));
+      f.Required("kernels").Fail(fmt::format("must be [{}], the number of center_states", count));
     }
   }
   m.method.tuning.seed = seed;
@@ -460,10 +454,10 @@ ExperimentConfig FromJson(const JsonValue& root_value, const std::string& source
           for (const JsonField& m : f.List(1)) {
             c.methods.push_back(ReadMethod(m, c.seed));
             if (!names.insert(c.methods.back().method.name).second) {
-              JsonField(*m.value().Find("name"), source, m.path() + ".name")
-                  .Fail(fmt::format("'{}' is the name of an earlier method (names must differ: "
-                                    "they key the summary rows)",
-                                    c.methods.back().method.name));
+              m.Required("name").Fail(
+                  fmt::format("'{}' is the name of an earlier method (names must differ: "
+                              "they key the summary rows)",
+                              c.methods.back().method.name));
             }
           }
         }

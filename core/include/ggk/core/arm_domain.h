@@ -59,7 +59,6 @@ class ArmDomain : public DeterministicDomain {
 
   // Domain interface.
   std::string name() const override { return name_; }
-  std::string ActionName(ActionId a) const override;
   int coordinate_dimension() const override { return 2; }
   std::vector<std::string> CoordinateNames() const override { return {"theta1", "theta2"}; }
   /// (theta1, theta2) in degrees.

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "ggk/core/domain.h"
@@ -17,7 +18,8 @@ namespace ggk {
 class DeterministicDomain : public Domain {
  public:
   int num_states() const override { return static_cast<int>(is_goal_.size()); }
-  int num_actions() const override { return num_actions_; }
+  int num_actions() const override { return static_cast<int>(action_names_.size()); }
+  std::string ActionName(ActionId a) const override;
   bool IsAllowed(StateId s, ActionId a) const override;
   bool IsGoal(StateId s) const override { return is_goal_[s] != 0; }
   std::span<const StateId> goals() const override { return goals_; }
@@ -30,21 +32,21 @@ class DeterministicDomain : public Domain {
   /// The state that a reaches from s, or -1 when a is disallowed there by the geometry (ignores
   /// goal absorption).
   StateId Successor(StateId s, ActionId a) const {
-    return successor_[static_cast<std::size_t>(s) * num_actions_ + a];
+    return successor_[static_cast<std::size_t>(s) * action_names_.size() + a];
   }
 
  protected:
   DeterministicDomain() = default;
-  /// Sets the model: `successor` has num_actions entries per state (-1 = disallowed), `is_goal`
-  /// one flag per state. Computes the goal list and, by breadth-first search over the reversed
-  /// moves, the distances to the nearest goal (a path may end at a goal but never pass through
-  /// one under the absorbing convention).
-  void Finish(GoalConvention convention, int num_actions, std::vector<StateId> successor,
-              std::vector<std::uint8_t> is_goal);
+  /// Sets the model: one name per action, `successor` with that many entries per state (-1 =
+  /// disallowed), `is_goal` one flag per state. Computes the goal list and, by breadth-first search
+  /// over the reversed moves, the distances to the nearest goal (a path may end at a goal but never
+  /// pass through one under the absorbing convention).
+  void Finish(GoalConvention convention, std::vector<std::string> action_names,
+              std::vector<StateId> successor, std::vector<std::uint8_t> is_goal);
 
  private:
   GoalConvention convention_ = GoalConvention::kAbsorbing;
-  int num_actions_ = 0;
+  std::vector<std::string> action_names_;
   std::vector<StateId> successor_;
   std::vector<std::uint8_t> is_goal_;
   std::vector<StateId> goals_;

@@ -53,7 +53,6 @@ class GridWorld : public DeterministicDomain {
 
   // Domain interface (the model is DeterministicDomain's).
   std::string name() const override { return name_; }
-  std::string ActionName(ActionId a) const override;
   int coordinate_dimension() const override { return 2; }
   std::vector<std::string> CoordinateNames() const override { return {"x", "y"}; }
   Eigen::VectorXd Coordinates(StateId s) const override;
@@ -66,8 +65,6 @@ class GridWorld : public DeterministicDomain {
   int y(StateId s) const { return cell_y_[s]; }
   /// The state at (x, y), or -1 for a wall or a position outside the grid.
   StateId StateAt(int x, int y) const;
-  /// The cell reached by a from s, or -1 when a is disallowed there (ignores goal absorption).
-  StateId Neighbor(StateId s, ActionId a) const { return Successor(s, a); }
   /// The `S` cell, if the file marks one.
   std::optional<StateId> start() const { return start_; }
   /// The maze in file format (without comments).
@@ -75,10 +72,9 @@ class GridWorld : public DeterministicDomain {
 
  private:
   GridWorld() = default;
-  void Finish(std::vector<std::uint8_t> is_goal);
+  void Finish(GoalConvention convention, std::vector<std::uint8_t> is_goal);
 
   std::string name_;
-  Options options_;
   int width_ = 0;
   int height_ = 0;
   std::vector<StateId> state_at_;  // (height - y) * width + (x - 1) -> state or -1
