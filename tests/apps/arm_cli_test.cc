@@ -102,6 +102,26 @@ TEST(GgkArm, LspiReportsSuccessRateAndAValidTrajectory) {
   EXPECT_EQ(j["trajectory_reaches_goal"].get<bool>(), path.back()[4] == "1");
 }
 
+// ggk sample writes arm samples that load back: LSPI on the file gives the run on the same seed's
+// samples in memory, to the last digit.
+TEST(GgkArm, SampleFilesRoundTrip) {
+  testing::TemporaryFolder folder;
+  const std::string flags = " --kernels 16 --sigma 10 --seed 9 --json";
+  ASSERT_EQ(Ggk("sample --domain " + kArm + " --walks 8 --length 400 --seed 9 --out " +
+                folder.File("s.csv"))
+                .status,
+            0);
+  const CommandResult from_file =
+      Ggk("lspi --domain " + kArm + " --samples " + folder.File("s.csv") + flags);
+  const CommandResult in_memory = Ggk("lspi --domain " + kArm + " --walks 8 --length 400" + flags);
+  ASSERT_EQ(from_file.status, 0) << from_file.err;
+  ASSERT_EQ(in_memory.status, 0) << in_memory.err;
+  const nlohmann::json a = nlohmann::json::parse(from_file.out);
+  const nlohmann::json b = nlohmann::json::parse(in_memory.out);
+  for (const char* key : {"mse", "success_rate", "fraction_optimal", "iterations", "rank"})
+    EXPECT_EQ(a[key], b[key]) << key;
+}
+
 TEST(GgkArm, ExperimentWritesTheSuccessRateColumn) {
   testing::TemporaryFolder folder;
   std::ofstream(folder.File("arm.json"))
@@ -124,6 +144,12 @@ TEST(GgkArm, ExperimentWritesTheSuccessRateColumn) {
   }
   const std::string summary = ReadAll(folder.File("out/summary.csv"));
   EXPECT_THAT(summary, ::testing::HasSubstr("success_rate_mean,success_rate_std,success_rate_se"));
+  // A rerun resumes from the trial files: every success rate reads back exactly, so the summary
+  // (timings included, they come from the files) is unchanged.
+  const CommandResult again =
+      Ggk("experiment " + folder.File("arm.json") + " --out " + folder.File("out"));
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(ReadAll(folder.File("out/summary.csv")), summary);
 }
 
 }  // namespace
