@@ -11,7 +11,6 @@
 #include "command.h"
 #include "domain_flags.h"
 #include "flag_checks.h"
-#include "ggk/core/arm_domain.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
 #include "ggk/solvers/exact_solver.h"
@@ -45,10 +44,8 @@ struct LspiFlags {
 // The start of --trajectory-from: a state id, or the name of one of the domain's path examples
 // (the arm's A and B).
 StateId TrajectoryStart(const Domain& domain, const std::string& from) {
-  if (const auto* arm = dynamic_cast<const ArmDomain*>(&domain)) {
-    for (const auto& [name, state] : arm->path_examples()) {
-      if (name == from) return state;
-    }
+  for (const auto& [name, state] : domain.path_examples()) {
+    if (name == from) return state;
   }
   StateId s = -1;
   const auto [end, ec] = std::from_chars(from.data(), from.data() + from.size(), s);

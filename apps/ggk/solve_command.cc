@@ -123,8 +123,10 @@ void Run(const SolveFlags& flags) {
     if (arm != nullptr) {
       j["grid"] = {arm->theta1().count, arm->theta2().count};
       j["colliding_configurations"] = arm->num_colliding();
-      j["test_starts"] = arm->test_protocol()->starts.size();
-      j["step_cap"] = arm->test_protocol()->step_cap;
+    }
+    if (const TestProtocol* test = domain->test_protocol()) {
+      j["test_starts"] = test->starts.size();
+      j["step_cap"] = test->step_cap;
     }
     if (!flags.out.empty()) j["out"] = flags.out;
     std::cout << j.dump() << '\n';
@@ -139,11 +141,12 @@ void Run(const SolveFlags& flags) {
     std::cout << fmt::format("{} goals, {} states that cannot reach a goal, largest distance {}\n",
                              domain->goals().size(), unreachable, max_distance);
     if (arm != nullptr) {
-      std::cout << fmt::format(
-          "arm: {} x {} joint grid, {} colliding configurations, test of {} starts with step cap "
-          "{}\n",
-          arm->theta1().count, arm->theta2().count, arm->num_colliding(),
-          arm->test_protocol()->starts.size(), arm->test_protocol()->step_cap);
+      std::cout << fmt::format("arm: {} x {} joint grid, {} colliding configurations\n",
+                               arm->theta1().count, arm->theta2().count, arm->num_colliding());
+    }
+    if (const TestProtocol* test = domain->test_protocol()) {
+      std::cout << fmt::format("test: {} starts ({}), step cap {}\n", test->starts.size(),
+                               test->kind, test->step_cap);
     }
     if (!flags.out.empty()) std::cout << "wrote " << flags.out << '\n';
   }

@@ -3,6 +3,7 @@
 /// The two-joint robot arm of paper section 6.1 as a Domain, read from a JSON geometry file
 /// (docs/arm.md gives the format and the reconstruction in data/arm/paper.json).
 
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -85,7 +86,7 @@ class ArmDomain : public DeterministicDomain {
   /// Configurations of the grid that collide with an obstacle.
   int num_colliding() const { return theta1_.count * theta2_.count - num_states(); }
   /// Named example states of the file's "path_examples" (the paper's A and B), in file order.
-  const std::vector<std::pair<std::string, StateId>>& path_examples() const {
+  std::span<const std::pair<std::string, StateId>> path_examples() const override {
     return path_examples_;
   }
 

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ggk/core/goal_convention.h"
@@ -65,6 +66,9 @@ class Domain {
   virtual std::vector<double> Describe(StateId /*s*/) const { return {}; }
   /// The domain's policy test, or nullptr when it defines none.
   virtual const TestProtocol* test_protocol() const { return nullptr; }
+  /// Named example states (the arm's A and B), in the order the domain's file gives them; none
+  /// by default. `ggk lspi --trajectory-from NAME` starts there.
+  virtual std::span<const std::pair<std::string, StateId>> path_examples() const { return {}; }
 
   virtual bool IsAllowed(StateId s, ActionId a) const = 0;
   virtual bool IsGoal(StateId s) const = 0;
