@@ -3,6 +3,8 @@ ggk_add_module(core
     src/arm_domain.cc
     src/arm_geometry.cc
     src/atomic_file.cc
+    src/continuous_domain.cc
+    src/continuous_sample_set.cc
     src/csv_reader.cc
     src/deterministic_domain.cc
     src/domain.cc
@@ -13,6 +15,8 @@ ggk_add_module(core
     src/grid_world.cc
     src/input_file.cc
     src/json_value.cc
+    src/khepera_arena.cc
+    src/khepera_domain.cc
     src/mdp.cc
     src/merged_transitions.cc
     src/memory_budget.cc

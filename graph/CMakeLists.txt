@@ -1,6 +1,7 @@
 ggk_add_module(graph
   SOURCES
     src/dimacs.cc
+    src/discretization.cc
     src/fibonacci_heap.cc
     src/graph.cc
     src/graph_file.cc
@@ -9,6 +10,8 @@ ggk_add_module(graph
     src/landmark_index.cc
     src/matrix_market.cc
     src/node_pairs.cc
+    src/point_index.cc
     src/sample_graph.cc
     src/shortest_path_engine.cc
-  DEPENDS ggk::core Threads::Threads)
+  DEPENDS ggk::core Threads::Threads
+  PRIVATE_DEPENDS nanoflann::nanoflann)

@@ -48,4 +48,29 @@ SampleSet RandomWalkSampler::Sample(const Domain& domain, Rng& rng) const {
   return samples;
 }
 
+ContinuousSampleSet RandomWalkSampler::Sample(const ContinuousDomain& domain, Rng& rng) const {
+  const int m = domain.num_actions();
+  ContinuousSampleSet samples(domain.dimension(), m);
+  std::vector<ActionId> allowed;
+  for (int walk = 0; walk < options_.num_walks; ++walk) {
+    std::unique_ptr<ContinuousEpisode> episode = domain.Reset(rng);
+    for (int step = 0; step < options_.walk_length; ++step) {
+      const Eigen::VectorXd s = episode->state();
+      allowed.clear();
+      for (ActionId a = 0; a < m; ++a) {
+        if (domain.IsAllowed(s, a)) allowed.push_back(a);
+      }
+      if (allowed.empty()) {
+        throw InvalidArgument(
+            fmt::format("{}: a state of series {} allows no action", domain.name(), walk));
+      }
+      const ActionId a = allowed[rng.UniformInt(allowed.size())];
+      const ContinuousTransition t = episode->Step(a, rng);
+      samples.Add(s, a, t.reward, t.next, t.terminal);
+      if (t.terminal) episode = domain.Reset(rng);
+    }
+  }
+  return samples;
+}
+
 }  // namespace ggk

@@ -2,6 +2,8 @@
 /// \file
 /// The paper's sampling protocol: N series of random walks of L steps.
 
+#include "ggk/core/continuous_domain.h"
+#include "ggk/core/continuous_sample_set.h"
 #include "ggk/core/domain.h"
 #include "ggk/core/random.h"
 #include "ggk/core/sample_set.h"
@@ -31,6 +33,10 @@ class RandomWalkSampler {
   /// Draws num_walks * walk_length samples using only rng (deterministic for a given rng state).
   /// \throws InvalidArgument when the domain has no start candidate.
   SampleSet Sample(const Domain& domain, Rng& rng) const;
+  /// The same protocol on a continuous domain: each series starts at ContinuousDomain::Reset,
+  /// takes uniformly drawn allowed actions and restarts after a terminal step.
+  /// \throws InvalidArgument when a state allows no action.
+  ContinuousSampleSet Sample(const ContinuousDomain& domain, Rng& rng) const;
 
  private:
   Options options_;

@@ -21,8 +21,8 @@ struct KnnGraphOptions {
 };
 
 /// Connects every point with its k nearest neighbours (Euclidean weights), undirected. A k-d tree
-/// finds the neighbours, O(n log n) for small d. When `points` is given it receives the n x d
-/// coordinates, row-major.
+/// (PointIndex, over nanoflann) finds the neighbours, O(n log n) for small d. When `points` is
+/// given it receives the n x d coordinates, row-major.
 Graph GenerateKnnGraph(const KnnGraphOptions& options, std::vector<double>* points = nullptr);
 
 }  // namespace ggk
