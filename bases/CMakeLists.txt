@@ -1,6 +1,7 @@
 ggk_add_module(bases
   SOURCES
     src/center_selection.cc
+    src/continuous_kernel_basis.cc
     src/diffusion_wavelet_basis.cc
     src/gaussian_kernel_basis.cc
     src/geodesic_gaussian_basis.cc

@@ -1,5 +1,6 @@
 ggk_add_module(graph
   SOURCES
+    src/components.cc
     src/dimacs.cc
     src/discretization.cc
     src/fibonacci_heap.cc

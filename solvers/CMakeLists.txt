@@ -1,5 +1,7 @@
 ggk_add_module(solvers
   SOURCES
+    src/continuous_lspi.cc
+    src/continuous_model.cc
     src/exact_solution.cc
     src/exact_solver.cc
     src/lspi.cc

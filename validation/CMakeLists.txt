@@ -1,5 +1,7 @@
 ggk_add_module(validation
   SOURCES
+    src/continuous_rollout.cc
+    src/continuous_trial.cc
     src/experiment.cc
     src/experiment_config.cc
     src/experiment_summary.cc

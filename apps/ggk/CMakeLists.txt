@@ -5,7 +5,9 @@ add_executable(ggk_cli
   experiment_command.cc
   flag_checks.cc
   graph_command.cc
+  continuous_lspi_command.cc
   lspi_command.cc
+  policy_command.cc
   sample_command.cc
   solve_command.cc
   sp_command.cc

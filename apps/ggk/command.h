@@ -13,5 +13,6 @@ void AddBasisCommand(CLI::App& app);
 void AddLspiCommand(CLI::App& app);
 void AddExperimentCommands(CLI::App& app);
 void AddTuneCommand(CLI::App& app);
+void AddPolicyCommand(CLI::App& app);
 
 }  // namespace ggk::cli

@@ -9,17 +9,25 @@
 
 namespace ggk::cli {
 
-void DomainFlags::Add(CLI::App* command) {
-  command
-      ->add_option(
-          "--domain", spec,
-          "Domain to use: maze:PATH (a maze text file) or arm:PATH (an arm geometry JSON file)")
-      ->required();
+void DomainFlags::Add(CLI::App* command, bool required, bool continuous) {
+  CLI::Option* option = command->add_option(
+      "--domain", spec,
+      continuous ? "Domain to use: maze:PATH (a maze text file), arm:PATH (an arm geometry JSON "
+                   "file) or khepera:PATH (a Khepera arena JSON file, continuous states)"
+                 : "Domain to use: maze:PATH (a maze text file) or arm:PATH (an arm geometry "
+                   "JSON file)");
+  if (required) option->required();
   command
       ->add_option("--goal", goal,
                    "Goal convention: absorbing (entering a goal ends the episode) or continuing")
       ->capture_default_str()
       ->check(CLI::IsMember(EnumNames(kGoalConventionNames)));
+}
+
+bool DomainFlags::continuous() const { return IsContinuousDomainSpec(spec); }
+
+std::unique_ptr<ContinuousDomain> DomainFlags::LoadContinuous() const {
+  return LoadContinuousDomain(spec);
 }
 
 std::unique_ptr<Domain> DomainFlags::Load() const {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "ggk/core/continuous_domain.h"
 #include "ggk/core/domain.h"
 #include "ggk/core/sample_set.h"
 
@@ -16,8 +17,12 @@ struct DomainFlags {
   std::string spec;
   std::string goal = "absorbing";
 
-  /// Adds --domain (required) and --goal to `command`.
-  void Add(CLI::App* command);
+  /// Adds --domain (required unless told otherwise) and --goal to `command`; `continuous` says
+  /// that the command also takes continuous domains (khepera:PATH).
+  void Add(CLI::App* command, bool required = true, bool continuous = false);
+  /// Whether --domain names a continuous domain (khepera:PATH).
+  bool continuous() const;
+  std::unique_ptr<ContinuousDomain> LoadContinuous() const;
   /// Loads the domain; throws ggk::Error subtypes with a one-line reason.
   std::unique_ptr<Domain> Load() const;
   /// Records the inputs in a command's --json object: "domain" (the spec) and "goal".

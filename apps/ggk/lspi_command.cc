@@ -17,29 +17,10 @@
 #include "ggk/validation/policy_metrics.h"
 #include "ggk/validation/state_table.h"
 #include "ggk/validation/trial.h"
+#include "lspi_flags.h"
 
 namespace ggk::cli {
 namespace {
-
-struct LspiFlags {
-  DomainFlags domain;
-  SampleSourceFlags sampling;
-  double gamma = 0.9;
-  std::string basis = "ggk";
-  int kernels = 10;
-  double sigma = 5.0;
-  std::string center_strategy;
-  std::string extension;
-  std::string solver = "dense-qr";
-  double ridge = 0.0;
-  std::string form = "fixed-point";
-  int max_iterations = 20;
-  std::string out;
-  bool json = false;
-  bool history = false;
-  std::string trajectory_from = "A";
-  std::string trajectory_out;
-};
 
 // The start of --trajectory-from: a state id, or the name of one of the domain's path examples
 // (the arm's A and B).
@@ -60,6 +41,23 @@ StateId TrajectoryStart(const Domain& domain, const std::string& from) {
 }
 
 void Run(const LspiFlags& flags) {
+  if (!flags.continuous_samples.empty() || flags.domain.continuous()) {
+    RunContinuousLspi(flags);
+    return;
+  }
+  if (flags.domain.spec.empty()) {
+    throw InvalidArgument(
+        "ggk lspi needs --domain (a maze, an arm or a Khepera arena) or --continuous-samples");
+  }
+  for (const auto& [set, name] : {std::pair{!flags.model_out.empty(), "--model-out"},
+                                  std::pair{!flags.test_domain.empty(), "--test-domain"},
+                                  std::pair{flags.actions != 0, "--actions"},
+                                  std::pair{flags.trajectory_steps != 0, "--trajectory-steps"}}) {
+    if (set) {
+      throw InvalidArgument(fmt::format(
+          "{} is for continuous states (--continuous-samples or --domain khepera:PATH)", name));
+    }
+  }
   const std::unique_ptr<Domain> domain = flags.domain.Load();
   const SampleSet samples = flags.sampling.Load(*domain);
   MethodSpec method;
@@ -171,8 +169,11 @@ void Run(const LspiFlags& flags) {
 void AddLspiCommand(CLI::App& app) {
   auto flags = std::make_shared<LspiFlags>();
   CLI::App* command = app.add_subcommand(
-      "lspi", "Learn a policy by LSPI with one basis; score it against the exact solution");
-  flags->domain.Add(command);
+      "lspi",
+      "Learn a policy by LSPI with one basis; score it against the exact solution (finite "
+      "domains) or the domain's test (continuous states: --continuous-samples or --domain "
+      "khepera:PATH)");
+  flags->domain.Add(command, false, true);
   flags->sampling.Add(command);
   AddGammaOption(command, flags->gamma);
   command
@@ -221,6 +222,35 @@ void AddLspiCommand(CLI::App& app) {
                       "arm),is_goal,v_star,v_hat,policy,optimal_policy,action_optimal");
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->add_flag("--history", flags->history, "Print LSPI's per-iteration history");
+  command->add_option("--continuous-samples", flags->continuous_samples,
+                      "Continuous sample CSV (s0..s{d-1},a,r,t0..t{d-1},terminal): train from "
+                      "this file alone (no --domain needed)");
+  command
+      ->add_option("--actions", flags->actions,
+                   "Continuous samples: the number of actions when more than the largest index "
+                   "+ 1")
+      ->check(IntegerIn(1, 1024));
+  command
+      ->add_option("--discretize", flags->discretize,
+                   "Continuous states: som (default size 5 sqrt(n) units), som:ROWSxCOLUMNS or "
+                   "kmeans:K")
+      ->capture_default_str();
+  command->add_option("--model-out", flags->model_out,
+                      "Continuous states: write the learned model (JSON, read by ggk policy)");
+  command->add_option("--test-domain", flags->test_domain,
+                      "Continuous states: run the policy test of this domain (khepera:PATH with "
+                      "a start), for example another arena than the training one");
+  command
+      ->add_option("--trajectory-steps", flags->trajectory_steps,
+                   "Continuous states: steps of --trajectory-out from the test start (default: "
+                   "the test's step cap); collisions stop a move, not the run (map building)")
+      ->check(IntegerIn(1, 1000000));
+  command
+      ->add_option("--threads", flags->threads,
+                   "Continuous states: threads of the feature computations (0 = all); "
+                   "results do not depend on it")
+      ->capture_default_str()
+      ->check(IntegerIn(0, 1024));
   command->callback([flags] { Run(*flags); });
 }
 

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   ggk::cli::AddLspiCommand(app);
   ggk::cli::AddExperimentCommands(app);
   ggk::cli::AddTuneCommand(app);
+  ggk::cli::AddPolicyCommand(app);
   ggk::RemoveTemporaryFilesOnSignal();
   if (argc > 1 && argv[1][0] != '-') {
     const std::string name = argv[1];

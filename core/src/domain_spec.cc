@@ -9,18 +9,20 @@
 #include "ggk/core/arm_domain.h"
 #include "ggk/core/error.h"
 #include "ggk/core/grid_world.h"
+#include "ggk/core/khepera_domain.h"
 
 namespace ggk {
 namespace {
 
 // The kinds of domain spec: "KIND:PATH".
-constexpr std::array<std::string_view, 2> kKinds = {"maze", "arm"};
+constexpr std::array<std::string_view, 3> kKinds = {"maze", "arm", "khepera"};
 
 [[noreturn]] void UnknownKind(std::string_view spec) {
   throw InvalidArgument(
       fmt::format("domain '{}' is not understood: use maze:PATH (a maze text file, for example "
-                  "maze:data/mazes/sutton.txt) or arm:PATH (an arm geometry, for example "
-                  "arm:data/arm/paper.json)",
+                  "maze:data/mazes/sutton.txt), arm:PATH (an arm geometry, for example "
+                  "arm:data/arm/paper.json) or khepera:PATH (a Khepera arena, for example "
+                  "khepera:data/khepera/training.json)",
                   Printable(spec)));
 }
 
@@ -50,6 +52,12 @@ std::unique_ptr<Domain> LoadDomain(std::string_view spec, GoalConvention convent
                                    const std::string& base_folder) {
   const auto [kind, path] = Split(spec, base_folder);
   const std::string file = path.lexically_normal().string();
+  if (kind == "khepera") {
+    throw InvalidArgument(fmt::format(
+        "domain '{}' has continuous states: this command needs a finite domain (maze: or arm:); "
+        "continuous domains go to ggk sample, ggk lspi and ggk experiment",
+        Printable(spec)));
+  }
   if (kind == "arm") {
     ArmDomain::Options options;
     options.goal_convention = convention;
@@ -58,6 +66,20 @@ std::unique_ptr<Domain> LoadDomain(std::string_view spec, GoalConvention convent
   GridWorld::Options options;
   options.goal_convention = convention;
   return std::make_unique<GridWorld>(GridWorld::FromFile(file, options));
+}
+
+bool IsContinuousDomainSpec(std::string_view spec) { return spec.starts_with("khepera:"); }
+
+std::unique_ptr<ContinuousDomain> LoadContinuousDomain(std::string_view spec,
+                                                       const std::string& base_folder) {
+  const auto [kind, path] = Split(spec, base_folder);
+  if (kind != "khepera") {
+    throw InvalidArgument(
+        fmt::format("domain '{}' is finite; a continuous domain is khepera:PATH (a Khepera arena)",
+                    Printable(spec)));
+  }
+  return std::make_unique<KheperaDomain>(
+      KheperaDomain::FromFile(path.lexically_normal().string(), KheperaOptions()));
 }
 
 }  // namespace ggk

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <nanoflann.hpp>
-#include <thread>
 
 #include "ggk/core/error.h"
+#include "ggk/core/parallel_for.h"
 
 namespace ggk {
 namespace {
@@ -88,20 +88,7 @@ std::vector<int> PointIndex::NearestAll(const PointMatrix& queries, Eigen::Vecto
       if (distances != nullptr) (*distances)[static_cast<Eigen::Index>(i)] = distance;
     }
   };
-  int threads =
-      num_threads == 0 ? static_cast<int>(std::thread::hardware_concurrency()) : num_threads;
-  threads = std::clamp(threads, 1, 64);
-  if (threads == 1 || t < 1024) {
-    run(0, t);
-  } else {
-    std::vector<std::thread> pool;
-    const std::size_t chunk = (t + threads - 1) / threads;
-    for (int j = 0; j < threads; ++j) {
-      const std::size_t begin = std::min(t, j * chunk);
-      pool.emplace_back(run, begin, std::min(t, begin + chunk));
-    }
-    for (auto& th : pool) th.join();
-  }
+  ParallelFor(t, num_threads, run);
   return nearest;
 }
 

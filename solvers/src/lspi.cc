@@ -12,6 +12,7 @@
 #include "ggk/core/merged_transitions.h"
 #include "ggk/core/stopwatch.h"
 #include "ggk/solvers/greedy_policy.h"
+#include "lspi_iterations.h"
 
 namespace ggk {
 namespace {
@@ -74,7 +75,6 @@ Eigen::MatrixXd Lspi::QValues(const StateActionBasis& basis, const Eigen::Vector
 
 Lspi::Result Lspi::Run(const StateActionBasis& basis, const SampleSet& samples,
                        const Domain& domain, double gamma, Summary* summary) const {
-  const Stopwatch started;
   const int n = domain.num_states();
   const int m = domain.num_actions();
   if (basis.num_actions() != m || basis.state_basis().num_states() != n) {
@@ -102,51 +102,24 @@ Lspi::Result Lspi::Run(const StateActionBasis& basis, const SampleSet& samples,
       Eigen::Map<const Eigen::VectorXd>(rows.count.data(), static_cast<Eigen::Index>(t));
   // Phi(s_i, a_i) does not depend on the policy: built once.
   const BlockFeatures phi = basis.Assemble(states, actions);
-  const LstdQ lstd(options_.lstd);
 
   Result result;
-  result.weights = Eigen::VectorXd::Zero(basis.num_features());
-  Eigen::MatrixXd q = QValues(basis, result.weights, domain);
-  std::vector<ActionId> policy = Greedy(q, allowed, m, options_.tie_tolerance);
-  std::vector<std::vector<ActionId>> seen = {policy};
+  result.q = QValues(basis, Eigen::VectorXd::Zero(basis.num_features()), domain);
+  result.policy = Greedy(result.q, allowed, m, options_.tie_tolerance);
   Summary local;
-  Summary& s = summary != nullptr ? *summary : local;
-  s = Summary();
   std::vector<ActionId> next_actions(t);
-  while (s.iterations < options_.max_iterations) {
-    ++s.iterations;
-    for (std::size_t i = 0; i < t; ++i)
-      next_actions[i] = absorbing[i] ? kNoAction : policy[next_states[i]];
-    const BlockFeatures phi_next = basis.Assemble(next_states, next_actions);
-    Iteration iteration;
-    const Eigen::VectorXd w = lstd.Solve(phi, phi_next, rewards, gamma, &iteration.lstd, &counts);
-    iteration.weight_change = (w - result.weights).norm();
-    result.weights = w;
-    q = QValues(basis, w, domain);
-    std::vector<ActionId> improved = Greedy(q, allowed, m, options_.tie_tolerance);
-    for (StateId x = 0; x < n; ++x) iteration.policy_changes += improved[x] != policy[x] ? 1 : 0;
-    s.history.push_back(iteration);
-    if (iteration.weight_change < options_.weight_tolerance) {
-      s.termination = Termination::kConverged;
-      policy = std::move(improved);
-      break;
-    }
-    bool cycle = false;
-    for (std::size_t k = 0; k + 1 < seen.size(); ++k) cycle = cycle || seen[k] == improved;
-    policy = std::move(improved);
-    if (cycle) {
-      s.termination = Termination::kPolicyCycle;
-      break;
-    }
-    seen.push_back(policy);
-    s.termination = Termination::kMaxIterations;
-  }
-  result.q = std::move(q);
-  result.policy = std::move(policy);
-  s.time_ms = started.ElapsedMs();
-  s.message = fmt::format("LSPI stopped ({}) after {} iterations, last weight change {:.3g}",
-                          ToString(s.termination), s.iterations,
-                          s.history.empty() ? 0.0 : s.history.back().weight_change);
+  result.weights = internal::RunLspiIterations(
+      options_, phi, rewards, &counts, gamma,
+      [&](const Eigen::VectorXd& w) {
+        result.q = QValues(basis, w, domain);
+        return Greedy(result.q, allowed, m, options_.tie_tolerance);
+      },
+      [&](const std::vector<ActionId>& policy) {
+        for (std::size_t i = 0; i < t; ++i)
+          next_actions[i] = absorbing[i] ? kNoAction : policy[next_states[i]];
+        return basis.Assemble(next_states, next_actions);
+      },
+      &result.policy, summary != nullptr ? *summary : local);
   return result;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "ggk/core/continuous_domain.h"
 #include "ggk/core/domain.h"
 #include "ggk/core/goal_convention.h"
 
@@ -23,5 +24,13 @@ std::unique_ptr<Domain> LoadDomain(std::string_view spec, GoalConvention convent
 /// the working folder when that is empty), so that it names the same file from any folder.
 /// \throws InvalidArgument for an unknown kind or an empty path.
 std::string ResolveDomainSpec(std::string_view spec, const std::string& base_folder = "");
+
+/// Whether `spec` names a continuous-state domain ("khepera:PATH", a KheperaDomain arena).
+bool IsContinuousDomainSpec(std::string_view spec);
+
+/// Loads the continuous domain `spec` names ("khepera:PATH"), relative paths as LoadDomain.
+/// \throws InvalidArgument for a finite or unknown kind; ParseError for a bad or missing file.
+std::unique_ptr<ContinuousDomain> LoadContinuousDomain(std::string_view spec,
+                                                       const std::string& base_folder = "");
 
 }  // namespace ggk

@@ -23,6 +23,7 @@ enum class StreamPurpose : std::uint64_t {
   kLandmarks = 3,
   kQueries = 4,
   kGeneration = 5,
+  kTest = 6,
 };
 
 /// xoshiro256** pseudo-random generator with portable distributions. Satisfies the standard

@@ -1,0 +1,254 @@
+// ggk lspi on continuous states (paper section 6.2): samples from a file or a continuous domain,
+// a SOM or k-means graph, continuous GGK or OGK, LSPI; the model file, the domain's test and a
+// roll-out.
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "ggk/core/domain_spec.h"
+#include "ggk/core/error.h"
+#include "ggk/core/random_walk_sampler.h"
+#include "ggk/core/stopwatch.h"
+#include "ggk/validation/continuous_rollout.h"
+#include "ggk/validation/continuous_trial.h"
+#include "lspi_flags.h"
+
+namespace ggk::cli {
+namespace {
+
+nlohmann::json OptionalNumber(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
+
+}  // namespace
+
+void RunContinuousLspi(const LspiFlags& flags) {
+  const Stopwatch started;
+  if (flags.basis != "ggk" && flags.basis != "ogk") {
+    throw InvalidArgument(
+        fmt::format("--basis {}: continuous states take ggk (Eq. 21) or ogk, the kernels on units",
+                    flags.basis));
+  }
+  if (!flags.extension.empty() && flags.extension != "copy") {
+    throw InvalidArgument(
+        "--extension " + flags.extension +
+        ": continuous states use the copy extension (Eq. 14); shift needs a finite model");
+  }
+  if (!flags.center_strategy.empty() && flags.center_strategy != "uniform") {
+    throw InvalidArgument("--center-strategy " + flags.center_strategy +
+                          ": continuous kernels sit on units drawn uniformly (uniform)");
+  }
+  if (!flags.out.empty()) {
+    throw InvalidArgument(
+        "--out writes a per-state table of a finite domain; continuous states: --model-out and "
+        "ggk policy");
+  }
+  if (!flags.continuous_samples.empty() && !flags.sampling.samples.empty()) {
+    throw InvalidArgument("give --continuous-samples or --samples, not both");
+  }
+  // The domain, when one is named: it supplies samples (unless a file does), names and a test.
+  std::unique_ptr<ContinuousDomain> domain;
+  if (!flags.domain.spec.empty()) {
+    if (!flags.domain.continuous()) {
+      throw InvalidArgument(
+          fmt::format("--domain {} is finite; with --continuous-samples give a continuous domain "
+                      "(khepera:PATH) or none",
+                      flags.domain.spec));
+    }
+    domain = flags.domain.LoadContinuous();
+  }
+  std::unique_ptr<ContinuousDomain> test_domain;
+  if (!flags.test_domain.empty()) test_domain = LoadContinuousDomain(flags.test_domain);
+  const ContinuousDomain* tester = test_domain ? test_domain.get() : domain.get();
+  const bool testing = tester != nullptr && tester->test_protocol() != nullptr;
+  if (!flags.test_domain.empty() && !testing) {
+    throw InvalidArgument(fmt::format(
+        "--test-domain {} has no test start (its file gives no \"start\")", flags.test_domain));
+  }
+  if (!flags.trajectory_out.empty() && !testing) {
+    throw InvalidArgument(
+        "--trajectory-out on continuous states starts at a domain's test start: give "
+        "--test-domain khepera:PATH (or a --domain with a start)");
+  }
+
+  const Stopwatch sampling_watch;
+  ContinuousSampleSet samples =
+      !flags.continuous_samples.empty()
+          ? ContinuousSampleSet::ReadCsv(flags.continuous_samples, flags.actions)
+          : [&] {
+              if (!domain) throw InvalidArgument("ggk lspi needs --domain or --continuous-samples");
+              RandomWalkSampler::Options protocol;
+              protocol.num_walks = flags.sampling.walks;
+              protocol.walk_length = flags.sampling.length;
+              Rng rng = Rng::ForStream(flags.sampling.seed, 0, StreamPurpose::kSampling);
+              return RandomWalkSampler(protocol).Sample(*domain, rng);
+            }();
+  const double sampling_ms = sampling_watch.ElapsedMs();
+  const ContinuousDomain* named = domain ? domain.get() : tester;
+  if (named != nullptr &&
+      (named->dimension() != samples.dimension() || named->num_actions() < samples.num_actions())) {
+    throw InvalidArgument(
+        fmt::format("the samples have {}-dimensional states and {} actions; {} has {} and {}",
+                    samples.dimension(), samples.num_actions(), named->name(), named->dimension(),
+                    named->num_actions()));
+  }
+  if (named != nullptr && named->num_actions() > samples.num_actions()) {
+    samples = [&] {
+      ContinuousSampleSet wider(samples.dimension(), named->num_actions());
+      for (std::size_t i = 0; i < samples.size(); ++i) {
+        wider.Add(samples.state(i), samples.action(i), samples.reward(i), samples.next_state(i),
+                  samples.terminal(i));
+      }
+      return wider;
+    }();
+  }
+  std::vector<std::string> action_names;
+  std::vector<std::string> state_names;
+  for (ActionId a = 0; a < samples.num_actions(); ++a)
+    action_names.push_back(named != nullptr ? named->ActionName(a) : fmt::format("a{}", a));
+  for (int k = 0; k < samples.dimension(); ++k)
+    state_names.push_back(named != nullptr ? named->StateNames()[k] : fmt::format("s{}", k));
+
+  DiscretizationOptions discretization = DiscretizationFromString(flags.discretize);
+  discretization.seed = flags.sampling.seed;
+  discretization.num_threads = flags.threads;
+  const UnitGraph units = BuildUnitGraphOf(samples, discretization);
+  const int k = static_cast<int>(units.discretization.units.rows());
+  Rng center_rng = Rng::ForStream(flags.sampling.seed, 0, StreamPurpose::kCenters);
+  const std::vector<int> centers = RandomUnits(k, flags.kernels, center_rng);
+
+  ContinuousMethodSpec method;
+  method.name = flags.basis == "ggk" ? "GGK" : "OGK";
+  method.basis = BasisTypeFromString(flags.basis);
+  method.kernels = flags.kernels;
+  method.sigma = flags.sigma;
+  method.lspi.max_iterations = flags.max_iterations;
+  method.lspi.lstd.solver = LinearSolverTypeFromString(flags.solver);
+  method.lspi.lstd.ridge = flags.ridge;
+  method.lspi.lstd.form = LstdFormFromString(flags.form);
+  method.num_threads = flags.threads;
+  const ContinuousLearning learned =
+      LearnContinuous(samples, units, method, centers, flags.gamma, action_names, state_names);
+  if (!flags.model_out.empty()) learned.model->WriteFile(flags.model_out);
+
+  ContinuousTestResult test;
+  if (testing) {
+    Rng rng = Rng::ForStream(flags.sampling.seed, 0, StreamPurpose::kTest);
+    test = TestContinuousPolicy(*learned.model, *tester, rng);
+  }
+  std::vector<ContinuousStep> trajectory;
+  if (!flags.trajectory_out.empty()) {
+    Rng rng = Rng::ForStream(flags.sampling.seed, 1, StreamPurpose::kTest);
+    const int steps =
+        flags.trajectory_steps > 0 ? flags.trajectory_steps : tester->test_protocol()->steps;
+    std::unique_ptr<ContinuousEpisode> episode = tester->ResetToTestStart(rng);
+    trajectory = FollowContinuousPolicy(*learned.model, *episode, steps, false, rng);
+    WriteContinuousTrajectory(flags.trajectory_out, *tester, *learned.model, trajectory);
+  }
+
+  // Everything a reader must not miss about the numerics, in the output itself.
+  std::vector<std::string> warnings;
+  if (learned.rewarded_samples == 0)
+    warnings.push_back("no sample has a non-zero reward: Q-hat is 0 and the policy arbitrary");
+  if (learned.fallback_used)
+    warnings.push_back("an LSTD-Q system was rank deficient: the minimum-norm solution was used");
+  if (units.components > 1) {
+    warnings.push_back(fmt::format(
+        "the unit graph has {} components (largest {} of {} units): GGK kernels are 0 across them",
+        units.components, units.largest_component, k));
+  }
+  const Discretization& z = units.discretization;
+  const double total_ms = started.ElapsedMs();
+  const Lspi::Summary& s = learned.lspi;
+  if (flags.json) {
+    nlohmann::json j{{"method", method.name},
+                     {"basis", flags.basis},
+                     {"extension", "copy"},
+                     {"kernels", flags.kernels},
+                     {"features", flags.kernels * samples.num_actions()},
+                     {"sigma", flags.sigma},
+                     {"samples", samples.size()},
+                     {"samples_file", flags.continuous_samples.empty()
+                                          ? nlohmann::json()
+                                          : nlohmann::json(flags.continuous_samples)},
+                     {"domain", flags.domain.spec.empty() ? nlohmann::json()
+                                                          : nlohmann::json(flags.domain.spec)},
+                     {"dimension", samples.dimension()},
+                     {"actions", action_names},
+                     {"seed", flags.sampling.seed},
+                     {"gamma", flags.gamma},
+                     {"discretization",
+                      {{"method", EnumToString(kDiscretizationMethodNames, z.method)},
+                       {"rows", z.rows},
+                       {"columns", z.columns},
+                       {"units", k},
+                       {"iterations", z.iterations},
+                       {"quantization_error", z.quantization_error},
+                       {"topographic_error", OptionalNumber(z.topographic_error)}}},
+                     {"graph",
+                      {{"edges", units.edges.size()},
+                       {"components", units.components},
+                       {"largest_component", units.largest_component}}},
+                     {"centers", centers},
+                     {"rewarded_samples", learned.rewarded_samples},
+                     {"unreachable_fraction", learned.unreachable_fraction},
+                     {"iterations", s.iterations},
+                     {"termination", ToString(s.termination)},
+                     {"rank", learned.rank},
+                     {"condition_estimate", learned.condition_estimate},
+                     {"fallback_used", learned.fallback_used},
+                     {"solver", ToString(method.lspi.lstd.solver)},
+                     {"warnings", warnings},
+                     {"sampling_ms", sampling_ms},
+                     {"discretize_ms", units.discretize_ms},
+                     {"graph_ms", units.graph_ms},
+                     {"basis_ms", learned.basis_ms},
+                     {"lspi_ms", learned.lspi_ms},
+                     {"total_ms", total_ms},
+                     {"model_out", flags.model_out.empty() ? nlohmann::json()
+                                                           : nlohmann::json(flags.model_out)}};
+    if (testing) {
+      j["test_domain"] = tester->name();
+      j["test_score"] = test.score;
+      j["test_scores"] = test.scores;
+      j["test_failures"] = test.failures;
+      j["test_steps"] = tester->test_protocol()->steps;
+    }
+    if (!trajectory.empty()) j["trajectory_steps"] = trajectory.size();
+    std::cout << j.dump() << '\n';
+    return;
+  }
+  std::cout << fmt::format(
+      "{} on {} continuous samples ({}-dimensional, {} actions): {} kernels on {} units ({}, "
+      "{} x {}), sigma {}\n"
+      "units: quantisation error {:.4g}, topographic error {}; graph: {} edges, {} components "
+      "(largest {})\n"
+      "LSPI {} after {} iterations (rank {}, condition {:.3g}{})\n"
+      "time: sampling {:.1f} ms, discretisation {:.1f} ms, graph {:.1f} ms, basis {:.1f} ms, "
+      "LSPI {:.1f} ms, total {:.1f} ms\n",
+      method.name, samples.size(), samples.dimension(), samples.num_actions(), flags.kernels, k,
+      EnumToString(kDiscretizationMethodNames, z.method), z.rows, z.columns, flags.sigma,
+      z.quantization_error,
+      std::isfinite(z.topographic_error) ? fmt::format("{:.4f}", z.topographic_error) : "-",
+      units.edges.size(), units.components, units.largest_component, ToString(s.termination),
+      s.iterations, learned.rank, learned.condition_estimate,
+      learned.fallback_used ? ", minimum-norm fallback used" : "", sampling_ms, units.discretize_ms,
+      units.graph_ms, learned.basis_ms, learned.lspi_ms, total_ms);
+  if (testing) {
+    std::cout << fmt::format(
+        "test in {}: mean score {:.2f} over {} runs of {} steps ({} ended "
+        "in a collision)\n",
+        tester->name(), test.score, test.scores.size(), tester->test_protocol()->steps,
+        test.failures);
+  }
+  for (const std::string& w : warnings) std::cout << "warning: " << w << '\n';
+  if (!flags.model_out.empty()) std::cout << "wrote " << flags.model_out << '\n';
+  if (!trajectory.empty())
+    std::cout << fmt::format("wrote {} ({} steps)\n", flags.trajectory_out, trajectory.size());
+}
+
+}  // namespace ggk::cli

@@ -1,0 +1,127 @@
+// ggk policy: act with a saved continuous model, without the samples or the graph it came from.
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "command.h"
+#include "flag_checks.h"
+#include "ggk/core/atomic_file.h"
+#include "ggk/core/csv_reader.h"
+#include "ggk/core/error.h"
+#include "ggk/core/stopwatch.h"
+#include "ggk/solvers/continuous_lspi.h"
+#include "ggk/solvers/continuous_model.h"
+
+namespace ggk::cli {
+namespace {
+
+struct PolicyFlags {
+  std::string model;
+  std::string states;
+  std::string out;
+  int threads = 1;
+  bool json = false;
+};
+
+// The state rows of a CSV with the header s0,...,s{d-1}.
+ContinuousKernelBasis::PointMatrix ReadStates(const std::string& path, int d) {
+  CsvReader reader(path);
+  std::string header;
+  for (int k = 0; k < d; ++k) header += fmt::format("{}s{}", k > 0 ? "," : "", k);
+  if (!reader.NextRow())
+    throw ParseError(path, 1, 1, fmt::format("file is empty; expected the header {}", header));
+  if (reader.num_fields() != d) {
+    reader.Fail(0, fmt::format("the header has {} columns; the model's states have {} ({})",
+                               reader.num_fields(), d, header));
+  }
+  std::vector<std::string> names;
+  for (int k = 0; k < d; ++k) {
+    names.push_back(fmt::format("s{}", k));
+    if (reader.field(k) != names.back()) {
+      reader.Fail(k, fmt::format("header column {} is '{}', expected '{}' (the header is {})",
+                                 k + 1, Printable(reader.field(k)), names.back(), header));
+    }
+  }
+  std::vector<double> values;
+  while (reader.NextRow()) {
+    if (reader.num_fields() != d) {
+      throw ParseError(
+          path, reader.line(), 1,
+          fmt::format("row has {} fields, expected {} ({})", reader.num_fields(), d, header));
+    }
+    for (int k = 0; k < d; ++k) values.push_back(reader.Double(k, names[k]));
+  }
+  if (values.empty()) throw ParseError(path, 2, 1, "the file holds no states, only the header");
+  return Eigen::Map<const ContinuousKernelBasis::PointMatrix>(
+      values.data(), static_cast<Eigen::Index>(values.size() / d), d);
+}
+
+void Run(const PolicyFlags& flags) {
+  const ContinuousModel model = ContinuousModel::FromFile(flags.model);
+  const ContinuousKernelBasis::PointMatrix states =
+      ReadStates(flags.states, model.basis().dimension());
+  const Stopwatch watch;
+  const Eigen::MatrixXd q = model.QValues(states, flags.threads);
+  const std::vector<ActionId> actions = ContinuousLspi::Greedy(q);
+  const double ms = watch.ElapsedMs();
+  const auto write = [&](std::ostream& out) {
+    out << "row,action";
+    for (const std::string& name : model.action_names()) out << ",q_" << name;
+    out << '\n';
+    fmt::memory_buffer buffer;
+    for (Eigen::Index i = 0; i < q.rows(); ++i) {
+      buffer.clear();
+      auto it = std::back_inserter(buffer);
+      fmt::format_to(it, "{},{}", i, model.action_names()[static_cast<std::size_t>(actions[i])]);
+      for (Eigen::Index a = 0; a < q.cols(); ++a) fmt::format_to(it, ",{}", q(i, a));
+      buffer.push_back('\n');
+      out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    }
+  };
+  if (flags.out.empty()) {
+    write(std::cout);
+    return;
+  }
+  WriteFileAtomically(flags.out, write);
+  const double per_second = ms > 0 ? 1000.0 * static_cast<double>(q.rows()) / ms : 0.0;
+  if (flags.json) {
+    std::cout << nlohmann::json{{"model", flags.model},
+                                {"states", q.rows()},
+                                {"kernels", model.basis().num_features()},
+                                {"basis", ToString(model.basis().type())},
+                                {"threads", flags.threads},
+                                {"ms", ms},
+                                {"states_per_second", per_second},
+                                {"out", flags.out}}
+                     .dump()
+              << '\n';
+  } else {
+    std::cout << fmt::format(
+        "{} states, {} model with {} kernels: {:.2f} ms ({:.3g} states per second)\nwrote {}\n",
+        q.rows(), ToString(model.basis().type()), model.basis().num_features(), ms, per_second,
+        flags.out);
+  }
+}
+
+}  // namespace
+
+void AddPolicyCommand(CLI::App& app) {
+  auto flags = std::make_shared<PolicyFlags>();
+  CLI::App* command = app.add_subcommand(
+      "policy", "Greedy actions and Q-hat of a saved continuous model (ggk lspi --model-out)");
+  command->add_option("--model", flags->model, "Model JSON file")->required();
+  command->add_option("--states", flags->states, "CSV of states: header s0,...,s{d-1}")->required();
+  command->add_option("--out", flags->out,
+                      "CSV row,action,q_<action>...; without it the table goes to stdout");
+  command->add_option("--threads", flags->threads, "Threads (0 = all); results do not depend on it")
+      ->capture_default_str()
+      ->check(IntegerIn(0, 1024));
+  command->add_flag("--json", flags->json, "With --out: print the summary as one JSON object");
+  command->callback([flags] { Run(*flags); });
+}
+
+}  // namespace ggk::cli

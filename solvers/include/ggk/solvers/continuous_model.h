@@ -1,0 +1,67 @@
+#pragma once
+/// \file
+/// A learned continuous-state policy that leaves ggk: everything needed to compute Q-hat and the
+/// greedy action of any state vector, in one JSON file (docs/khepera.md, "Models"). Written by
+/// `ggk lspi --model-out`, read by `ggk policy`.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ggk/bases/continuous_kernel_basis.h"
+#include "ggk/bases/state_action_basis.h"
+#include "ggk/graph/discretization.h"
+#include "ggk/graph/graph.h"
+
+namespace ggk {
+
+/// The JSON file (one object; numbers in the shortest form that reads back to the same double):
+/// - "format": "ggk-continuous-model", "version": 1;
+/// - "dimension": d; "state_names": d names; "actions": m action names;
+/// - "discretization": {"method", "rows", "columns", "quantization_error", "topographic_error"
+///   (null for k-means)};
+/// - "units": k lists of d numbers; "edges": [i, j, w] triples of the unit graph (i < j);
+/// - "basis": "ggk" or "ogk"; "extension": "copy"; "sigma"; "centers": p unit ids;
+/// - "weights": m lists of p numbers, weights[a][j] = w[a + j m] (one list per action block, in
+///   feature order);
+/// - "distances" (ggk only): p lists of k numbers, the shortest-path distance from every unit to
+///   center j (null where unreachable);
+/// - "gamma".
+/// Q-hat(s, a) = sum_j weights[a][j] K_j(s), K_j the kernel of ContinuousKernelBasis.
+class ContinuousModel {
+ public:
+  ContinuousModel(std::shared_ptr<const ContinuousKernelBasis> basis, Eigen::VectorXd weights,
+                  std::vector<std::string> action_names, std::vector<std::string> state_names,
+                  std::vector<Arc> edges, Discretization discretization, double gamma);
+
+  /// \throws ParseError with file:line:column and the field for every rule the file breaks
+  ///   (unknown or missing keys, sizes that disagree, ids out of range, non-finite numbers).
+  static ContinuousModel FromFile(const std::string& path);
+  /// Writes the file atomically (temporary file, fsync, rename).
+  void WriteFile(const std::string& path) const;
+
+  const ContinuousKernelBasis& basis() const { return *basis_; }
+  const Eigen::VectorXd& weights() const { return weights_; }
+  int num_actions() const { return static_cast<int>(action_names_.size()); }
+  const std::vector<std::string>& action_names() const { return action_names_; }
+  const std::vector<std::string>& state_names() const { return state_names_; }
+  const std::vector<Arc>& edges() const { return edges_; }
+  const Discretization& discretization() const { return discretization_; }
+  double gamma() const { return gamma_; }
+
+  /// Q-hat for every row of `states` (t x d): t x m. Parallel with num_threads.
+  Eigen::MatrixXd QValues(const ContinuousKernelBasis::PointMatrix& states,
+                          int num_threads = 1) const;
+
+ private:
+  std::shared_ptr<const ContinuousKernelBasis> basis_;
+  Eigen::VectorXd weights_;
+  std::vector<std::string> action_names_;
+  std::vector<std::string> state_names_;
+  std::vector<Arc> edges_;
+  Discretization discretization_;
+  double gamma_;
+};
+
+}  // namespace ggk

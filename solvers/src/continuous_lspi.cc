@@ -1,0 +1,79 @@
+#include "ggk/solvers/continuous_lspi.h"
+
+#include <fmt/format.h>
+
+#include "ggk/core/error.h"
+#include "ggk/solvers/greedy_policy.h"
+#include "lspi_iterations.h"
+
+namespace ggk {
+
+ContinuousLspi::ContinuousLspi(const Lspi::Options& options) : options_(options) {
+  options_.Validate();
+}
+
+Eigen::MatrixXd ContinuousLspi::QValues(const Eigen::MatrixXd& features,
+                                        const Eigen::VectorXd& weights, int num_actions) {
+  const auto p = features.cols();
+  if (weights.size() != p * num_actions) {
+    throw InvalidArgument(fmt::format("QValues: {} weights for {} features x {} actions",
+                                      weights.size(), p, num_actions));
+  }
+  // W(j, a) = w[a + j m]: the weights as an m x p column-major map, transposed.
+  const Eigen::Map<const Eigen::MatrixXd> w(weights.data(), num_actions, p);
+  return features * w.transpose();
+}
+
+std::vector<ActionId> ContinuousLspi::Greedy(const Eigen::MatrixXd& q, double tie_tolerance) {
+  std::vector<ActionId> policy(static_cast<std::size_t>(q.rows()));
+  const auto m = static_cast<int>(q.cols());
+  for (Eigen::Index i = 0; i < q.rows(); ++i) {
+    policy[static_cast<std::size_t>(i)] = GreedyAction(
+        m, [](ActionId) { return true; }, [&](ActionId a) { return q(i, a); }, tie_tolerance);
+  }
+  return policy;
+}
+
+ContinuousLspi::Result ContinuousLspi::Run(const Eigen::MatrixXd& features,
+                                           const Eigen::MatrixXd& next_features,
+                                           const ContinuousSampleSet& samples, double gamma,
+                                           Lspi::Summary* summary) const {
+  const auto t = static_cast<Eigen::Index>(samples.size());
+  if (t == 0) throw InvalidArgument("ContinuousLspi: the sample set is empty");
+  if (features.rows() != t || next_features.rows() != t ||
+      features.cols() != next_features.cols() || features.cols() < 1) {
+    throw InvalidArgument(fmt::format(
+        "ContinuousLspi: features are {} x {} and {} x {} for {} samples", features.rows(),
+        features.cols(), next_features.rows(), next_features.cols(), t));
+  }
+  const int m = samples.num_actions();
+  const double tie = options_.tie_tolerance;
+  BlockFeatures phi{features, samples.actions(), m};
+  const Eigen::VectorXd rewards = Eigen::Map<const Eigen::VectorXd>(samples.rewards().data(), t);
+  // The next-state blocks never change; only the actions they sit in do.
+  BlockFeatures phi_next{next_features, std::vector<ActionId>(static_cast<std::size_t>(t)), m};
+  const auto mask_terminal = [&](std::vector<ActionId> policy) {
+    for (Eigen::Index i = 0; i < t; ++i) {
+      if (samples.terminal(static_cast<std::size_t>(i)))
+        policy[static_cast<std::size_t>(i)] = kNoAction;
+    }
+    return policy;
+  };
+  Result result;
+  result.next_policy = mask_terminal(
+      Greedy(QValues(next_features, Eigen::VectorXd::Zero(features.cols() * m), m), tie));
+  Lspi::Summary local;
+  result.weights = internal::RunLspiIterations(
+      options_, phi, rewards, nullptr, gamma,
+      [&](const Eigen::VectorXd& w) {
+        return mask_terminal(Greedy(QValues(next_features, w, m), tie));
+      },
+      [&](const std::vector<ActionId>& policy) -> const BlockFeatures& {
+        phi_next.actions = policy;
+        return phi_next;
+      },
+      &result.next_policy, summary != nullptr ? *summary : local);
+  return result;
+}
+
+}  // namespace ggk

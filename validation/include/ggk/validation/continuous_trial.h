@@ -1,0 +1,84 @@
+#pragma once
+/// \file
+/// The continuous pipeline of paper section 6.2, from samples to a model: discretise the states
+/// (SOM or k-means), build the unit graph from the transitions, put kernels on units, and run
+/// LSPI with the continuous GGK (Eq. 21) or OGK copied over actions (Eq. 14).
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ggk/bases/continuous_kernel_basis.h"
+#include "ggk/core/continuous_sample_set.h"
+#include "ggk/core/random.h"
+#include "ggk/graph/discretization.h"
+#include "ggk/graph/graph.h"
+#include "ggk/solvers/continuous_model.h"
+#include "ggk/solvers/lspi.h"
+
+namespace ggk {
+
+/// One continuous method: the kernel family, the number of kernels and their width.
+struct ContinuousMethodSpec {
+  std::string name = "GGK";
+  /// kGeodesicGaussian (Eq. 21) or kOrdinaryGaussian.
+  BasisType basis = BasisType::kGeodesicGaussian;
+  int kernels = 100;
+  double sigma = 1000.0;
+  Lspi::Options lspi;
+  /// Threads of the feature and nearest-unit computations; results do not depend on it.
+  int num_threads = 1;
+};
+
+/// A sample set's units and the graph its transitions induce.
+struct UnitGraph {
+  Discretization discretization;
+  Graph graph;
+  /// The graph's edges, each once (i < j).
+  std::vector<Arc> edges;
+  /// The unit of each sample's s and s'.
+  std::vector<int> from;
+  std::vector<int> to;
+  /// Connected components of the graph and the size of the largest.
+  int components = 0;
+  int largest_component = 0;
+  double discretize_ms = 0.0;
+  double graph_ms = 0.0;
+};
+
+/// Discretises the states and next states of `samples` together and builds the unit graph.
+UnitGraph BuildUnitGraphOf(const ContinuousSampleSet& samples,
+                           const DiscretizationOptions& options);
+
+/// p distinct units drawn uniformly (the paper's "kernels randomly on the graph").
+/// \throws InvalidArgument when p is outside [1, units].
+std::vector<int> RandomUnits(int units, int p, Rng& rng);
+
+/// What learning produced, with everything a report must show about its numerics.
+struct ContinuousLearning {
+  std::shared_ptr<const ContinuousModel> model;
+  Lspi::Summary lspi;
+  /// Samples with a non-zero reward (0: LSPI can only learn Q = 0, reported, not hidden).
+  std::int64_t rewarded_samples = 0;
+  /// Share of (unit, center) pairs with no path on the unit graph (GGK; kernel value 0 there).
+  double unreachable_fraction = 0.0;
+  /// LSTD-Q's rank and condition estimate in the last iteration, and whether any solve fell
+  /// back to the minimum-norm solution.
+  int rank = 0;
+  double condition_estimate = 0.0;
+  bool fallback_used = false;
+  double basis_ms = 0.0;
+  double lspi_ms = 0.0;
+};
+
+/// Learns a model on `samples` with `method`, the units and graph of `units`, and `centers`.
+/// `action_names` (one per action) and `state_names` (one per component) go into the model.
+/// \throws InvalidArgument for sizes that disagree.
+ContinuousLearning LearnContinuous(const ContinuousSampleSet& samples, const UnitGraph& units,
+                                   const ContinuousMethodSpec& method,
+                                   const std::vector<int>& centers, double gamma,
+                                   std::vector<std::string> action_names,
+                                   std::vector<std::string> state_names);
+
+}  // namespace ggk
