@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "ggk/core/atomic_file.h"
 #include "ggk/core/domain_spec.h"
 #include "ggk/core/error.h"
 #include "ggk/core/random_walk_sampler.h"
@@ -134,6 +135,11 @@ void RunContinuousLspi(const LspiFlags& flags) {
   const ContinuousLearning learned =
       LearnContinuous(samples, units, method, centers, flags.gamma, action_names, state_names);
   if (!flags.model_out.empty()) learned.model->WriteFile(flags.model_out);
+  if (!flags.q_out.empty()) {
+    WriteFileAtomically(flags.q_out, [&](std::ostream& out) {
+      WriteGreedyTable(out, learned.model->action_names(), learned.sample_q);
+    });
+  }
 
   ContinuousTestResult test;
   if (testing) {
@@ -247,6 +253,7 @@ void RunContinuousLspi(const LspiFlags& flags) {
   }
   for (const std::string& w : warnings) std::cout << "warning: " << w << '\n';
   if (!flags.model_out.empty()) std::cout << "wrote " << flags.model_out << '\n';
+  if (!flags.q_out.empty()) std::cout << "wrote " << flags.q_out << '\n';
   if (!trajectory.empty())
     std::cout << fmt::format("wrote {} ({} steps)\n", flags.trajectory_out, trajectory.size());
 }

@@ -50,6 +50,7 @@ void Run(const LspiFlags& flags) {
         "ggk lspi needs --domain (a maze, an arm or a Khepera arena) or --continuous-samples");
   }
   for (const auto& [set, name] : {std::pair{!flags.model_out.empty(), "--model-out"},
+        std::pair{!flags.q_out.empty(), "--q-out"},
                                   std::pair{!flags.test_domain.empty(), "--test-domain"},
                                   std::pair{flags.actions != 0, "--actions"},
                                   std::pair{flags.trajectory_steps != 0, "--trajectory-steps"}}) {
@@ -237,6 +238,9 @@ void AddLspiCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--model-out", flags->model_out,
                       "Continuous states: write the learned model (JSON, read by ggk policy)");
+  command->add_option("--q-out", flags->q_out,
+                      "Continuous states: CSV row,action,q_<action>... of Q-hat at every "
+                      "sample's s (the table ggk policy writes for the same states)");
   command->add_option("--test-domain", flags->test_domain,
                       "Continuous states: run the policy test of this domain (khepera:PATH with "
                       "a start), for example another arena than the training one");

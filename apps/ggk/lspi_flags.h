@@ -31,6 +31,7 @@ struct LspiFlags {
   int actions = 0;
   std::string discretize = "som";
   std::string model_out;
+  std::string q_out;
   std::string test_domain;
   int trajectory_steps = 0;
   int threads = 1;

@@ -13,7 +13,6 @@
 #include "ggk/core/csv_reader.h"
 #include "ggk/core/error.h"
 #include "ggk/core/stopwatch.h"
-#include "ggk/solvers/continuous_lspi.h"
 #include "ggk/solvers/continuous_model.h"
 
 namespace ggk::cli {
@@ -66,22 +65,8 @@ void Run(const PolicyFlags& flags) {
       ReadStates(flags.states, model.basis().dimension());
   const Stopwatch watch;
   const Eigen::MatrixXd q = model.QValues(states, flags.threads);
-  const std::vector<ActionId> actions = ContinuousLspi::Greedy(q);
   const double ms = watch.ElapsedMs();
-  const auto write = [&](std::ostream& out) {
-    out << "row,action";
-    for (const std::string& name : model.action_names()) out << ",q_" << name;
-    out << '\n';
-    fmt::memory_buffer buffer;
-    for (Eigen::Index i = 0; i < q.rows(); ++i) {
-      buffer.clear();
-      auto it = std::back_inserter(buffer);
-      fmt::format_to(it, "{},{}", i, model.action_names()[static_cast<std::size_t>(actions[i])]);
-      for (Eigen::Index a = 0; a < q.cols(); ++a) fmt::format_to(it, ",{}", q(i, a));
-      buffer.push_back('\n');
-      out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    }
-  };
+  const auto write = [&](std::ostream& out) { WriteGreedyTable(out, model.action_names(), q); };
   if (flags.out.empty()) {
     write(std::cout);
     return;

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 #include "ggk/core/error.h"
 #include "ggk/core/random.h"
@@ -21,23 +22,26 @@ using PointMatrix = PointIndex::PointMatrix;
 // sum_u h(j, u) S_u / sum_u h(j, u) n_u with S_u, n_u the sum and count of unit u's samples and
 // h a Gaussian of the grid distance. Sums run in sample order, so results do not depend on
 // threads.
-Discretization TrainSom(const PointMatrix& data, const DiscretizationOptions& o) {
+Discretization TrainSom(const PointMatrix& data, const Eigen::VectorXd& w,
+                        const DiscretizationOptions& o) {
   const auto n = static_cast<Eigen::Index>(data.rows());
   const auto d = static_cast<Eigen::Index>(data.cols());
   std::array<int, 2> grid = {o.rows, o.columns};
-  if (grid[0] == 0) grid = DefaultSomGrid(static_cast<std::size_t>(n), o.aspect);
+  const double total = w.sum();
+  if (grid[0] == 0) grid = DefaultSomGrid(static_cast<std::size_t>(std::llround(total)), o.aspect);
   const int rows = grid[0];
   const int columns = grid[1];
   const int k = rows * columns;
   if (k > n) {
-    throw InvalidArgument(
-        fmt::format("SOM: {} x {} = {} units is more than the {} samples", rows, columns, k, n));
+    throw InvalidArgument(fmt::format(
+        "SOM: {} x {} = {} units is more than the {} distinct samples", rows, columns, k, n));
   }
   // Linear initialisation on the plane of the two leading principal components, spanning
   // +-2 standard deviations (the SOM Toolbox's lininit): deterministic and already ordered.
-  const Eigen::RowVectorXd mean = data.colwise().mean();
+  const Eigen::RowVectorXd mean = (w.transpose() * data) / total;
   const Eigen::MatrixXd centered = data.rowwise() - mean;
-  const Eigen::MatrixXd covariance = centered.transpose() * centered / std::max<double>(1, n - 1);
+  const Eigen::MatrixXd covariance =
+      centered.transpose() * w.asDiagonal() * centered / std::max(1.0, total - 1.0);
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(covariance);
   const Eigen::VectorXd values = eigen.eigenvalues();
   const Eigen::MatrixXd vectors = eigen.eigenvectors();
@@ -72,27 +76,34 @@ Discretization TrainSom(const PointMatrix& data, const DiscretizationOptions& o)
     sums.setZero();
     counts.setZero();
     for (Eigen::Index i = 0; i < n; ++i) {
-      sums.row(nearest[static_cast<std::size_t>(i)]) += data.row(i);
-      counts[nearest[static_cast<std::size_t>(i)]] += 1.0;
+      sums.row(nearest[static_cast<std::size_t>(i)]) += w[i] * data.row(i);
+      counts[nearest[static_cast<std::size_t>(i)]] += w[i];
     }
-    // The neighbourhood is separable on the grid: h((r, c), (r', c')) = g(r - r') g(c - c').
-    std::vector<double> g(static_cast<std::size_t>(std::max(rows, columns)));
-    for (std::size_t z = 0; z < g.size(); ++z)
-      g[z] = std::exp(-static_cast<double>(z * z) / (2.0 * radius * radius));
-    for (int j = 0; j < k; ++j) {
-      const int rj = j / columns;
-      const int cj = j % columns;
-      Eigen::RowVectorXd numerator = Eigen::RowVectorXd::Zero(d);
-      double denominator = 0.0;
-      for (int u = 0; u < k; ++u) {
-        if (counts[u] == 0.0) continue;
-        const double h = g[static_cast<std::size_t>(std::abs(u / columns - rj))] *
-                         g[static_cast<std::size_t>(std::abs(u % columns - cj))];
-        numerator += h * sums.row(u);
-        denominator += h * counts[u];
+    // The neighbourhood is separable on the grid, h((r, c), (r', c')) = g(r - r') g(c - c'), so
+    // the weighted sums over all units are Gr M Gc for each channel M (a rows x columns grid of
+    // one coordinate's sums, or of the counts): O(k (rows + columns) d) instead of O(k^2 d).
+    const auto gaussian = [&](int size) {
+      Eigen::MatrixXd g(size, size);
+      for (int x = 0; x < size; ++x) {
+        for (int y = 0; y < size; ++y)
+          g(x, y) = std::exp(-static_cast<double>((x - y) * (x - y)) / (2.0 * radius * radius));
       }
-      next.row(j) = denominator > 1e-300 ? Eigen::RowVectorXd(numerator / denominator)
-                                         : Eigen::RowVectorXd(result.units.row(j));
+      return g;
+    };
+    const Eigen::MatrixXd gr = gaussian(rows);
+    const Eigen::MatrixXd gc = gaussian(columns);
+    const auto smooth = [&](const auto& channel) {
+      Eigen::MatrixXd cells(rows, columns);
+      for (int j = 0; j < k; ++j) cells(j / columns, j % columns) = channel(j);
+      return Eigen::MatrixXd(gr * cells * gc);
+    };
+    const Eigen::MatrixXd denominator = smooth([&](int j) { return counts[j]; });
+    for (Eigen::Index x = 0; x < d; ++x) {
+      const Eigen::MatrixXd numerator = smooth([&](int j) { return sums(j, x); });
+      for (int j = 0; j < k; ++j) {
+        const double den = denominator(j / columns, j % columns);
+        next(j, x) = den > 1e-300 ? numerator(j / columns, j % columns) / den : result.units(j, x);
+      }
     }
     result.units = next;
     ++result.iterations;
@@ -101,32 +112,33 @@ Discretization TrainSom(const PointMatrix& data, const DiscretizationOptions& o)
   const PointIndex index(result.units);
   std::vector<std::pair<std::uint32_t, double>> best;
   double error = 0.0;
-  Eigen::Index broken = 0;
+  double broken = 0.0;
   for (Eigen::Index i = 0; i < n; ++i) {
     index.KNearest(data.row(i).data(), 2, &best);
-    error += std::sqrt(best[0].second);
+    error += w[i] * std::sqrt(best[0].second);
     if (best.size() > 1) {
       const int a = static_cast<int>(best[0].first);
       const int b = static_cast<int>(best[1].first);
       const int grid_distance =
           std::abs(a / columns - b / columns) + std::abs(a % columns - b % columns);
-      if (grid_distance != 1) ++broken;
+      if (grid_distance != 1) broken += w[i];
     }
   }
-  result.quantization_error = error / static_cast<double>(n);
-  result.topographic_error = static_cast<double>(broken) / static_cast<double>(n);
+  result.quantization_error = error / total;
+  result.topographic_error = broken / total;
   return result;
 }
 
 // Lloyd's k-means after k-means++ seeding (Arthur & Vassilvitskii 2007).
-Discretization TrainKMeans(const PointMatrix& data, const DiscretizationOptions& o) {
+Discretization TrainKMeans(const PointMatrix& data, const Eigen::VectorXd& w,
+                           const DiscretizationOptions& o) {
   const auto n = static_cast<Eigen::Index>(data.rows());
   const auto d = static_cast<Eigen::Index>(data.cols());
-  const int k = o.clusters > 0
-                    ? o.clusters
-                    : static_cast<int>(std::round(5.0 * std::sqrt(static_cast<double>(n))));
+  const int k =
+      o.clusters > 0 ? o.clusters : static_cast<int>(std::round(5.0 * std::sqrt(w.sum())));
   if (k > n) {
-    throw InvalidArgument(fmt::format("k-means: {} clusters is more than the {} samples", k, n));
+    throw InvalidArgument(
+        fmt::format("k-means: {} clusters is more than the {} distinct samples", k, n));
   }
   Rng rng = Rng::ForStream(o.seed, 0, StreamPurpose::kCenters);
   Discretization result;
@@ -141,13 +153,13 @@ Discretization TrainKMeans(const PointMatrix& data, const DiscretizationOptions&
     double total = 0.0;
     for (Eigen::Index i = 0; i < n; ++i) {
       nearest2[i] = std::min(nearest2[i], (data.row(i) - result.units.row(j - 1)).squaredNorm());
-      total += nearest2[i];
+      total += w[i] * nearest2[i];
     }
     Eigen::Index pick = n - 1;
     if (total > 0.0) {
       double target = rng.UniformDouble() * total;
       for (Eigen::Index i = 0; i < n; ++i) {
-        target -= nearest2[i];
+        target -= w[i] * nearest2[i];
         if (target < 0.0) {
           pick = i;
           break;
@@ -169,8 +181,8 @@ Discretization TrainKMeans(const PointMatrix& data, const DiscretizationOptions&
     sums.setZero();
     counts.setZero();
     for (Eigen::Index i = 0; i < n; ++i) {
-      sums.row(nearest[static_cast<std::size_t>(i)]) += data.row(i);
-      counts[nearest[static_cast<std::size_t>(i)]] += 1.0;
+      sums.row(nearest[static_cast<std::size_t>(i)]) += w[i] * data.row(i);
+      counts[nearest[static_cast<std::size_t>(i)]] += w[i];
     }
     for (int j = 0; j < k; ++j) {
       if (counts[j] > 0) result.units.row(j) = sums.row(j) / counts[j];
@@ -180,7 +192,7 @@ Discretization TrainKMeans(const PointMatrix& data, const DiscretizationOptions&
   const PointIndex index(result.units);
   Eigen::VectorXd distances;
   index.NearestAll(data, &distances, o.num_threads);
-  result.quantization_error = distances.mean();
+  result.quantization_error = w.dot(distances) / w.sum();
   result.topographic_error = std::numeric_limits<double>::quiet_NaN();
   return result;
 }
@@ -269,15 +281,54 @@ std::array<int, 2> DefaultSomGrid(std::size_t n, double aspect) {
   return {rows, columns};
 }
 
-Discretization Discretize(const PointMatrix& data, const DiscretizationOptions& options) {
+Discretization Discretize(const PointMatrix& data, const DiscretizationOptions& options,
+                          const Eigen::VectorXd* weights) {
   options.Validate();
   if (data.rows() < 2) {
     throw InvalidArgument(
-        fmt::format("discretisation needs at least 2 samples, not {}", data.rows()));
+        fmt::format("discretisation needs at least 2 distinct samples, not {}", data.rows()));
   }
   if (!data.allFinite()) throw InvalidArgument("discretisation: a sample is not finite");
-  return options.method == DiscretizationMethod::kSom ? TrainSom(data, options)
-                                                      : TrainKMeans(data, options);
+  const Eigen::VectorXd w = weights != nullptr ? *weights : Eigen::VectorXd::Ones(data.rows());
+  if (w.size() != data.rows() || !(w.minCoeff() > 0.0) || !w.allFinite()) {
+    throw InvalidArgument("discretisation: weights must be one positive finite number per sample");
+  }
+  return options.method == DiscretizationMethod::kSom ? TrainSom(data, w, options)
+                                                      : TrainKMeans(data, w, options);
+}
+
+PointMatrix DistinctRows(const PointMatrix& data, Eigen::VectorXd* counts,
+                         std::vector<int>* row_of) {
+  const auto n = static_cast<std::size_t>(data.rows());
+  const auto d = data.cols();
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  const auto less = [&](int a, int b) {
+    for (Eigen::Index x = 0; x < d; ++x) {
+      if (data(a, x) != data(b, x)) return data(a, x) < data(b, x);
+    }
+    return false;
+  };
+  std::stable_sort(order.begin(), order.end(), less);
+  std::vector<int> first;  // the first row of each distinct value, in sorted order
+  std::vector<double> count;
+  if (row_of != nullptr) row_of->assign(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i == 0 || less(order[i - 1], order[i])) {
+      first.push_back(order[i]);
+      count.push_back(0.0);
+    }
+    count.back() += 1.0;
+    if (row_of != nullptr)
+      (*row_of)[static_cast<std::size_t>(order[i])] = static_cast<int>(first.size()) - 1;
+  }
+  PointMatrix out(static_cast<Eigen::Index>(first.size()), d);
+  for (std::size_t i = 0; i < first.size(); ++i)
+    out.row(static_cast<Eigen::Index>(i)) = data.row(first[i]);
+  if (counts != nullptr)
+    *counts =
+        Eigen::Map<const Eigen::VectorXd>(count.data(), static_cast<Eigen::Index>(count.size()));
+  return out;
 }
 
 Graph BuildUnitGraph(const PointMatrix& units, const std::vector<int>& from,

@@ -274,4 +274,22 @@ ContinuousModel ContinuousModel::FromFile(const std::string& path) {
           gamma};
 }
 
+void WriteGreedyTable(std::ostream& out, const std::vector<std::string>& action_names,
+                      const Eigen::MatrixXd& q) {
+  GGK_CHECK(static_cast<Eigen::Index>(action_names.size()) == q.cols());
+  const std::vector<ActionId> actions = ContinuousLspi::Greedy(q);
+  out << "row,action";
+  for (const std::string& name : action_names) out << ",q_" << name;
+  out << '\n';
+  fmt::memory_buffer buffer;
+  for (Eigen::Index i = 0; i < q.rows(); ++i) {
+    buffer.clear();
+    auto it = std::back_inserter(buffer);
+    fmt::format_to(it, "{},{}", i, action_names[static_cast<std::size_t>(actions[i])]);
+    for (Eigen::Index a = 0; a < q.cols(); ++a) fmt::format_to(it, ",{}", q(i, a));
+    buffer.push_back('\n');
+    out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+  }
+}
+
 }  // namespace ggk

@@ -26,13 +26,16 @@ Eigen::VectorXd RunLspiIterations(const Lspi::Options& options, const BlockFeatu
   const LstdQ lstd(options.lstd);
   Eigen::VectorXd weights = Eigen::VectorXd::Zero(phi.num_features());
   std::vector<std::vector<ActionId>> seen = {*policy};
+  // Phi^T Phi and Phi^T r are the same in every iteration.
+  const LstdQFixedTerms fixed = PrepareLstdQ(phi, rewards, counts);
   s = Lspi::Summary();
   while (s.iterations < options.max_iterations) {
     ++s.iterations;
     // A reference when next_features returns one (continuous LSPI reuses its blocks).
     const BlockFeatures& phi_next = next_features(*policy);
     Lspi::Iteration iteration;
-    const Eigen::VectorXd w = lstd.Solve(phi, phi_next, rewards, gamma, &iteration.lstd, counts);
+    const Eigen::VectorXd w =
+        lstd.Solve(phi, phi_next, rewards, gamma, &iteration.lstd, counts, &fixed);
     iteration.weight_change = (w - weights).norm();
     weights = w;
     std::vector<ActionId> improved = greedy(w);

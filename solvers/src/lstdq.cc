@@ -90,27 +90,42 @@ void LstdQ::Options::Validate() const {
 
 LstdQ::LstdQ(const Options& options) : options_(options) { options_.Validate(); }
 
+LstdQFixedTerms PrepareLstdQ(const BlockFeatures& phi, const Eigen::VectorXd& rewards,
+                             const Eigen::VectorXd* counts) {
+  const int m = phi.num_actions;
+  const auto p = phi.blocks.cols();
+  GGK_CHECK(phi.blocks.rows() == rewards.size());
+  LstdQFixedTerms fixed;
+  fixed.blocks.assign(static_cast<std::size_t>(m) * m, Eigen::MatrixXd::Zero(p, p));
+  fixed.b.setZero(phi.num_features());
+  AddCrossBlocks(phi, phi, 1.0, fixed.blocks, counts);
+  AddRewardBlocks(phi, rewards, 1.0, fixed.b);
+  return fixed;
+}
+
 void AssembleLstdQ(const BlockFeatures& phi, const BlockFeatures& phi_next,
                    const Eigen::VectorXd& rewards, double gamma, LstdForm form, Eigen::MatrixXd* a,
-                   Eigen::VectorXd* b, const Eigen::VectorXd* counts) {
+                   Eigen::VectorXd* b, const Eigen::VectorXd* counts,
+                   const LstdQFixedTerms* fixed) {
   const int m = phi.num_actions;
   const auto p = phi.blocks.cols();
   const int k = phi.num_features();
   GGK_CHECK(phi.blocks.rows() == phi_next.blocks.rows() && phi.blocks.rows() == rewards.size());
   GGK_CHECK(phi_next.num_actions == m && phi_next.blocks.cols() == p);
-  std::vector<Eigen::MatrixXd> blocks(static_cast<std::size_t>(m) * m, Eigen::MatrixXd::Zero(p, p));
-  b->setZero(k);
+  // Both forms start from Phi^T Phi and Phi^T r, which do not depend on the policy.
+  const LstdQFixedTerms local =
+      fixed == nullptr ? PrepareLstdQ(phi, rewards, counts) : LstdQFixedTerms();
+  const LstdQFixedTerms& start = fixed == nullptr ? local : *fixed;
+  GGK_CHECK(start.blocks.size() == static_cast<std::size_t>(m) * m && start.b.size() == k);
+  std::vector<Eigen::MatrixXd> blocks = start.blocks;
+  *b = start.b;
   if (form == LstdForm::kFixedPoint) {
-    AddCrossBlocks(phi, phi, 1.0, blocks, counts);
     AddCrossBlocks(phi, phi_next, -gamma, blocks, counts);
-    AddRewardBlocks(phi, rewards, 1.0, *b);
   } else {
     // (Phi - g Phi')^T (Phi - g Phi') = Phi^T Phi - g Phi^T Phi' - g Phi'^T Phi + g^2 Phi'^T Phi'.
-    AddCrossBlocks(phi, phi, 1.0, blocks, counts);
     AddCrossBlocks(phi, phi_next, -gamma, blocks, counts);
     AddCrossBlocks(phi_next, phi, -gamma, blocks, counts);
     AddCrossBlocks(phi_next, phi_next, gamma * gamma, blocks, counts);
-    AddRewardBlocks(phi, rewards, 1.0, *b);
     AddRewardBlocks(phi_next, rewards, -gamma, *b);
   }
   a->setZero(k, k);
@@ -216,11 +231,11 @@ Eigen::VectorXd LstdQ::SolveSystem(const Eigen::MatrixXd& a_in, const Eigen::Vec
 
 Eigen::VectorXd LstdQ::Solve(const BlockFeatures& phi, const BlockFeatures& phi_next,
                              const Eigen::VectorXd& rewards, double gamma, Summary* summary,
-                             const Eigen::VectorXd* counts) const {
+                             const Eigen::VectorXd* counts, const LstdQFixedTerms* fixed) const {
   const Stopwatch started;
   Eigen::MatrixXd a;
   Eigen::VectorXd b;
-  AssembleLstdQ(phi, phi_next, rewards, gamma, options_.form, &a, &b, counts);
+  AssembleLstdQ(phi, phi_next, rewards, gamma, options_.form, &a, &b, counts, fixed);
   const double assemble_ms = started.ElapsedMs();
   Summary local;
   Summary& s = summary != nullptr ? *summary : local;

@@ -22,13 +22,20 @@ UnitGraph BuildUnitGraphOf(const ContinuousSampleSet& samples,
   data.bottomRows(t) = samples.next_states();
   UnitGraph result;
   Stopwatch watch;
-  result.discretization = Discretize(data, options);
+  // Consecutive samples share states (s'_i = s_{i+1} within a series) and many states repeat
+  // (all sensors 0): the SOM trains on the distinct states, each weighted by its count.
+  Eigen::VectorXd counts;
+  std::vector<int> row_of;
+  const PointIndex::PointMatrix distinct = DistinctRows(data, &counts, &row_of);
+  result.discretization = Discretize(distinct, options, &counts);
   result.discretize_ms = watch.ElapsedMs();
   watch.Restart();
   const PointIndex index(result.discretization.units);
-  const std::vector<int> all = index.NearestAll(data, nullptr, options.num_threads);
-  result.from.assign(all.begin(), all.begin() + t);
-  result.to.assign(all.begin() + t, all.end());
+  const std::vector<int> unit_of = index.NearestAll(distinct, nullptr, options.num_threads);
+  for (Eigen::Index i = 0; i < t; ++i) {
+    result.from.push_back(unit_of[static_cast<std::size_t>(row_of[static_cast<std::size_t>(i)])]);
+    result.to.push_back(unit_of[static_cast<std::size_t>(row_of[static_cast<std::size_t>(t + i)])]);
+  }
   result.graph = BuildUnitGraph(result.discretization.units, result.from, result.to);
   for (NodeId u = 0; u < result.graph.num_nodes(); ++u) {
     const auto heads = result.graph.Neighbors(u);
@@ -95,6 +102,7 @@ ContinuousLearning LearnContinuous(const ContinuousSampleSet& samples, const Uni
   const ContinuousLspi::Result learned =
       lspi.Run(features, next_features, samples, gamma, &result.lspi);
   result.lspi_ms = watch.ElapsedMs();
+  result.sample_q = ContinuousLspi::QValues(features, learned.weights, samples.num_actions());
   if (!result.lspi.history.empty()) {
     result.rank = result.lspi.history.back().lstd.rank;
     result.condition_estimate = result.lspi.history.back().lstd.condition_estimate;

@@ -73,11 +73,18 @@ struct Discretization {
 /// The default SOM grid for n samples: {rows, columns}.
 std::array<int, 2> DefaultSomGrid(std::size_t n, double aspect);
 
-/// Trains the discretisation on the rows of `data` (n x d, n >= 2). Deterministic for a given
-/// options.seed, whatever num_threads.
-/// \throws InvalidArgument for bad options, too few samples or more units than samples.
-Discretization Discretize(const PointIndex::PointMatrix& data,
-                          const DiscretizationOptions& options);
+/// Trains the discretisation on the rows of `data` (n x d, n >= 2), row i standing for
+/// weights[i] samples when given (DistinctRows: identical states counted once, the same fit).
+/// Deterministic for a given options.seed, whatever num_threads.
+/// \throws InvalidArgument for bad options, too few samples, more units than (distinct) samples,
+///   or weights that are not positive.
+Discretization Discretize(const PointIndex::PointMatrix& data, const DiscretizationOptions& options,
+                          const Eigen::VectorXd* weights = nullptr);
+
+/// The distinct rows of `data` in lexicographic order, how often each occurs (`counts`), and for
+/// every row of `data` the index of its distinct row (`row_of`).
+PointIndex::PointMatrix DistinctRows(const PointIndex::PointMatrix& data, Eigen::VectorXd* counts,
+                                     std::vector<int>* row_of);
 
 /// The graph of units: an edge u(s) -- u(s') (undirected, weight = the Euclidean distance between
 /// the two unit vectors) for every sample whose s and s' map to different units; repeated pairs

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -63,5 +64,11 @@ class ContinuousModel {
   Discretization discretization_;
   double gamma_;
 };
+
+/// The table `ggk policy` writes: header `row,action,q_<name>...`, then for each row of q (t x m)
+/// its index, the greedy action's name (ContinuousLspi::Greedy) and every Q-hat value in the
+/// shortest form that reads back to the same double.
+void WriteGreedyTable(std::ostream& out, const std::vector<std::string>& action_names,
+                      const Eigen::MatrixXd& q);
 
 }  // namespace ggk

@@ -6,6 +6,7 @@
 #include <array>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "ggk/bases/state_action_basis.h"
 #include "ggk/core/enum_names.h"
@@ -45,6 +46,15 @@ inline constexpr std::array<EnumName<LstdForm>, 2> kLstdFormNames = {{
 std::string ToString(LstdForm form);
 LstdForm LstdFormFromString(std::string_view text);
 
+/// The terms of LSTD-Q that do not depend on the policy, in both forms: Phi^T Phi (as m x m
+/// blocks of p x p) and Phi^T r. LSPI computes them once per run instead of once per iteration.
+struct LstdQFixedTerms {
+  std::vector<Eigen::MatrixXd> blocks;
+  Eigen::VectorXd b;
+};
+LstdQFixedTerms PrepareLstdQ(const BlockFeatures& phi, const Eigen::VectorXd& rewards,
+                             const Eigen::VectorXd* counts = nullptr);
+
 /// Assembles and solves LSTD-Q. A and b are built from the block structure of the features:
 /// samples are grouped by (a_i, a'_i) and each group contributes p x p GEMM products to one block
 /// pair, never a per-sample outer product of length-k vectors. Cost O(t p^2 + k^3).
@@ -53,9 +63,12 @@ LstdForm LstdFormFromString(std::string_view text);
 /// block (each sample touches only its action's block). With `counts`, row i stands for
 /// counts[i] identical samples and rewards[i] is the sum of their rewards (MergedTransitions:
 /// the sums are the same, the work is not). The one assembly of LSPI and the width tuner.
+/// With `fixed` (PrepareLstdQ of the same phi, rewards and counts), the policy-independent terms
+/// are taken from it instead of being recomputed: the same sums, bit for bit.
 void AssembleLstdQ(const BlockFeatures& phi, const BlockFeatures& phi_next,
                    const Eigen::VectorXd& rewards, double gamma, LstdForm form, Eigen::MatrixXd* a,
-                   Eigen::VectorXd* b, const Eigen::VectorXd* counts = nullptr);
+                   Eigen::VectorXd* b, const Eigen::VectorXd* counts = nullptr,
+                   const LstdQFixedTerms* fixed = nullptr);
 
 class LstdQ {
  public:
@@ -92,7 +105,8 @@ class LstdQ {
   /// AssembleLstdQ with options.form, then SolveSystem.
   Eigen::VectorXd Solve(const BlockFeatures& phi, const BlockFeatures& phi_next,
                         const Eigen::VectorXd& rewards, double gamma, Summary* summary = nullptr,
-                        const Eigen::VectorXd* counts = nullptr) const;
+                        const Eigen::VectorXd* counts = nullptr,
+                        const LstdQFixedTerms* fixed = nullptr) const;
 
  private:
   Options options_;

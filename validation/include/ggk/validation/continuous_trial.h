@@ -70,6 +70,8 @@ struct ContinuousLearning {
   bool fallback_used = false;
   double basis_ms = 0.0;
   double lspi_ms = 0.0;
+  /// Q-hat at every sample's s (t x m), from the training features and the final weights.
+  Eigen::MatrixXd sample_q;
 };
 
 /// Learns a model on `samples` with `method`, the units and graph of `units`, and `centers`.

@@ -1,0 +1,88 @@
+#include "ggk/solvers/continuous_lspi.h"
+
+#include <gtest/gtest.h>
+
+#include "ggk/core/error.h"
+#include "ggk/core/random.h"
+#include "ggk/solvers/exact_solver.h"
+
+namespace ggk {
+namespace {
+
+// A deterministic MDP with n states and m actions (random successors and rewards), as the exact
+// oracle, and its samples as continuous one-hot states: with one-hot features and every
+// (s, a) sampled once, LSTD-Q is exact and LSPI is policy iteration, so it must end at Q*.
+TEST(ContinuousLspi, OneHotFeaturesReachTheExactOptimalQ) {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const int n = 9;
+    const int m = 3;
+    const double gamma = 0.8;
+    Rng rng(seed);
+    std::vector<Mdp::TransitionMatrix> transitions;
+    Eigen::MatrixXd reward(n, m);
+    ContinuousSampleSet samples(n, m);
+    std::vector<int> successor(static_cast<std::size_t>(n * m));
+    for (int s = 0; s < n; ++s) {
+      for (int a = 0; a < m; ++a) {
+        successor[static_cast<std::size_t>(s * m + a)] = static_cast<int>(rng.UniformInt(n));
+        reward(s, a) = static_cast<double>(rng.UniformInt(5)) - 2.0;
+      }
+    }
+    for (int a = 0; a < m; ++a) {
+      Mdp::TransitionMatrix p(n, n);
+      for (int s = 0; s < n; ++s) p.insert(s, successor[static_cast<std::size_t>(s * m + a)]) = 1.0;
+      p.makeCompressed();
+      transitions.push_back(std::move(p));
+    }
+    const Mdp mdp(std::move(transitions), reward, std::vector<std::uint8_t>(n * m, 1), gamma);
+    const ExactSolution exact = SolveExactly(mdp, ExactSolverOptions());
+    Eigen::MatrixXd features = Eigen::MatrixXd::Zero(n * m, n);
+    Eigen::MatrixXd next = Eigen::MatrixXd::Zero(n * m, n);
+    for (int s = 0; s < n; ++s) {
+      for (int a = 0; a < m; ++a) {
+        const int t = successor[static_cast<std::size_t>(s * m + a)];
+        samples.Add(Eigen::VectorXd::Unit(n, s), a, reward(s, a), Eigen::VectorXd::Unit(n, t),
+                    false);
+        features(s * m + a, s) = 1.0;
+        next(s * m + a, t) = 1.0;
+      }
+    }
+    Lspi::Options options;
+    options.max_iterations = 50;
+    for (LinearSolverType solver : {LinearSolverType::kDenseQr, LinearSolverType::kSparseLu}) {
+      options.lstd.solver = solver;
+      Lspi::Summary summary;
+      const ContinuousLspi::Result r =
+          ContinuousLspi(options).Run(features, next, samples, gamma, &summary);
+      EXPECT_EQ(summary.termination, Lspi::Termination::kConverged) << seed;
+      const Eigen::MatrixXd q =
+          ContinuousLspi::QValues(Eigen::MatrixXd::Identity(n, n), r.weights, m);
+      EXPECT_LT((q - exact.q).cwiseAbs().maxCoeff(), 1e-8) << seed << " " << ToString(solver);
+    }
+  }
+}
+
+TEST(ContinuousLspi, TerminalSamplesDoNotBootstrap) {
+  // One state, one action, reward 1, terminal: Q = 1 whatever gamma (no next-state term).
+  ContinuousSampleSet samples(1, 1);
+  samples.Add(Eigen::VectorXd::Ones(1), 0, 1.0, Eigen::VectorXd::Ones(1), true);
+  const Eigen::MatrixXd f = Eigen::MatrixXd::Ones(1, 1);
+  const ContinuousLspi::Result r = ContinuousLspi(Lspi::Options()).Run(f, f, samples, 0.9);
+  EXPECT_NEAR(r.weights[0], 1.0, 1e-12);
+  EXPECT_EQ(r.next_policy[0], kNoAction);
+}
+
+TEST(ContinuousLspi, RejectsMismatchedSizes) {
+  ContinuousSampleSet samples(1, 2);
+  samples.Add(Eigen::VectorXd::Ones(1), 0, 1.0, Eigen::VectorXd::Ones(1), false);
+  const ContinuousLspi lspi(Lspi::Options{});
+  EXPECT_THROW(lspi.Run(Eigen::MatrixXd::Ones(2, 3), Eigen::MatrixXd::Ones(2, 3), samples, 0.9),
+               InvalidArgument);
+  EXPECT_THROW(lspi.Run(Eigen::MatrixXd::Ones(1, 3), Eigen::MatrixXd::Ones(1, 2), samples, 0.9),
+               InvalidArgument);
+  EXPECT_THROW(ContinuousLspi::QValues(Eigen::MatrixXd::Ones(1, 3), Eigen::VectorXd::Ones(5), 2),
+               InvalidArgument);
+}
+
+}  // namespace
+}  // namespace ggk

@@ -1,0 +1,109 @@
+#include "ggk/solvers/continuous_model.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "ggk/core/error.h"
+#include "ggk/core/random.h"
+#include "testing/cli_runner.h"
+#include "testing/test_support.h"
+
+namespace ggk {
+namespace {
+
+using ::testing::HasSubstr;
+using PointMatrix = ContinuousKernelBasis::PointMatrix;
+
+ContinuousModel MakeModel(BasisType type, std::uint64_t seed) {
+  Rng rng(seed);
+  PointMatrix units(12, 2);
+  for (Eigen::Index i = 0; i < units.size(); ++i) units.data()[i] = rng.UniformDouble() / 3.0;
+  // A chain 0-1-...-9; units 10 and 11 are cut off (unreachable: null distances in the file).
+  std::vector<int> from;
+  std::vector<int> to;
+  for (int u = 0; u + 1 < 10; ++u) {
+    from.push_back(u);
+    to.push_back(u + 1);
+  }
+  const Graph graph = BuildUnitGraph(units, from, to);
+  std::vector<Arc> edges;
+  for (int u = 0; u + 1 < 10; ++u)
+    edges.push_back({static_cast<NodeId>(u), static_cast<NodeId>(u + 1),
+                     (units.row(u) - units.row(u + 1)).norm()});
+  const std::vector<int> centers = {0, 4, 9};
+  auto basis = std::make_shared<const ContinuousKernelBasis>(
+      type == BasisType::kGeodesicGaussian
+          ? ContinuousKernelBasis::Geodesic(graph, units, centers, 0.3)
+          : ContinuousKernelBasis::Ordinary(units, centers, 0.3));
+  Eigen::VectorXd weights(9);
+  for (int i = 0; i < 9; ++i) weights[i] = rng.UniformDouble() - 0.5;
+  Discretization z;
+  z.rows = 3;
+  z.columns = 4;
+  z.quantization_error = 0.125;
+  z.topographic_error = 0.0625;
+  return {std::move(basis), weights, {"up", "down", "stay"}, {"x", "y"}, edges, z, 0.9};
+}
+
+TEST(ContinuousModel, FileRoundTripGivesTheSameQValuesBitForBit) {
+  testing::TemporaryFolder folder;
+  for (BasisType type : {BasisType::kGeodesicGaussian, BasisType::kOrdinaryGaussian}) {
+    const ContinuousModel model = MakeModel(type, 1);
+    model.WriteFile(folder.File("m.json"));
+    const ContinuousModel back = ContinuousModel::FromFile(folder.File("m.json"));
+    EXPECT_EQ(back.weights(), model.weights());
+    EXPECT_EQ(back.basis().units(), model.basis().units());
+    EXPECT_EQ(back.basis().center_distances(), model.basis().center_distances());
+    EXPECT_EQ(back.action_names(), model.action_names());
+    EXPECT_EQ(back.discretization().topographic_error, 0.0625);
+    Rng rng(2);
+    PointMatrix states(500, 2);
+    for (Eigen::Index i = 0; i < states.size(); ++i) states.data()[i] = rng.UniformDouble() / 3.0;
+    EXPECT_EQ(back.QValues(states), model.QValues(states));
+    // Writing the read model gives the same bytes.
+    back.WriteFile(folder.File("n.json"));
+    EXPECT_EQ(testing::ReadAll(folder.File("m.json")), testing::ReadAll(folder.File("n.json")));
+    if (type == BasisType::kGeodesicGaussian) {
+      EXPECT_THAT(testing::ReadAll(folder.File("m.json")), HasSubstr("null"));
+    }
+  }
+}
+
+TEST(ContinuousModel, EveryBrokenRuleIsAFieldError) {
+  testing::TemporaryFolder folder;
+  MakeModel(BasisType::kGeodesicGaussian, 3).WriteFile(folder.File("m.json"));
+  const std::string good = testing::ReadAll(folder.File("m.json"));
+  const auto error = [&](const std::string& from, const std::string& to) -> std::string {
+    const std::string text =
+        std::regex_replace(good, std::regex(from), to, std::regex_constants::format_first_only);
+    EXPECT_NE(text, good) << from;
+    try {
+      ContinuousModel::FromFile(folder.Write("bad.json", text));
+    } catch (const ParseError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_THAT(error("\"ggk-continuous-model\"", "\"other\""), HasSubstr("field 'format'"));
+  EXPECT_THAT(error("\"version\": 1", "\"version\": 2"), HasSubstr("field 'version'"));
+  EXPECT_THAT(error("\"dimension\": 2", "\"dimension\": 3"), HasSubstr("state_names"));
+  EXPECT_THAT(error("\"extension\": \"copy\"", "\"extension\": \"shift\""),
+              HasSubstr("field 'extension'"));
+  EXPECT_THAT(error("\"basis\": \"ggk\"", "\"basis\": \"gle\""), HasSubstr("field 'basis'"));
+  EXPECT_THAT(error("\"centers\": \\[0", "\"centers\": [12"), HasSubstr("field 'centers[0]'"));
+  EXPECT_THAT(error("\"sigma\": 0.3", "\"sigma\": -1"), HasSubstr("field 'sigma'"));
+  EXPECT_THAT(error("\"gamma\": 0.9", "\"gamma\": 1"), HasSubstr("field 'gamma'"));
+  EXPECT_THAT(error("\"rows\": 3", "\"rows\": 2"), HasSubstr("does not match the 12 units"));
+  EXPECT_THAT(error("\"weights\": \\[\n    \\[", "\"weights\": [\n    [1, "),
+              HasSubstr("field 'weights[0]': has 4 numbers, expected 3"));
+  EXPECT_THAT(error("\"gamma\"", "\"gama\""), HasSubstr("gama"));
+  EXPECT_THAT(error("\"edges\": \\[\\[0", "\"edges\": [[40"), HasSubstr("field 'edges[0][0]'"));
+  EXPECT_THAT(error("\"distances\": \\[\n    \\[0", "\"distances\": [\n    [-1"),
+              HasSubstr("field 'distances[0]': distance -1 is negative"));
+  EXPECT_THAT(error("\"actions\": \\[\"up\"", "\"actions\": [\"u p\""), HasSubstr("actions[0]"));
+}
+
+}  // namespace
+}  // namespace ggk
