@@ -20,6 +20,7 @@ target_link_libraries(ggk_cli PRIVATE ggk::ggk CLI11::CLI11 nlohmann_json::nlohm
 # is compiled in.
 install(TARGETS ggk_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/mazes ${PROJECT_SOURCE_DIR}/data/arm
+        ${PROJECT_SOURCE_DIR}/data/khepera
         ${PROJECT_SOURCE_DIR}/data/experiments
   DESTINATION ${CMAKE_INSTALL_DATADIR}/ggk/data)
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/ggk)

@@ -53,6 +53,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& Reproductio
       {"fig8-9", {"fig8-9-sutton", "fig8-9-three_room"}},
       {"fig10", {"fig8-9-sutton", "fig8-9-three_room"}},
       {"arm", {"fig11-13-arm"}},
+      {"khepera", {"fig14-19-khepera"}},
   };
   return table;
 }
@@ -62,6 +63,17 @@ void PrintTable(const ExperimentConfig& config, const std::vector<SummaryRow>& r
   std::cout << fmt::format("\n{} ({} trials of {} walks x {})\n", config.name,
                            rows.empty() ? 0 : rows.front().trials, config.sampling.num_walks,
                            config.sampling.walk_length);
+  if (config.continuous()) {
+    // No exact solution: the test score (mean, standard error) at every p.
+    std::cout << fmt::format("  {:<10} {:>6} {:>7} {:>18} {:>12}\n", "method", "sigma", "kernels",
+                             "test score (se)", "time (ms)");
+    for (const SummaryRow& r : rows) {
+      std::cout << fmt::format(
+          "  {:<10} {:>6g} {:>7} {:>18} {:>12.1f}\n", r.method, r.sigma, r.kernels,
+          fmt::format("{:.2f} ({:.2f})", r.test_score_mean, r.test_score_se), r.total_ms_mean);
+    }
+    return;
+  }
   // Domains with a policy test (the arm) add its success rate.
   const bool success = !rows.empty() && !std::isnan(rows.front().success_mean);
   std::cout << fmt::format("  {:<11} {:<10} {:>6} {:>14} {:>12} {:>14} {:>12}{}\n", "goal",
@@ -206,12 +218,15 @@ void AddExperimentCommands(CLI::App& app) {
   auto rflags = std::make_shared<ExperimentFlags>();
   CLI::App* reproduce = app.add_subcommand("reproduce",
                                            "Reproduce a figure of the paper (fig1-4, fig6-7, "
-                                           "fig8-9, fig10, arm = Figures 11-13), the width "
+                                           "fig8-9, fig10, arm = Figures 11-13, khepera = Figures "
+                                           "14-19), the width "
                                            "study (sensitivity), or all");
   reproduce
-      ->add_option("name", rflags->name, "fig1-4, fig6-7, fig8-9, fig10, arm, sensitivity or all")
+      ->add_option("name", rflags->name,
+                   "fig1-4, fig6-7, fig8-9, fig10, arm, khepera, sensitivity or all")
       ->required()
-      ->check(CLI::IsMember({"fig1-4", "fig6-7", "fig8-9", "fig10", "arm", "sensitivity", "all"}));
+      ->check(CLI::IsMember(
+          {"fig1-4", "fig6-7", "fig8-9", "fig10", "arm", "khepera", "sensitivity", "all"}));
   reproduce->add_option("--out", rflags->out, "Parent folder of the results (default results/)");
   reproduce->add_option("--data", rflags->data,
                         "Folder with experiments/*.json and mazes/ (default: the data installed "

@@ -50,7 +50,7 @@ void Run(const LspiFlags& flags) {
         "ggk lspi needs --domain (a maze, an arm or a Khepera arena) or --continuous-samples");
   }
   for (const auto& [set, name] : {std::pair{!flags.model_out.empty(), "--model-out"},
-        std::pair{!flags.q_out.empty(), "--q-out"},
+                                  std::pair{!flags.q_out.empty(), "--q-out"},
                                   std::pair{!flags.test_domain.empty(), "--test-domain"},
                                   std::pair{flags.actions != 0, "--actions"},
                                   std::pair{flags.trajectory_steps != 0, "--trajectory-steps"}}) {

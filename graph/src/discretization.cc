@@ -140,7 +140,7 @@ Discretization TrainKMeans(const PointMatrix& data, const Eigen::VectorXd& w,
     throw InvalidArgument(
         fmt::format("k-means: {} clusters is more than the {} distinct samples", k, n));
   }
-  Rng rng = Rng::ForStream(o.seed, 0, StreamPurpose::kCenters);
+  Rng rng = Rng::ForStream(o.seed, o.trial, StreamPurpose::kDiscretization);
   Discretization result;
   result.method = DiscretizationMethod::kKMeans;
   result.rows = 1;
@@ -279,6 +279,18 @@ std::array<int, 2> DefaultSomGrid(std::size_t n, double aspect) {
   const int rows = std::max(1, static_cast<int>(std::lround(std::sqrt(units / aspect))));
   const int columns = std::max(1, static_cast<int>(std::floor(units / rows)));
   return {rows, columns};
+}
+
+int UnitCount(const DiscretizationOptions& options, std::size_t n) {
+  if (options.method == DiscretizationMethod::kKMeans) {
+    return options.clusters > 0
+               ? options.clusters
+               : static_cast<int>(std::round(5.0 * std::sqrt(static_cast<double>(n))));
+  }
+  const std::array<int, 2> grid = options.rows > 0
+                                      ? std::array<int, 2>{options.rows, options.columns}
+                                      : DefaultSomGrid(n, options.aspect);
+  return grid[0] * grid[1];
 }
 
 Discretization Discretize(const PointMatrix& data, const DiscretizationOptions& options,

@@ -4,12 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <limits>
 #include <numeric>
 
+#include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
+#include "ggk/core/random_walk_sampler.h"
 #include "ggk/core/stopwatch.h"
 #include "ggk/graph/components.h"
 #include "ggk/solvers/continuous_lspi.h"
+#include "ggk/validation/continuous_rollout.h"
 
 namespace ggk {
 
@@ -27,6 +32,9 @@ UnitGraph BuildUnitGraphOf(const ContinuousSampleSet& samples,
   Eigen::VectorXd counts;
   std::vector<int> row_of;
   const PointIndex::PointMatrix distinct = DistinctRows(data, &counts, &row_of);
+  // Each of the 2 t states counts half: the weights add up to the t samples, so the default SOM
+  // size is the paper's 5 sqrt(t) (24 x 29 for 20,000 samples).
+  counts *= 0.5;
   result.discretization = Discretize(distinct, options, &counts);
   result.discretize_ms = watch.ElapsedMs();
   watch.Restart();
@@ -113,6 +121,110 @@ ContinuousLearning LearnContinuous(const ContinuousSampleSet& samples, const Uni
       std::move(basis), learned.weights, std::move(action_names), std::move(state_names),
       units.edges, units.discretization, gamma);
   return result;
+}
+
+std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
+                                            const ContinuousDomain& domain,
+                                            const ContinuousDomain& test_domain, int trial,
+                                            const std::string& out_folder) {
+  namespace fs = std::filesystem;
+  const Stopwatch started;
+  const auto t = static_cast<std::uint64_t>(trial);
+  Rng sampling = Rng::ForStream(config.seed, t, StreamPurpose::kSampling);
+  const ContinuousSampleSet samples = RandomWalkSampler(config.sampling).Sample(domain, sampling);
+  DiscretizationOptions discretization = DiscretizationFromString(config.discretize);
+  discretization.seed = config.seed;
+  discretization.trial = t;
+  const UnitGraph units = BuildUnitGraphOf(samples, discretization);
+  const double shared_ms = started.ElapsedMs();
+  const int k = static_cast<int>(units.discretization.units.rows());
+  std::vector<std::string> actions;
+  for (ActionId a = 0; a < domain.num_actions(); ++a) actions.push_back(domain.ActionName(a));
+  const bool save = trial == 0 && !out_folder.empty();
+  if (save && config.save_states) {
+    fs::create_directories(fs::path(out_folder) / "states");
+    WriteFileAtomically((fs::path(out_folder) / "states" / "units.csv").string(),
+                        [&](std::ostream& o) {
+                          o << "unit,row,column";
+                          for (const std::string& name : domain.StateNames()) o << ',' << name;
+                          o << '\n';
+                          const Discretization& z = units.discretization;
+                          for (int u = 0; u < k; ++u) {
+                            o << fmt::format("{},{},{}", u, u / z.columns, u % z.columns);
+                            for (Eigen::Index x = 0; x < z.units.cols(); ++x)
+                              o << fmt::format(",{}", z.units(u, x));
+                            o << '\n';
+                          }
+                        });
+    WriteFileAtomically((fs::path(out_folder) / "states" / "graph.csv").string(),
+                        [&](std::ostream& o) {
+                          o << "i,j,w\n";
+                          for (const Arc& e : units.edges)
+                            o << fmt::format("{},{},{}\n", e.tail, e.head, e.weight);
+                        });
+  }
+  std::vector<TrialRecord> records;
+  for (const MethodSweep& sweep : config.methods) {
+    for (double sigma : sweep.sigmas) {
+      for (int kernels : sweep.kernels) {
+        const Stopwatch run;
+        Rng center_rng = Rng::ForStream(config.seed, t, StreamPurpose::kCenters);
+        const std::vector<int> centers = RandomUnits(k, kernels, center_rng);
+        ContinuousMethodSpec method;
+        method.name = sweep.method.name;
+        method.basis = sweep.method.basis.type;
+        method.kernels = kernels;
+        method.sigma = sigma;
+        method.lspi = sweep.method.lspi;
+        const ContinuousLearning learned = LearnContinuous(
+            samples, units, method, centers, config.gamma, actions, domain.StateNames());
+        Rng test_rng = Rng::ForStream(config.seed, t, StreamPurpose::kTest);
+        const ContinuousTestResult test =
+            TestContinuousPolicy(*learned.model, test_domain, test_rng);
+        TrialRecord r;
+        r.trial = trial;
+        r.goal = "none";
+        r.method = sweep.method.name;
+        r.basis = ToString(method.basis);
+        r.extension = ToString(ActionExtension::kCopy);
+        r.sigma = sigma;
+        r.kernels = kernels;
+        r.features = kernels * domain.num_actions();
+        r.mse = r.fraction_optimal = r.fraction_locally_optimal =
+            std::numeric_limits<double>::quiet_NaN();
+        r.test_score = test.score;
+        r.iterations = learned.lspi.iterations;
+        r.termination = ToString(learned.lspi.termination);
+        r.rank = learned.rank;
+        r.fallback = learned.fallback_used;
+        r.graph_ms = units.discretize_ms + units.graph_ms;
+        r.basis_ms = learned.basis_ms;
+        r.lspi_ms = learned.lspi_ms;
+        // The sampling and the SOM are shared by every run of the trial; each run is charged
+        // them once, so total_ms is what one run from scratch costs.
+        r.total_ms = shared_ms + run.ElapsedMs();
+        records.push_back(r);
+        const std::string label = fmt::format("{}_s{}_p{}", sweep.method.name, sigma, kernels);
+        if (save && config.save_states) {
+          const ContinuousKernelBasis::PointMatrix& at = units.discretization.units;
+          WriteFileAtomically(
+              (fs::path(out_folder) / "states" / (label + ".csv")).string(),
+              [&](std::ostream& o) { WriteGreedyTable(o, actions, learned.model->QValues(at)); });
+        }
+        if (save && config.trajectory_steps > 0) {
+          fs::create_directories(fs::path(out_folder) / "trajectories");
+          Rng rollout = Rng::ForStream(config.seed, t, StreamPurpose::kRollout);
+          std::unique_ptr<ContinuousEpisode> episode = test_domain.ResetToTestStart(rollout);
+          const std::vector<ContinuousStep> steps = FollowContinuousPolicy(
+              *learned.model, *episode, config.trajectory_steps, false, rollout);
+          WriteContinuousTrajectory(
+              (fs::path(out_folder) / "trajectories" / (label + ".csv")).string(), test_domain,
+              *learned.model, steps);
+        }
+      }
+    }
+  }
+  return records;
 }
 
 }  // namespace ggk

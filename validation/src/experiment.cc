@@ -18,6 +18,7 @@
 #include "ggk/core/error.h"
 #include "ggk/core/stopwatch.h"
 #include "ggk/solvers/exact_solver.h"
+#include "ggk/validation/continuous_trial.h"
 #include "ggk/validation/state_table.h"
 #include "ggk/validation/tuned_trial.h"
 
@@ -45,6 +46,34 @@ void CheckAgainstDomain(const ExperimentConfig& config, const Domain& domain) {
             fmt::format("config '{}': methods[{}].center_states: state {} does not exist ({} has "
                         "states 0 to {})",
                         config.name, i, c, config.domain, n - 1));
+      }
+    }
+  }
+}
+
+// Rules that need the continuous domains: a test to run, and every p within the units.
+void CheckContinuousConfig(const ExperimentConfig& config, const ContinuousDomain& domain,
+                           const ContinuousDomain& test) {
+  if (test.test_protocol() == nullptr) {
+    throw InvalidArgument(fmt::format(
+        "config '{}': the test domain {} has no test start (its file gives no \"start\")",
+        config.name, config.test_domain));
+  }
+  if (test.dimension() != domain.dimension() || test.num_actions() != domain.num_actions()) {
+    throw InvalidArgument(
+        fmt::format("config '{}': {} and its test domain {} differ in states or "
+                    "actions",
+                    config.name, config.domain, config.test_domain));
+  }
+  const std::size_t samples =
+      static_cast<std::size_t>(config.sampling.num_walks) * config.sampling.walk_length;
+  const int units = UnitCount(DiscretizationFromString(config.discretize), samples);
+  for (std::size_t i = 0; i < config.methods.size(); ++i) {
+    for (int p : config.methods[i].kernels) {
+      if (p > units) {
+        throw InvalidArgument(
+            fmt::format("config '{}': methods[{}].kernels: {} is more than the {} units of {}",
+                        config.name, i, p, units, config.discretize));
       }
     }
   }
@@ -82,16 +111,24 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
     throw InvalidArgument(
         fmt::format("--jobs {} is outside 1 to {}", options.jobs, ExperimentOptions::kMaxJobs));
   }
-  // Domains and exact solutions, once per goal convention; nothing is written before the config
-  // has passed every check.
+  // Domains and exact solutions, once per goal convention (continuous domains: the training and
+  // test domains); nothing is written before the config has passed every check.
   std::vector<std::unique_ptr<Domain>> domains;
   std::vector<ExactSolution> exact;
-  for (GoalConvention g : config.goals) {
-    domains.push_back(LoadDomain(config.domain, g));
-    CheckAgainstDomain(config, *domains.back());
-    exact.push_back(SolveExactly(domains.back()->TrueMdp(config.gamma), ExactSolverOptions()));
+  std::unique_ptr<ContinuousDomain> continuous;
+  std::unique_ptr<ContinuousDomain> continuous_test;
+  if (config.continuous()) {
+    continuous = LoadContinuousDomain(config.domain);
+    continuous_test = LoadContinuousDomain(config.test_domain);
+    CheckContinuousConfig(config, *continuous, *continuous_test);
+  } else {
+    for (GoalConvention g : config.goals) {
+      domains.push_back(LoadDomain(config.domain, g));
+      CheckAgainstDomain(config, *domains.back());
+      exact.push_back(SolveExactly(domains.back()->TrueMdp(config.gamma), ExactSolverOptions()));
+    }
+    GGK_CHECK(!domains.empty());
   }
-  GGK_CHECK(!domains.empty());
 
   const fs::path out(options.out_folder);
   std::error_code error;
@@ -109,7 +146,7 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
     options.progress(event);
   };
   int stale = 0;
-  for (const fs::path& folder : {out, out / "trials", out / "states"})
+  for (const fs::path& folder : {out, out / "trials", out / "states", out / "trajectories"})
     stale += RemoveStaleTemporaryFiles(folder.string());
   if (stale > 0) {
     ExperimentEvent event;
@@ -149,6 +186,9 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
                   reason});
         }
         std::vector<TrialRecord> records;
+        if (continuous) {
+          records = RunContinuousTrial(config, *continuous, *continuous_test, t, out.string());
+        }
         for (std::size_t g = 0; g < domains.size(); ++g) {
           const Domain& domain = *domains[g];
           const std::string goal = ToString(config.goals[g]);

@@ -15,6 +15,7 @@
 #include "ggk/core/domain_spec.h"
 #include "ggk/core/error.h"
 #include "ggk/core/json_value.h"
+#include "ggk/graph/discretization.h"
 
 namespace ggk {
 namespace {
@@ -274,13 +275,30 @@ const std::vector<Key<ExperimentConfig>>& TopKeys() {
        [](const JsonField& f, ExperimentConfig& c) { c.description = f.String(4096); },
        [](const ExperimentConfig& c) { return Json(c.description); },
        nullptr},
-      {{"domain", "string", "maze:PATH or arm:PATH", "required", "", "",
+      {{"domain", "string", "maze:PATH, arm:PATH or khepera:PATH", "required", "", "",
         "the domain; a relative PATH is relative to the config file"},
        nullptr,  // read by FromText: needs the base folder
        [](const ExperimentConfig& c) { return Json(c.domain); },
        nullptr},
+      {{"test_domain", "string", "khepera:PATH with a start", "the domain", "khepera", "test_score",
+        "where continuous policies are tested (the paper: another arena)"},
+       nullptr,  // read by FromText: needs the base folder
+       [](const ExperimentConfig& c) { return Json(c.test_domain); },
+       [](const ExperimentConfig& c) { return c.continuous(); }},
+      {{"discretize", "string", "som, som:ROWSxCOLUMNS or kmeans:K", "som", "khepera", "",
+        "how continuous states become graph nodes (default: 5 sqrt(n) SOM units)"},
+       [](const JsonField& f, ExperimentConfig& c) {
+         c.discretize = f.String(64);
+         try {
+           DiscretizationFromString(c.discretize);
+         } catch (const InvalidArgument& e) {
+           f.Fail(e.what());
+         }
+       },
+       [](const ExperimentConfig& c) { return Json(c.discretize); },
+       [](const ExperimentConfig& c) { return c.continuous(); }},
       {{"goals", "list of strings", "distinct, " + Choices(kGoalConventionNames), "[\"absorbing\"]",
-        "", "goal", "goal conventions; each trial runs under each"},
+        "maze, arm", "goal", "goal conventions; each trial runs under each"},
        [](const JsonField& f, ExperimentConfig& c) {
          c.goals = ReadDistinct<GoalConvention>(
              f, [](const JsonField& e) { return ReadEnum(e, &GoalConventionFromString); });
@@ -290,7 +308,7 @@ const std::vector<Key<ExperimentConfig>>& TopKeys() {
          for (GoalConvention g : c.goals) list.push_back(ToString(g));
          return list;
        },
-       nullptr},
+       [](const ExperimentConfig& c) { return !c.continuous(); }},
       {{"gamma", "number", ">= 0 and < 1", "0.9", "", "", "discount factor"},
        [](const JsonField& f, ExperimentConfig& c) { c.gamma = f.Number(0.0, 1.0, true); },
        [](const ExperimentConfig& c) { return Json(c.gamma); },
@@ -336,6 +354,14 @@ const std::vector<Key<ExperimentConfig>>& TopKeys() {
        [](const JsonField& f, ExperimentConfig& c) { c.save_states = f.Boolean(); },
        [](const ExperimentConfig& c) { return Json(c.save_states); },
        nullptr},
+      {{"trajectory_steps", "integer", "0 to 1000000", "0", "khepera", "",
+        "trial 0 writes each run's roll-out of this many steps from the test start to "
+        "trajectories/ (map building, Figure 19)"},
+       [](const JsonField& f, ExperimentConfig& c) {
+         c.trajectory_steps = static_cast<int>(f.Integer(0, 1000000));
+       },
+       [](const ExperimentConfig& c) { return Json(c.trajectory_steps); },
+       [](const ExperimentConfig& c) { return c.continuous(); }},
       {{"methods", "list of objects", "at least one; distinct names", "required", "", "",
         "the methods and their sweeps (keys below)"},
        nullptr,  // read by FromText: nested schema
@@ -390,13 +416,37 @@ void ReadObject(const JsonField& object, const std::vector<Key<Target>>& keys, T
   }
 }
 
-MethodSweep ReadMethod(const JsonField& f, std::uint64_t seed) {
+// Continuous domains (khepera): kernels on SOM units, copied over actions, centers drawn
+// uniformly over units; everything that needs a finite model is refused by name.
+void CheckContinuousMethod(const JsonField& f, MethodSweep& m) {
+  if (!IsKernel(m)) {
+    (f.value().Find("basis") != nullptr ? f.Required("basis") : f)
+        .Fail("continuous domains take ggk (Eq. 21) or ogk kernels on units");
+  }
+  if (f.value().Find("extension") == nullptr) {
+    m.method.extension = ActionExtension::kCopy;
+  } else if (m.method.extension != ActionExtension::kCopy) {
+    f.Required("extension").Fail("must be copy on continuous domains (Eq. 14; shift needs P-hat)");
+  }
+  if (f.value().Find("centers") == nullptr) {
+    m.method.basis.centers.strategy = CenterStrategy::kUniform;
+  } else if (m.method.basis.centers.strategy != CenterStrategy::kUniform) {
+    f.Required("centers").Fail("must be uniform on continuous domains (kernels on random units)");
+  }
+  for (std::string_view key : {"weights", "tune"}) {
+    if (f.value().Find(key) != nullptr)
+      f.Required(key).Fail("does not apply to continuous domains; remove it here");
+  }
+}
+
+MethodSweep ReadMethod(const JsonField& f, std::uint64_t seed, bool continuous) {
   MethodSweep m;
   f.RequireObject();
   f.Required("name");
   ReadObject<MethodSweep>(f, MethodKeys(), m, nullptr);
+  if (continuous) CheckContinuousMethod(f, m);
   // A default that depends on another key.
-  if (f.value().Find("extension") == nullptr)
+  if (f.value().Find("extension") == nullptr && !continuous)
     m.method.extension = DefaultExtension(m.method.basis.type);
   if (!IsKernel(m)) m.sigmas = {0.0};
   if (m.method.basis.type == BasisType::kTabular) m.kernels = {0};  // p is the number of states
@@ -443,16 +493,19 @@ ExperimentConfig FromJson(const JsonValue& root_value, const std::string& source
   ExperimentConfig c;
   ReadObject<ExperimentConfig>(
       root, TopKeys(), c, [&](const JsonField& f, const Key<ExperimentConfig>& k) {
-        if (k.doc.key == "domain") {
+        if (k.doc.key == "domain" || k.doc.key == "test_domain") {
           try {
-            c.domain = ResolveDomainSpec(f.String(), base_folder);
+            (k.doc.key == "domain" ? c.domain : c.test_domain) =
+                ResolveDomainSpec(f.String(), base_folder);
           } catch (const InvalidArgument& e) {
             f.Fail(e.what());
           }
+          if (k.doc.key == "test_domain" && !IsContinuousDomainSpec(c.test_domain))
+            f.Fail("must be a continuous domain (khepera:PATH)");
         } else if (k.doc.key == "methods") {
           std::set<std::string> names;
           for (const JsonField& m : f.List(1)) {
-            c.methods.push_back(ReadMethod(m, c.seed));
+            c.methods.push_back(ReadMethod(m, c.seed, c.continuous()));
             if (!names.insert(c.methods.back().method.name).second) {
               m.Required("name").Fail(
                   fmt::format("'{}' is the name of an earlier method (names must differ: "
@@ -462,6 +515,8 @@ ExperimentConfig FromJson(const JsonValue& root_value, const std::string& source
           }
         }
       });
+  // A continuous config without test_domain tests in its own domain.
+  if (c.continuous() && c.test_domain.empty()) c.test_domain = c.domain;
   const std::int64_t samples =
       static_cast<std::int64_t>(c.sampling.num_walks) * c.sampling.walk_length;
   if (samples > kMaxSamplesPerTrial) {
@@ -480,12 +535,14 @@ ExperimentConfig FromJson(const JsonValue& root_value, const std::string& source
 
 }  // namespace
 
+bool ExperimentConfig::continuous() const { return IsContinuousDomainSpec(domain); }
+
 std::int64_t ExperimentConfig::RunsPerTrial() const {
   std::int64_t runs = 0;
   for (const MethodSweep& m : methods)
     runs +=
         static_cast<std::int64_t>(m.sigmas.size()) * static_cast<std::int64_t>(m.kernels.size());
-  return runs * static_cast<std::int64_t>(goals.size());
+  return runs * (continuous() ? 1 : static_cast<std::int64_t>(goals.size()));
 }
 
 ExperimentConfig ExperimentConfig::FromText(std::string_view text, const std::string& source,
@@ -502,6 +559,7 @@ std::string ExperimentConfig::CanonicalJson(bool with_trial_counts) const {
   Json root = Json::object();
   for (const Key<ExperimentConfig>& k : TopKeys()) {
     if (!with_trial_counts && (k.doc.key == "trials" || k.doc.key == "quick_trials")) continue;
+    if (k.applies && !k.applies(*this)) continue;
     if (k.doc.key == "methods") {
       Json list = Json::array();
       for (const MethodSweep& m : methods) {

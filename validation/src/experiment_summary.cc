@@ -51,21 +51,20 @@ std::vector<SummaryRow> Summarize(const std::vector<TrialRecord>& records) {
     std::tie(row.goal, row.method, row.sigma, row.kernels) = key;
     row.trials = static_cast<int>(group.size());
     const double root_n = std::sqrt(static_cast<double>(row.trials));
-    const std::vector<double> mse = column(&TrialRecord::mse);
-    const std::vector<double> optimal = column(&TrialRecord::fraction_optimal);
-    row.mse_mean = Mean(mse);
-    row.mse_std = StdDev(mse);
-    row.mse_se = row.mse_std / root_n;
-    row.optimal_mean = Mean(optimal);
-    row.optimal_std = StdDev(optimal);
-    row.optimal_se = row.optimal_std / root_n;
-    row.local_mean = Mean(column(&TrialRecord::fraction_locally_optimal));
-    const std::vector<double> success = column(&TrialRecord::success_rate);
-    if (std::none_of(success.begin(), success.end(), [](double v) { return std::isnan(v); })) {
-      row.success_mean = Mean(success);
-      row.success_std = StdDev(success);
-      row.success_se = row.success_std / root_n;
-    }
+    // Mean, standard deviation and standard error of a column, or NaN (written empty) when the
+    // domain does not define it in some trial.
+    const auto stats = [&](double TrialRecord::*member, double* mean, double* std, double* se) {
+      const std::vector<double> x = column(member);
+      if (std::any_of(x.begin(), x.end(), [](double v) { return std::isnan(v); })) return;
+      *mean = Mean(x);
+      if (std != nullptr) *std = StdDev(x);
+      if (se != nullptr) *se = StdDev(x) / root_n;
+    };
+    stats(&TrialRecord::mse, &row.mse_mean, &row.mse_std, &row.mse_se);
+    stats(&TrialRecord::fraction_optimal, &row.optimal_mean, &row.optimal_std, &row.optimal_se);
+    stats(&TrialRecord::fraction_locally_optimal, &row.local_mean, nullptr, nullptr);
+    stats(&TrialRecord::success_rate, &row.success_mean, &row.success_std, &row.success_se);
+    stats(&TrialRecord::test_score, &row.test_score_mean, &row.test_score_std, &row.test_score_se);
     row.total_ms_mean = Mean(column(&TrialRecord::total_ms));
     row.basis_ms_mean = Mean(column(&TrialRecord::basis_ms));
     row.lspi_ms_mean = Mean(column(&TrialRecord::lspi_ms));
@@ -80,15 +79,17 @@ std::string SummaryCsv(const std::vector<SummaryRow>& rows) {
   std::string out =
       "goal,method,sigma,kernels,trials,mse_mean,mse_std,mse_se,fraction_optimal_mean,"
       "fraction_optimal_std,fraction_optimal_se,fraction_locally_optimal_mean,success_rate_mean,"
-      "success_rate_std,success_rate_se,total_ms_mean,basis_ms_mean,lspi_ms_mean,tuned_sigma_mean,"
-      "tune_ms_mean\n";
+      "success_rate_std,success_rate_se,test_score_mean,test_score_std,test_score_se,"
+      "total_ms_mean,basis_ms_mean,lspi_ms_mean,tuned_sigma_mean,tune_ms_mean\n";
   for (const SummaryRow& r : rows) {
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.goal,
-                       r.method, r.sigma, r.kernels, r.trials, r.mse_mean, r.mse_std, r.mse_se,
-                       r.optimal_mean, r.optimal_std, r.optimal_se, r.local_mean,
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                       r.goal, r.method, r.sigma, r.kernels, r.trials, Optional(r.mse_mean),
+                       Optional(r.mse_std), Optional(r.mse_se), Optional(r.optimal_mean),
+                       Optional(r.optimal_std), Optional(r.optimal_se), Optional(r.local_mean),
                        Optional(r.success_mean), Optional(r.success_std), Optional(r.success_se),
-                       r.total_ms_mean, r.basis_ms_mean, r.lspi_ms_mean, r.tuned_sigma_mean,
-                       r.tune_ms_mean);
+                       Optional(r.test_score_mean), Optional(r.test_score_std),
+                       Optional(r.test_score_se), r.total_ms_mean, r.basis_ms_mean, r.lspi_ms_mean,
+                       r.tuned_sigma_mean, r.tune_ms_mean);
   }
   return out;
 }

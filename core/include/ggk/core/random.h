@@ -24,6 +24,8 @@ enum class StreamPurpose : std::uint64_t {
   kQueries = 4,
   kGeneration = 5,
   kTest = 6,
+  kDiscretization = 7,
+  kRollout = 8,
 };
 
 /// xoshiro256** pseudo-random generator with portable distributions. Satisfies the standard

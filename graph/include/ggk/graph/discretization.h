@@ -42,9 +42,10 @@ struct DiscretizationOptions {
   double final_radius = 1.0;
   /// k-means: Lloyd iterations at most, after k-means++ seeding.
   int max_iterations = 100;
-  /// Seed of the k-means++ seeding (the SOM starts from the data's principal plane, no
-  /// randomness).
+  /// Seed and trial of the k-means++ seeding, Rng::ForStream(seed, trial, kDiscretization) (the
+  /// SOM starts from the data's principal plane, no randomness).
   std::uint64_t seed = 1;
+  std::uint64_t trial = 0;
   /// Threads of the nearest-unit searches; results do not depend on it.
   int num_threads = 1;
   /// \throws InvalidArgument naming the field, value and rule.
@@ -72,6 +73,8 @@ struct Discretization {
 
 /// The default SOM grid for n samples: {rows, columns}.
 std::array<int, 2> DefaultSomGrid(std::size_t n, double aspect);
+/// The number of units `options` makes from n samples (rows x columns, the default grid, or K).
+int UnitCount(const DiscretizationOptions& options, std::size_t n);
 
 /// Trains the discretisation on the rows of `data` (n x d, n >= 2), row i standing for
 /// weights[i] samples when given (DistinctRows: identical states counted once, the same fit).

@@ -16,6 +16,8 @@
 #include "ggk/graph/graph.h"
 #include "ggk/solvers/continuous_model.h"
 #include "ggk/solvers/lspi.h"
+#include "ggk/validation/experiment_config.h"
+#include "ggk/validation/trial_table.h"
 
 namespace ggk {
 
@@ -82,5 +84,20 @@ ContinuousLearning LearnContinuous(const ContinuousSampleSet& samples, const Uni
                                    const std::vector<int>& centers, double gamma,
                                    std::vector<std::string> action_names,
                                    std::vector<std::string> state_names);
+
+/// One trial of a continuous experiment config (ExperimentConfig::continuous): random walks in
+/// `domain` from Rng::ForStream(seed, trial, kSampling), the unit graph of config.discretize
+/// (k-means seeding from kDiscretization), and for every method, width and number of kernels:
+/// centers from kCenters (the same units for every method at one p), LearnContinuous, and the
+/// test of `test_domain` with noise from kTest (the same noise for every method). Rows have goal
+/// "none", test_score set and the exact-solution metrics NaN. For trial 0 and a non-empty
+/// out_folder it writes, as the config asks, states/units.csv (unit, row, column, the state
+/// columns), states/graph.csv (i, j, w) and states/<label>.csv (each run's greedy action and Q-hat
+/// at the units), and trajectories/<label>.csv (each run's roll-out from the test start, noise
+/// from kRollout); label = METHOD_sSIGMA_pKERNELS.
+std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
+                                            const ContinuousDomain& domain,
+                                            const ContinuousDomain& test_domain, int trial,
+                                            const std::string& out_folder);
 
 }  // namespace ggk

@@ -36,14 +36,27 @@ struct ExperimentConfig {
   /// "maze:PATH" with PATH absolute: a relative path in the file is resolved against the config
   /// file's folder when it is read, so the canonical JSON loads back from anywhere.
   std::string domain;
+  /// Continuous domains: where the learned policies are tested ("khepera:PATH", absolute like
+  /// domain); empty means the domain itself (it needs a test start).
+  std::string test_domain;
+  /// Continuous domains: "som", "som:RxC" or "kmeans:K" (DiscretizationFromString).
+  std::string discretize = "som";
+  /// Finite domains only (a continuous domain has no goals; its rows say "none").
   std::vector<GoalConvention> goals = {GoalConvention::kAbsorbing};
   double gamma = 0.9;
   RandomWalkSampler::Options sampling;
   int trials = 100;
   int quick_trials = 5;
   std::uint64_t seed = 1;
-  /// Write per-state V-hat and policies of trial 0 (for value and policy figures).
+  /// Write per-state V-hat and policies of trial 0 (for value and policy figures); for
+  /// continuous domains, trial 0's units with each run's greedy action, and the unit graph.
   bool save_states = false;
+  /// Continuous domains: steps of a roll-out from the test start that trial 0 writes for every
+  /// run (map building, paper Figure 19); 0 writes none.
+  int trajectory_steps = 0;
+
+  /// Whether the domain has continuous states (khepera:PATH).
+  bool continuous() const;
   std::vector<MethodSweep> methods;
 
   /// Runs of one trial: goals x sum over methods of |sigmas| x |kernels| (at most 100,000 in a

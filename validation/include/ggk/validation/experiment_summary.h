@@ -17,11 +17,15 @@ struct SummaryRow {
   double sigma = 0.0;
   int kernels = 0;
   int trials = 0;
-  double mse_mean = 0, mse_std = 0, mse_se = 0;
-  double optimal_mean = 0, optimal_std = 0, optimal_se = 0;
-  double local_mean = 0;
+  /// Against the exact solution; NaN, written empty, for continuous domains.
+  double mse_mean = NAN, mse_std = NAN, mse_se = NAN;
+  double optimal_mean = NAN, optimal_std = NAN, optimal_se = NAN;
+  double local_mean = NAN;
   /// Domains with a policy test (the arm); NaN, written empty, otherwise.
   double success_mean = NAN, success_std = NAN, success_se = NAN;
+  /// Continuous domains with a test (the Khepera's exploration score); NaN, written empty,
+  /// otherwise.
+  double test_score_mean = NAN, test_score_std = NAN, test_score_se = NAN;
   double total_ms_mean = 0, basis_ms_mean = 0, lspi_ms_mean = 0;
   /// Tuned methods: mean tuned width and tuning time.
   double tuned_sigma_mean = 0, tune_ms_mean = 0;

@@ -25,12 +25,16 @@ struct TrialRecord {
   int kernels = 0;
   /// k = m p state-action features.
   int features = 0;
+  /// Against the exact solution; NaN, written empty, for continuous domains.
   double mse = 0.0;
   double fraction_optimal = 0.0;
   double fraction_locally_optimal = 0.0;
   /// The domain's policy test (PolicyMetrics::success_rate); NaN, written as an empty field,
   /// for domains without one (mazes).
   double success_rate = std::numeric_limits<double>::quiet_NaN();
+  /// A continuous domain's test (ContinuousTestResult::score, the Khepera's forward moves before
+  /// a collision, averaged over the test's repetitions); NaN, written empty, elsewhere.
+  double test_score = std::numeric_limits<double>::quiet_NaN();
   int iterations = 0;
   /// ToString(Lspi::Termination).
   std::string termination;
