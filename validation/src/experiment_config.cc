@@ -125,13 +125,13 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        },
        [](const MethodSweep& m) { return Json(m.method.basis.centers.centers); },
        IsExplicit},
-      {{"weights", "string", Choices(kEdgeWeightsNames), "unit", "", "",
-        "sample-graph edge weights"},
+      {{"weights", "string", Choices(kEdgeWeightsNames), "unit", "maze, arm", "",
+        "sample-graph edge weights (the Khepera's unit graph has Euclidean weights)"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.weights = ReadEnum(f, &EdgeWeightsFromString);
        },
        [](const MethodSweep& m) { return Json(ToString(m.method.weights)); },
-       nullptr},
+       [](const MethodSweep& m) { return !m.continuous; }},
       {{"normalized", "boolean", "true or false", "false", "gle", "",
         "GLE on the normalized Laplacian"},
        [](const JsonField& f, MethodSweep& m) { m.method.basis.gle.normalized = f.Boolean(); },
@@ -433,14 +433,13 @@ void CheckContinuousMethod(const JsonField& f, MethodSweep& m) {
   } else if (m.method.basis.centers.strategy != CenterStrategy::kUniform) {
     f.Required("centers").Fail("must be uniform on continuous domains (kernels on random units)");
   }
-  for (std::string_view key : {"weights", "tune"}) {
-    if (f.value().Find(key) != nullptr)
-      f.Required(key).Fail("does not apply to continuous domains; remove it here");
-  }
+  if (f.value().Find("tune") != nullptr)
+    f.Required("tune").Fail("does not apply to continuous domains; remove it here");
 }
 
 MethodSweep ReadMethod(const JsonField& f, std::uint64_t seed, bool continuous) {
   MethodSweep m;
+  m.continuous = continuous;
   f.RequireObject();
   f.Required("name");
   ReadObject<MethodSweep>(f, MethodKeys(), m, nullptr);

@@ -22,6 +22,8 @@ struct MethodSweep {
   std::vector<double> sigmas = {5.0};
   /// Numbers of state functions p to sweep, distinct.
   std::vector<int> kernels = {10};
+  /// A method of a continuous-domain config (set by the parser; decides which keys apply).
+  bool continuous = false;
 };
 
 /// A parsed, validated experiment config (docs/experiments.md lists every key).
