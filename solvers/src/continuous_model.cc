@@ -18,6 +18,9 @@ namespace {
 constexpr std::string_view kFormat = "ggk-continuous-model";
 constexpr std::size_t kMaxFileBytes = JsonValue::kMaxBytes;
 constexpr int kMaxUnits = 10000000;
+// Units, weights and distances: far beyond any real model, small enough that no sum of p
+// products overflows to infinity.
+constexpr double kMaxMagnitude = 1e100;
 
 // A JSON string literal (names are checked printable ASCII on the way in).
 std::string Quoted(const std::string& text) {
@@ -69,7 +72,7 @@ void ReadNumbers(const JsonField& f, std::size_t count, bool null_is_infinity, d
     if (null_is_infinity && items[i].value().kind() == JsonValue::Kind::kNull) {
       out[i] = std::numeric_limits<double>::infinity();
     } else {
-      out[i] = items[i].Number(-1e300, 1e300);
+      out[i] = items[i].Number(-kMaxMagnitude, kMaxMagnitude);
     }
   }
 }
@@ -211,7 +214,7 @@ ContinuousModel ContinuousModel::FromFile(const std::string& path) {
     Arc arc;
     arc.tail = static_cast<NodeId>(triple[0].Integer(0, k - 1));
     arc.head = static_cast<NodeId>(triple[1].Integer(0, k - 1));
-    arc.weight = triple[2].Number(0.0, 1e300);
+    arc.weight = triple[2].Number(0.0, kMaxMagnitude);
     edges.push_back(arc);
   }
 

@@ -8,7 +8,8 @@ set(_ggk_fuzz_corpora
   "maze|${PROJECT_SOURCE_DIR}/data/mazes"
   "graph_files|${PROJECT_SOURCE_DIR}/data/fuzz/dimacs ${PROJECT_SOURCE_DIR}/data/fuzz/matrix_market"
   "pairs|${PROJECT_SOURCE_DIR}/data/fuzz/pairs"
-  "sample_csv|${PROJECT_SOURCE_DIR}/data/fuzz/samples")
+  "sample_csv|${PROJECT_SOURCE_DIR}/data/fuzz/samples"
+  "continuous_inputs|${PROJECT_SOURCE_DIR}/data/fuzz/continuous")
 foreach(entry IN LISTS _ggk_fuzz_corpora)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 name)
