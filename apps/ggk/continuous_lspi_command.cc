@@ -48,8 +48,10 @@ void RunContinuousLspi(const LspiFlags& flags) {
         "--out writes a per-state table of a finite domain; continuous states: --model-out and "
         "ggk policy");
   }
-  if (!flags.continuous_samples.empty() && !flags.sampling.samples.empty()) {
-    throw InvalidArgument("give --continuous-samples or --samples, not both");
+  if (!flags.sampling.samples.empty()) {
+    throw InvalidArgument(
+        "--samples reads finite-state samples (s,a,r,s_next,absorbing); continuous samples are "
+        "read with --continuous-samples");
   }
   // The domain, when one is named: it supplies samples (unless a file does), names and a test.
   std::unique_ptr<ContinuousDomain> domain;

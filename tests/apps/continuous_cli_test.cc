@@ -131,6 +131,7 @@ TEST(GgkContinuous, BadInputIsOneLineAndExitTwo) {
   fails("lspi --domain maze:" + testing::SourcePath("data/mazes/sutton.txt") + " --model-out x",
         "--model-out is for continuous states");
   fails("solve --domain " + kTraining, "continuous states");
+  fails("lspi --domain " + kTraining + " --samples " + samples, "read with --continuous-samples");
   fails("policy --model " + folder.Write("m.json", "{}") + " --states " + samples,
         "the key 'format' is required");
   // A model, then states with the wrong header.

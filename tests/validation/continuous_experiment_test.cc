@@ -12,6 +12,7 @@
 #include "ggk/validation/experiment.h"
 #include "testing/cli_runner.h"
 #include "testing/test_support.h"
+#include "testing/trial_files.h"
 
 namespace ggk {
 namespace {
@@ -19,20 +20,7 @@ namespace {
 using ::testing::HasSubstr;
 using testing::ReadAll;
 
-std::string WithoutTimings(const std::string& csv) {
-  std::stringstream in(csv);
-  std::string line, out;
-  while (std::getline(in, line)) {
-    std::stringstream fields(line);
-    std::string field;
-    for (const TrialColumn& column : TrialColumns()) {
-      std::getline(fields, field, ',');
-      if (!column.timing) out += field + ",";
-    }
-    out += "\n";
-  }
-  return out;
-}
+using testing::WithoutTimings;
 
 class ContinuousExperiment : public ::testing::Test {
  protected:

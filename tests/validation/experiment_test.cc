@@ -10,6 +10,7 @@
 #include "ggk/core/error.h"
 #include "testing/cli_runner.h"
 #include "testing/test_support.h"
+#include "testing/trial_files.h"
 
 namespace ggk {
 namespace {
@@ -18,22 +19,7 @@ using testing::ReadAll;
 
 using ::testing::HasSubstr;
 
-// A trials file without its timing columns (TrialColumn::timing), which legitimately differ
-// between runs.
-std::string WithoutTimings(const std::string& csv) {
-  std::stringstream in(csv);
-  std::string line, out;
-  while (std::getline(in, line)) {
-    std::stringstream fields(line);
-    std::string field;
-    for (const TrialColumn& column : TrialColumns()) {
-      std::getline(fields, field, ',');
-      if (!column.timing) out += field + ",";
-    }
-    out += "\n";
-  }
-  return out;
-}
+using testing::WithoutTimings;
 
 class Experiment : public ::testing::Test {
  protected:
