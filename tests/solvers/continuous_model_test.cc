@@ -3,8 +3,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <regex>
-
 #include "ggk/core/error.h"
 #include "ggk/core/random.h"
 #include "testing/cli_runner.h"
@@ -76,8 +74,11 @@ TEST(ContinuousModel, EveryBrokenRuleIsAFieldError) {
   MakeModel(BasisType::kGeodesicGaussian, 3).WriteFile(folder.File("m.json"));
   const std::string good = testing::ReadAll(folder.File("m.json"));
   const auto error = [&](const std::string& from, const std::string& to) -> std::string {
-    const std::string text =
-        std::regex_replace(good, std::regex(from), to, std::regex_constants::format_first_only);
+    // Replaces the first occurrence of `from` (std::regex trips GCC 12's -Wmaybe-uninitialized
+    // in the sanitizer build).
+    std::string text = good;
+    const std::size_t at = text.find(from);
+    if (at != std::string::npos) text.replace(at, from.size(), to);
     EXPECT_NE(text, good) << from;
     try {
       ContinuousModel::FromFile(folder.Write("bad.json", text));
@@ -92,17 +93,17 @@ TEST(ContinuousModel, EveryBrokenRuleIsAFieldError) {
   EXPECT_THAT(error("\"extension\": \"copy\"", "\"extension\": \"shift\""),
               HasSubstr("field 'extension'"));
   EXPECT_THAT(error("\"basis\": \"ggk\"", "\"basis\": \"gle\""), HasSubstr("field 'basis'"));
-  EXPECT_THAT(error("\"centers\": \\[0", "\"centers\": [12"), HasSubstr("field 'centers[0]'"));
+  EXPECT_THAT(error("\"centers\": [0", "\"centers\": [12"), HasSubstr("field 'centers[0]'"));
   EXPECT_THAT(error("\"sigma\": 0.3", "\"sigma\": -1"), HasSubstr("field 'sigma'"));
   EXPECT_THAT(error("\"gamma\": 0.9", "\"gamma\": 1"), HasSubstr("field 'gamma'"));
   EXPECT_THAT(error("\"rows\": 3", "\"rows\": 2"), HasSubstr("does not match the 12 units"));
-  EXPECT_THAT(error("\"weights\": \\[\n    \\[", "\"weights\": [\n    [1, "),
+  EXPECT_THAT(error("\"weights\": [\n    [", "\"weights\": [\n    [1, "),
               HasSubstr("field 'weights[0]': has 4 numbers, expected 3"));
   EXPECT_THAT(error("\"gamma\"", "\"gama\""), HasSubstr("gama"));
-  EXPECT_THAT(error("\"edges\": \\[\\[0", "\"edges\": [[40"), HasSubstr("field 'edges[0][0]'"));
-  EXPECT_THAT(error("\"distances\": \\[\n    \\[0", "\"distances\": [\n    [-1"),
+  EXPECT_THAT(error("\"edges\": [[0", "\"edges\": [[40"), HasSubstr("field 'edges[0][0]'"));
+  EXPECT_THAT(error("\"distances\": [\n    [0", "\"distances\": [\n    [-1"),
               HasSubstr("field 'distances[0]': distance -1 is negative"));
-  EXPECT_THAT(error("\"actions\": \\[\"up\"", "\"actions\": [\"u p\""), HasSubstr("actions[0]"));
+  EXPECT_THAT(error("\"actions\": [\"up\"", "\"actions\": [\"u p\""), HasSubstr("actions[0]"));
 }
 
 }  // namespace
