@@ -5,9 +5,12 @@ ggk_add_module(validation
     src/experiment.cc
     src/experiment_config.cc
     src/experiment_summary.cc
+    src/method_comparison.cc
     src/policy_metrics.cc
     src/state_table.cc
+    src/statistics.cc
     src/trial.cc
+    src/trial_diagnostics.cc
     src/trial_table.cc
     src/tuned_trial.cc
   DEPENDS ggk::solvers

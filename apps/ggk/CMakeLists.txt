@@ -1,6 +1,7 @@
 add_executable(ggk_cli
   main.cc
   basis_command.cc
+  compare_command.cc
   domain_flags.cc
   experiment_command.cc
   flag_checks.cc

@@ -14,5 +14,6 @@ void AddLspiCommand(CLI::App& app);
 void AddExperimentCommands(CLI::App& app);
 void AddTuneCommand(CLI::App& app);
 void AddPolicyCommand(CLI::App& app);
+void AddCompareCommand(CLI::App& app);
 
 }  // namespace ggk::cli

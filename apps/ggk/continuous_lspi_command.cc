@@ -43,6 +43,10 @@ void RunContinuousLspi(const LspiFlags& flags) {
     throw InvalidArgument("--center-strategy " + flags.center_strategy +
                           ": continuous kernels sit on units drawn uniformly (uniform)");
   }
+  if (!flags.weights_out.empty()) {
+    throw InvalidArgument(
+        "--weights-out is for finite domains; a continuous model's weights are in --model-out");
+  }
   if (!flags.out.empty()) {
     throw InvalidArgument(
         "--out writes a per-state table of a finite domain; continuous states: --model-out and "
@@ -133,6 +137,7 @@ void RunContinuousLspi(const LspiFlags& flags) {
   method.lspi.lstd.solver = LinearSolverTypeFromString(flags.solver);
   method.lspi.lstd.ridge = flags.ridge;
   method.lspi.lstd.form = LstdFormFromString(flags.form);
+  method.lspi.lstd.rank_tolerance = flags.rank_tolerance;
   method.num_threads = flags.threads;
   const ContinuousLearning learned =
       LearnContinuous(samples, units, method, centers, flags.gamma, action_names, state_names);
@@ -159,16 +164,7 @@ void RunContinuousLspi(const LspiFlags& flags) {
   }
 
   // Everything a reader must not miss about the numerics, in the output itself.
-  std::vector<std::string> warnings;
-  if (learned.rewarded_samples == 0)
-    warnings.push_back("no sample has a non-zero reward: Q-hat is 0 and the policy arbitrary");
-  if (learned.fallback_used)
-    warnings.push_back("an LSTD-Q system was rank deficient: the minimum-norm solution was used");
-  if (units.components > 1) {
-    warnings.push_back(fmt::format(
-        "the unit graph has {} components (largest {} of {} units): GGK kernels are 0 across them",
-        units.components, units.largest_component, k));
-  }
+  const std::vector<std::string>& warnings = learned.warnings;
   const Discretization& z = units.discretization;
   const double total_ms = started.ElapsedMs();
   const Lspi::Summary& s = learned.lspi;
@@ -209,7 +205,10 @@ void RunContinuousLspi(const LspiFlags& flags) {
                      {"rank", learned.rank},
                      {"condition_estimate", learned.condition_estimate},
                      {"fallback_used", learned.fallback_used},
+                     {"flags", learned.flags},
+                     {"max_abs_weight", learned.model->weights().cwiseAbs().maxCoeff()},
                      {"solver", ToString(method.lspi.lstd.solver)},
+                     {"rank_tolerance", flags.rank_tolerance},
                      {"warnings", warnings},
                      {"sampling_ms", sampling_ms},
                      {"discretize_ms", units.discretize_ms},

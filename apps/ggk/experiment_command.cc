@@ -70,12 +70,12 @@ void PrintTable(const ExperimentConfig& config, const std::vector<SummaryRow>& r
     for (const SummaryRow& r : rows) {
       std::cout << fmt::format(
           "  {:<10} {:>6g} {:>7} {:>18} {:>12.1f}\n", r.method, r.sigma, r.kernels,
-          fmt::format("{:.2f} ({:.2f})", r.test_score_mean, r.test_score_se), r.total_ms_mean);
+          fmt::format("{:.2f} ({:.2f})", r.test_score.mean, r.test_score.se), r.total_ms_mean);
     }
     return;
   }
   // Domains with a policy test (the arm) add its success rate.
-  const bool success = !rows.empty() && !std::isnan(rows.front().success_mean);
+  const bool success = !rows.empty() && !std::isnan(rows.front().success_rate.mean);
   std::cout << fmt::format("  {:<11} {:<10} {:>6} {:>14} {:>12} {:>14} {:>12}{}\n", "goal",
                            "method", "sigma", "optimal(mean)", "MSE(mean)", "optimal(max p)",
                            "MSE(max p)", success ? "  success(mean)  success(max p)" : "");
@@ -93,17 +93,18 @@ void PrintTable(const ExperimentConfig& config, const std::vector<SummaryRow>& r
     double success_mean = 0.0;
     const SummaryRow* last = g.front();
     for (const SummaryRow* r : g) {
-      success_mean += r->success_mean / static_cast<double>(g.size());
-      optimal += r->optimal_mean / static_cast<double>(g.size());
-      mse += r->mse_mean / static_cast<double>(g.size());
+      success_mean += r->success_rate.mean / static_cast<double>(g.size());
+      optimal += r->fraction_optimal.mean / static_cast<double>(g.size());
+      mse += r->mse.mean / static_cast<double>(g.size());
       if (r->kernels > last->kernels) last = r;
     }
     const double sigma = std::get<2>(key);
     std::cout << fmt::format(
         "  {:<11} {:<10} {:>6} {:>14.3f} {:>12.3e} {:>14.3f} {:>12.3e}{}\n", std::get<0>(key),
         std::get<1>(key), sigma > 0 ? fmt::format("{:g}", sigma) : "-", optimal, mse,
-        last->optimal_mean, last->mse_mean,
-        success ? fmt::format("  {:>13.3f}  {:>14.3f}", success_mean, last->success_mean) : "");
+        last->fraction_optimal.mean, last->mse.mean,
+        success ? fmt::format("  {:>13.3f}  {:>14.3f}", success_mean, last->success_rate.mean)
+                : "");
   }
 }
 
@@ -139,7 +140,7 @@ void PrintTuningTable(const ExperimentConfig& config, const std::vector<SummaryR
       const SummaryRow* best = nullptr;
       for (const SummaryRow& g : rows) {
         if (g.method == grid->method.name && g.goal == t.goal && g.kernels == t.kernels &&
-            (best == nullptr || g.optimal_mean > best->optimal_mean)) {
+            (best == nullptr || g.fraction_optimal.mean > best->fraction_optimal.mean)) {
           best = &g;
         }
       }
@@ -147,9 +148,12 @@ void PrintTuningTable(const ExperimentConfig& config, const std::vector<SummaryR
       std::cout << fmt::format(
           "  {:<11} {:<17} {:>4} {:>11g} {:>17} {:>12.3g} {:>17} {:>6.0f}% {:>13.1f}\n", t.goal,
           t.method, t.kernels, best->sigma,
-          fmt::format("{:.3f}({:.3f})", best->optimal_mean, best->optimal_se), t.tuned_sigma_mean,
-          fmt::format("{:.3f}({:.3f})", t.optimal_mean, t.optimal_se),
-          best->optimal_mean > 0 ? 100.0 * t.optimal_mean / best->optimal_mean : 0.0,
+          fmt::format("{:.3f}({:.3f})", best->fraction_optimal.mean, best->fraction_optimal.se),
+          t.tuned_sigma_mean,
+          fmt::format("{:.3f}({:.3f})", t.fraction_optimal.mean, t.fraction_optimal.se),
+          best->fraction_optimal.mean > 0
+              ? 100.0 * t.fraction_optimal.mean / best->fraction_optimal.mean
+              : 0.0,
           t.lspi_ms_mean > 0 ? t.tune_ms_mean / t.lspi_ms_mean : 0.0);
     }
   }

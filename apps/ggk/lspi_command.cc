@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -81,6 +82,7 @@ void Run(const LspiFlags& flags) {
   method.lspi.lstd.solver = LinearSolverTypeFromString(flags.solver);
   method.lspi.lstd.ridge = flags.ridge;
   method.lspi.lstd.form = LstdFormFromString(flags.form);
+  method.lspi.lstd.rank_tolerance = flags.rank_tolerance;
 
   const Mdp mdp = domain->TrueMdp(flags.gamma);
   const ExactSolution exact = SolveExactly(mdp, ExactSolverOptions());
@@ -88,6 +90,17 @@ void Run(const LspiFlags& flags) {
       RunTrial(method, *domain, samples, exact, flags.gamma, flags.sampling.seed, 0);
 
   if (!flags.out.empty()) WriteStateTable(flags.out, *domain, exact, r.lspi.q, r.lspi.policy);
+  if (!flags.weights_out.empty()) {
+    // One row per feature, in the paper's layout (index a + j m).
+    WriteFileAtomically(flags.weights_out, [&](std::ostream& out) {
+      out << "feature,action,kernel,weight\n";
+      const int m = domain->num_actions();
+      for (Eigen::Index i = 0; i < r.lspi.weights.size(); ++i) {
+        out << fmt::format("{},{},{},{}\n", i, domain->ActionName(static_cast<ActionId>(i % m)),
+                           i / m, r.lspi.weights[i]);
+      }
+    });
+  }
   const TestProtocol* test = domain->test_protocol();
   std::vector<StateId> trajectory;
   if (!flags.trajectory_out.empty()) {
@@ -111,6 +124,12 @@ void Run(const LspiFlags& flags) {
                      {"termination", ToString(r.termination)},
                      {"rank", r.rank},
                      {"fallback_used", r.fallback_used},
+                     {"condition_estimate",
+                      std::isnan(r.condition) ? nlohmann::json() : nlohmann::json(r.condition)},
+                     {"rank_tolerance", flags.rank_tolerance},
+                     {"max_abs_weight", r.max_abs_weight},
+                     {"flags", r.flags},
+                     {"warnings", r.warnings},
                      {"graph_ms", r.graph_ms},
                      {"basis_ms", r.basis_ms},
                      {"lspi_ms", r.lspi_ms},
@@ -126,6 +145,17 @@ void Run(const LspiFlags& flags) {
     if (!trajectory.empty()) {
       j["trajectory_steps"] = trajectory.size() - 1;
       j["trajectory_reaches_goal"] = domain->IsGoal(trajectory.back());
+    }
+    if (flags.history) {
+      nlohmann::json history = nlohmann::json::array();
+      for (const Lspi::Iteration& h : r.history) {
+        history.push_back({{"weight_change", h.weight_change},
+                           {"policy_changes", h.policy_changes},
+                           {"rank", h.lstd.rank},
+                           {"condition_estimate", h.lstd.condition_estimate},
+                           {"fallback_used", h.lstd.fallback_used}});
+      }
+      j["history"] = std::move(history);
     }
     std::cout << j.dump() << '\n';
     return;
@@ -162,7 +192,9 @@ void Run(const LspiFlags& flags) {
                                h.lstd.fallback_used ? h.lstd.fallback_reason : "-");
     }
   }
+  for (const std::string& w : r.warnings) std::cout << "warning: " << w << '\n';
   if (!flags.out.empty()) std::cout << "wrote " << flags.out << '\n';
+  if (!flags.weights_out.empty()) std::cout << "wrote " << flags.weights_out << '\n';
 }
 
 }  // namespace
@@ -209,6 +241,14 @@ void AddLspiCommand(CLI::App& app) {
                    "LSTD-Q solver: dense-qr, dense-lu, sparse-lu, sparse-qr")
       ->capture_default_str()
       ->check(CLI::IsMember(EnumNames(kLinearSolverTypeNames)));
+  command
+      ->add_option("--rank-tolerance", flags->rank_tolerance,
+                   "Relative pivot under which LSTD-Q's A counts as rank deficient (the "
+                   "minimum-norm solution is then used); numpy's lstsq uses about 1e-14")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-300, 0.5));
+  command->add_option("--weights-out", flags->weights_out,
+                      "Finite domains: CSV feature,action,kernel,weight of the final weights");
   command->add_option("--ridge", flags->ridge, "Ridge lambda >= 0")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
@@ -220,7 +260,8 @@ void AddLspiCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   command->add_option("--out", flags->out,
                       "CSV per state: state,x,y (theta1,theta2 for the "
-                      "arm),is_goal,v_star,v_hat,policy,optimal_policy,action_optimal");
+                      "arm),is_goal,v_star,v_hat,policy,optimal_policy,action_optimal,error "
+                      "(|v_hat - v_star|),q_<action>...");
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->add_flag("--history", flags->history, "Print LSPI's per-iteration history");
   command->add_option("--continuous-samples", flags->continuous_samples,

@@ -31,6 +31,8 @@ struct LspiFlags {
   int actions = 0;
   std::string discretize = "som";
   std::string model_out;
+  std::string weights_out;
+  double rank_tolerance = 1e-10;
   std::string q_out;
   std::string test_domain;
   int trajectory_steps = 0;

@@ -71,12 +71,14 @@ TEST(GgkArm, LspiReportsSuccessRateAndAValidTrajectory) {
   EXPECT_LE(success, 1.0);
   EXPECT_EQ(j["test_starts"], 1584 - 14);
   const auto states = Rows(folder.File("states.csv"));
-  ASSERT_EQ(states[0].back(), "reaches_goal");
+  const auto column = std::find(states[0].begin(), states[0].end(), "reaches_goal");
+  ASSERT_NE(column, states[0].end());
+  const auto at = static_cast<std::size_t>(column - states[0].begin());
   int reached = 0, starts = 0;
   for (std::size_t i = 1; i < states.size(); ++i) {
     if (states[i][3] == "1") continue;
     ++starts;
-    reached += states[i].back() == "1";
+    reached += states[i][at] == "1";
   }
   EXPECT_EQ(starts, 1570);
   EXPECT_DOUBLE_EQ(success, static_cast<double>(reached) / starts);

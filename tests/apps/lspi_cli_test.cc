@@ -33,7 +33,8 @@ TEST(GgkLspi, TabularFeaturesLearnTheOptimalPolicy) {
   EXPECT_LT(j["mse"].get<double>(), 1e-18);
   const std::string table = ReadAll(folder.File("states.csv"));
   EXPECT_EQ(table.substr(0, table.find('\n')),
-            "state,x,y,is_goal,v_star,v_hat,policy,optimal_policy,action_optimal");
+            "state,x,y,is_goal,v_star,v_hat,policy,optimal_policy,action_optimal,error,q_up,"
+            "q_down,q_left,q_right");
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 48);
 }
 

@@ -106,9 +106,9 @@ TEST_F(ContinuousExperiment, SameTablesForAnyJobsAndAfterResume) {
   for (const SummaryRow& r : one) {
     EXPECT_EQ(r.goal, "none");
     EXPECT_EQ(r.trials, 3);
-    EXPECT_GE(r.test_score_mean, 0.0);
-    EXPECT_LE(r.test_score_mean, 150.0);
-    EXPECT_TRUE(std::isnan(r.mse_mean));
+    EXPECT_GE(r.test_score.mean, 0.0);
+    EXPECT_LE(r.test_score.mean, 150.0);
+    EXPECT_TRUE(std::isnan(r.mse.mean));
   }
   // The summary leaves the exact-solution columns empty and fills test_score.
   const std::string summary = ReadAll(folder_.File("one/summary.csv"));

@@ -51,8 +51,8 @@ TEST_F(Experiment, ResultsDoNotDependOnTheNumberOfJobs) {
   ASSERT_EQ(one.size(), 5u);  // GGK 2 sigmas x 2 kernels + GLE
   for (std::size_t i = 0; i < one.size(); ++i) {
     EXPECT_EQ(one[i].trials, 4);
-    EXPECT_EQ(one[i].optimal_mean, three[i].optimal_mean);
-    EXPECT_EQ(one[i].mse_mean, three[i].mse_mean);
+    EXPECT_EQ(one[i].fraction_optimal.mean, three[i].fraction_optimal.mean);
+    EXPECT_EQ(one[i].mse.mean, three[i].mse.mean);
   }
   // 1 header + 4 trials x 5 runs.
   const std::string trials = ReadAll(folder_.File("one/trials.csv"));

@@ -15,6 +15,7 @@
 #include "ggk/graph/components.h"
 #include "ggk/solvers/continuous_lspi.h"
 #include "ggk/validation/continuous_rollout.h"
+#include "ggk/validation/trial_diagnostics.h"
 
 namespace ggk {
 
@@ -117,6 +118,21 @@ ContinuousLearning LearnContinuous(const ContinuousSampleSet& samples, const Uni
   }
   for (const Lspi::Iteration& it : result.lspi.history)
     result.fallback_used = result.fallback_used || it.lstd.fallback_used;
+  RunDiagnostics diagnostics;
+  DiagnoseLstd(result.lspi, &diagnostics);
+  if (result.rewarded_samples == 0) {
+    diagnostics.Add("no-reward",
+                    "no sample has a non-zero reward: Q-hat is 0 and the policy arbitrary");
+  }
+  if (units.components > 1) {
+    diagnostics.Add(
+        "graph-disconnected",
+        fmt::format("the unit graph has {} components (largest {} of {} units): GGK "
+                    "kernels are 0 across them",
+                    units.components, units.largest_component, units.discretization.units.rows()));
+  }
+  result.flags = std::move(diagnostics.flags);
+  result.warnings = std::move(diagnostics.warnings);
   result.model = std::make_shared<const ContinuousModel>(
       std::move(basis), learned.weights, std::move(action_names), std::move(state_names),
       units.edges, units.discretization, gamma);
@@ -197,6 +213,8 @@ std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
         r.termination = ToString(learned.lspi.termination);
         r.rank = learned.rank;
         r.fallback = learned.fallback_used;
+        if (learned.condition_estimate >= 0.0) r.condition = learned.condition_estimate;
+        r.flags = JoinFlags(learned.flags);
         r.graph_ms = units.discretize_ms + units.graph_ms;
         r.basis_ms = learned.basis_ms;
         r.lspi_ms = learned.lspi_ms;

@@ -160,6 +160,14 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        [](const JsonField& f, MethodSweep& m) { m.method.lspi.lstd.ridge = f.Number(0.0, 1e6); },
        [](const MethodSweep& m) { return Json(m.method.lspi.lstd.ridge); },
        nullptr},
+      {{"rank_tolerance", "number", "> 0 and < 0.5", "1e-10", "", "",
+        "relative pivot under which LSTD-Q's A counts as rank deficient (minimum-norm solution; "
+        "numpy's lstsq uses about 1e-14)"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.lspi.lstd.rank_tolerance = f.Number(1e-300, 0.5, true);
+       },
+       [](const MethodSweep& m) { return Json(m.method.lspi.lstd.rank_tolerance); },
+       nullptr},
       {{"form", "string", Choices(kLstdFormNames), "fixed-point", "", "",
         "LSTD-Q fixed point or Bellman-residual minimisation"},
        [](const JsonField& f, MethodSweep& m) {

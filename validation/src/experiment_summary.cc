@@ -7,6 +7,8 @@
 #include <map>
 #include <tuple>
 
+#include "ggk/validation/statistics.h"
+
 namespace ggk {
 namespace {
 
@@ -27,7 +29,32 @@ double StdDev(const std::vector<double>& x) {
 // Empty for a quantity the domain does not define.
 std::string Optional(double v) { return std::isnan(v) ? std::string() : fmt::format("{}", v); }
 
+MetricSummary Describe(const std::vector<double>& x) {
+  MetricSummary m;
+  if (x.empty() || std::any_of(x.begin(), x.end(), [](double v) { return std::isnan(v); }))
+    return m;
+  m.mean = Mean(x);
+  m.std = StdDev(x);
+  m.se = m.std / std::sqrt(static_cast<double>(x.size()));
+  m.median = Percentile(x, 0.5);
+  m.p10 = Percentile(x, 0.1);
+  m.p90 = Percentile(x, 0.9);
+  return m;
+}
+
 }  // namespace
+
+const std::vector<SummaryMetric>& SummaryMetrics() {
+  static const std::vector<SummaryMetric> metrics = {
+      {"mse", &SummaryRow::mse, &TrialRecord::mse},
+      {"fraction_optimal", &SummaryRow::fraction_optimal, &TrialRecord::fraction_optimal},
+      {"fraction_locally_optimal", &SummaryRow::fraction_locally_optimal,
+       &TrialRecord::fraction_locally_optimal},
+      {"success_rate", &SummaryRow::success_rate, &TrialRecord::success_rate},
+      {"test_score", &SummaryRow::test_score, &TrialRecord::test_score},
+  };
+  return metrics;
+}
 
 std::vector<SummaryRow> Summarize(const std::vector<TrialRecord>& records) {
   using GroupKey = std::tuple<std::string, std::string, double, int>;
@@ -50,21 +77,8 @@ std::vector<SummaryRow> Summarize(const std::vector<TrialRecord>& records) {
     SummaryRow row;
     std::tie(row.goal, row.method, row.sigma, row.kernels) = key;
     row.trials = static_cast<int>(group.size());
-    const double root_n = std::sqrt(static_cast<double>(row.trials));
-    // Mean, standard deviation and standard error of a column, or NaN (written empty) when the
-    // domain does not define it in some trial.
-    const auto stats = [&](double TrialRecord::*member, double* mean, double* std, double* se) {
-      const std::vector<double> x = column(member);
-      if (std::any_of(x.begin(), x.end(), [](double v) { return std::isnan(v); })) return;
-      *mean = Mean(x);
-      if (std != nullptr) *std = StdDev(x);
-      if (se != nullptr) *se = StdDev(x) / root_n;
-    };
-    stats(&TrialRecord::mse, &row.mse_mean, &row.mse_std, &row.mse_se);
-    stats(&TrialRecord::fraction_optimal, &row.optimal_mean, &row.optimal_std, &row.optimal_se);
-    stats(&TrialRecord::fraction_locally_optimal, &row.local_mean, nullptr, nullptr);
-    stats(&TrialRecord::success_rate, &row.success_mean, &row.success_std, &row.success_se);
-    stats(&TrialRecord::test_score, &row.test_score_mean, &row.test_score_std, &row.test_score_se);
+    for (const SummaryMetric& m : SummaryMetrics()) row.*m.summary = Describe(column(m.record));
+    for (const TrialRecord* r : group) row.flagged += r->flags.empty() ? 0 : 1;
     row.total_ms_mean = Mean(column(&TrialRecord::total_ms));
     row.basis_ms_mean = Mean(column(&TrialRecord::basis_ms));
     row.lspi_ms_mean = Mean(column(&TrialRecord::lspi_ms));
@@ -76,20 +90,23 @@ std::vector<SummaryRow> Summarize(const std::vector<TrialRecord>& records) {
 }
 
 std::string SummaryCsv(const std::vector<SummaryRow>& rows) {
-  std::string out =
-      "goal,method,sigma,kernels,trials,mse_mean,mse_std,mse_se,fraction_optimal_mean,"
-      "fraction_optimal_std,fraction_optimal_se,fraction_locally_optimal_mean,success_rate_mean,"
-      "success_rate_std,success_rate_se,test_score_mean,test_score_std,test_score_se,"
-      "total_ms_mean,basis_ms_mean,lspi_ms_mean,tuned_sigma_mean,tune_ms_mean\n";
+  std::string out = "goal,method,sigma,kernels,trials";
+  for (const SummaryMetric& m : SummaryMetrics()) {
+    for (const char* stat : {"mean", "std", "se", "median", "p10", "p90"})
+      out += fmt::format(",{}_{}", m.name, stat);
+  }
+  out += ",flagged,total_ms_mean,basis_ms_mean,lspi_ms_mean,tuned_sigma_mean,tune_ms_mean\n";
   for (const SummaryRow& r : rows) {
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
-                       r.goal, r.method, r.sigma, r.kernels, r.trials, Optional(r.mse_mean),
-                       Optional(r.mse_std), Optional(r.mse_se), Optional(r.optimal_mean),
-                       Optional(r.optimal_std), Optional(r.optimal_se), Optional(r.local_mean),
-                       Optional(r.success_mean), Optional(r.success_std), Optional(r.success_se),
-                       Optional(r.test_score_mean), Optional(r.test_score_std),
-                       Optional(r.test_score_se), r.total_ms_mean, r.basis_ms_mean, r.lspi_ms_mean,
-                       r.tuned_sigma_mean, r.tune_ms_mean);
+    out += fmt::format("{},{},{},{},{}", r.goal, r.method, r.sigma, r.kernels, r.trials);
+    for (const SummaryMetric& m : SummaryMetrics()) {
+      const MetricSummary& s = r.*m.summary;
+      for (double v : {s.mean, s.std, s.se, s.median, s.p10, s.p90}) {
+        out += ',';
+        out += Optional(v);
+      }
+    }
+    out += fmt::format(",{},{},{},{},{},{}\n", r.flagged, r.total_ms_mean, r.basis_ms_mean,
+                       r.lspi_ms_mean, r.tuned_sigma_mean, r.tune_ms_mean);
   }
   return out;
 }

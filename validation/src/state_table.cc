@@ -17,7 +17,9 @@ void WriteStateTable(const std::string& path, const Domain& domain, const ExactS
     const TestProtocol* test = domain.test_protocol();
     out << "state," << domain.CoordinateHeader()
         << ",is_goal,v_star,v_hat,policy,optimal_policy,action_optimal"
-        << (test != nullptr ? ",reaches_goal\n" : "\n");
+        << (test != nullptr ? ",reaches_goal" : "") << ",error";
+    for (ActionId a = 0; a < domain.num_actions(); ++a) out << ",q_" << domain.ActionName(a);
+    out << '\n';
     const auto name = [&](ActionId a) {
       return a == kNoAction ? std::string() : domain.ActionName(a);
     };
@@ -31,6 +33,12 @@ void WriteStateTable(const std::string& path, const Domain& domain, const ExactS
       if (test != nullptr) {
         out << (domain.IsGoal(FollowPolicy(domain, policy, s, test->step_cap).back()) ? ",1"
                                                                                       : ",0");
+      }
+      // |V-hat - V*|, then Q-hat of every action (empty where it is not allowed).
+      out << fmt::format(",{}", std::abs(v_hat - exact.v[s]));
+      for (ActionId b = 0; b < domain.num_actions(); ++b) {
+        out << ',';
+        if (domain.IsAllowed(s, b)) out << fmt::format("{}", q_hat(s, b));
       }
       out << '\n';
     }

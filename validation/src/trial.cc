@@ -4,6 +4,7 @@
 
 #include "ggk/core/estimated_model.h"
 #include "ggk/core/stopwatch.h"
+#include "ggk/validation/trial_diagnostics.h"
 
 namespace ggk {
 TrialResult LearnAndScore(const MethodSpec& method, const StateActionBasis& features,
@@ -24,6 +25,14 @@ TrialResult LearnAndScore(const MethodSpec& method, const StateActionBasis& feat
       result.fallback_used = result.fallback_used || it.lstd.fallback_used;
   }
   result.metrics = EvaluatePolicy(domain, exact, result.lspi.q, result.lspi.policy);
+  if (!summary.history.empty() && summary.history.back().lstd.condition_estimate >= 0.0)
+    result.condition = summary.history.back().lstd.condition_estimate;
+  result.max_abs_weight =
+      result.lspi.weights.size() > 0 ? result.lspi.weights.cwiseAbs().maxCoeff() : 0.0;
+  RunDiagnostics diagnostics;
+  DiagnoseFiniteRun(domain, samples, summary, result.lspi, gamma, &diagnostics);
+  result.flags = std::move(diagnostics.flags);
+  result.warnings = std::move(diagnostics.warnings);
   return result;
 }
 
@@ -44,6 +53,12 @@ TrialResult RunTrial(const MethodSpec& method, const Domain& domain, const Sampl
   const double basis_ms = basis_started.ElapsedMs();
 
   TrialResult result = LearnAndScore(method, features, domain, samples, exact, gamma);
+  RunDiagnostics graph_diagnostics;
+  DiagnoseSampleGraph(samples, graph, &graph_diagnostics);
+  for (std::size_t i = 0; i < graph_diagnostics.flags.size(); ++i) {
+    result.flags.push_back(graph_diagnostics.flags[i]);
+    result.warnings.push_back(graph_diagnostics.warnings[i]);
+  }
   result.graph_ms = graph_ms;
   result.basis_ms = basis_ms;
   result.total_ms = started.ElapsedMs();

@@ -12,6 +12,7 @@
 
 #include "ggk/core/csv_reader.h"
 #include "ggk/core/error.h"
+#include "ggk/validation/trial_diagnostics.h"
 
 namespace ggk {
 namespace {
@@ -104,6 +105,8 @@ const std::vector<Column>& Columns() {
            in.Fail(i, fmt::format("column 'fallback' = '{}' must be 0 or 1", Printable(t)));
          r.fallback = t == "1";
        }},
+      OptionalReal("condition", &TrialRecord::condition),
+      Text("flags", &TrialRecord::flags),
       Real("graph_ms", &TrialRecord::graph_ms, true),
       Real("basis_ms", &TrialRecord::basis_ms, true),
       Real("lspi_ms", &TrialRecord::lspi_ms, true),
@@ -135,6 +138,8 @@ TrialRecord TrialRecord::Of(int trial, std::string goal, const MethodSpec& metho
   r.termination = ToString(result.termination);
   r.rank = result.rank;
   r.fallback = result.fallback_used;
+  r.condition = result.condition;
+  r.flags = JoinFlags(result.flags);
   r.graph_ms = result.graph_ms;
   r.basis_ms = result.basis_ms;
   r.lspi_ms = result.lspi_ms;

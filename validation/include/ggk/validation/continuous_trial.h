@@ -74,6 +74,10 @@ struct ContinuousLearning {
   double lspi_ms = 0.0;
   /// Q-hat at every sample's s (t x m), from the training features and the final weights.
   Eigen::MatrixXd sample_q;
+  /// Diagnostic flags and sentences (trial_diagnostics.h): ill-conditioned, rank-deficient,
+  /// no-reward, graph-disconnected.
+  std::vector<std::string> flags;
+  std::vector<std::string> warnings;
 };
 
 /// Learns a model on `samples` with `method`, the units and graph of `units`, and `centers`.

@@ -10,26 +10,37 @@
 
 namespace ggk {
 
-/// One row of summary.csv. Standard deviations are sample ones (n - 1); se = std / sqrt(n).
+/// One metric over the trials of a summary row. Standard deviations are sample ones (n - 1);
+/// se = std / sqrt(n); percentiles interpolate linearly (Percentile). Every field is NaN, written
+/// empty, when the domain does not define the metric in some trial (the exact-solution metrics on
+/// continuous domains, the success rate on mazes, the test score on finite domains).
+struct MetricSummary {
+  double mean = NAN, std = NAN, se = NAN, median = NAN, p10 = NAN, p90 = NAN;
+};
+
+/// One row of summary.csv.
 struct SummaryRow {
   std::string goal;
   std::string method;
   double sigma = 0.0;
   int kernels = 0;
   int trials = 0;
-  /// Against the exact solution; NaN, written empty, for continuous domains.
-  double mse_mean = NAN, mse_std = NAN, mse_se = NAN;
-  double optimal_mean = NAN, optimal_std = NAN, optimal_se = NAN;
-  double local_mean = NAN;
-  /// Domains with a policy test (the arm); NaN, written empty, otherwise.
-  double success_mean = NAN, success_std = NAN, success_se = NAN;
-  /// Continuous domains with a test (the Khepera's exploration score); NaN, written empty,
-  /// otherwise.
-  double test_score_mean = NAN, test_score_std = NAN, test_score_se = NAN;
+  MetricSummary mse, fraction_optimal, fraction_locally_optimal, success_rate, test_score;
+  /// Trials with at least one diagnostic flag (TrialRecord::flags): read the means beside it.
+  int flagged = 0;
   double total_ms_mean = 0, basis_ms_mean = 0, lspi_ms_mean = 0;
   /// Tuned methods: mean tuned width and tuning time.
   double tuned_sigma_mean = 0, tune_ms_mean = 0;
 };
+
+/// The metrics of summary.csv, in column order, with their member in SummaryRow and TrialRecord:
+/// each gives the columns <name>_mean, _std, _se, _median, _p10 and _p90.
+struct SummaryMetric {
+  const char* name;
+  MetricSummary SummaryRow::*summary;
+  double TrialRecord::*record;
+};
+const std::vector<SummaryMetric>& SummaryMetrics();
 
 /// Groups `records` by (goal, method, sigma, kernels), in order of first appearance.
 std::vector<SummaryRow> Summarize(const std::vector<TrialRecord>& records);

@@ -16,8 +16,9 @@ namespace ggk {
 /// action_optimal. v_hat = max over allowed a of q_hat(s, a) (0 without allowed actions); policy
 /// and optimal_policy are action names (empty in terminal states); action_optimal is 1 when
 /// Q*(s, policy(s)) is within 1e-9 relative of V*(s). Domains with a policy test (the arm) add
-/// reaches_goal: 1 when the policy from s enters a goal within the test's step cap. \throws
-/// IoError.
+/// reaches_goal: 1 when the policy from s enters a goal within the test's step cap. Then error =
+/// |v_hat - v_star| and q_<action> for every action (Q-hat; empty where the action is not
+/// allowed). \throws IoError.
 void WriteStateTable(const std::string& path, const Domain& domain, const ExactSolution& exact,
                      const Eigen::MatrixXd& q_hat, const std::vector<ActionId>& policy);
 

@@ -2,6 +2,7 @@
 /// \file
 /// One trial of the paper's protocol: samples -> graph -> basis -> LSPI -> metrics, timed.
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -55,6 +56,13 @@ struct TrialResult {
   std::vector<Lspi::Iteration> history;
   /// Q-hat and the greedy policy, for per-state outputs.
   Lspi::Result lspi;
+  /// Diagnostics (trial_diagnostics.h): LSTD-Q's condition estimate in the last iteration (NaN
+  /// when not computed), the largest |weight|, the flags of this run (short names, also in
+  /// trials.csv) and one sentence per flag or domain warning.
+  double condition = NAN;
+  double max_abs_weight = 0.0;
+  std::vector<std::string> flags;
+  std::vector<std::string> warnings;
 };
 
 /// LSPI with `method.lspi` on `features`, then the metrics against `exact`: the

@@ -42,6 +42,10 @@ struct TrialRecord {
   int rank = 0;
   /// Any LSTD-Q solve of the run fell back to the minimum-norm solution.
   bool fallback = false;
+  /// LSTD-Q's condition estimate in the last iteration; NaN, written empty, when not computed.
+  double condition = std::numeric_limits<double>::quiet_NaN();
+  /// The run's diagnostic flags (trial_diagnostics.h), joined by ';'; empty when all is well.
+  std::string flags;
   double graph_ms = 0.0;
   double basis_ms = 0.0;
   double lspi_ms = 0.0;

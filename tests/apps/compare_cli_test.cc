@@ -1,0 +1,108 @@
+// ggk compare against a direct computation from trials.csv, and the diagnostics of ggk lspi.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "ggk/validation/trial_table.h"
+#include "testing/cli_runner.h"
+#include "testing/test_support.h"
+
+namespace ggk {
+namespace {
+
+using testing::CommandResult;
+using testing::Ggk;
+using ::testing::HasSubstr;
+using testing::ReadAll;
+
+TEST(GgkCompare, PairedDifferencesMatchTheTrialsTable) {
+  testing::TemporaryFolder folder;
+  const std::string config = folder.Write(
+      "c.json",
+      "{\"name\": \"cmp\", \"domain\": \"maze:" + testing::MazePath("sutton") +
+          "\", \"walks\": 6, \"length\": 150, \"trials\": 6, \"seed\": 2, \"methods\": ["
+          "{\"name\": \"GGK\", \"basis\": \"ggk\", \"sigma\": [5], \"kernels\": [6, 12]},"
+          "{\"name\": \"OGK\", \"basis\": \"ogk\", \"sigma\": [1, 5], \"kernels\": [6, 12]}]}");
+  ASSERT_EQ(Ggk("experiment " + config + " --out " + folder.File("r")).status, 0);
+  const CommandResult run =
+      Ggk("compare " + folder.File("r") +
+          " --a GGK --b OGK:5 --metric fraction_optimal --expect greater --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  ASSERT_EQ(j["rows"].size(), 2u);
+  // The same numbers straight from trials.csv: per-trial differences at p = 6.
+  std::map<int, double> ggk, ogk;
+  for (const TrialRecord& r : ReadTrialFile(folder.File("r/trials.csv"))) {
+    if (r.kernels != 6) continue;
+    if (r.method == "GGK") ggk[r.trial] = r.fraction_optimal;
+    if (r.method == "OGK" && r.sigma == 5) ogk[r.trial] = r.fraction_optimal;
+  }
+  double mean = 0.0;
+  for (const auto& [t, v] : ggk) mean += (v - ogk.at(t)) / 6.0;
+  double var = 0.0;
+  for (const auto& [t, v] : ggk) var += std::pow(v - ogk.at(t) - mean, 2) / 5.0;
+  const nlohmann::json& row = j["rows"][0];
+  EXPECT_EQ(row["kernels"], 6);
+  EXPECT_EQ(row["test"], "paired t");
+  EXPECT_EQ(row["n_a"], 6);
+  EXPECT_NEAR(row["difference"].get<double>(), mean, 1e-12);
+  if (var > 0) {
+    EXPECT_NEAR(row["t"].get<double>(), mean / std::sqrt(var / 6.0), 1e-9);
+    // t quantile 0.975 at 5 degrees of freedom: 2.5705818366147395.
+    EXPECT_NEAR(row["high"].get<double>() - row["low"].get<double>(),
+                2 * 2.5705818366147395 * std::sqrt(var / 6.0), 1e-9);
+  }
+  const std::string verdict = row["verdict"];
+  EXPECT_TRUE(verdict == "reproduced" || verdict == "inconclusive" || verdict == "not reproduced");
+  // Text output too, and the rules.
+  EXPECT_THAT(Ggk("compare " + folder.File("r") + " --a GGK --b OGK:5").out, HasSubstr("paired"));
+  const auto fails = [&](const std::string& args, const std::string& message) {
+    const CommandResult r = Ggk("compare " + folder.File("r") + " " + args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_THAT(r.err, HasSubstr(message)) << args;
+  };
+  fails("--a GGK --b OGK", "OGK ran at 2 widths: give one, for example OGK:1");
+  fails("--a GGK --b DW", "no trial of DW");
+  fails("--a GGK --b OGK:5 --metric speed", "metric 'speed' is unknown");
+  fails("--a GGK --b OGK:5 --metric success_rate", "not defined on this domain");
+  fails("--a GGK:x --b OGK:5", "must be a positive number");
+}
+
+TEST(GgkLspiDiagnostics, JsonCarriesConditionFlagsWarningsAndHistory) {
+  testing::TemporaryFolder folder;
+  const CommandResult run =
+      Ggk("lspi --domain maze:" + testing::MazePath("sutton") +
+          " --walks 10 --length 200 --kernels 12 --sigma 5 --json --history --rank-tolerance 1e-12 "
+          "--weights-out " +
+          folder.File("w.csv") + " --out " + folder.File("s.csv"));
+  ASSERT_EQ(run.status, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  EXPECT_GT(j["condition_estimate"].get<double>(), 1.0);
+  EXPECT_EQ(j["rank_tolerance"], 1e-12);
+  EXPECT_GT(j["max_abs_weight"].get<double>(), 0.0);
+  EXPECT_TRUE(j["warnings"].is_array());
+  EXPECT_TRUE(j["flags"].is_array());
+  ASSERT_EQ(j["history"].size(), j["iterations"].get<std::size_t>());
+  EXPECT_TRUE(j["history"][0].contains("policy_changes"));
+  // One weight per feature: 4 actions x 12 kernels.
+  const std::string weights = ReadAll(folder.File("w.csv"));
+  EXPECT_EQ(std::count(weights.begin(), weights.end(), '\n'), 1 + 48);
+  EXPECT_THAT(weights, HasSubstr("feature,action,kernel,weight\n0,up,0,"));
+  // The state table's error column is |v_hat - v_star|.
+  const std::string table = ReadAll(folder.File("s.csv"));
+  EXPECT_THAT(table, HasSubstr(",error,q_up,q_down,q_left,q_right\n"));
+  // A sample set that never reaches the goal is flagged and said.
+  const CommandResult blind = Ggk("lspi --domain maze:" + testing::MazePath("sutton") +
+                                  " --walks 1 --length 2 --seed 5 --kernels 2 --json");
+  ASSERT_EQ(blind.status, 0) << blind.err;
+  const nlohmann::json b = nlohmann::json::parse(blind.out);
+  EXPECT_THAT(b["flags"].dump(), HasSubstr("no-goal-sampled"));
+  EXPECT_THAT(b["warnings"].dump(), HasSubstr("no sample enters a goal"));
+}
+
+}  // namespace
+}  // namespace ggk

@@ -1,0 +1,118 @@
+#include "ggk/validation/method_comparison.h"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "ggk/core/error.h"
+#include "ggk/validation/experiment_summary.h"
+
+namespace ggk {
+
+MethodSelector MethodSelector::Parse(std::string_view text) {
+  MethodSelector s;
+  const std::size_t colon = text.find(':');
+  s.method = std::string(text.substr(0, colon));
+  if (s.method.empty())
+    throw InvalidArgument(
+        fmt::format("'{}' names no method: use METHOD or METHOD:SIGMA", Printable(text)));
+  if (colon != std::string_view::npos) {
+    const std::string_view number = text.substr(colon + 1);
+    double sigma = 0.0;
+    const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), sigma);
+    if (number.empty() || ec != std::errc() || end != number.data() + number.size() ||
+        !(sigma > 0.0) || !std::isfinite(sigma)) {
+      throw InvalidArgument(
+          fmt::format("'{}': the width after ':' must be a positive number", Printable(text)));
+    }
+    s.sigma = sigma;
+  }
+  return s;
+}
+
+std::string MethodSelector::ToString() const {
+  return sigma ? fmt::format("{}:{}", method, *sigma) : method;
+}
+
+std::vector<KernelComparison> CompareMethods(const std::vector<TrialRecord>& records,
+                                             const MethodSelector& a, const MethodSelector& b,
+                                             std::string_view metric, double confidence) {
+  const SummaryMetric* column = nullptr;
+  std::string names;
+  for (const SummaryMetric& m : SummaryMetrics()) {
+    if (m.name == metric) column = &m;
+    if (!names.empty()) names += ", ";
+    names += m.name;
+  }
+  if (column == nullptr)
+    throw InvalidArgument(fmt::format("metric '{}' is unknown: use {}", Printable(metric), names));
+  // kernels -> trial -> value, for one selector.
+  const auto select = [&](const MethodSelector& s) {
+    std::map<int, std::map<int, double>> out;
+    std::set<double> sigmas;
+    for (const TrialRecord& r : records) {
+      if (r.method != s.method || (!s.goal.empty() && r.goal != s.goal)) continue;
+      if (s.sigma && r.sigma != *s.sigma) continue;
+      sigmas.insert(r.sigma);
+      const double v = r.*column->record;
+      if (std::isnan(v)) {
+        throw InvalidArgument(
+            fmt::format("{} has no {} (trial {}, p = {}): the metric is not "
+                        "defined on this domain",
+                        s.ToString(), metric, r.trial, r.kernels));
+      }
+      out[r.kernels][r.trial] = v;
+    }
+    if (out.empty())
+      throw InvalidArgument(fmt::format("no trial of {} in the table", s.ToString()));
+    if (sigmas.size() > 1) {
+      throw InvalidArgument(fmt::format("{} ran at {} widths: give one, for example {}:{}",
+                                        s.ToString(), sigmas.size(), s.method, *sigmas.begin()));
+    }
+    return out;
+  };
+  const auto left = select(a);
+  const auto right = select(b);
+  std::vector<KernelComparison> result;
+  for (const auto& [p, av] : left) {
+    const auto it = right.find(p);
+    if (it == right.end()) continue;
+    const auto& bv = it->second;
+    std::vector<double> pa;
+    std::vector<double> pb;
+    for (const auto& [trial, v] : av) {
+      const auto match = bv.find(trial);
+      if (match == bv.end()) continue;
+      pa.push_back(v);
+      pb.push_back(match->second);
+    }
+    KernelComparison k;
+    k.kernels = p;
+    if (pa.size() >= 2) {
+      k.comparison = ComparePaired(pa, pb, confidence);
+    } else {
+      std::vector<double> xa;
+      std::vector<double> xb;
+      for (const auto& [t, v] : av) xa.push_back(v);
+      for (const auto& [t, v] : bv) xb.push_back(v);
+      if (xa.size() < 2 || xb.size() < 2) {
+        throw InvalidArgument(
+            fmt::format("p = {}: {} and {} have {} and {} trials; a comparison "
+                        "needs at least 2 on each side",
+                        p, a.ToString(), b.ToString(), xa.size(), xb.size()));
+      }
+      k.comparison = CompareWelch(xa, xb, confidence);
+    }
+    result.push_back(k);
+  }
+  if (result.empty()) {
+    throw InvalidArgument(
+        fmt::format("{} and {} share no number of kernels", a.ToString(), b.ToString()));
+  }
+  return result;
+}
+
+}  // namespace ggk
