@@ -98,8 +98,10 @@ void AddCompareCommand(CLI::App& app) {
       ->required();
   command->add_option("--b", flags->b, "Method B: NAME or NAME:SIGMA")->required();
   command
-      ->add_option("--metric", flags->metric,
-                   "mse, fraction_optimal, fraction_locally_optimal, success_rate or test_score")
+      ->add_option(
+          "--metric", flags->metric,
+          "mse, fraction_optimal, fraction_locally_optimal, success_rate, test_score, or a time: "
+          "total_ms, graph_ms, basis_ms, lspi_ms")
       ->capture_default_str();
   command->add_option("--goal", flags->goal, "Only rows of this goal convention (absorbing, ...)");
   command

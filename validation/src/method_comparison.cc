@@ -40,12 +40,24 @@ std::string MethodSelector::ToString() const {
 std::vector<KernelComparison> CompareMethods(const std::vector<TrialRecord>& records,
                                              const MethodSelector& a, const MethodSelector& b,
                                              std::string_view metric, double confidence) {
-  const SummaryMetric* column = nullptr;
+  // The summary's metrics and the timing columns (Figure 10 compares times).
+  struct Column {
+    std::string name;
+    double TrialRecord::*record;
+  };
+  std::vector<Column> columns;
+  for (const SummaryMetric& m : SummaryMetrics()) columns.push_back({m.name, m.record});
+  for (const auto& [name, member] :
+       {std::pair{"total_ms", &TrialRecord::total_ms},
+        std::pair{"graph_ms", &TrialRecord::graph_ms},
+        std::pair{"basis_ms", &TrialRecord::basis_ms}, std::pair{"lspi_ms", &TrialRecord::lspi_ms}})
+    columns.push_back({name, member});
+  const Column* column = nullptr;
   std::string names;
-  for (const SummaryMetric& m : SummaryMetrics()) {
-    if (m.name == metric) column = &m;
+  for (const Column& c : columns) {
+    if (c.name == metric) column = &c;
     if (!names.empty()) names += ", ";
-    names += m.name;
+    names += c.name;
   }
   if (column == nullptr)
     throw InvalidArgument(fmt::format("metric '{}' is unknown: use {}", Printable(metric), names));

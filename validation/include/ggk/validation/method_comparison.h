@@ -31,7 +31,7 @@ struct KernelComparison {
 };
 
 /// The metric's column (SummaryMetrics: mse, fraction_optimal, fraction_locally_optimal,
-/// success_rate, test_score), A against B at each number of kernels both have, ascending.
+/// success_rate, test_score; or a time: total_ms, graph_ms, basis_ms, lspi_ms), A against B at each number of kernels both have, ascending.
 /// \throws InvalidArgument when the metric is unknown, a selector matches no row or several
 ///   widths (give one), the metric is empty for a selected row (not defined on the domain), or a
 ///   number of kernels has fewer than two trials on a side.
