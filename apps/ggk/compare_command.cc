@@ -25,6 +25,7 @@ struct CompareFlags {
   std::string goal;
   std::string expect;
   double confidence = 0.95;
+  bool pool = false;
   bool json = false;
 };
 
@@ -36,7 +37,7 @@ void Run(const CompareFlags& flags) {
   MethodSelector b = MethodSelector::Parse(flags.b);
   a.goal = b.goal = flags.goal;
   const std::vector<KernelComparison> rows =
-      CompareMethods(records, a, b, flags.metric, flags.confidence);
+      CompareMethods(records, a, b, flags.metric, flags.confidence, flags.pool);
   const int sign = flags.expect == "greater" ? 1 : flags.expect == "less" ? -1 : 0;
   if (flags.json) {
     nlohmann::json list = nlohmann::json::array();
@@ -77,10 +78,11 @@ void Run(const CompareFlags& flags) {
   for (const KernelComparison& k : rows) {
     const Comparison& c = k.comparison;
     std::cout << fmt::format(
-        "{:>7} {:>9} {:>4} {:>12.5g} {:>12.5g} {:>12.5g} {:>27} {:>9.3g} {:>10.3g}{}\n", k.kernels,
+        "{:>7} {:>9} {:>4} {:>12.5g} {:>12.5g} {:>12.5g} {:>27} {:>9.3g} {:>10.3g}{}\n",
+        k.kernels == 0 ? std::string("all") : std::to_string(k.kernels),
         c.paired ? "paired" : "Welch", c.paired ? c.n_a : c.n_a + c.n_b, c.mean_a, c.mean_b,
         c.difference, fmt::format("[{:.5g}, {:.5g}]", c.low, c.high), c.t, c.p_value,
-        sign != 0 ? "  " + Verdict(c, sign) : std::string());
+        sign != 0 ? std::string("  ").append(Verdict(c, sign)) : std::string());
   }
 }
 
@@ -111,6 +113,9 @@ void AddCompareCommand(CLI::App& app) {
   command->add_option("--confidence", flags->confidence, "Interval level, in (0, 1)")
       ->capture_default_str()
       ->check(CLI::Range(0.5, 0.999999));
+  command->add_flag("--pool", flags->pool,
+                    "One paired test of each trial's mean over the shared numbers of kernels "
+                    "(kernels 0 in the output) instead of one test per p");
   command->add_flag("--json", flags->json, "Print one JSON object");
   command->callback([flags] { Run(*flags); });
 }

@@ -83,6 +83,7 @@ void Run(const LspiFlags& flags) {
   method.lspi.lstd.ridge = flags.ridge;
   method.lspi.lstd.form = LstdFormFromString(flags.form);
   method.lspi.lstd.rank_tolerance = flags.rank_tolerance;
+  method.score_iterations = flags.history && flags.json;
 
   const Mdp mdp = domain->TrueMdp(flags.gamma);
   const ExactSolution exact = SolveExactly(mdp, ExactSolverOptions());
@@ -147,13 +148,18 @@ void Run(const LspiFlags& flags) {
       j["trajectory_reaches_goal"] = domain->IsGoal(trajectory.back());
     }
     if (flags.history) {
+      // The learning curve: each iteration's greedy policy scored against the exact solution.
       nlohmann::json history = nlohmann::json::array();
-      for (const Lspi::Iteration& h : r.history) {
+      for (std::size_t i = 0; i < r.history.size(); ++i) {
+        const Lspi::Iteration& h = r.history[i];
+        const PolicyMetrics& m = r.iteration_metrics[i];
         history.push_back({{"weight_change", h.weight_change},
                            {"policy_changes", h.policy_changes},
                            {"rank", h.lstd.rank},
                            {"condition_estimate", h.lstd.condition_estimate},
-                           {"fallback_used", h.lstd.fallback_used}});
+                           {"fallback_used", h.lstd.fallback_used},
+                           {"mse", m.mse},
+                           {"fraction_optimal", m.fraction_optimal}});
       }
       j["history"] = std::move(history);
     }

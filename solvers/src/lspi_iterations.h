@@ -37,6 +37,7 @@ Eigen::VectorXd RunLspiIterations(const Lspi::Options& options, const BlockFeatu
     const Eigen::VectorXd w =
         lstd.Solve(phi, phi_next, rewards, gamma, &iteration.lstd, counts, &fixed);
     iteration.weight_change = (w - weights).norm();
+    iteration.weights = w;
     weights = w;
     std::vector<ActionId> improved = greedy(w);
     for (std::size_t x = 0; x < improved.size(); ++x)

@@ -70,6 +70,7 @@ TEST(GgkCompare, PairedDifferencesMatchTheTrialsTable) {
   fails("--a GGK --b OGK:5 --metric speed", "metric 'speed' is unknown");
   fails("--a GGK --b OGK:5 --metric success_rate", "not defined on this domain");
   fails("--a GGK:x --b OGK:5", "must be a positive number");
+  fails("--a GGK --b OGK:5 --goal continuing", "no trial of GGK");
 }
 
 TEST(GgkLspiDiagnostics, JsonCarriesConditionFlagsWarningsAndHistory) {
@@ -88,6 +89,14 @@ TEST(GgkLspiDiagnostics, JsonCarriesConditionFlagsWarningsAndHistory) {
   EXPECT_TRUE(j["flags"].is_array());
   ASSERT_EQ(j["history"].size(), j["iterations"].get<std::size_t>());
   EXPECT_TRUE(j["history"][0].contains("policy_changes"));
+  // The learning curve ends at the run's own score: the last iteration's weights are the final.
+  const nlohmann::json& last = j["history"].back();
+  EXPECT_EQ(last["fraction_optimal"], j["fraction_optimal"]);
+  EXPECT_EQ(last["mse"], j["mse"]);
+  for (const nlohmann::json& h : j["history"]) {
+    EXPECT_GE(h["fraction_optimal"].get<double>(), 0.0);
+    EXPECT_LE(h["fraction_optimal"].get<double>(), 1.0);
+  }
   // One weight per feature: 4 actions x 12 kernels.
   const std::string weights = ReadAll(folder.File("w.csv"));
   EXPECT_EQ(std::count(weights.begin(), weights.end(), '\n'), 1 + 48);

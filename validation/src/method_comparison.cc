@@ -39,7 +39,8 @@ std::string MethodSelector::ToString() const {
 
 std::vector<KernelComparison> CompareMethods(const std::vector<TrialRecord>& records,
                                              const MethodSelector& a, const MethodSelector& b,
-                                             std::string_view metric, double confidence) {
+                                             std::string_view metric, double confidence,
+                                             bool pool) {
   // The summary's metrics and the timing columns (Figure 10 compares times).
   struct Column {
     std::string name;
@@ -65,10 +66,12 @@ std::vector<KernelComparison> CompareMethods(const std::vector<TrialRecord>& rec
   const auto select = [&](const MethodSelector& s) {
     std::map<int, std::map<int, double>> out;
     std::set<double> sigmas;
+    std::set<std::string> goals;
     for (const TrialRecord& r : records) {
       if (r.method != s.method || (!s.goal.empty() && r.goal != s.goal)) continue;
       if (s.sigma && r.sigma != *s.sigma) continue;
       sigmas.insert(r.sigma);
+      goals.insert(r.goal);
       const double v = r.*column->record;
       if (std::isnan(v)) {
         throw InvalidArgument(
@@ -80,6 +83,12 @@ std::vector<KernelComparison> CompareMethods(const std::vector<TrialRecord>& rec
     }
     if (out.empty())
       throw InvalidArgument(fmt::format("no trial of {} in the table", s.ToString()));
+    if (goals.size() > 1) {
+      throw InvalidArgument(
+          fmt::format("{} ran under {} goal conventions: give one with --goal, "
+                      "for example --goal {}",
+                      s.ToString(), goals.size(), *goals.begin()));
+    }
     if (sigmas.size() > 1) {
       throw InvalidArgument(fmt::format("{} ran at {} widths: give one, for example {}:{}",
                                         s.ToString(), sigmas.size(), s.method, *sigmas.begin()));
@@ -88,6 +97,44 @@ std::vector<KernelComparison> CompareMethods(const std::vector<TrialRecord>& rec
   };
   const auto left = select(a);
   const auto right = select(b);
+  if (pool) {
+    // Trials that ran every shared number of kernels on both sides, averaged over them.
+    std::vector<int> shared;
+    for (const auto& [p, unused] : left) {
+      if (right.count(p) > 0) shared.push_back(p);
+    }
+    if (shared.empty()) {
+      throw InvalidArgument(
+          fmt::format("{} and {} share no number of kernels", a.ToString(), b.ToString()));
+    }
+    std::vector<double> pa;
+    std::vector<double> pb;
+    for (const auto& [trial, unused] : left.at(shared.front())) {
+      double sa = 0.0;
+      double sb = 0.0;
+      bool complete = true;
+      for (int p : shared) {
+        const auto ia = left.at(p).find(trial);
+        const auto ib = right.at(p).find(trial);
+        if (ia == left.at(p).end() || ib == right.at(p).end()) {
+          complete = false;
+          break;
+        }
+        sa += ia->second;
+        sb += ib->second;
+      }
+      if (!complete) continue;
+      pa.push_back(sa / static_cast<double>(shared.size()));
+      pb.push_back(sb / static_cast<double>(shared.size()));
+    }
+    if (pa.size() < 2) {
+      throw InvalidArgument(
+          fmt::format("pooling over p needs at least 2 trials that ran every "
+                      "shared p on both sides, not {}",
+                      pa.size()));
+    }
+    return {KernelComparison{0, ComparePaired(pa, pb, confidence)}};
+  }
   std::vector<KernelComparison> result;
   for (const auto& [p, av] : left) {
     const auto it = right.find(p);

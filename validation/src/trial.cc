@@ -4,6 +4,7 @@
 
 #include "ggk/core/estimated_model.h"
 #include "ggk/core/stopwatch.h"
+#include "ggk/solvers/greedy_policy.h"
 #include "ggk/validation/trial_diagnostics.h"
 
 namespace ggk {
@@ -25,6 +26,18 @@ TrialResult LearnAndScore(const MethodSpec& method, const StateActionBasis& feat
       result.fallback_used = result.fallback_used || it.lstd.fallback_used;
   }
   result.metrics = EvaluatePolicy(domain, exact, result.lspi.q, result.lspi.policy);
+  if (method.score_iterations) {
+    for (const Lspi::Iteration& it : summary.history) {
+      const Eigen::MatrixXd q = Lspi::QValues(features, it.weights, domain);
+      std::vector<ActionId> policy(static_cast<std::size_t>(domain.num_states()));
+      for (StateId s = 0; s < domain.num_states(); ++s) {
+        policy[static_cast<std::size_t>(s)] = GreedyAction(
+            domain.num_actions(), [&](ActionId a) { return domain.IsAllowed(s, a); },
+            [&](ActionId a) { return q(s, a); }, method.lspi.tie_tolerance);
+      }
+      result.iteration_metrics.push_back(EvaluatePolicy(domain, exact, q, policy));
+    }
+  }
   if (!summary.history.empty() && summary.history.back().lstd.condition_estimate >= 0.0)
     result.condition = summary.history.back().lstd.condition_estimate;
   result.max_abs_weight =

@@ -41,6 +41,8 @@ class Lspi {
     /// States whose greedy action changed after this evaluation.
     int policy_changes = 0;
     LstdQ::Summary lstd;
+    /// w_t, for learning curves (ggk lspi --history --json scores each iteration's policy).
+    Eigen::VectorXd weights;
   };
 
   struct Summary {

@@ -34,6 +34,9 @@ struct MethodSpec {
   bool tune = false;
   WidthTuner::Options tuning;
   int tune_rounds = 3;
+  /// Score every LSPI iteration's greedy policy against the exact solution (learning curves,
+  /// TrialResult::iteration_metrics); off by default, it costs one evaluation per iteration.
+  bool score_iterations = false;
 };
 
 /// What one trial produced.
@@ -60,6 +63,8 @@ struct TrialResult {
   /// when not computed), the largest |weight|, the flags of this run (short names, also in
   /// trials.csv) and one sentence per flag or domain warning.
   double condition = NAN;
+  /// With MethodSpec::score_iterations: the metrics of each iteration's greedy policy.
+  std::vector<PolicyMetrics> iteration_metrics;
   double max_abs_weight = 0.0;
   std::vector<std::string> flags;
   std::vector<std::string> warnings;
