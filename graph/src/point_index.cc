@@ -67,9 +67,20 @@ void PointIndex::KNearest(const double* q, int k,
 }
 
 std::pair<int, double> PointIndex::Nearest(const double* q) const {
-  std::vector<std::pair<std::uint32_t, double>> best;
-  KNearest(q, 1, &best);
-  return {static_cast<int>(best[0].first), std::sqrt(best[0].second)};
+  // The hot path of every feature and policy evaluation: two candidates on the stack (no heap
+  // allocation), the lower index among equally near ones, as KNearest orders them.
+  std::uint32_t indices[2];
+  double distances[2];
+  const std::size_t want = size() > 1 ? 2 : 1;
+  nanoflann::KNNResultSet<double, std::uint32_t> result(want);
+  result.init(indices, distances);
+  tree_->index.findNeighbors(result, q, nanoflann::SearchParams());
+  std::size_t best = 0;
+  if (result.size() > 1 &&
+      (distances[1] < distances[0] || (distances[1] == distances[0] && indices[1] < indices[0]))) {
+    best = 1;
+  }
+  return {static_cast<int>(indices[best]), std::sqrt(distances[best])};
 }
 
 std::vector<int> PointIndex::NearestAll(const PointMatrix& queries, Eigen::VectorXd* distances,

@@ -12,20 +12,6 @@
 namespace ggk {
 namespace {
 
-double Mean(const std::vector<double>& x) {
-  double s = 0.0;
-  for (double v : x) s += v;
-  return x.empty() ? 0.0 : s / static_cast<double>(x.size());
-}
-
-double StdDev(const std::vector<double>& x) {
-  if (x.size() < 2) return 0.0;
-  const double m = Mean(x);
-  double s = 0.0;
-  for (double v : x) s += (v - m) * (v - m);
-  return std::sqrt(s / static_cast<double>(x.size() - 1));
-}
-
 // Empty for a quantity the domain does not define.
 std::string Optional(double v) { return std::isnan(v) ? std::string() : fmt::format("{}", v); }
 
@@ -34,7 +20,7 @@ MetricSummary Describe(const std::vector<double>& x) {
   if (x.empty() || std::any_of(x.begin(), x.end(), [](double v) { return std::isnan(v); }))
     return m;
   m.mean = Mean(x);
-  m.std = StdDev(x);
+  m.std = SampleStdDev(x);
   m.se = m.std / std::sqrt(static_cast<double>(x.size()));
   m.median = Percentile(x, 0.5);
   m.p10 = Percentile(x, 0.1);

@@ -52,19 +52,6 @@ double RegularizedBeta(double a, double b, double x) {
   return 1.0 - front * BetaContinuedFraction(b, a, 1.0 - x) / b;
 }
 
-double Mean(const std::vector<double>& x) {
-  double s = 0.0;
-  for (double v : x) s += v;
-  return s / static_cast<double>(x.size());
-}
-
-double Variance(const std::vector<double>& x) {
-  const double m = Mean(x);
-  double s = 0.0;
-  for (double v : x) s += (v - m) * (v - m);
-  return s / static_cast<double>(x.size() - 1);
-}
-
 void Finish(Comparison& c, double se, double confidence) {
   if (se == 0.0) {
     c.t = c.difference == 0.0
@@ -87,6 +74,22 @@ void CheckConfidence(double confidence) {
 }
 
 }  // namespace
+
+double Mean(const std::vector<double>& x) {
+  double s = 0.0;
+  for (double v : x) s += v;
+  return x.empty() ? 0.0 : s / static_cast<double>(x.size());
+}
+
+double SampleVariance(const std::vector<double>& x) {
+  if (x.size() < 2) return 0.0;
+  const double m = Mean(x);
+  double s = 0.0;
+  for (double v : x) s += (v - m) * (v - m);
+  return s / static_cast<double>(x.size() - 1);
+}
+
+double SampleStdDev(const std::vector<double>& x) { return std::sqrt(SampleVariance(x)); }
 
 double StudentTCdf(double t, double df) {
   if (!(df > 0.0)) throw InvalidArgument(fmt::format("Student t: df = {} must be > 0", df));
@@ -140,7 +143,7 @@ Comparison ComparePaired(const std::vector<double>& a, const std::vector<double>
   c.mean_b = Mean(b);
   c.difference = Mean(d);
   c.df = static_cast<double>(d.size() - 1);
-  Finish(c, std::sqrt(Variance(d) / static_cast<double>(d.size())), confidence);
+  Finish(c, std::sqrt(SampleVariance(d) / static_cast<double>(d.size())), confidence);
   return c;
 }
 
@@ -157,8 +160,8 @@ Comparison CompareWelch(const std::vector<double>& a, const std::vector<double>&
   c.mean_a = Mean(a);
   c.mean_b = Mean(b);
   c.difference = c.mean_a - c.mean_b;
-  const double va = Variance(a) / c.n_a;
-  const double vb = Variance(b) / c.n_b;
+  const double va = SampleVariance(a) / c.n_a;
+  const double vb = SampleVariance(b) / c.n_b;
   const double se2 = va + vb;
   c.df = se2 > 0.0 ? se2 * se2 / (va * va / (c.n_a - 1) + vb * vb / (c.n_b - 1))
                    : static_cast<double>(c.n_a + c.n_b - 2);

@@ -14,6 +14,12 @@ double StudentTCdf(double t, double df);
 /// The q-quantile of Student's t with df degrees of freedom, q in (0, 1).
 double StudentTQuantile(double q, double df);
 
+/// The mean of x (0 for an empty list).
+double Mean(const std::vector<double>& x);
+/// The sample variance (n - 1) of x, and its square root; 0 for fewer than two values.
+double SampleVariance(const std::vector<double>& x);
+double SampleStdDev(const std::vector<double>& x);
+
 /// The q-quantile of `values` (q in [0, 1]) by linear interpolation between order statistics, as
 /// numpy's default: position q (n - 1). NaN for an empty list.
 double Percentile(std::vector<double> values, double q);

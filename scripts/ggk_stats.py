@@ -1,0 +1,23 @@
+"""The t-intervals of the figure scripts (plot-arm, plot-khepera): one copy of the table and the rule.
+
+The C++ side (validation/statistics.h, `ggk compare`) is the reference; these scripts judge
+claims that need per-run files ggk compare does not read (trajectories, probes)."""
+import math
+
+# Two-sided 95% Student t quantiles for df = 1..30; beyond, the normal 1.96.
+T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
+       2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060,
+       2.056, 2.052, 2.048, 2.045, 2.042]
+
+
+def mean_ci(x):
+    """(mean, 95% half-width, n); the half-width is NaN for fewer than two values."""
+    n = len(x)
+    if n == 0:
+        return float("nan"), float("nan"), 0
+    m = sum(x) / n
+    if n < 2:
+        return m, float("nan"), n
+    sd = math.sqrt(sum((v - m) ** 2 for v in x) / (n - 1))
+    t = T95[n - 2] if n - 1 <= len(T95) else 1.96
+    return m, t * sd / math.sqrt(n), n
