@@ -6,6 +6,7 @@ ggk_add_module(validation
     src/experiment_config.cc
     src/experiment_summary.cc
     src/method_comparison.cc
+    src/policy_error_record.cc
     src/policy_metrics.cc
     src/state_table.cc
     src/statistics.cc

@@ -22,6 +22,7 @@ struct CompareFlags {
   std::string a;
   std::string b;
   std::string metric = "fraction_optimal";
+  std::string metric_b;
   std::string goal;
   std::string expect;
   double confidence = 0.95;
@@ -37,13 +38,15 @@ void Run(const CompareFlags& flags) {
   MethodSelector b = MethodSelector::Parse(flags.b);
   a.goal = b.goal = flags.goal;
   const std::vector<KernelComparison> rows =
-      CompareMethods(records, a, b, flags.metric, flags.confidence, flags.pool);
+      CompareMethods(records, a, b, flags.metric, {flags.confidence, flags.pool, flags.metric_b});
+  const std::string metric_b = flags.metric_b.empty() ? flags.metric : flags.metric_b;
   const int sign = flags.expect == "greater" ? 1 : flags.expect == "less" ? -1 : 0;
   if (flags.json) {
     nlohmann::json list = nlohmann::json::array();
     for (const KernelComparison& k : rows) {
       const Comparison& c = k.comparison;
       nlohmann::json j{{"kernels", k.kernels},
+                       {"kernels_b", k.kernels_b},
                        {"test", c.paired ? "paired t" : "Welch t"},
                        {"n_a", c.n_a},
                        {"n_b", c.n_b},
@@ -62,6 +65,7 @@ void Run(const CompareFlags& flags) {
                                 {"a", a.ToString()},
                                 {"b", b.ToString()},
                                 {"metric", flags.metric},
+                                {"metric_b", metric_b},
                                 {"confidence", flags.confidence},
                                 {"expect", flags.expect.empty() ? nlohmann::json()
                                                                 : nlohmann::json(flags.expect)},
@@ -70,8 +74,9 @@ void Run(const CompareFlags& flags) {
               << '\n';
     return;
   }
-  std::cout << fmt::format("{} of {} - {} in {} ({:g}% intervals)\n", flags.metric, a.ToString(),
-                           b.ToString(), table.string(), 100 * flags.confidence);
+  std::cout << fmt::format("{} of {} - {}{} in {} ({:g}% intervals)\n", flags.metric, a.ToString(),
+                           metric_b == flags.metric ? "" : metric_b + " of ", b.ToString(),
+                           table.string(), 100 * flags.confidence);
   std::cout << fmt::format("{:>7} {:>9} {:>4} {:>12} {:>12} {:>12} {:>27} {:>9} {:>10}{}\n",
                            "kernels", "test", "n", "mean A", "mean B", "A - B", "interval", "t",
                            "p", sign != 0 ? "  verdict" : "");
@@ -79,7 +84,9 @@ void Run(const CompareFlags& flags) {
     const Comparison& c = k.comparison;
     std::cout << fmt::format(
         "{:>7} {:>9} {:>4} {:>12.5g} {:>12.5g} {:>12.5g} {:>27} {:>9.3g} {:>10.3g}{}\n",
-        k.kernels == 0 ? std::string("all") : std::to_string(k.kernels),
+        k.kernels == 0             ? std::string("all")
+        : k.kernels_b == k.kernels ? std::to_string(k.kernels)
+                                   : fmt::format("{}/{}", k.kernels, k.kernels_b),
         c.paired ? "paired" : "Welch", c.paired ? c.n_a : c.n_a + c.n_b, c.mean_a, c.mean_b,
         c.difference, fmt::format("[{:.5g}, {:.5g}]", c.low, c.high), c.t, c.p_value,
         sign != 0 ? std::string("  ").append(Verdict(c, sign)) : std::string());
@@ -96,15 +103,23 @@ void AddCompareCommand(CLI::App& app) {
       "on shared trials (else Welch's t), interval, p-value, verdict");
   command->add_option("results", flags->results, "An experiment's output folder or its trials.csv")
       ->required();
-  command->add_option("--a", flags->a, "Method A: NAME or NAME:SIGMA (as in trials.csv)")
+  command
+      ->add_option("--a", flags->a,
+                   "Method A: NAME, NAME:SIGMA, NAME@P or NAME:SIGMA@P (as in trials.csv); @P "
+                   "compares at that number of kernels only")
       ->required();
-  command->add_option("--b", flags->b, "Method B: NAME or NAME:SIGMA")->required();
+  command
+      ->add_option("--b", flags->b,
+                   "Method B, as --a; a different @P than A's pairs the trials across the two p")
+      ->required();
   command
       ->add_option(
           "--metric", flags->metric,
           "mse, fraction_optimal, fraction_locally_optimal, success_rate, test_score, or a time: "
           "total_ms, graph_ms, basis_ms, lspi_ms")
       ->capture_default_str();
+  command->add_option("--metric-b", flags->metric_b,
+                      "B's metric when it is not A's (basis_ms against lspi_ms of one method)");
   command->add_option("--goal", flags->goal, "Only rows of this goal convention (absorbing, ...)");
   command
       ->add_option("--expect", flags->expect,

@@ -121,6 +121,7 @@ void Run(const LspiFlags& flags) {
                      {"mse", r.metrics.mse},
                      {"fraction_optimal", r.metrics.fraction_optimal},
                      {"fraction_locally_optimal", r.metrics.fraction_locally_optimal},
+                     {"fraction_optimal_ceiling", r.metrics.fraction_optimal_ceiling},
                      {"iterations", r.lspi_iterations},
                      {"termination", ToString(r.termination)},
                      {"rank", r.rank},

@@ -73,6 +73,88 @@ TEST(GgkCompare, PairedDifferencesMatchTheTrialsTable) {
   fails("--a GGK --b OGK:5 --goal continuing", "no trial of GGK");
 }
 
+// Paired differences of one trial's two values, computed here from trials.csv.
+struct Paired {
+  double mean = 0.0;
+  int n = 0;
+};
+
+Paired PairedMean(const std::map<int, double>& a, const std::map<int, double>& b) {
+  Paired out;
+  for (const auto& [t, v] : a) {
+    out.mean += v - b.at(t);
+    ++out.n;
+  }
+  out.mean /= out.n;
+  return out;
+}
+
+TEST(GgkCompare, SelectsANumberOfKernelsPairsAcrossTwoAndComparesTwoMetrics) {
+  testing::TemporaryFolder folder;
+  const std::string config = folder.Write(
+      "c.json",
+      "{\"name\": \"cmp\", \"domain\": \"maze:" + testing::MazePath("sutton") +
+          "\", \"walks\": 6, \"length\": 150, \"trials\": 5, \"seed\": 3, \"methods\": ["
+          "{\"name\": \"GGK\", \"basis\": \"ggk\", \"sigma\": [5], \"kernels\": [4, 8, 12]},"
+          "{\"name\": \"OGK\", \"basis\": \"ogk\", \"sigma\": [5], \"kernels\": [4, 8, 12]}]}");
+  ASSERT_EQ(Ggk("experiment " + config + " --out " + folder.File("r")).status, 0);
+  std::map<std::string, std::map<int, std::map<int, double>>> optimal;  // method, p, trial
+  std::map<int, std::map<int, double>> basis_ms, lspi_ms;               // GGK: p, trial
+  for (const TrialRecord& r : ReadTrialFile(folder.File("r/trials.csv"))) {
+    optimal[r.method][r.kernels][r.trial] = r.fraction_optimal;
+    if (r.method == "GGK") {
+      basis_ms[r.kernels][r.trial] = r.basis_ms;
+      lspi_ms[r.kernels][r.trial] = r.lspi_ms;
+    }
+  }
+  const auto rows = [&](const std::string& args) {
+    const CommandResult run = Ggk("compare " + folder.File("r") + " " + args + " --json");
+    EXPECT_EQ(run.status, 0) << args << ": " << run.err;
+    return run.status == 0 ? nlohmann::json::parse(run.out)["rows"] : nlohmann::json::array();
+  };
+  // @P on one side restricts both sides to that p.
+  nlohmann::json one = rows("--a GGK@8 --b OGK:5");
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0]["kernels"], 8);
+  EXPECT_EQ(one[0]["kernels_b"], 8);
+  EXPECT_NEAR(one[0]["difference"].get<double>(),
+              PairedMean(optimal["GGK"][8], optimal["OGK"][8]).mean, 1e-12);
+  // Two different p: one row pairing each trial's GGK at 4 with its OGK at 12.
+  nlohmann::json cross = rows("--a GGK:5@4 --b OGK@12");
+  ASSERT_EQ(cross.size(), 1u);
+  EXPECT_EQ(cross[0]["kernels"], 4);
+  EXPECT_EQ(cross[0]["kernels_b"], 12);
+  EXPECT_EQ(cross[0]["n_a"], 5);
+  EXPECT_NEAR(cross[0]["difference"].get<double>(),
+              PairedMean(optimal["GGK"][4], optimal["OGK"][12]).mean, 1e-12);
+  // Two metrics of one method, at every p and pooled over p.
+  nlohmann::json times = rows("--a GGK --metric basis_ms --b GGK --metric-b lspi_ms");
+  ASSERT_EQ(times.size(), 3u);
+  for (const nlohmann::json& row : times) {
+    const int p = row["kernels"];
+    EXPECT_NEAR(row["difference"].get<double>(), PairedMean(basis_ms[p], lspi_ms[p]).mean, 1e-9);
+  }
+  nlohmann::json pooled = rows("--a GGK --metric basis_ms --b GGK --metric-b lspi_ms --pool");
+  ASSERT_EQ(pooled.size(), 1u);
+  double pooled_mean = 0.0;
+  for (int t = 0; t < 5; ++t) {
+    for (int p : {4, 8, 12}) pooled_mean += (basis_ms[p][t] - lspi_ms[p][t]) / 15.0;
+  }
+  EXPECT_NEAR(pooled[0]["difference"].get<double>(), pooled_mean, 1e-9);
+  const CommandResult text =
+      Ggk("compare " + folder.File("r") + " --a GGK:5@4 --b OGK@12 --metric mse");
+  EXPECT_THAT(text.out, HasSubstr("4/12"));
+  const auto fails = [&](const std::string& args, const std::string& message) {
+    const CommandResult r = Ggk("compare " + folder.File("r") + " " + args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_THAT(r.err, HasSubstr(message)) << args;
+  };
+  fails("--a GGK@0 --b OGK", "must be a positive integer");
+  fails("--a GGK@x --b OGK", "must be a positive integer");
+  fails("--a GGK@7 --b OGK", "no trial of GGK@7");
+  fails("--a GGK --b OGK --metric-b speed", "metric 'speed' is unknown");
+}
+
 TEST(GgkLspiDiagnostics, JsonCarriesConditionFlagsWarningsAndHistory) {
   testing::TemporaryFolder folder;
   const CommandResult run =

@@ -1,13 +1,19 @@
 #include "ggk/validation/experiment.h"
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
+#include "ggk/core/domain_spec.h"
 #include "ggk/core/error.h"
+#include "ggk/core/random_walk_sampler.h"
+#include "ggk/solvers/exact_solver.h"
+#include "ggk/validation/policy_error_record.h"
 #include "testing/cli_runner.h"
 #include "testing/test_support.h"
 #include "testing/trial_files.h"
@@ -154,6 +160,110 @@ TEST_F(Experiment, IncompleteTrialFilesAreRunAgain) {
   EXPECT_EQ(WithoutTimings(ReadAll(folder_.File("run/trials.csv"))), expected);
   ASSERT_EQ(second.size(), first.size());
   for (const SummaryRow& row : second) EXPECT_EQ(row.trials, 2);
+}
+
+TEST_F(Experiment, PolicyErrorsCountEveryTrialsNonOptimalStates) {
+  const ExperimentConfig config = ExperimentConfig::FromFile(WriteConfig(
+      methods_, ", \"goals\": [\"absorbing\", \"continuing\"], \"policy_errors\": true"));
+  RunExperiment(config, Options("run", 2));
+  // The oracle: every trial's runs again, each state's roll-out and action judged here.
+  std::map<std::string, std::vector<int>> not_optimal;  // "goal method sigma p" -> per state
+  std::map<std::string, std::vector<int>> not_local;
+  int num_states = 0;
+  for (GoalConvention g : config.goals) {
+    const auto domain = LoadDomain(config.domain, g);
+    num_states = domain->num_states();
+    const ExactSolution exact = SolveExactly(domain->TrueMdp(config.gamma), ExactSolverOptions());
+    const auto distance = domain->DistanceToGoal();
+    for (int t = 0; t < config.trials; ++t) {
+      Rng rng =
+          Rng::ForStream(config.seed, static_cast<std::uint64_t>(t), StreamPurpose::kSampling);
+      const SampleSet samples = RandomWalkSampler(config.sampling).Sample(*domain, rng);
+      for (const MethodSweep& sweep : config.methods) {
+        for (double sigma : sweep.sigmas) {
+          for (int kernels : sweep.kernels) {
+            MethodSpec method = sweep.method;
+            method.basis.sigma = sigma > 0 ? sigma : 5.0;
+            method.basis.num_features = std::max(kernels, 1);
+            const TrialResult r = RunTrial(method, *domain, samples, exact, config.gamma,
+                                           config.seed, static_cast<std::uint64_t>(t));
+            const std::string key =
+                fmt::format("{} {} {} {}", ToString(g), sweep.method.name, sigma, kernels);
+            not_optimal[key].resize(static_cast<std::size_t>(num_states));
+            not_local[key].resize(static_cast<std::size_t>(num_states));
+            for (StateId s = 0; s < num_states; ++s) {
+              if (domain->IsGoal(s)) continue;
+              const std::vector<StateId> path =
+                  FollowPolicy(*domain, r.lspi.policy, s, std::max(distance[s], 0));
+              const bool optimal = distance[s] >= 1 &&
+                                   static_cast<int>(path.size()) - 1 == distance[s] &&
+                                   domain->IsGoal(path.back());
+              not_optimal[key][static_cast<std::size_t>(s)] += optimal ? 0 : 1;
+              not_local[key][static_cast<std::size_t>(s)] +=
+                  IsActionOptimal(exact, s, r.lspi.policy[s]) ? 0 : 1;
+            }
+          }
+        }
+      }
+    }
+  }
+  const auto read_map = [&] {
+    std::map<std::string, std::pair<std::vector<int>, std::vector<int>>> out;
+    std::istringstream in(ReadAll(folder_.File("run/policy_errors.csv")));
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "goal,method,sigma,kernels,state,x,y,trials,not_optimal,not_locally_optimal");
+    while (std::getline(in, line)) {
+      std::vector<std::string> f;
+      std::stringstream fields(line);
+      for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+      EXPECT_EQ(f.size(), 10u) << line;
+      if (f.size() != 10u) continue;
+      EXPECT_EQ(f[7], "4") << line;  // trials
+      auto& [a, b] = out[f[0] + " " + f[1] + " " + f[2] + " " + f[3]];
+      a.resize(static_cast<std::size_t>(num_states), -1);
+      b.resize(static_cast<std::size_t>(num_states), -1);
+      a[static_cast<std::size_t>(std::stoi(f[4]))] = std::stoi(f[8]);
+      b[static_cast<std::size_t>(std::stoi(f[4]))] = std::stoi(f[9]);
+    }
+    return out;
+  };
+  const auto map = read_map();
+  ASSERT_EQ(map.size(), not_optimal.size());
+  int nonzero = 0;
+  for (const auto& [key, counts] : not_optimal) {
+    ASSERT_EQ(map.count(key), 1u) << key;
+    const auto& [optimal_counts, local_counts] = map.at(key);
+    for (std::size_t s = 0; s < counts.size(); ++s) {
+      // Goal states have no row (-1 here).
+      if (optimal_counts[s] < 0) continue;
+      EXPECT_EQ(optimal_counts[s], counts[s]) << key << " state " << s;
+      EXPECT_EQ(local_counts[s], not_local.at(key)[s]) << key << " state " << s;
+      nonzero += counts[s] > 0;
+    }
+  }
+  EXPECT_GT(nonzero, 0);  // these tiny sample sets leave errors to count
+  // A trial's errors file round-trips.
+  const std::string errors1 = folder_.File("run/trials/errors_0001.csv");
+  const std::string text = ReadAll(errors1);
+  std::string again = PolicyErrorHeader() + "\n";
+  for (const PolicyErrorRecord& r : ReadPolicyErrorFile(errors1, num_states))
+    again += FormatPolicyErrorRecord(r);
+  EXPECT_EQ(again, text);
+  // A missing or malformed errors file makes its trial run again; the map comes out the same.
+  const std::string before = ReadAll(folder_.File("run/policy_errors.csv"));
+  std::filesystem::remove(folder_.File("run/trials/errors_0002.csv"));
+  std::ofstream(errors1, std::ios::trunc)
+      << PolicyErrorHeader() << "\n1,absorbing,GGK,2,4,999999,\n";
+  ExperimentOptions again_options = Options("run", 1);
+  int incomplete = 0;
+  again_options.progress = [&](const ExperimentEvent& e) {
+    incomplete += e.kind == ExperimentEvent::Kind::kTrialIncomplete;
+  };
+  RunExperiment(config, again_options);
+  EXPECT_EQ(incomplete, 2);
+  EXPECT_EQ(ReadAll(folder_.File("run/policy_errors.csv")), before);
+  EXPECT_EQ(ReadAll(errors1), text);
 }
 
 TEST_F(Experiment, NothingIsWrittenForAConfigTheDomainRefuses) {

@@ -36,6 +36,30 @@ TEST(EvaluatePolicy, CountsRollOutsAndLocalActionsByHand) {
   EXPECT_DOUBLE_EQ(m.fraction_optimal, 1.0 / 3);          // only state 2
   EXPECT_DOUBLE_EQ(m.fraction_locally_optimal, 2.0 / 3);  // states 0 and 2
   EXPECT_DOUBLE_EQ(m.mse, (5.0 - exact.v[1]) * (5.0 - exact.v[1]) / 3);
+  // The per-state lists behind the two fractions.
+  EXPECT_EQ(m.not_optimal, (std::vector<StateId>{0, 1}));
+  EXPECT_EQ(m.not_locally_optimal, (std::vector<StateId>{1}));
+  EXPECT_EQ(m.fraction_optimal_ceiling, 1.0);
+}
+
+TEST(EvaluatePolicy, StatesCutOffFromEveryGoalLowerTheCeiling) {
+  // The goal's 3 x 2 room (5 scored states) and a walled-off column of 3 states: even the exact
+  // policy scores 5 / 8, which is the ceiling; every action is optimal in the cut-off states.
+  const GridWorld maze = GridWorld::FromString("G.#.\n..#.\n..#.\n", "split");
+  const ExactSolution exact = SolveExactly(maze.TrueMdp(0.9), ExactSolverOptions());
+  const PolicyMetrics m = EvaluatePolicy(maze, exact, exact.q, exact.policy);
+  EXPECT_EQ(m.num_states, 8);
+  EXPECT_DOUBLE_EQ(m.fraction_optimal_ceiling, 5.0 / 8);
+  EXPECT_DOUBLE_EQ(m.fraction_optimal, m.fraction_optimal_ceiling);
+  EXPECT_EQ(m.fraction_locally_optimal, 1.0);
+  EXPECT_TRUE(m.not_locally_optimal.empty());
+  const auto distance = maze.DistanceToGoal();
+  std::vector<StateId> cut_off;
+  for (StateId s = 0; s < maze.num_states(); ++s) {
+    if (distance[s] < 0) cut_off.push_back(s);
+  }
+  EXPECT_EQ(m.not_optimal, cut_off);
+  EXPECT_EQ(cut_off.size(), 3u);
 }
 
 TEST(EvaluatePolicy, RejectsNaNAndSizeMismatch) {

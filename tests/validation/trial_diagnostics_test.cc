@@ -71,6 +71,7 @@ TEST(TrialDiagnostics, QRangeGoalsAndUnreachableStates) {
   // The right room's 3 states cannot reach the goal: a warning, not a flag.
   ASSERT_EQ(ok.warnings.size(), 1u);
   EXPECT_THAT(ok.warnings[0], HasSubstr("3 of 9 states cannot reach a goal"));
+  EXPECT_THAT(ok.warnings[0], HasSubstr("cannot exceed 0.625"));  // 5 of the 8 non-goal states
   result.q(4, 2) = 10.5;
   RunDiagnostics high;
   DiagnoseFiniteRun(maze, samples, Lspi::Summary(), result, 0.9, &high);

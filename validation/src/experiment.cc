@@ -10,7 +10,9 @@
 #include <chrono>
 #include <exception>
 #include <filesystem>
+#include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "ggk/core/atomic_file.h"
@@ -19,6 +21,7 @@
 #include "ggk/core/stopwatch.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/continuous_trial.h"
+#include "ggk/validation/policy_error_record.h"
 #include "ggk/validation/state_table.h"
 #include "ggk/validation/tuned_trial.h"
 
@@ -160,9 +163,42 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
   const auto trial_file = [&](int t) {
     return (out / "trials" / fmt::format("trial_{:04d}.csv", t)).string();
   };
+  // With policy_errors, a trial's errors file is written before its trial file, so a kept trial
+  // file has one; a trial whose errors file is missing or malformed runs again.
+  const auto errors_file = [&](int t) {
+    return (out / "trials" / fmt::format("errors_{:04d}.csv", t)).string();
+  };
+  const int max_states = domains.empty() ? 0 : domains.front()->num_states();
+  const auto kept_errors =
+      [&](int t, std::string* reason) -> std::optional<std::vector<PolicyErrorRecord>> {
+    std::error_code missing;
+    if (!fs::is_regular_file(errors_file(t), missing)) {
+      *reason = "its errors file is missing";
+      return std::nullopt;
+    }
+    try {
+      std::vector<PolicyErrorRecord> rows = ReadPolicyErrorFile(errors_file(t), max_states);
+      for (const PolicyErrorRecord& r : rows) {
+        if (r.trial != t) {
+          *reason = fmt::format("its errors file holds a row of trial {}", r.trial);
+          return std::nullopt;
+        }
+      }
+      if (static_cast<int>(rows.size()) != rows_per_trial) {
+        *reason = fmt::format("its errors file has {} rows where the config makes {}", rows.size(),
+                              rows_per_trial);
+        return std::nullopt;
+      }
+      return rows;
+    } catch (const ParseError& e) {
+      *reason = e.what();
+      return std::nullopt;
+    }
+  };
 
   // Each trial's rows, kept or computed; merged after the run without reading the files again.
   std::vector<std::vector<TrialRecord>> trial_rows(static_cast<std::size_t>(trials));
+  std::vector<std::vector<PolicyErrorRecord>> error_rows(static_cast<std::size_t>(trials));
   std::atomic<int> next{0};
   std::atomic<int> done{0};
   std::exception_ptr failure;
@@ -177,15 +213,20 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
       try {
         std::string reason;
         if (auto kept = ReadCompleteTrialFile(trial_file(t), t, rows_per_trial, &reason)) {
-          trial_rows[static_cast<std::size_t>(t)] = std::move(*kept);
-          report({ExperimentEvent::Kind::kTrialKept, t, ++done, trials, 0, seconds(), ""});
-          continue;
+          std::optional<std::vector<PolicyErrorRecord>> errors;
+          if (!config.policy_errors || (errors = kept_errors(t, &reason))) {
+            trial_rows[static_cast<std::size_t>(t)] = std::move(*kept);
+            if (errors) error_rows[static_cast<std::size_t>(t)] = std::move(*errors);
+            report({ExperimentEvent::Kind::kTrialKept, t, ++done, trials, 0, seconds(), ""});
+            continue;
+          }
         }
         if (reason != "missing") {
           report({ExperimentEvent::Kind::kTrialIncomplete, t, done.load(), trials, 0, seconds(),
                   reason});
         }
         std::vector<TrialRecord> records;
+        std::vector<PolicyErrorRecord> errors;
         if (continuous) {
           records = RunContinuousTrial(config, *continuous, *continuous_test, t, out.string());
         }
@@ -209,6 +250,10 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
                                 : RunTrial(method, domain, samples, exact[g], config.gamma,
                                            config.seed, static_cast<std::uint64_t>(t));
                 records.push_back(TrialRecord::Of(t, goal, method, sigma, kernels, r));
+                if (config.policy_errors) {
+                  errors.push_back(
+                      PolicyErrorRecord::Of(t, goal, method.name, sigma, kernels, r.metrics));
+                }
                 if (config.save_states && t == 0) {
                   const std::string label =
                       fmt::format("{}_{}_s{}_p{}", goal, sweep.method.name, sigma, kernels);
@@ -220,11 +265,18 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
             }
           }
         }
+        if (config.policy_errors) {
+          WriteFileAtomically(errors_file(t), [&](std::ostream& o) {
+            o << PolicyErrorHeader() << "\n";
+            for (const PolicyErrorRecord& r : errors) o << FormatPolicyErrorRecord(r);
+          });
+        }
         WriteFileAtomically(trial_file(t), [&](std::ostream& o) {
           o << TrialHeader() << "\n";
           for (const TrialRecord& r : records) o << FormatTrialRecord(r);
         });
         trial_rows[static_cast<std::size_t>(t)] = std::move(records);
+        error_rows[static_cast<std::size_t>(t)] = std::move(errors);
         report({ExperimentEvent::Kind::kTrialFinished, t, ++done, trials, 0, seconds(), ""});
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
@@ -251,6 +303,16 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
     o << TrialHeader() << "\n";
     for (const TrialRecord& r : records) o << FormatTrialRecord(r);
   });
+  if (config.policy_errors) {
+    std::vector<PolicyErrorRecord> errors;
+    for (std::vector<PolicyErrorRecord>& rows : error_rows)
+      errors.insert(errors.end(), std::make_move_iterator(rows.begin()),
+                    std::make_move_iterator(rows.end()));
+    std::map<std::string, const Domain*> by_goal;
+    for (std::size_t g = 0; g < domains.size(); ++g)
+      by_goal[ToString(config.goals[g])] = domains[g].get();
+    WritePolicyErrorMap((out / "policy_errors.csv").string(), errors, by_goal);
+  }
   const std::vector<SummaryRow> summary = Summarize(records);
   WriteFileAtomically((out / "summary.csv").string(),
                       [&](std::ostream& o) { o << SummaryCsv(summary); });

@@ -362,6 +362,12 @@ const std::vector<Key<ExperimentConfig>>& TopKeys() {
        [](const JsonField& f, ExperimentConfig& c) { c.save_states = f.Boolean(); },
        [](const ExperimentConfig& c) { return Json(c.save_states); },
        nullptr},
+      {{"policy_errors", "boolean", "true or false", "false", "maze, arm", "",
+        "count over all trials, per run and state, how often the policy is not optimal there "
+        "(policy_errors.csv, a frequency map; each trial's list in trials/errors_NNNN.csv)"},
+       [](const JsonField& f, ExperimentConfig& c) { c.policy_errors = f.Boolean(); },
+       [](const ExperimentConfig& c) { return Json(c.policy_errors); },
+       [](const ExperimentConfig& c) { return !c.continuous(); }},
       {{"trajectory_steps", "integer", "0 to 1000000", "0", "khepera", "",
         "trial 0 writes each run's roll-out of this many steps from the test start to "
         "trajectories/ (map building, Figure 19)"},

@@ -14,11 +14,24 @@ namespace ggk {
 
 MethodSelector MethodSelector::Parse(std::string_view text) {
   MethodSelector s;
+  const std::size_t at = text.rfind('@');
+  if (at != std::string_view::npos) {
+    const std::string_view number = text.substr(at + 1);
+    int kernels = 0;
+    const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), kernels);
+    if (number.empty() || ec != std::errc() || end != number.data() + number.size() ||
+        kernels < 1) {
+      throw InvalidArgument(fmt::format(
+          "'{}': the number of kernels after '@' must be a positive integer", Printable(text)));
+    }
+    s.kernels = kernels;
+    text = text.substr(0, at);
+  }
   const std::size_t colon = text.find(':');
   s.method = std::string(text.substr(0, colon));
   if (s.method.empty())
     throw InvalidArgument(
-        fmt::format("'{}' names no method: use METHOD or METHOD:SIGMA", Printable(text)));
+        fmt::format("'{}' names no method: use METHOD, METHOD:SIGMA or METHOD@P", Printable(text)));
   if (colon != std::string_view::npos) {
     const std::string_view number = text.substr(colon + 1);
     double sigma = 0.0;
@@ -34,13 +47,17 @@ MethodSelector MethodSelector::Parse(std::string_view text) {
 }
 
 std::string MethodSelector::ToString() const {
-  return sigma ? fmt::format("{}:{}", method, *sigma) : method;
+  std::string out = sigma ? fmt::format("{}:{}", method, *sigma) : method;
+  if (kernels) out += fmt::format("@{}", *kernels);
+  return out;
 }
 
 std::vector<KernelComparison> CompareMethods(const std::vector<TrialRecord>& records,
                                              const MethodSelector& a, const MethodSelector& b,
-                                             std::string_view metric, double confidence,
-                                             bool pool) {
+                                             std::string_view metric,
+                                             const ComparisonOptions& options) {
+  const double confidence = options.confidence;
+  const bool pool = options.pool;
   // The summary's metrics and the timing columns (Figure 10 compares times).
   struct Column {
     std::string name;
@@ -53,23 +70,31 @@ std::vector<KernelComparison> CompareMethods(const std::vector<TrialRecord>& rec
         std::pair{"graph_ms", &TrialRecord::graph_ms},
         std::pair{"basis_ms", &TrialRecord::basis_ms}, std::pair{"lspi_ms", &TrialRecord::lspi_ms}})
     columns.push_back({name, member});
-  const Column* column = nullptr;
-  std::string names;
-  for (const Column& c : columns) {
-    if (c.name == metric) column = &c;
-    if (!names.empty()) names += ", ";
-    names += c.name;
-  }
-  if (column == nullptr)
-    throw InvalidArgument(fmt::format("metric '{}' is unknown: use {}", Printable(metric), names));
+  const auto find = [&](std::string_view name) {
+    std::string names;
+    for (const Column& c : columns) {
+      if (c.name == name) return &c;
+      if (!names.empty()) names += ", ";
+      names += c.name;
+    }
+    throw InvalidArgument(fmt::format("metric '{}' is unknown: use {}", Printable(name), names));
+  };
+  const Column* column_a = find(metric);
+  const Column* column_b = options.metric_b.empty() ? column_a : find(options.metric_b);
+  // A number of kernels on one side applies to both unless the other names its own.
+  MethodSelector sel_a = a;
+  MethodSelector sel_b = b;
+  if (!sel_a.kernels) sel_a.kernels = sel_b.kernels;
+  if (!sel_b.kernels) sel_b.kernels = sel_a.kernels;
   // kernels -> trial -> value, for one selector.
-  const auto select = [&](const MethodSelector& s) {
+  const auto select = [&](const MethodSelector& s, const Column* column) {
     std::map<int, std::map<int, double>> out;
     std::set<double> sigmas;
     std::set<std::string> goals;
     for (const TrialRecord& r : records) {
       if (r.method != s.method || (!s.goal.empty() && r.goal != s.goal)) continue;
       if (s.sigma && r.sigma != *s.sigma) continue;
+      if (s.kernels && r.kernels != *s.kernels) continue;
       sigmas.insert(r.sigma);
       goals.insert(r.goal);
       const double v = r.*column->record;
@@ -77,7 +102,7 @@ std::vector<KernelComparison> CompareMethods(const std::vector<TrialRecord>& rec
         throw InvalidArgument(
             fmt::format("{} has no {} (trial {}, p = {}): the metric is not "
                         "defined on this domain",
-                        s.ToString(), metric, r.trial, r.kernels));
+                        s.ToString(), column->name, r.trial, r.kernels));
       }
       out[r.kernels][r.trial] = v;
     }
@@ -95,8 +120,16 @@ std::vector<KernelComparison> CompareMethods(const std::vector<TrialRecord>& rec
     }
     return out;
   };
-  const auto left = select(a);
-  const auto right = select(b);
+  const auto left = select(sel_a, column_a);
+  auto right = select(sel_b, column_b);
+  // Two different p: B's single row is paired with A's.
+  const int kernels_b = sel_b.kernels.value_or(0);
+  if (sel_a.kernels && *sel_a.kernels != kernels_b) {
+    auto moved = std::move(right.begin()->second);
+    right.clear();
+    right[*sel_a.kernels] = std::move(moved);
+  }
+  const auto label_b = [&](int p) { return sel_b.kernels ? kernels_b : p; };
   if (pool) {
     // Trials that ran every shared number of kernels on both sides, averaged over them.
     std::vector<int> shared;
@@ -105,7 +138,7 @@ std::vector<KernelComparison> CompareMethods(const std::vector<TrialRecord>& rec
     }
     if (shared.empty()) {
       throw InvalidArgument(
-          fmt::format("{} and {} share no number of kernels", a.ToString(), b.ToString()));
+          fmt::format("{} and {} share no number of kernels", sel_a.ToString(), sel_b.ToString()));
     }
     std::vector<double> pa;
     std::vector<double> pb;
@@ -133,7 +166,7 @@ std::vector<KernelComparison> CompareMethods(const std::vector<TrialRecord>& rec
                       "shared p on both sides, not {}",
                       pa.size()));
     }
-    return {KernelComparison{0, ComparePaired(pa, pb, confidence)}};
+    return {KernelComparison{0, 0, ComparePaired(pa, pb, confidence)}};
   }
   std::vector<KernelComparison> result;
   for (const auto& [p, av] : left) {
@@ -150,6 +183,7 @@ std::vector<KernelComparison> CompareMethods(const std::vector<TrialRecord>& rec
     }
     KernelComparison k;
     k.kernels = p;
+    k.kernels_b = label_b(p);
     if (pa.size() >= 2) {
       k.comparison = ComparePaired(pa, pb, confidence);
     } else {
@@ -161,7 +195,7 @@ std::vector<KernelComparison> CompareMethods(const std::vector<TrialRecord>& rec
         throw InvalidArgument(
             fmt::format("p = {}: {} and {} have {} and {} trials; a comparison "
                         "needs at least 2 on each side",
-                        p, a.ToString(), b.ToString(), xa.size(), xb.size()));
+                        p, sel_a.ToString(), sel_b.ToString(), xa.size(), xb.size()));
       }
       k.comparison = CompareWelch(xa, xb, confidence);
     }
@@ -169,7 +203,7 @@ std::vector<KernelComparison> CompareMethods(const std::vector<TrialRecord>& rec
   }
   if (result.empty()) {
     throw InvalidArgument(
-        fmt::format("{} and {} share no number of kernels", a.ToString(), b.ToString()));
+        fmt::format("{} and {} share no number of kernels", sel_a.ToString(), sel_b.ToString()));
   }
   return result;
 }

@@ -66,6 +66,7 @@ PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact,
   int mse_states = 0;
   int optimal = 0;
   int locally = 0;
+  int reachable = 0;
   for (StateId s = 0; s < n; ++s) {
     for (ActionId a = 0; a < m; ++a) {
       if (domain.IsAllowed(s, a) && std::isnan(q_hat(s, a))) {
@@ -80,11 +81,23 @@ PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact,
     }
     if (goal) continue;
     ++metrics.num_states;
-    if (IsActionOptimal(exact, s, policy[s])) ++locally;
-    if (distance[s] < 1) continue;
+    if (IsActionOptimal(exact, s, policy[s])) {
+      ++locally;
+    } else {
+      metrics.not_locally_optimal.push_back(s);
+    }
+    if (distance[s] < 1) {
+      metrics.not_optimal.push_back(s);
+      continue;
+    }
+    ++reachable;
     const std::vector<StateId> path = FollowPolicy(domain, policy, s, distance[s]);
     const int steps = static_cast<int>(path.size()) - 1;
-    if (steps == distance[s] && domain.IsGoal(path.back())) ++optimal;
+    if (steps == distance[s] && domain.IsGoal(path.back())) {
+      ++optimal;
+    } else {
+      metrics.not_optimal.push_back(s);
+    }
   }
   if (const TestProtocol* test = domain.test_protocol()) {
     metrics.success_rate = SuccessRate(domain, policy, *test);
@@ -93,6 +106,8 @@ PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact,
   metrics.mse = mse_states > 0 ? squared / mse_states : 0.0;
   metrics.fraction_optimal =
       metrics.num_states > 0 ? static_cast<double>(optimal) / metrics.num_states : 0.0;
+  metrics.fraction_optimal_ceiling =
+      metrics.num_states > 0 ? static_cast<double>(reachable) / metrics.num_states : 1.0;
   metrics.fraction_locally_optimal =
       metrics.num_states > 0 ? static_cast<double>(locally) / metrics.num_states : 0.0;
   return metrics;

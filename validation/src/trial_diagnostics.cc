@@ -67,12 +67,19 @@ void DiagnoseFiniteRun(const Domain& domain, const SampleSet& samples, const Lsp
     out->Add("no-goal-sampled", "no sample enters a goal: LSPI learns nothing about reaching one");
   }
   int cut_off = 0;
+  int scored = 0;
   const auto distance = domain.DistanceToGoal();
-  for (StateId s = 0; s < domain.num_states(); ++s) cut_off += distance[s] < 0 ? 1 : 0;
+  for (StateId s = 0; s < domain.num_states(); ++s) {
+    cut_off += distance[s] < 0 ? 1 : 0;
+    scored += domain.IsGoal(s) ? 0 : 1;
+  }
   if (cut_off > 0) {
-    out->warnings.push_back(
-        fmt::format("{} of {} states cannot reach a goal (every action is optimal there)", cut_off,
-                    domain.num_states()));
+    // EvaluatePolicy counts such a state as not optimal: no policy enters a goal from it.
+    out->warnings.push_back(fmt::format(
+        "{} of {} states cannot reach a goal (every action is optimal there, but none reaches a "
+        "goal): the fraction of optimal states cannot exceed {:.4g}",
+        cut_off, domain.num_states(),
+        static_cast<double>(scored - cut_off) / static_cast<double>(std::max(scored, 1))));
   }
 }
 

@@ -53,6 +53,9 @@ struct ExperimentConfig {
   /// Write per-state V-hat and policies of trial 0 (for value and policy figures); for
   /// continuous domains, trial 0's units with each run's greedy action, and the unit graph.
   bool save_states = false;
+  /// Finite domains: write each trial's non-optimal states (trials/errors_NNNN.csv) and their
+  /// counts over all trials (policy_errors.csv, PolicyErrorRecord).
+  bool policy_errors = false;
   /// Continuous domains: steps of a roll-out from the test start that trial 0 writes for every
   /// run (map building, paper Figure 19); 0 writes none.
   int trajectory_steps = 0;

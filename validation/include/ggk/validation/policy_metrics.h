@@ -24,6 +24,14 @@ struct PolicyMetrics {
   double fraction_locally_optimal = 0.0;
   /// Non-goal states scored.
   int num_states = 0;
+  /// The largest fraction_optimal any policy can score: the share of the scored states from
+  /// which a goal can be reached at all (1 on the paper's mazes; below 1 when walls cut states off).
+  double fraction_optimal_ceiling = 1.0;
+  /// The scored states whose greedy policy is not optimal (the fraction_optimal criterion) and
+  /// whose action is not optimal (fraction_locally_optimal), ascending: the per-state maps behind
+  /// the two fractions (the runner's policy_errors.csv counts them over trials).
+  std::vector<StateId> not_optimal;
+  std::vector<StateId> not_locally_optimal;
   /// The domain's policy test (Domain::test_protocol): the share of its starts from which the
   /// greedy policy enters a goal within the step cap. NaN when the domain defines no test.
   double success_rate = std::numeric_limits<double>::quiet_NaN();
