@@ -21,3 +21,17 @@ def mean_ci(x):
     sd = math.sqrt(sum((v - m) ** 2 for v in x) / (n - 1))
     t = T95[n - 2] if n - 1 <= len(T95) else 1.96
     return m, t * sd / math.sqrt(n), n
+
+
+Z95 = 1.959963984540054
+
+
+def wilson(k, n):
+    """(low, high) of the 95% Wilson score interval for k successes in n trials."""
+    if n < 1 or not 0 <= k <= n:
+        raise ValueError(f"wilson: {k} of {n} is not a proportion")
+    p = k / n
+    z2 = Z95 * Z95
+    centre = (p + z2 / (2 * n)) / (1 + z2 / n)
+    half = Z95 * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n)
+    return max(0.0, centre - half), min(1.0, centre + half)

@@ -13,6 +13,7 @@ ggk_add_module(validation
     src/trial.cc
     src/trial_diagnostics.cc
     src/trial_table.cc
+    src/tuning_comparison.cc
     src/tuned_trial.cc
   DEPENDS ggk::solvers
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)

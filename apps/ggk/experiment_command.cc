@@ -12,6 +12,7 @@
 #include "command.h"
 #include "ggk/core/error.h"
 #include "ggk/validation/experiment.h"
+#include "ggk/validation/tuning_comparison.h"
 
 namespace ggk::cli {
 namespace {
@@ -108,54 +109,30 @@ void PrintTable(const ExperimentConfig& config, const std::vector<SummaryRow>& r
   }
 }
 
-// For each tuned method: at each p, the width and fraction of optimal states of the best grid
-// width of the untuned method with the same basis, extension and centers (chosen in hindsight),
-// against the tuned widths, and the tuning time in units of the tuned method's LSPI run.
-void PrintTuningTable(const ExperimentConfig& config, const std::vector<SummaryRow>& rows) {
-  const auto grid_of = [&](const MethodSpec& tuned) -> const MethodSweep* {
-    for (const MethodSweep& m : config.methods) {
-      if (!m.method.tune && m.method.basis.type == tuned.basis.type &&
-          m.method.extension == tuned.extension &&
-          m.method.basis.centers.strategy == tuned.basis.centers.strategy) {
-        return &m;
-      }
-    }
-    return nullptr;
-  };
-  bool header = false;
-  for (const MethodSweep& sweep : config.methods) {
-    if (!sweep.method.tune) continue;
-    const MethodSweep* grid = grid_of(sweep.method);
-    if (grid == nullptr) continue;
-    if (!header) {
-      std::cout << fmt::format(
-          "\n  tuned widths against the best grid width in hindsight\n"
-          "  {:<11} {:<17} {:>4} {:>11} {:>17} {:>12} {:>17} {:>7} {:>13}\n",
-          "goal", "method", "p", "best sigma", "best optimal(se)", "tuned sigma",
-          "tuned optimal(se)", "share", "tune/LSPI run");
-      header = true;
-    }
-    for (const SummaryRow& t : rows) {
-      if (t.method != sweep.method.name) continue;
-      const SummaryRow* best = nullptr;
-      for (const SummaryRow& g : rows) {
-        if (g.method == grid->method.name && g.goal == t.goal && g.kernels == t.kernels &&
-            (best == nullptr || g.fraction_optimal.mean > best->fraction_optimal.mean)) {
-          best = &g;
-        }
-      }
-      if (best == nullptr) continue;
-      std::cout << fmt::format(
-          "  {:<11} {:<17} {:>4} {:>11g} {:>17} {:>12.3g} {:>17} {:>6.0f}% {:>13.1f}\n", t.goal,
-          t.method, t.kernels, best->sigma,
-          fmt::format("{:.3f}({:.3f})", best->fraction_optimal.mean, best->fraction_optimal.se),
-          t.tuned_sigma_mean,
-          fmt::format("{:.3f}({:.3f})", t.fraction_optimal.mean, t.fraction_optimal.se),
-          best->fraction_optimal.mean > 0
-              ? 100.0 * t.fraction_optimal.mean / best->fraction_optimal.mean
-              : 0.0,
-          t.lspi_ms_mean > 0 ? t.tune_ms_mean / t.lspi_ms_mean : 0.0);
-    }
+// For each tuned method and p (tuning_comparison.h): the best grid width in hindsight against
+// the tuned widths, the paired difference and the tuning time in LSPI runs.
+void PrintTuningTable(const ExperimentConfig& config, const std::vector<SummaryRow>& rows,
+                      const std::string& out_folder) {
+  bool tuned = false;
+  for (const MethodSweep& sweep : config.methods) tuned = tuned || sweep.method.tune;
+  if (!tuned) return;
+  const std::vector<TuningComparison> comparisons = CompareTunedWithGrid(
+      config, rows, ReadTrialFile((fs::path(out_folder) / "trials.csv").string()));
+  if (comparisons.empty()) return;
+  std::cout << fmt::format(
+      "\n  tuned widths against the best grid width in hindsight (tuning.csv)\n"
+      "  {:<11} {:<17} {:>4} {:>11} {:>17} {:>12} {:>17} {:>7} {:>24} {:>13}\n",
+      "goal", "method", "p", "best sigma", "best optimal(se)", "tuned sigma", "tuned optimal(se)",
+      "share", "tuned - best [95%]", "tune/LSPI run");
+  for (const TuningComparison& c : comparisons) {
+    std::cout << fmt::format(
+        "  {:<11} {:<17} {:>4} {:>11g} {:>17} {:>12.3g} {:>17} {:>6.0f}% {:>24} {:>13.1f}\n",
+        c.goal, c.method, c.kernels, c.best_sigma,
+        fmt::format("{:.3f}({:.3f})", c.best.mean, c.best.se), c.tuned_sigma,
+        fmt::format("{:.3f}({:.3f})", c.tuned.mean, c.tuned.se), 100.0 * c.share,
+        fmt::format("{:+.3f} [{:.3f}, {:.3f}]", c.difference.difference, c.difference.low,
+                    c.difference.high),
+        c.tune_in_lspi_runs);
   }
 }
 
@@ -188,7 +165,7 @@ void RunOne(const std::string& path, const std::string& out, int jobs, bool quic
   options.progress = [name = config.name](const ExperimentEvent& e) { PrintProgress(name, e); };
   const auto rows = RunExperiment(config, options);
   PrintTable(config, rows);
-  PrintTuningTable(config, rows);
+  PrintTuningTable(config, rows, options.out_folder);
   std::cout << fmt::format("  results in {}/ (trials.csv, summary.csv)\n", options.out_folder);
 }
 

@@ -114,6 +114,77 @@ TEST_F(Experiment, TunedRunsRecordRankFallbackAndTimes) {
   }
 }
 
+TEST_F(Experiment, TuningCsvJudgesTunedWidthsAgainstTheBestGridWidth) {
+  const ExperimentConfig config = ExperimentConfig::FromFile(WriteConfig(
+      "{\"name\": \"T\", \"basis\": \"ggk\", \"sigma\": 3, \"kernels\": [4, 6], \"tune\": "
+      "\"cv-td\", \"tune_rounds\": 1, \"tune_starts\": [2]},"
+      "{\"name\": \"G\", \"basis\": \"ggk\", \"sigma\": [1, 3, 9], \"kernels\": [4, 6]}"));
+  const std::vector<SummaryRow> summary = RunExperiment(config, Options("tuning", 2));
+  const std::vector<TrialRecord> records = ReadTrialFile(folder_.File("tuning/trials.csv"));
+  // The oracle: the best grid width and the paired difference, from the tables directly.
+  std::istringstream csv(ReadAll(folder_.File("tuning/tuning.csv")));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line.substr(0, 29), "goal,method,grid_method,kerne");
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 16u) << line;
+    const int p = std::stoi(f[3]);
+    const SummaryRow* best = nullptr;
+    const SummaryRow* tuned = nullptr;
+    for (const SummaryRow& r : summary) {
+      if (r.kernels != p) continue;
+      if (r.method == "G" &&
+          (best == nullptr || r.fraction_optimal.mean > best->fraction_optimal.mean))
+        best = &r;
+      if (r.method == "T") tuned = &r;
+    }
+    ASSERT_NE(best, nullptr);
+    ASSERT_NE(tuned, nullptr);
+    EXPECT_EQ(f[1], "T");
+    EXPECT_EQ(f[2], "G");
+    EXPECT_EQ(std::stod(f[4]), best->sigma);
+    EXPECT_NEAR(std::stod(f[5]), best->fraction_optimal.mean, 1e-12);
+    EXPECT_NEAR(std::stod(f[8]), tuned->fraction_optimal.mean, 1e-12);
+    if (best->fraction_optimal.mean > 0) {
+      EXPECT_NEAR(std::stod(f[10]), tuned->fraction_optimal.mean / best->fraction_optimal.mean,
+                  1e-12);
+    }
+    double difference = 0.0;
+    int n = 0;
+    for (const TrialRecord& t : records) {
+      if (t.method != "T" || t.kernels != p) continue;
+      for (const TrialRecord& g : records) {
+        if (g.method == "G" && g.kernels == p && g.sigma == best->sigma && g.trial == t.trial) {
+          difference += t.fraction_optimal - g.fraction_optimal;
+          ++n;
+        }
+      }
+    }
+    EXPECT_EQ(n, 4);
+    EXPECT_NEAR(std::stod(f[11]), difference / n, 1e-12);
+    EXPECT_LE(std::stod(f[12]), std::stod(f[11]));
+    EXPECT_GE(std::stod(f[13]), std::stod(f[11]));
+    EXPECT_EQ(f[14], "4");
+    EXPECT_GT(std::stod(f[15]), 0.0);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2);
+  // One trial: no interval, empty fields, and the run still finishes.
+  const std::string one = folder_.Write(
+      "one.json", "{\"name\": \"one\", \"domain\": \"maze:" + testing::MazePath("sutton") +
+                      "\", \"walks\": 4, \"length\": 100, \"trials\": 1, \"methods\": ["
+                      "{\"name\": \"T\", \"basis\": \"ggk\", \"sigma\": 3, \"kernels\": 4, "
+                      "\"tune\": \"cv-td\", \"tune_rounds\": 1, \"tune_starts\": [2]},"
+                      "{\"name\": \"G\", \"basis\": \"ggk\", \"sigma\": [1, 3], \"kernels\": 4}]}");
+  RunExperiment(ExperimentConfig::FromFile(one), Options("one", 1));
+  const std::string single = ReadAll(folder_.File("one/tuning.csv"));
+  EXPECT_THAT(single, HasSubstr(",,,1,"));  // difference, low, high empty; 1 trial
+}
+
 TEST_F(Experiment, SavedConfigLoadsBackAndResumes) {
   const ExperimentConfig config = ExperimentConfig::FromFile(WriteConfig(
       methods_ +

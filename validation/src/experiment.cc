@@ -24,6 +24,7 @@
 #include "ggk/validation/policy_error_record.h"
 #include "ggk/validation/state_table.h"
 #include "ggk/validation/tuned_trial.h"
+#include "ggk/validation/tuning_comparison.h"
 
 namespace ggk {
 namespace {
@@ -316,6 +317,11 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
   const std::vector<SummaryRow> summary = Summarize(records);
   WriteFileAtomically((out / "summary.csv").string(),
                       [&](std::ostream& o) { o << SummaryCsv(summary); });
+  const std::vector<TuningComparison> tuning = CompareTunedWithGrid(config, summary, records);
+  if (!tuning.empty()) {
+    WriteFileAtomically((out / "tuning.csv").string(),
+                        [&](std::ostream& o) { o << TuningComparisonCsv(tuning); });
+  }
   return summary;
 }
 

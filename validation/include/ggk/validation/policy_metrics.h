@@ -25,7 +25,8 @@ struct PolicyMetrics {
   /// Non-goal states scored.
   int num_states = 0;
   /// The largest fraction_optimal any policy can score: the share of the scored states from
-  /// which a goal can be reached at all (1 on the paper's mazes; below 1 when walls cut states off).
+  /// which a goal can be reached at all (1 on the paper's mazes; below 1 when walls cut states
+  /// off).
   double fraction_optimal_ceiling = 1.0;
   /// The scored states whose greedy policy is not optimal (the fraction_optimal criterion) and
   /// whose action is not optimal (fraction_locally_optimal), ascending: the per-state maps behind
