@@ -113,21 +113,13 @@ void RunContinuousLspi(const LspiFlags& flags) {
       return wider;
     }();
   }
-  std::vector<std::string> action_names;
-  std::vector<std::string> state_names;
-  for (ActionId a = 0; a < samples.num_actions(); ++a)
-    action_names.push_back(named != nullptr ? named->ActionName(a) : fmt::format("a{}", a));
-  for (int k = 0; k < samples.dimension(); ++k)
-    state_names.push_back(named != nullptr ? named->StateNames()[k] : fmt::format("s{}", k));
-
-  DiscretizationOptions discretization = DiscretizationFromString(flags.discretize);
-  discretization.seed = flags.sampling.seed;
-  discretization.num_threads = flags.threads;
-  const UnitGraph units = BuildUnitGraphOf(samples, discretization);
-  const int k = static_cast<int>(units.discretization.units.rows());
-  Rng center_rng = Rng::ForStream(flags.sampling.seed, 0, StreamPurpose::kCenters);
-  const std::vector<int> centers = RandomUnits(k, flags.kernels, center_rng);
-
+  ContinuousPipelineOptions pipeline;
+  for (ActionId a = 0; named != nullptr && a < samples.num_actions(); ++a)
+    pipeline.action_names.push_back(named->ActionName(a));
+  if (named != nullptr) pipeline.state_names = named->StateNames();
+  pipeline.discretize = flags.discretize;
+  pipeline.seed = flags.sampling.seed;
+  pipeline.gamma = flags.gamma;
   ContinuousMethodSpec method;
   method.name = flags.basis == "ggk" ? "GGK" : "OGK";
   method.basis = BasisTypeFromString(flags.basis);
@@ -139,8 +131,13 @@ void RunContinuousLspi(const LspiFlags& flags) {
   method.lspi.lstd.form = LstdFormFromString(flags.form);
   method.lspi.lstd.rank_tolerance = flags.rank_tolerance;
   method.num_threads = flags.threads;
-  const ContinuousLearning learned =
-      LearnContinuous(samples, units, method, centers, flags.gamma, action_names, state_names);
+  const ContinuousPipelineResult pipeline_result =
+      LearnContinuousFromSamples(samples, method, pipeline);
+  const UnitGraph& units = pipeline_result.units;
+  const std::vector<int>& centers = pipeline_result.centers;
+  const ContinuousLearning& learned = pipeline_result.learning;
+  const std::vector<std::string>& action_names = learned.model->action_names();
+  const int k = static_cast<int>(units.discretization.units.rows());
   if (!flags.model_out.empty()) learned.model->WriteFile(flags.model_out);
   if (!flags.q_out.empty()) {
     WriteFileAtomically(flags.q_out, [&](std::ostream& out) {

@@ -62,22 +62,8 @@ void Run(const LspiFlags& flags) {
   }
   const std::unique_ptr<Domain> domain = flags.domain.Load();
   const SampleSet samples = flags.sampling.Load(*domain);
-  MethodSpec method;
-  // "ggk-copy" is the paper's GGK': uniform centers, copy scheme.
-  const bool ggk_prime = flags.basis == "ggk-copy";
-  method.name = ggk_prime ? "GGK'" : flags.basis;
-  method.basis.type = BasisTypeFromString(ggk_prime ? "ggk" : flags.basis);
-  method.basis.num_features =
-      method.basis.type == BasisType::kTabular ? domain->num_states() : flags.kernels;
-  method.basis.sigma = flags.sigma;
-  method.basis.centers.strategy =
-      CenterStrategyFromString(!flags.center_strategy.empty() ? flags.center_strategy
-                               : ggk_prime                    ? "uniform"
-                                                              : "goals-uniform");
-  // GGK' is the paper's uniform-centers, copy-extension variant.
-  method.extension = !flags.extension.empty() ? ActionExtensionFromString(flags.extension)
-                     : ggk_prime              ? ActionExtension::kCopy
-                                              : DefaultExtension(method.basis.type);
+  MethodSpec method = MethodForBasis(flags.basis, flags.kernels, flags.sigma, flags.center_strategy,
+                                     flags.extension, domain->num_states());
   method.lspi.max_iterations = flags.max_iterations;
   method.lspi.lstd.solver = LinearSolverTypeFromString(flags.solver);
   method.lspi.lstd.ridge = flags.ridge;

@@ -80,6 +80,36 @@ std::vector<int> RandomUnits(int units, int p, Rng& rng) {
   return all;
 }
 
+ContinuousPipelineResult LearnContinuousFromSamples(const ContinuousSampleSet& samples,
+                                                    const ContinuousMethodSpec& method,
+                                                    const ContinuousPipelineOptions& options) {
+  std::vector<std::string> actions = options.action_names;
+  std::vector<std::string> states = options.state_names;
+  if (actions.empty()) {
+    for (ActionId a = 0; a < samples.num_actions(); ++a) actions.push_back(fmt::format("a{}", a));
+  }
+  if (states.empty()) {
+    for (int k = 0; k < samples.dimension(); ++k) states.push_back(fmt::format("s{}", k));
+  }
+  if (static_cast<int>(actions.size()) != samples.num_actions() ||
+      static_cast<int>(states.size()) != samples.dimension()) {
+    throw InvalidArgument(fmt::format(
+        "{} action names and {} state names for samples with {} actions and {} components",
+        actions.size(), states.size(), samples.num_actions(), samples.dimension()));
+  }
+  DiscretizationOptions discretization = DiscretizationFromString(options.discretize);
+  discretization.seed = options.seed;
+  discretization.num_threads = method.num_threads;
+  ContinuousPipelineResult out;
+  out.units = BuildUnitGraphOf(samples, discretization);
+  const int k = static_cast<int>(out.units.discretization.units.rows());
+  Rng center_rng = Rng::ForStream(options.seed, 0, StreamPurpose::kCenters);
+  out.centers = RandomUnits(k, method.kernels, center_rng);
+  out.learning = LearnContinuous(samples, out.units, method, out.centers, options.gamma,
+                                 std::move(actions), std::move(states));
+  return out;
+}
+
 ContinuousLearning LearnContinuous(const ContinuousSampleSet& samples, const UnitGraph& units,
                                    const ContinuousMethodSpec& method,
                                    const std::vector<int>& centers, double gamma,

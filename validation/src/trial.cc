@@ -78,4 +78,21 @@ TrialResult RunTrial(const MethodSpec& method, const Domain& domain, const Sampl
   return result;
 }
 
+MethodSpec MethodForBasis(std::string_view basis, int kernels, double sigma,
+                          std::string_view centers, std::string_view extension, int num_states) {
+  const bool ggk_prime = basis == "ggk-copy";
+  MethodSpec method;
+  method.name = ggk_prime ? "GGK'" : std::string(basis);
+  method.basis.type = BasisTypeFromString(ggk_prime ? "ggk" : basis);
+  method.basis.num_features = method.basis.type == BasisType::kTabular ? num_states : kernels;
+  method.basis.sigma = sigma;
+  method.basis.centers.strategy = CenterStrategyFromString(!centers.empty() ? centers
+                                                           : ggk_prime      ? "uniform"
+                                                                            : "goals-uniform");
+  method.extension = !extension.empty() ? ActionExtensionFromString(extension)
+                     : ggk_prime        ? ActionExtension::kCopy
+                                        : DefaultExtension(method.basis.type);
+  return method;
+}
+
 }  // namespace ggk

@@ -30,6 +30,13 @@ class DistanceTable {
   }
   double at(std::size_t i, NodeId v) const { return data_[i * num_nodes_ + v]; }
 
+  /// The num_sources() x num_nodes() distances, row-major, moved out (the table is left empty):
+  /// for callers that hand the buffer on without a copy (Python's ggk.shortest_paths).
+  std::vector<double> ReleaseData() && {
+    sources_.clear();
+    num_nodes_ = 0;
+    return std::move(data_);
+  }
   friend bool operator==(const DistanceTable&, const DistanceTable&) = default;
 
  private:

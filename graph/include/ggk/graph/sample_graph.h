@@ -37,4 +37,9 @@ struct SampleGraphOptions {
 Graph BuildSampleGraph(const SampleSet& samples, const Domain& domain,
                        const SampleGraphOptions& options = SampleGraphOptions());
 
+/// The same graph with unit weights for samples without a domain: `num_states` nodes, an edge
+/// for every observed s -> s' with s != s' (both arcs unless `directed`).
+/// \throws InvalidArgument naming the sample whose state is outside [0, num_states).
+Graph BuildSampleGraph(const SampleSet& samples, StateId num_states, bool directed = false);
+
 }  // namespace ggk

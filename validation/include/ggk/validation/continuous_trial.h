@@ -89,6 +89,34 @@ ContinuousLearning LearnContinuous(const ContinuousSampleSet& samples, const Uni
                                    std::vector<std::string> action_names,
                                    std::vector<std::string> state_names);
 
+/// The samples-to-model pipeline's settings besides the method (`ggk lspi --continuous-samples`,
+/// Python's ggk.lspi_continuous).
+struct ContinuousPipelineOptions {
+  /// DiscretizationFromString: "som", "som:ROWSxCOLUMNS" or "kmeans:K".
+  std::string discretize = "som";
+  /// Seeds k-means and the centers (Rng::ForStream(seed, 0, kCenters)).
+  std::uint64_t seed = 1;
+  double gamma = 0.9;
+  /// One name per action and per state component; empty: a0, a1, ... and s0, s1, ...
+  std::vector<std::string> action_names;
+  std::vector<std::string> state_names;
+};
+
+/// The units and graph, the centers and the learned model.
+struct ContinuousPipelineResult {
+  UnitGraph units;
+  std::vector<int> centers;
+  ContinuousLearning learning;
+};
+
+/// BuildUnitGraphOf (with method.num_threads), `method.kernels` RandomUnits from
+/// Rng::ForStream(seed, 0, kCenters), then LearnContinuous.
+/// \throws InvalidArgument for a bad discretisation, p outside [1, units] or names of the wrong
+///   count.
+ContinuousPipelineResult LearnContinuousFromSamples(const ContinuousSampleSet& samples,
+                                                    const ContinuousMethodSpec& method,
+                                                    const ContinuousPipelineOptions& options);
+
 /// One trial of a continuous experiment config (ExperimentConfig::continuous): random walks in
 /// `domain` from Rng::ForStream(seed, trial, kSampling), the unit graph of config.discretize
 /// (k-means seeding from kDiscretization), and for every method, width and number of kernels:

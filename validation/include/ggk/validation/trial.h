@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ggk/bases/state_action_basis.h"
@@ -76,6 +77,14 @@ struct TrialResult {
 TrialResult LearnAndScore(const MethodSpec& method, const StateActionBasis& features,
                           const Domain& domain, const SampleSet& samples,
                           const ExactSolution& exact, double gamma);
+
+/// The method `ggk lspi --basis NAME` (and Python's ggk.lspi) runs, with the command line's
+/// defaults: "ggk-copy" is the paper's GGK' (uniform centers, copy extension); "tabular" takes
+/// p = `num_states`; an empty `centers` or `extension` takes the family's default (goals-uniform;
+/// DefaultExtension). The name is the basis name ("GGK'" for ggk-copy). LSPI keeps its defaults.
+/// \throws InvalidArgument for an unknown basis, center strategy or extension.
+MethodSpec MethodForBasis(std::string_view basis, int kernels, double sigma,
+                          std::string_view centers, std::string_view extension, int num_states);
 
 /// Runs `method` on `samples` of `domain` and scores it against `exact`. Centers are drawn from
 /// Rng::ForStream(seed, trial, kCenters), so two methods of one trial with the same center options
