@@ -20,6 +20,15 @@ option(GGK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${_ggk_top})
 option(GGK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GGK_FUZZ "Build the libFuzzer harnesses (clang only; scripts/fuzz)" OFF)
 option(GGK_WERROR "Treat compiler warnings on ggk's own targets as errors (CI)" OFF)
+# The Python package needs position-independent static libraries; the sanitizer and fuzz builds
+# skip it (an ASan-instrumented extension needs an instrumented interpreter), and its tests run
+# in the release build.
+set(_ggk_python_default ON)
+if(GGK_SANITIZE OR GGK_FUZZ)
+  set(_ggk_python_default OFF)
+endif()
+option(GGK_PYTHON "Build the Python package ggk (pybind11)" ${_ggk_python_default})
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 include(cmake/GgkDependencies.cmake)
 include(cmake/GgkTargets.cmake)
@@ -50,6 +59,10 @@ add_subdirectory(apps)
 if(GGK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# After enable_testing(): the package's pytest suite is a ctest test.
+if(GGK_PYTHON)
+  add_subdirectory(python)
 endif()
 add_subdirectory(tests/fuzz)
 if(GGK_BUILD_BENCHMARKS)

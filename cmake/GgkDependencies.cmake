@@ -30,6 +30,27 @@ if(GGK_BUILD_BENCHMARKS)
   ggk_find(Boost libboost-graph-dev 1.74)
 endif()
 
+if(GGK_PYTHON)
+  # Debian's python3-numpy, python3-scipy and python3-pybind11 serve the system interpreter; a
+  # python3 earlier on PATH (pyenv, a virtualenv) has none of them. -DPython3_EXECUTABLE=...
+  # chooses another.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  ggk_find(Python3 "python3-dev;python3-numpy" COMPONENTS Interpreter Development.Module)
+  ggk_find(pybind11 "pybind11-dev;python3-pybind11" CONFIG)
+  if(Python3_FOUND AND NOT DEFINED GGK_PYTHON_INSTALL_DIR)
+    # The interpreter's site-packages relative to its prefix (Debian: lib/python3.X/dist-packages
+    # under /usr/local), so that cmake --install --prefix P puts the package under P.
+    execute_process(
+      COMMAND ${Python3_EXECUTABLE} -c
+        "import sysconfig; p = sysconfig.get_path('platlib', vars={'platbase': '', 'base': ''}); print(p.lstrip('/').removeprefix('local/'))"
+      OUTPUT_VARIABLE _ggk_site OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(GGK_PYTHON_INSTALL_DIR "${_ggk_site}" CACHE STRING
+      "Where cmake --install puts the package ggk, relative to the install prefix")
+  endif()
+endif()
+
 if(_ggk_missing_packages)
   list(REMOVE_DUPLICATES _ggk_missing_packages)
   list(JOIN _ggk_missing_packages " " _ggk_line)

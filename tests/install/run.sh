@@ -27,4 +27,27 @@ cd "$work"
 }
 test -s "$work/results/fig1-4-quick/summary.csv"
 grep -q "maze:$work/prefix/share/ggk/data/mazes/" "$work/results/fig1-4-quick/config.json"
+# The Python package, when the build has it: installed under the prefix, importable from there
+# (not from the build tree), and free of the build machine's paths too.
+if [ -d "$build/python/ggk" ]; then
+  module=$(find "$work/prefix" -name '_ggk*.so' | head -n 1)
+  if [ -z "$module" ]; then
+    echo "run.sh: the build has the Python package but cmake --install did not install _ggk" >&2
+    exit 1
+  fi
+  for path in "$source" "$build"; do
+    if grep -aqF "$path/" "$module"; then
+      echo "run.sh: the installed Python module contains the path $path" >&2
+      exit 1
+    fi
+  done
+  site=$(dirname "$(dirname "$module")")
+  PYTHONPATH="$site" /usr/bin/python3 -c "
+import ggk, sys
+assert ggk.__file__.startswith('$site'), ggk.__file__
+maze = ggk.load_maze('$work/prefix/share/ggk/data/mazes/sutton.txt')
+result = ggk.lspi(maze, ggk.sample(maze, 20, 300, 1), kernels=20, sigma=5.0)
+assert result.fraction_optimal > 0.5, result
+" || { echo "run.sh: the installed Python package does not work" >&2; exit 1; }
+fi
 echo "install: find_package consumer ran; installed ggk is relocatable and found its data"

@@ -1,0 +1,143 @@
+"""ggk: geodesic Gaussian kernels for value-function approximation on graphs (Sugiyama et al. 2008).
+
+The C++ library of the `ggk` command line, one import away:
+
+    import ggk
+    maze = ggk.load_maze("data/mazes/sutton.txt")
+    exact = ggk.solve(maze, gamma=0.9)
+    samples = ggk.sample(maze, walks=20, length=300, seed=1)
+    result = ggk.lspi(maze, samples, basis="ggk", kernels=20, sigma=5.0, seed=1)
+    print(result.fraction_optimal, result.mse)
+
+Arrays cross as numpy arrays; C++ errors become ValueError (bad arguments, bad file contents;
+ggk.ParseError for the latter), OSError (files that cannot be read or written) or
+ArithmeticError (ggk.NumericalError). Long calls release the GIL. docs/python.md has the tour.
+"""
+
+from . import _ggk
+from ._ggk import (  # noqa: F401
+    ContinuousModel,
+    ContinuousResult,
+    ContinuousSampleSet,
+    Discretization,
+    Domain,
+    Graph,
+    LspiResult,
+    NumericalError,
+    ParseError,
+    SampleSet,
+    Solution,
+    StateBasis,
+    discretize,
+    load_domain,
+    run_experiment,
+    sample,
+    shortest_paths,
+    solve,
+)
+from ._environments import Policy, collect  # noqa: F401
+from ._graphs import _from_scipy, _to_scipy
+
+__all__ = [
+    "ContinuousModel", "ContinuousResult", "ContinuousSampleSet", "DiffusionWavelets",
+    "Discretization", "Domain", "GeodesicGaussian", "Graph", "LaplacianEigen", "LspiResult",
+    "NumericalError", "OrdinaryGaussian", "ParseError", "Policy", "SampleSet", "Solution",
+    "StateBasis", "collect", "discretize", "load_domain", "load_maze", "lspi", "lspi_continuous",
+    "run_experiment", "sample", "shortest_paths", "solve", "tune",
+]
+
+Graph.from_scipy = staticmethod(_from_scipy)
+Graph.to_scipy = _to_scipy
+
+
+def load_maze(path, goal="absorbing"):
+    """The maze in the text file `path` ('.' free, '#' wall, 'G' goal; docs/notation.md) as a
+    Domain, under the goal convention 'absorbing' (the paper's, default) or 'continuing'."""
+    return load_domain("maze:" + str(path), goal)
+
+
+def _basis(family, domain, graph, count, sigma, centers, seed, center_states, threads):
+    states = [] if center_states is None else [int(s) for s in center_states]
+    if center_states is not None:
+        centers = "explicit"
+    return _ggk._make_basis(family, domain, graph, int(count), float(sigma), centers, int(seed),
+                            states, int(threads))
+
+
+def GeodesicGaussian(domain, graph, kernels=10, sigma=5.0, centers="goals-uniform", seed=1,
+                     center_states=None, threads=1):
+    """Geodesic Gaussian kernels (Eq. 16): exp(-SP(s, c)^2 / (2 sigma^2)) with SP the shortest
+    path on `graph` (one node per state of `domain`, for example Graph.from_samples).
+
+    centers: 'goals-uniform' (the paper's GGK), 'uniform', 'evenly-spaced', or explicit
+    center_states. Random centers draw from the stream `ggk basis --seed` uses. Returns a
+    StateBasis: .values (n x p), .features(states), .centers."""
+    return _basis("ggk", domain, graph, kernels, sigma, centers, seed, center_states, threads)
+
+
+def OrdinaryGaussian(domain, graph, kernels=10, sigma=5.0, centers="goals-uniform", seed=1,
+                     center_states=None):
+    """Ordinary Gaussian kernels (Eq. 12): exp(-||x(s) - x(c)||^2 / (2 sigma^2)) on the states'
+    coordinates. `graph` is used only by centers='evenly-spaced'. Returns a StateBasis."""
+    return _basis("ogk", domain, graph, kernels, sigma, centers, seed, center_states, 1)
+
+
+def LaplacianEigen(domain, graph, count=10):
+    """The `count` smoothest eigenvectors of the graph Laplacian (Mahadevan's proto-value
+    functions). Returns a StateBasis."""
+    return _basis("gle", domain, graph, count, 5.0, "goals-uniform", 1, None, 1)
+
+
+def DiffusionWavelets(domain, graph, count=10):
+    """`count` diffusion wavelets of Coifman and Maggioni, the most global first. Returns a
+    StateBasis."""
+    return _basis("dw", domain, graph, count, 5.0, "goals-uniform", 1, None, 1)
+
+
+def lspi(domain, samples, basis="ggk", kernels=20, sigma=5.0, seed=1, *, centers="",
+         extension="", gamma=0.9, max_iterations=20, solver="dense-qr", ridge=0.0,
+         form="fixed-point", rank_tolerance=1e-10, history=False):
+    """Least-squares policy iteration on `samples` of `domain`, scored against the exact
+    solution: the run of `ggk lspi --samples FILE --basis B --kernels P --sigma S --seed SEED`
+    with the same defaults, so the numbers are equal.
+
+    basis: 'ggk', 'ggk-copy' (GGK': uniform centers, copy), 'ogk', 'gle', 'dw', 'tabular'.
+    centers / extension: '' takes the family's default ('goals-uniform'; shift for GGK, copy for
+    the others). history=True adds per-iteration records with each iteration's MSE and fraction
+    of optimal states. Returns an LspiResult (weights, q, policy, iterations, termination, mse,
+    fraction_optimal, condition_estimate, flags, warnings, times)."""
+    return _ggk._lspi(domain, samples, basis, int(kernels), float(sigma), int(seed), centers,
+                      extension, float(gamma), int(max_iterations), solver, float(ridge), form,
+                      float(rank_tolerance), bool(history))
+
+
+def tune(domain, samples, basis="ggk", kernels=20, sigma=5.0, seed=1, *, objective="cv-td",
+         rounds=3, per_kernel=False, shrinkage=0.0, folds=5, starts=(1.0, 4.0, 12.0),
+         all_starts=False, min_sigma=0.25, max_sigma=30.0, gamma=0.9):
+    """The Ceres width tuner (`ggk tune`): LSPI at the starting width `sigma`, then up to `rounds`
+    of (tune sigma for the current policy by Levenberg-Marquardt on `objective`, LSPI again).
+
+    objective: 'cv-td' (cross-validated TD error), 'mspbe', or 'oracle-mse' (needs V*, for
+    comparison). Returns an LspiResult whose .sigmas holds the tuned widths, with the final run's
+    metrics, .evaluations and .tune_ms."""
+    return _ggk._tune(domain, samples, basis, int(kernels), float(sigma), int(seed), objective,
+                      int(rounds), bool(per_kernel), float(shrinkage), int(folds),
+                      [float(s) for s in starts], bool(all_starts), float(min_sigma),
+                      float(max_sigma), float(gamma))
+
+
+def lspi_continuous(samples, basis="ggk", kernels=100, sigma=1000.0, seed=1, *,
+                    discretize="som", gamma=0.9, max_iterations=20, solver="dense-qr", ridge=0.0,
+                    form="fixed-point", rank_tolerance=1e-10, threads=1, action_names=None,
+                    state_names=None):
+    """The continuous pipeline of paper section 6.2 on a ContinuousSampleSet: discretise the
+    states ('som', 'som:RxC' or 'kmeans:K'), build the unit graph from the transitions, put
+    `kernels` kernels on random units, and run LSPI with the continuous GGK (Eq. 21) or the OGK.
+    The same run as `ggk lspi --continuous-samples FILE` with these settings.
+
+    Returns a ContinuousResult: .model (q(states), act(states), save(path)), the number of
+    iterations, flags and warnings (for example samples that never see a reward)."""
+    return _ggk._lspi_continuous(samples, basis, int(kernels), float(sigma), discretize, int(seed),
+                                 float(gamma), int(max_iterations), solver, float(ridge), form,
+                                 float(rank_tolerance), int(threads), list(action_names or []),
+                                 list(state_names or []))

@@ -1,0 +1,94 @@
+"""Environments written in Python: samples from any Gymnasium-style object, and learned models as
+policies that act in the same environment. Gymnasium itself is not needed."""
+import numpy as np
+
+from ._ggk import ContinuousSampleSet
+
+
+def _observation(value, where):
+    """The observation of reset() (a bare observation or Gymnasium's (observation, info))."""
+    if isinstance(value, tuple) and len(value) == 2 and isinstance(value[1], dict):
+        value = value[0]
+    obs = np.asarray(value, dtype=np.float64).reshape(-1)
+    if obs.size == 0 or not np.all(np.isfinite(obs)):
+        raise ValueError(f"collect: {where} returned the observation {value!r}: it must be a "
+                         "non-empty vector of finite numbers")
+    return obs
+
+
+def _num_actions(env, num_actions):
+    if num_actions is not None:
+        n = int(num_actions)
+    else:
+        space = getattr(env, "action_space", None)
+        n = getattr(space, "n", None)
+        if n is None:
+            raise ValueError("collect: the environment has no action_space.n; pass num_actions")
+        n = int(n)
+    if n < 1:
+        raise ValueError(f"collect: {n} actions; a discrete environment has at least 1")
+    return n
+
+
+def collect(env, episodes, steps, seed, policy=None, num_actions=None):
+    """Draws samples from `env`, any object with reset(seed=...) -> observation (or
+    (observation, info)) and step(action) -> (observation, reward, terminated, truncated, info),
+    the Gymnasium convention, with discrete actions 0..n-1 (n from env.action_space.n or
+    num_actions) and observations as vectors.
+
+    Episode e starts with env.reset(seed=seed + e) and runs at most `steps` steps, ending early
+    when terminated or truncated. Actions are drawn uniformly from a numpy Generator seeded with
+    `seed` (the paper's random walks), or chosen by `policy(observation) -> action` when given
+    (for example a ggk.Policy). A terminated step is recorded as terminal (no bootstrap from its
+    next state); a truncated one is not. Returns a ContinuousSampleSet for ggk.lspi_continuous."""
+    episodes, steps, seed = int(episodes), int(steps), int(seed)
+    if episodes < 1 or steps < 1:
+        raise ValueError(f"collect: episodes = {episodes} and steps = {steps} must both be >= 1")
+    n = _num_actions(env, num_actions)
+    rng = np.random.default_rng(seed)
+    s, a, r, s_next, terminal = [], [], [], [], []
+    for episode in range(episodes):
+        obs = _observation(env.reset(seed=seed + episode), "reset()")
+        for _ in range(steps):
+            action = int(policy(obs)) if policy is not None else int(rng.integers(n))
+            if not 0 <= action < n:
+                raise ValueError(f"collect: the policy chose action {action}, outside [0, {n})")
+            result = env.step(action)
+            if not isinstance(result, tuple) or len(result) != 5:
+                raise ValueError("collect: step() must return (observation, reward, terminated, "
+                                 f"truncated, info), not {result!r}")
+            next_obs, reward, terminated, truncated, _ = result
+            next_obs = _observation(next_obs, "step()")
+            if next_obs.shape != obs.shape:
+                raise ValueError(f"collect: step() returned a {next_obs.size}-d observation after "
+                                 f"a {obs.size}-d one")
+            reward = float(reward)
+            if not np.isfinite(reward):
+                raise ValueError(f"collect: step() returned the reward {reward}")
+            s.append(obs)
+            a.append(action)
+            r.append(reward)
+            s_next.append(next_obs)
+            terminal.append(bool(terminated))
+            obs = next_obs
+            if terminated or truncated:
+                break
+    return ContinuousSampleSet(s=np.array(s), a=np.array(a, dtype=np.int64), r=np.array(r),
+                               s_next=np.array(s_next), terminal=np.array(terminal),
+                               num_actions=n)
+
+
+class Policy:
+    """A learned ContinuousModel (or a ContinuousResult) as a callable: policy(observation) ->
+    the greedy action (an int), usable in the environment it was learned in, and as collect's
+    policy."""
+
+    def __init__(self, model):
+        self.model = getattr(model, "model", model)
+
+    def __call__(self, observation):
+        obs = np.asarray(observation, dtype=np.float64).reshape(1, -1)
+        return int(self.model.act(obs)[0])
+
+    def __repr__(self):
+        return f"<ggk.Policy over a {self.model.basis} model with {self.model.num_actions} actions>"

@@ -1,0 +1,274 @@
+// LSPI on a finite domain (the same run as `ggk lspi`), the Ceres width tuner (`ggk tune`) and
+// experiment configs (`ggk experiment`).
+
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <string>
+
+#include "bindings.h"
+#include "ggk/core/error.h"
+#include "ggk/solvers/exact_solver.h"
+#include "ggk/validation/experiment.h"
+#include "ggk/validation/tuned_trial.h"
+
+namespace ggk::python {
+namespace {
+
+// What ggk.lspi returns: the fields of `ggk lspi --json`, with the weights, Q-hat and the policy.
+struct LspiRun {
+  std::string method;
+  Eigen::VectorXd weights;
+  Eigen::MatrixXd q;
+  std::vector<std::int32_t> policy;
+  int iterations = 0;
+  std::string termination;
+  double mse = 0.0;
+  double fraction_optimal = 0.0;
+  double fraction_locally_optimal = 0.0;
+  double fraction_optimal_ceiling = 1.0;
+  int rank = 0;
+  bool fallback_used = false;
+  double condition_estimate = NAN;
+  double max_abs_weight = 0.0;
+  std::vector<std::string> flags;
+  std::vector<std::string> warnings;
+  double graph_ms = 0.0, basis_ms = 0.0, lspi_ms = 0.0, total_ms = 0.0;
+  py::list history;
+  // Tuned runs only.
+  std::vector<double> sigmas;
+  double objective_before = NAN, objective_after = NAN;
+  int rounds = 0, evaluations = 0;
+  double tune_ms = 0.0;
+};
+
+LspiRun Describe(const TrialResult& r, const std::string& name) {
+  LspiRun out;
+  out.method = name;
+  out.weights = r.lspi.weights;
+  out.q = r.lspi.q;
+  out.policy.assign(r.lspi.policy.begin(), r.lspi.policy.end());
+  out.iterations = r.lspi_iterations;
+  out.termination = ToString(r.termination);
+  out.mse = r.metrics.mse;
+  out.fraction_optimal = r.metrics.fraction_optimal;
+  out.fraction_locally_optimal = r.metrics.fraction_locally_optimal;
+  out.fraction_optimal_ceiling = r.metrics.fraction_optimal_ceiling;
+  out.rank = r.rank;
+  out.fallback_used = r.fallback_used;
+  out.condition_estimate = r.condition;
+  out.max_abs_weight = r.max_abs_weight;
+  out.flags = r.flags;
+  out.warnings = r.warnings;
+  out.graph_ms = r.graph_ms;
+  out.basis_ms = r.basis_ms;
+  out.lspi_ms = r.lspi_ms;
+  out.total_ms = r.total_ms;
+  return out;
+}
+
+void FillHistory(const TrialResult& r, LspiRun* out) {
+  for (std::size_t i = 0; i < r.history.size(); ++i) {
+    const Lspi::Iteration& it = r.history[i];
+    py::dict d;
+    d["iteration"] = i + 1;
+    d["weight_change"] = it.weight_change;
+    d["policy_changes"] = it.policy_changes;
+    d["condition_estimate"] = it.lstd.condition_estimate;
+    d["rank"] = it.lstd.rank;
+    d["fallback_used"] = it.lstd.fallback_used;
+    if (i < r.iteration_metrics.size()) {
+      d["mse"] = r.iteration_metrics[i].mse;
+      d["fraction_optimal"] = r.iteration_metrics[i].fraction_optimal;
+    }
+    out->history.append(std::move(d));
+  }
+}
+
+void SetLspiOptions(MethodSpec* method, int max_iterations, const std::string& solver, double ridge,
+                    const std::string& form, double rank_tolerance) {
+  method->lspi.max_iterations = max_iterations;
+  method->lspi.lstd.solver = LinearSolverTypeFromString(solver);
+  method->lspi.lstd.ridge = ridge;
+  method->lspi.lstd.form = LstdFormFromString(form);
+  method->lspi.lstd.rank_tolerance = rank_tolerance;
+  method->lspi.Validate();
+  method->basis.Validate();
+}
+
+void CheckGamma(double gamma) {
+  if (!(gamma >= 0.0 && gamma < 1.0))
+    throw InvalidArgument(fmt::format("gamma = {} must be in [0, 1)", gamma));
+}
+
+py::dict SummaryRowDict(const SummaryRow& r) {
+  py::dict d;
+  d["goal"] = r.goal;
+  d["method"] = r.method;
+  d["sigma"] = r.sigma;
+  d["kernels"] = r.kernels;
+  d["trials"] = r.trials;
+  for (const SummaryMetric& metric : SummaryMetrics()) {
+    const MetricSummary& s = r.*metric.summary;
+    const std::string name = metric.name;
+    for (const auto& [suffix, value] :
+         {std::pair{"_mean", s.mean}, std::pair{"_std", s.std}, std::pair{"_se", s.se},
+          std::pair{"_median", s.median}, std::pair{"_p10", s.p10}, std::pair{"_p90", s.p90}}) {
+      d[py::str(name + suffix)] = value;
+    }
+  }
+  d["flagged"] = r.flagged;
+  d["total_ms_mean"] = r.total_ms_mean;
+  d["basis_ms_mean"] = r.basis_ms_mean;
+  d["lspi_ms_mean"] = r.lspi_ms_mean;
+  d["tuned_sigma_mean"] = r.tuned_sigma_mean;
+  d["tune_ms_mean"] = r.tune_ms_mean;
+  return d;
+}
+
+}  // namespace
+
+void BindLearning(py::module_& m) {
+  py::class_<LspiRun>(m, "LspiResult",
+                      "What ggk.lspi and ggk.tune return: the fields of `ggk lspi --json` "
+                      "(metrics against the exact solution, diagnostics, times) with the weights, "
+                      "Q-hat and the greedy policy.")
+      .def_readonly("method", &LspiRun::method)
+      .def_readonly("weights", &LspiRun::weights, "k = m p weights, index a + j m (Eq. 14).")
+      .def_readonly("q", &LspiRun::q, "Q-hat(s, a), n x m; -inf where a is not allowed.")
+      .def_property_readonly(
+          "policy", [](const LspiRun& r) { return ToNumpy(std::vector<std::int32_t>(r.policy)); },
+          "The greedy action of each state (int32), -1 where none is allowed.")
+      .def_readonly("iterations", &LspiRun::iterations)
+      .def_readonly("termination", &LspiRun::termination,
+                    "'converged', 'policy-cycle' or 'max-iterations'.")
+      .def_readonly("mse", &LspiRun::mse, "Mean of (V-hat - V*)^2 over the scored states.")
+      .def_readonly("fraction_optimal", &LspiRun::fraction_optimal,
+                    "Share of non-goal states whose greedy policy reaches a goal in d(s) steps.")
+      .def_readonly("fraction_locally_optimal", &LspiRun::fraction_locally_optimal)
+      .def_readonly("fraction_optimal_ceiling", &LspiRun::fraction_optimal_ceiling,
+                    "The best fraction_optimal any policy can score (below 1 when some states "
+                    "cannot reach a goal).")
+      .def_readonly("rank", &LspiRun::rank)
+      .def_readonly("fallback_used", &LspiRun::fallback_used)
+      .def_readonly("condition_estimate", &LspiRun::condition_estimate,
+                    "LSTD-Q's condition estimate in the last iteration (nan when not computed).")
+      .def_readonly("max_abs_weight", &LspiRun::max_abs_weight)
+      .def_readonly("flags", &LspiRun::flags,
+                    "Diagnostic flags (ill-conditioned, rank-deficient, q-out-of-range, ...).")
+      .def_readonly("warnings", &LspiRun::warnings, "One sentence per flag or domain warning.")
+      .def_readonly("graph_ms", &LspiRun::graph_ms)
+      .def_readonly("basis_ms", &LspiRun::basis_ms)
+      .def_readonly("lspi_ms", &LspiRun::lspi_ms)
+      .def_readonly("total_ms", &LspiRun::total_ms)
+      .def_readonly("history", &LspiRun::history,
+                    "With history=True: one dict per iteration (weight_change, policy_changes, "
+                    "condition_estimate, rank, mse, fraction_optimal).")
+      .def_readonly("sigmas", &LspiRun::sigmas, "ggk.tune: the tuned widths (one or p).")
+      .def_readonly("objective_before", &LspiRun::objective_before)
+      .def_readonly("objective_after", &LspiRun::objective_after)
+      .def_readonly("rounds", &LspiRun::rounds)
+      .def_readonly("evaluations", &LspiRun::evaluations)
+      .def_readonly("tune_ms", &LspiRun::tune_ms)
+      .def("__repr__", [](const LspiRun& r) {
+        return fmt::format(
+            "<ggk.LspiResult {}: {} iterations ({}), mse {:.4g}, fraction optimal {:.3f}{}>",
+            r.method, r.iterations, r.termination, r.mse, r.fraction_optimal,
+            r.flags.empty() ? "" : ", flagged");
+      });
+
+  m.def(
+      "_lspi",
+      [](const Domain& domain, const SampleSet& samples, const std::string& basis, int kernels,
+         double sigma, std::uint64_t seed, const std::string& centers, const std::string& extension,
+         double gamma, int max_iterations, const std::string& solver, double ridge,
+         const std::string& form, double rank_tolerance, bool history) {
+        CheckGamma(gamma);
+        MethodSpec method =
+            MethodForBasis(basis, kernels, sigma, centers, extension, domain.num_states());
+        SetLspiOptions(&method, max_iterations, solver, ridge, form, rank_tolerance);
+        method.score_iterations = history;
+        TrialResult r;
+        {
+          py::gil_scoped_release release;
+          const ExactSolution exact = SolveExactly(domain.TrueMdp(gamma), ExactSolverOptions());
+          r = RunTrial(method, domain, samples, exact, gamma, seed, 0);
+        }
+        LspiRun out = Describe(r, method.name);
+        if (history) FillHistory(r, &out);
+        return out;
+      },
+      py::arg("domain"), py::arg("samples"), py::arg("basis"), py::arg("kernels"), py::arg("sigma"),
+      py::arg("seed"), py::arg("centers"), py::arg("extension"), py::arg("gamma"),
+      py::arg("max_iterations"), py::arg("solver"), py::arg("ridge"), py::arg("form"),
+      py::arg("rank_tolerance"), py::arg("history"));
+
+  m.def(
+      "_tune",
+      [](const Domain& domain, const SampleSet& samples, const std::string& basis, int kernels,
+         double sigma, std::uint64_t seed, const std::string& objective, int rounds,
+         bool per_kernel, double shrinkage, int folds, const std::vector<double>& starts,
+         bool all_starts, double min_sigma, double max_sigma, double gamma) {
+        CheckGamma(gamma);
+        if (basis != "ggk" && basis != "ogk")
+          throw InvalidArgument(
+              fmt::format("tune: basis '{}' has no width (use ggk or ogk)", basis));
+        MethodSpec method = MethodForBasis(basis, kernels, sigma, "", "", domain.num_states());
+        method.basis.Validate();
+        WidthTuner::Options tuning;
+        tuning.objective = WidthObjectiveFromString(objective);
+        tuning.per_kernel = per_kernel;
+        tuning.shrinkage = shrinkage;
+        tuning.folds = folds;
+        tuning.starts = starts;
+        tuning.screen_starts = !all_starts;
+        tuning.min_sigma = min_sigma;
+        tuning.max_sigma = max_sigma;
+        tuning.seed = seed;
+        tuning.Validate();
+        if (rounds < 1) throw InvalidArgument(fmt::format("rounds = {} must be >= 1", rounds));
+        TunedTrialResult r;
+        {
+          py::gil_scoped_release release;
+          const ExactSolution exact = SolveExactly(domain.TrueMdp(gamma), ExactSolverOptions());
+          r = RunTunedTrial(method, tuning, domain, samples, exact, gamma, seed, 0, rounds);
+        }
+        LspiRun out = Describe(r.trial, method.name);
+        out.sigmas = r.sigmas;
+        out.objective_before = r.objective_before;
+        out.objective_after = r.objective_after;
+        out.rounds = r.rounds;
+        out.evaluations = r.evaluations;
+        out.tune_ms = r.tune_ms;
+        return out;
+      },
+      py::arg("domain"), py::arg("samples"), py::arg("basis"), py::arg("kernels"), py::arg("sigma"),
+      py::arg("seed"), py::arg("objective"), py::arg("rounds"), py::arg("per_kernel"),
+      py::arg("shrinkage"), py::arg("folds"), py::arg("starts"), py::arg("all_starts"),
+      py::arg("min_sigma"), py::arg("max_sigma"), py::arg("gamma"));
+
+  m.def(
+      "run_experiment",
+      [](const std::string& config_path, int jobs, const std::string& out, bool quick) {
+        const ExperimentConfig config = ExperimentConfig::FromFile(config_path);
+        ExperimentOptions options;
+        options.out_folder = out.empty() ? "results/" + config.name : out;
+        options.jobs = jobs;
+        options.quick = quick;
+        std::vector<SummaryRow> rows;
+        {
+          py::gil_scoped_release release;
+          rows = RunExperiment(config, options);
+        }
+        py::list list;
+        for (const SummaryRow& r : rows) list.append(SummaryRowDict(r));
+        return list;
+      },
+      py::arg("config_path"), py::arg("jobs") = 2, py::arg("out") = "", py::arg("quick") = false,
+      "Runs (or resumes) an experiment config as `ggk experiment CONFIG --jobs J --out OUT`; "
+      "writes trials.csv and summary.csv into `out` (default results/<name>) and returns the "
+      "summary rows as dicts (the columns of summary.csv). The tables do not depend on `jobs`.");
+}
+
+}  // namespace ggk::python
