@@ -41,3 +41,14 @@ if(GGK_BUILD_TESTS)
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GGK_SOURCE=${PROJECT_SOURCE_DIR};GGK_BINARY=$<TARGET_FILE:ggk_cli>;MPLBACKEND=Agg"
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
+# The Python benchmarks (docs/performance.md) run once on small inputs so that they keep working.
+if(GGK_BUILD_TESTS)
+  add_test(NAME python_benchmark_smoke_overhead
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/benchmarks/python/python_overhead.py
+            --repetitions 3)
+  add_test(NAME python_benchmark_smoke_shortest_paths
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/benchmarks/python/shortest_paths_vs_scipy.py
+            --side 60 --repetitions 2)
+  set_tests_properties(python_benchmark_smoke_overhead python_benchmark_smoke_shortest_paths
+    PROPERTIES LABELS smoke ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()

@@ -17,9 +17,11 @@ void BindBases(py::module_& m) {
       m, "StateBasis",
       "p functions on the n states of a domain, evaluated once (the values matrix). Built by "
       "ggk.GeodesicGaussian, ggk.OrdinaryGaussian, ggk.LaplacianEigen and ggk.DiffusionWavelets.")
-      .def_property_readonly("type", [](const StateBasis& b) { return ToString(b.type()); })
-      .def_property_readonly("num_states", &StateBasis::num_states)
-      .def_property_readonly("num_features", &StateBasis::num_features)
+      .def_property_readonly(
+          "type", [](const StateBasis& b) { return ToString(b.type()); },
+          "'ggk', 'ogk', 'gle', 'dw' or 'tabular'.")
+      .def_property_readonly("num_states", &StateBasis::num_states, "n.")
+      .def_property_readonly("num_features", &StateBasis::num_features, "p.")
       .def_property_readonly("values", &StateBasis::values,
                              py::return_value_policy::reference_internal,
                              "The n x p values f_j(s), a view that keeps the basis alive.")

@@ -106,25 +106,30 @@ void BindContinuous(py::module_& m) {
            "From arrays; the number of actions is the largest action + 1, or num_actions when "
            "that is larger (actions the samples never took).")
       .def("__len__", &ContinuousSampleSet::size)
-      .def_property_readonly("dimension", &ContinuousSampleSet::dimension)
-      .def_property_readonly("num_actions", &ContinuousSampleSet::num_actions)
-      .def_property_readonly("s", &ContinuousSampleSet::states)
-      .def_property_readonly("s_next", &ContinuousSampleSet::next_states)
+      .def_property_readonly("dimension", &ContinuousSampleSet::dimension, "d.")
+      .def_property_readonly("num_actions", &ContinuousSampleSet::num_actions,
+                             "m (at least the largest action + 1).")
+      .def_property_readonly("s", &ContinuousSampleSet::states, "t x d states (a copy).")
+      .def_property_readonly("s_next", &ContinuousSampleSet::next_states,
+                             "t x d next states (a copy).")
       .def_property_readonly(
           "a",
           [](const ContinuousSampleSet& x) {
             return ToNumpy(std::vector<std::int32_t>(x.actions().begin(), x.actions().end()));
-          })
+          },
+          "Actions (int32).")
       .def_property_readonly(
           "r",
-          [](const ContinuousSampleSet& x) { return ToNumpy(std::vector<double>(x.rewards())); })
-      .def_property_readonly("terminal",
-                             [](const ContinuousSampleSet& x) {
-                               std::vector<std::uint8_t> v;
-                               for (std::size_t i = 0; i < x.size(); ++i)
-                                 v.push_back(x.terminal(i) ? 1 : 0);
-                               return ToNumpy(std::move(v)).attr("astype")("bool");
-                             })
+          [](const ContinuousSampleSet& x) { return ToNumpy(std::vector<double>(x.rewards())); },
+          "Rewards.")
+      .def_property_readonly(
+          "terminal",
+          [](const ContinuousSampleSet& x) {
+            std::vector<std::uint8_t> v;
+            for (std::size_t i = 0; i < x.size(); ++i) v.push_back(x.terminal(i) ? 1 : 0);
+            return ToNumpy(std::move(v)).attr("astype")("bool");
+          },
+          "Whether each step ended its episode (bool).")
       .def("write_csv", &ContinuousSampleSet::WriteCsv, py::arg("path"),
            "Writes s0..,a,r,t0..,terminal (atomically); read_csv reads it back exactly.")
       .def_static("read_csv", &ContinuousSampleSet::ReadCsv, py::arg("path"),
@@ -138,11 +143,14 @@ void BindContinuous(py::module_& m) {
 
   py::class_<Discretization>(m, "Discretization", "Units of a SOM or k-means map.")
       .def_readonly("units", &Discretization::units, "k x d unit vectors.")
-      .def_readonly("rows", &Discretization::rows)
-      .def_readonly("columns", &Discretization::columns)
-      .def_readonly("quantization_error", &Discretization::quantization_error)
-      .def_readonly("topographic_error", &Discretization::topographic_error)
-      .def_readonly("iterations", &Discretization::iterations);
+      .def_readonly("rows", &Discretization::rows, "SOM rows (0 for k-means).")
+      .def_readonly("columns", &Discretization::columns, "SOM columns (0 for k-means).")
+      .def_readonly("quantization_error", &Discretization::quantization_error,
+                    "Mean distance of the points to their nearest unit.")
+      .def_readonly("topographic_error", &Discretization::topographic_error,
+                    "Share of points whose two nearest units are not neighbours on the map (SOM).")
+      .def_readonly("iterations", &Discretization::iterations,
+                    "Epochs (SOM) or iterations (k-means).");
 
   m.def(
       "discretize",
@@ -171,21 +179,30 @@ void BindContinuous(py::module_& m) {
           py::arg("path"), "Reads a model file (ggk lspi --model-out, ContinuousModel.save).")
       .def("save", &ContinuousModel::WriteFile, py::arg("path"),
            "Writes the model file atomically; load reads it back to the same Q-hat.")
-      .def_property_readonly("dimension",
-                             [](const ContinuousModel& x) { return x.basis().dimension(); })
-      .def_property_readonly("num_actions", &ContinuousModel::num_actions)
-      .def_property_readonly("action_names", &ContinuousModel::action_names)
-      .def_property_readonly("state_names", &ContinuousModel::state_names)
-      .def_property_readonly("basis",
-                             [](const ContinuousModel& x) { return ToString(x.basis().type()); })
-      .def_property_readonly("sigma", [](const ContinuousModel& x) { return x.basis().sigma(); })
-      .def_property_readonly("units", [](const ContinuousModel& x) { return x.basis().units(); })
-      .def_property_readonly("centers",
-                             [](const ContinuousModel& x) {
-                               return ToNumpy(std::vector<std::int32_t>(x.basis().centers().begin(),
-                                                                        x.basis().centers().end()));
-                             })
-      .def_property_readonly("weights", &ContinuousModel::weights)
+      .def_property_readonly(
+          "dimension", [](const ContinuousModel& x) { return x.basis().dimension(); },
+          "d, the length of a state vector.")
+      .def_property_readonly("num_actions", &ContinuousModel::num_actions, "m.")
+      .def_property_readonly("action_names", &ContinuousModel::action_names, "One name per action.")
+      .def_property_readonly("state_names", &ContinuousModel::state_names,
+                             "One name per state component.")
+      .def_property_readonly(
+          "basis", [](const ContinuousModel& x) { return ToString(x.basis().type()); },
+          "'ggk' (Eq. 21) or 'ogk'.")
+      .def_property_readonly(
+          "sigma", [](const ContinuousModel& x) { return x.basis().sigma(); }, "The kernel width.")
+      .def_property_readonly(
+          "units", [](const ContinuousModel& x) { return x.basis().units(); },
+          "k x d unit vectors of the SOM or k-means map.")
+      .def_property_readonly(
+          "centers",
+          [](const ContinuousModel& x) {
+            return ToNumpy(
+                std::vector<std::int32_t>(x.basis().centers().begin(), x.basis().centers().end()));
+          },
+          "The kernels' units (int32).")
+      .def_property_readonly("weights", &ContinuousModel::weights,
+                             "k = m p weights, index a + j m.")
       .def(
           "features",
           [](const ContinuousModel& x, const RealArray& states, int threads) {
@@ -219,23 +236,30 @@ void BindContinuous(py::module_& m) {
 
   py::class_<ContinuousRun>(m, "ContinuousResult",
                             "What ggk.lspi_continuous returns: the model and the run's numerics.")
-      .def_readonly("model", &ContinuousRun::model)
-      .def_readonly("iterations", &ContinuousRun::iterations)
-      .def_readonly("termination", &ContinuousRun::termination)
+      .def_readonly("model", &ContinuousRun::model, "The learned ContinuousModel.")
+      .def_readonly("iterations", &ContinuousRun::iterations, "LSPI iterations.")
+      .def_readonly("termination", &ContinuousRun::termination,
+                    "'converged', 'policy-cycle' or 'max-iterations'.")
       .def_readonly("rewarded_samples", &ContinuousRun::rewarded_samples,
                     "Samples with a non-zero reward (0: Q-hat can only be 0; flagged).")
-      .def_readonly("unreachable_fraction", &ContinuousRun::unreachable_fraction)
-      .def_readonly("rank", &ContinuousRun::rank)
-      .def_readonly("condition_estimate", &ContinuousRun::condition_estimate)
-      .def_readonly("fallback_used", &ContinuousRun::fallback_used)
-      .def_readonly("flags", &ContinuousRun::flags)
-      .def_readonly("warnings", &ContinuousRun::warnings)
-      .def_readonly("centers", &ContinuousRun::centers)
-      .def_readonly("components", &ContinuousRun::components)
-      .def_readonly("discretize_ms", &ContinuousRun::discretize_ms)
-      .def_readonly("graph_ms", &ContinuousRun::graph_ms)
-      .def_readonly("basis_ms", &ContinuousRun::basis_ms)
-      .def_readonly("lspi_ms", &ContinuousRun::lspi_ms);
+      .def_readonly("unreachable_fraction", &ContinuousRun::unreachable_fraction,
+                    "Share of (unit, center) pairs without a path on the unit graph (GGK).")
+      .def_readonly("rank", &ContinuousRun::rank, "LSTD-Q's rank in the last iteration.")
+      .def_readonly("condition_estimate", &ContinuousRun::condition_estimate,
+                    "LSTD-Q's condition estimate in the last iteration.")
+      .def_readonly("fallback_used", &ContinuousRun::fallback_used,
+                    "Whether a solve fell back to the minimum-norm solution.")
+      .def_readonly(
+          "flags", &ContinuousRun::flags,
+          "Diagnostic flags (ill-conditioned, rank-deficient, no-reward, graph-disconnected).")
+      .def_readonly("warnings", &ContinuousRun::warnings, "One sentence per flag.")
+      .def_readonly("centers", &ContinuousRun::centers, "The kernels' units.")
+      .def_readonly("components", &ContinuousRun::components,
+                    "Connected components of the unit graph.")
+      .def_readonly("discretize_ms", &ContinuousRun::discretize_ms, "Time of the SOM or k-means.")
+      .def_readonly("graph_ms", &ContinuousRun::graph_ms, "Time of the unit graph.")
+      .def_readonly("basis_ms", &ContinuousRun::basis_ms, "Time of the features.")
+      .def_readonly("lspi_ms", &ContinuousRun::lspi_ms, "Time of LSPI.");
 
   m.def(
       "_lspi_continuous",

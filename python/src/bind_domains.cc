@@ -70,9 +70,9 @@ void BindDomains(py::module_& m) {
   py::class_<Domain, std::shared_ptr<Domain>>(
       m, "Domain",
       "A finite MDP with a true model: a maze or the robot arm (ggk.load_maze, ggk.load_domain).")
-      .def_property_readonly("name", &Domain::name)
-      .def_property_readonly("num_states", &Domain::num_states)
-      .def_property_readonly("num_actions", &Domain::num_actions)
+      .def_property_readonly("name", &Domain::name, "The file the domain was read from.")
+      .def_property_readonly("num_states", &Domain::num_states, "n.")
+      .def_property_readonly("num_actions", &Domain::num_actions, "m.")
       .def_property_readonly(
           "goals",
           [](const Domain& d) {
@@ -82,14 +82,16 @@ void BindDomains(py::module_& m) {
       .def_property_readonly(
           "goal_convention", [](const Domain& d) { return ToString(d.goal_convention()); },
           "'absorbing' or 'continuing' (docs/notation.md).")
-      .def_property_readonly("action_names",
-                             [](const Domain& d) {
-                               std::vector<std::string> names;
-                               for (ActionId a = 0; a < d.num_actions(); ++a)
-                                 names.push_back(d.ActionName(a));
-                               return names;
-                             })
-      .def_property_readonly("coordinate_names", &Domain::CoordinateNames)
+      .def_property_readonly(
+          "action_names",
+          [](const Domain& d) {
+            std::vector<std::string> names;
+            for (ActionId a = 0; a < d.num_actions(); ++a) names.push_back(d.ActionName(a));
+            return names;
+          },
+          "One name per action (mazes: up, down, left, right).")
+      .def_property_readonly("coordinate_names", &Domain::CoordinateNames,
+                             "Names of the coordinate columns (x, y for mazes).")
       .def(
           "coordinates",
           [](const Domain& d) {
@@ -172,36 +174,46 @@ void BindDomains(py::module_& m) {
            "Samples from equal-length 1-d arrays (ids >= 0, finite rewards). Checked against a "
            "domain where one is used (ggk.lspi, Graph.from_samples).")
       .def("__len__", &SampleSet::size)
-      .def_property_readonly("s",
-                             [](const SampleSet& x) {
-                               std::vector<std::int32_t> v;
-                               for (const Sample& e : x) v.push_back(e.s);
-                               return ToNumpy(std::move(v));
-                             })
-      .def_property_readonly("a",
-                             [](const SampleSet& x) {
-                               std::vector<std::int32_t> v;
-                               for (const Sample& e : x) v.push_back(e.a);
-                               return ToNumpy(std::move(v));
-                             })
-      .def_property_readonly("r",
-                             [](const SampleSet& x) {
-                               std::vector<double> v;
-                               for (const Sample& e : x) v.push_back(e.r);
-                               return ToNumpy(std::move(v));
-                             })
-      .def_property_readonly("s_next",
-                             [](const SampleSet& x) {
-                               std::vector<std::int32_t> v;
-                               for (const Sample& e : x) v.push_back(e.s_next);
-                               return ToNumpy(std::move(v));
-                             })
-      .def_property_readonly("absorbing",
-                             [](const SampleSet& x) {
-                               std::vector<std::uint8_t> v;
-                               for (const Sample& e : x) v.push_back(e.absorbing ? 1 : 0);
-                               return ToNumpy(std::move(v)).attr("astype")("bool");
-                             })
+      .def_property_readonly(
+          "s",
+          [](const SampleSet& x) {
+            std::vector<std::int32_t> v;
+            for (const Sample& e : x) v.push_back(e.s);
+            return ToNumpy(std::move(v));
+          },
+          "States (int32, a copy).")
+      .def_property_readonly(
+          "a",
+          [](const SampleSet& x) {
+            std::vector<std::int32_t> v;
+            for (const Sample& e : x) v.push_back(e.a);
+            return ToNumpy(std::move(v));
+          },
+          "Actions (int32).")
+      .def_property_readonly(
+          "r",
+          [](const SampleSet& x) {
+            std::vector<double> v;
+            for (const Sample& e : x) v.push_back(e.r);
+            return ToNumpy(std::move(v));
+          },
+          "Rewards.")
+      .def_property_readonly(
+          "s_next",
+          [](const SampleSet& x) {
+            std::vector<std::int32_t> v;
+            for (const Sample& e : x) v.push_back(e.s_next);
+            return ToNumpy(std::move(v));
+          },
+          "Next states (int32).")
+      .def_property_readonly(
+          "absorbing",
+          [](const SampleSet& x) {
+            std::vector<std::uint8_t> v;
+            for (const Sample& e : x) v.push_back(e.absorbing ? 1 : 0);
+            return ToNumpy(std::move(v)).attr("astype")("bool");
+          },
+          "Whether each step entered an absorbing goal (bool).")
       .def("write_csv", &SampleSet::WriteCsv, py::arg("path"),
            "Writes the CSV file ggk sample writes (atomically); read_csv reads it back exactly.")
       .def_static(

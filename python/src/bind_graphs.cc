@@ -89,9 +89,11 @@ void BindGraphs(py::module_& m) {
                   "Reads a Matrix Market (.mtx) or DIMACS (.gr) file, as `ggk sp --graph`.")
       .def("write", &WriteGraphFile, py::arg("path"),
            "Writes .mtx or .gr (by extension), atomically; Graph.read reads it back.")
-      .def_property_readonly("num_nodes", &Graph::num_nodes)
-      .def_property_readonly("num_arcs", &Graph::num_arcs)
-      .def_property_readonly("has_unit_weights", &Graph::has_unit_weights)
+      .def_property_readonly("num_nodes", &Graph::num_nodes, "Number of nodes.")
+      .def_property_readonly("num_arcs", &Graph::num_arcs,
+                             "Number of arcs (an undirected edge counts twice).")
+      .def_property_readonly("has_unit_weights", &Graph::has_unit_weights,
+                             "True when every weight is 1 (the bfs engine applies).")
       .def("is_symmetric", &Graph::is_symmetric)
       .def_property_readonly(
           "offsets",

@@ -9,6 +9,7 @@
 
 #include "bindings.h"
 #include "ggk/core/error.h"
+#include "ggk/core/stopwatch.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/experiment.h"
 #include "ggk/validation/tuned_trial.h"
@@ -134,43 +135,48 @@ void BindLearning(py::module_& m) {
                       "What ggk.lspi and ggk.tune return: the fields of `ggk lspi --json` "
                       "(metrics against the exact solution, diagnostics, times) with the weights, "
                       "Q-hat and the greedy policy.")
-      .def_readonly("method", &LspiRun::method)
+      .def_readonly("method", &LspiRun::method, "The method's name ('ggk', \"GGK'\", ...).")
       .def_readonly("weights", &LspiRun::weights, "k = m p weights, index a + j m (Eq. 14).")
       .def_readonly("q", &LspiRun::q, "Q-hat(s, a), n x m; -inf where a is not allowed.")
       .def_property_readonly(
           "policy", [](const LspiRun& r) { return ToNumpy(std::vector<std::int32_t>(r.policy)); },
           "The greedy action of each state (int32), -1 where none is allowed.")
-      .def_readonly("iterations", &LspiRun::iterations)
+      .def_readonly("iterations", &LspiRun::iterations, "LSPI iterations.")
       .def_readonly("termination", &LspiRun::termination,
                     "'converged', 'policy-cycle' or 'max-iterations'.")
       .def_readonly("mse", &LspiRun::mse, "Mean of (V-hat - V*)^2 over the scored states.")
       .def_readonly("fraction_optimal", &LspiRun::fraction_optimal,
                     "Share of non-goal states whose greedy policy reaches a goal in d(s) steps.")
-      .def_readonly("fraction_locally_optimal", &LspiRun::fraction_locally_optimal)
+      .def_readonly("fraction_locally_optimal", &LspiRun::fraction_locally_optimal,
+                    "Share of non-goal states whose action is optimal.")
       .def_readonly("fraction_optimal_ceiling", &LspiRun::fraction_optimal_ceiling,
                     "The best fraction_optimal any policy can score (below 1 when some states "
                     "cannot reach a goal).")
-      .def_readonly("rank", &LspiRun::rank)
-      .def_readonly("fallback_used", &LspiRun::fallback_used)
+      .def_readonly("rank", &LspiRun::rank, "LSTD-Q's rank in the last iteration.")
+      .def_readonly("fallback_used", &LspiRun::fallback_used,
+                    "Whether a solve fell back to the minimum-norm solution.")
       .def_readonly("condition_estimate", &LspiRun::condition_estimate,
                     "LSTD-Q's condition estimate in the last iteration (nan when not computed).")
-      .def_readonly("max_abs_weight", &LspiRun::max_abs_weight)
+      .def_readonly("max_abs_weight", &LspiRun::max_abs_weight, "The largest |weight|.")
       .def_readonly("flags", &LspiRun::flags,
                     "Diagnostic flags (ill-conditioned, rank-deficient, q-out-of-range, ...).")
       .def_readonly("warnings", &LspiRun::warnings, "One sentence per flag or domain warning.")
-      .def_readonly("graph_ms", &LspiRun::graph_ms)
-      .def_readonly("basis_ms", &LspiRun::basis_ms)
-      .def_readonly("lspi_ms", &LspiRun::lspi_ms)
-      .def_readonly("total_ms", &LspiRun::total_ms)
+      .def_readonly("graph_ms", &LspiRun::graph_ms, "Time of the sample graph.")
+      .def_readonly("basis_ms", &LspiRun::basis_ms,
+                    "Time of the basis (the shortest-path searches included).")
+      .def_readonly("lspi_ms", &LspiRun::lspi_ms, "Time of LSPI.")
+      .def_readonly("total_ms", &LspiRun::total_ms, "Time of the whole run.")
       .def_readonly("history", &LspiRun::history,
                     "With history=True: one dict per iteration (weight_change, policy_changes, "
                     "condition_estimate, rank, mse, fraction_optimal).")
       .def_readonly("sigmas", &LspiRun::sigmas, "ggk.tune: the tuned widths (one or p).")
-      .def_readonly("objective_before", &LspiRun::objective_before)
-      .def_readonly("objective_after", &LspiRun::objective_after)
-      .def_readonly("rounds", &LspiRun::rounds)
-      .def_readonly("evaluations", &LspiRun::evaluations)
-      .def_readonly("tune_ms", &LspiRun::tune_ms)
+      .def_readonly("objective_before", &LspiRun::objective_before,
+                    "ggk.tune: the objective at the start.")
+      .def_readonly("objective_after", &LspiRun::objective_after,
+                    "ggk.tune: the objective at the end.")
+      .def_readonly("rounds", &LspiRun::rounds, "ggk.tune: tuning rounds.")
+      .def_readonly("evaluations", &LspiRun::evaluations, "ggk.tune: objective evaluations.")
+      .def_readonly("tune_ms", &LspiRun::tune_ms, "ggk.tune: tuning time.")
       .def("__repr__", [](const LspiRun& r) {
         return fmt::format(
             "<ggk.LspiResult {}: {} iterations ({}), mse {:.4g}, fraction optimal {:.3f}{}>",
@@ -203,6 +209,31 @@ void BindLearning(py::module_& m) {
       py::arg("seed"), py::arg("centers"), py::arg("extension"), py::arg("gamma"),
       py::arg("max_iterations"), py::arg("solver"), py::arg("ridge"), py::arg("form"),
       py::arg("rank_tolerance"), py::arg("history"));
+
+  m.def(
+      "_time_lspi_in_cpp",
+      [](const Domain& domain, const SampleSet& samples, const std::string& basis, int kernels,
+         double sigma, std::uint64_t seed, double gamma, int repetitions) {
+        CheckGamma(gamma);
+        if (repetitions < 1) throw InvalidArgument("repetitions must be >= 1");
+        const MethodSpec method =
+            MethodForBasis(basis, kernels, sigma, "", "", domain.num_states());
+        std::vector<double> ms;
+        py::gil_scoped_release release;
+        for (int i = 0; i < repetitions; ++i) {
+          // The work of one ggk.lspi call, timed inside C++: the exact solution and the trial.
+          const Stopwatch watch;
+          const ExactSolution exact = SolveExactly(domain.TrueMdp(gamma), ExactSolverOptions());
+          const TrialResult r = RunTrial(method, domain, samples, exact, gamma, seed, 0);
+          ms.push_back(watch.ElapsedMs());
+          if (r.lspi_iterations < 1) throw InternalError("LSPI ran no iteration");
+        }
+        return ms;
+      },
+      py::arg("domain"), py::arg("samples"), py::arg("basis"), py::arg("kernels"), py::arg("sigma"),
+      py::arg("seed"), py::arg("gamma"), py::arg("repetitions"),
+      "Benchmarks only (benchmarks/python): the milliseconds of `repetitions` runs of what one "
+      "ggk.lspi call does, timed in C++ without the binding.");
 
   m.def(
       "_tune",

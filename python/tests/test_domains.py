@@ -101,3 +101,23 @@ def test_errors_raise_with_ggks_message(tmp_path, maze_path):
     unwritable = tmp_path / "missing-folder" / "x.csv"
     with pytest.raises(OSError):
         ggk.sample(maze, 1, 5, 1).write_csv(str(unwritable))
+
+
+def test_every_public_name_and_attribute_has_a_docstring():
+    import inspect
+
+    missing = []
+    for name in ggk.__all__:
+        obj = getattr(ggk, name)
+        if not (obj.__doc__ or "").strip():
+            missing.append(name)
+        if inspect.isclass(obj):
+            for attr, value in vars(obj).items():
+                if attr.startswith("_"):
+                    continue
+                doc = (getattr(value, "__doc__", None) or "").strip()
+                # pybind11 gives undocumented methods only their signature.
+                if not doc or doc.startswith("(self") or doc == f"{attr}(self)":
+                    missing.append(f"{name}.{attr}")
+    assert not missing, f"no docstring: {missing}"
+    assert "Least-squares policy iteration" in ggk.lspi.__doc__
