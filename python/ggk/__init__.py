@@ -16,6 +16,7 @@ ArithmeticError (ggk.NumericalError). Long calls release the GIL. docs/python.md
 
 from . import _ggk
 from ._ggk import (  # noqa: F401
+    ContinuousKernels,
     ContinuousModel,
     ContinuousResult,
     ContinuousSampleSet,
@@ -39,7 +40,7 @@ from ._environments import Policy, collect  # noqa: F401
 from ._graphs import _from_scipy, _to_scipy
 
 __all__ = [
-    "ContinuousModel", "ContinuousResult", "ContinuousSampleSet", "DiffusionWavelets",
+    "ContinuousKernels", "ContinuousModel", "ContinuousResult", "ContinuousSampleSet", "DiffusionWavelets",
     "Discretization", "Domain", "GeodesicGaussian", "Graph", "LaplacianEigen", "LspiResult",
     "NumericalError", "OrdinaryGaussian", "ParseError", "Policy", "SampleSet", "Solution",
     "StateBasis", "collect", "discretize", "load_domain", "load_maze", "lspi", "lspi_continuous",

@@ -1,12 +1,13 @@
 """Environments written in Python: samples from any Gymnasium-style object, and learned models as
-policies that act in the same environment. Gymnasium itself is not needed."""
-import numpy as np
-
+policies that act in the same environment. Gymnasium itself is not needed (numpy is imported
+when used)."""
 from ._ggk import ContinuousSampleSet
 
 
 def _observation(value, where):
     """The observation of reset() (a bare observation or Gymnasium's (observation, info))."""
+    import numpy as np
+
     if isinstance(value, tuple) and len(value) == 2 and isinstance(value[1], dict):
         value = value[0]
     obs = np.asarray(value, dtype=np.float64).reshape(-1)
@@ -41,6 +42,8 @@ def collect(env, episodes, steps, seed, policy=None, num_actions=None):
     `seed` (the paper's random walks), or chosen by `policy(observation) -> action` when given
     (for example a ggk.Policy). A terminated step is recorded as terminal (no bootstrap from its
     next state); a truncated one is not. Returns a ContinuousSampleSet for ggk.lspi_continuous."""
+    import numpy as np
+
     episodes, steps, seed = int(episodes), int(steps), int(seed)
     if episodes < 1 or steps < 1:
         raise ValueError(f"collect: episodes = {episodes} and steps = {steps} must both be >= 1")
@@ -87,6 +90,8 @@ class Policy:
         self.model = getattr(model, "model", model)
 
     def __call__(self, observation):
+        import numpy as np
+
         obs = np.asarray(observation, dtype=np.float64).reshape(1, -1)
         return int(self.model.act(obs)[0])
 

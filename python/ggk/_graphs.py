@@ -1,5 +1,5 @@
-"""Graph <-> scipy.sparse, with scipy.sparse.csgraph's conventions."""
-import numpy as np
+"""Graph <-> scipy.sparse, with scipy.sparse.csgraph's conventions (numpy and scipy are imported
+when used, so that `import ggk` needs neither)."""
 
 
 def _from_scipy(matrix):
@@ -11,6 +11,7 @@ def _from_scipy(matrix):
     input). Diagonal entries are dropped; weights must be finite and >= 0 (ValueError otherwise).
     Entries that repeat a (row, column) pair within a CSR row keep the smallest weight, where
     csgraph would add them."""
+    import numpy as np
     import scipy.sparse as sp
 
     if sp.issparse(matrix):
@@ -33,6 +34,7 @@ def _from_scipy(matrix):
 def _to_scipy(self):
     """The graph as a scipy.sparse.csr_matrix (num_nodes x num_nodes, entry (u, v) the weight of
     the arc u -> v): csgraph's dijkstra on it gives ggk's distances."""
+    import numpy as np
     import scipy.sparse as sp
 
     n = self.num_nodes

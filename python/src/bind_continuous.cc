@@ -167,6 +167,53 @@ void BindContinuous(py::module_& m) {
       "A self-organising map ('som', 'som:ROWSxCOLUMNS') or k-means ('kmeans:K') of the points; "
       "the default SOM size is 5 sqrt(t) units. Deterministic for any thread count.");
 
+  py::class_<ContinuousKernelBasis, std::shared_ptr<ContinuousKernelBasis>>(
+      m, "ContinuousKernels",
+      "Kernels on the units of a map, evaluated at any state vector: Eq. 21's geodesic Gaussian "
+      "(the Euclidean distance to the nearest unit plus that unit's shortest path to the center "
+      "on the unit graph) or the ordinary Gaussian of the Euclidean distance.")
+      .def_static(
+          "geodesic",
+          [](const Graph& graph, const RealArray& units, std::vector<int> centers, double sigma) {
+            if (units.ndim() != 2) throw InvalidArgument("units must be a k x d array");
+            PointMatrix u = Points(units, static_cast<int>(units.shape(1)), "units");
+            py::gil_scoped_release release;
+            return std::make_shared<ContinuousKernelBasis>(
+                ContinuousKernelBasis::Geodesic(graph, std::move(u), std::move(centers), sigma));
+          },
+          py::arg("graph"), py::arg("units"), py::arg("centers"), py::arg("sigma"),
+          "GGK (Eq. 21) on `units` (k x d) with the unit graph `graph` (k nodes).")
+      .def_static(
+          "ordinary",
+          [](const RealArray& units, std::vector<int> centers, double sigma) {
+            if (units.ndim() != 2) throw InvalidArgument("units must be a k x d array");
+            PointMatrix u = Points(units, static_cast<int>(units.shape(1)), "units");
+            return std::make_shared<ContinuousKernelBasis>(
+                ContinuousKernelBasis::Ordinary(std::move(u), std::move(centers), sigma));
+          },
+          py::arg("units"), py::arg("centers"), py::arg("sigma"),
+          "OGK on the center units: exp(-||s - u_c||^2 / (2 sigma^2)).")
+      .def_property_readonly("num_features", &ContinuousKernelBasis::num_features, "p.")
+      .def_property_readonly("dimension", &ContinuousKernelBasis::dimension, "d.")
+      .def_property_readonly("sigma", &ContinuousKernelBasis::sigma, "The width.")
+      .def(
+          "distances",
+          [](const ContinuousKernelBasis& b, const RealArray& states, int threads) {
+            const PointMatrix p = Points(states, b.dimension(), "states");
+            py::gil_scoped_release release;
+            return b.Distances(p, threads);
+          },
+          py::arg("states"), py::arg("threads") = 1,
+          "t x p distances from each state to each center (inf where unreachable).")
+      .def(
+          "features",
+          [](const ContinuousKernelBasis& b, const RealArray& states, int threads) {
+            const PointMatrix p = Points(states, b.dimension(), "states");
+            py::gil_scoped_release release;
+            return b.Features(p, threads);
+          },
+          py::arg("states"), py::arg("threads") = 1, "t x p kernel values at the states.");
+
   py::class_<ContinuousModel, std::shared_ptr<ContinuousModel>>(
       m, "ContinuousModel",
       "A learned continuous-state policy: units, unit graph, kernels and weights (the JSON file "

@@ -29,6 +29,8 @@ struct LspiRun {
   double fraction_optimal = 0.0;
   double fraction_locally_optimal = 0.0;
   double fraction_optimal_ceiling = 1.0;
+  double success_rate = NAN;
+  int test_starts = 0;
   int rank = 0;
   bool fallback_used = false;
   double condition_estimate = NAN;
@@ -56,6 +58,8 @@ LspiRun Describe(const TrialResult& r, const std::string& name) {
   out.fraction_optimal = r.metrics.fraction_optimal;
   out.fraction_locally_optimal = r.metrics.fraction_locally_optimal;
   out.fraction_optimal_ceiling = r.metrics.fraction_optimal_ceiling;
+  out.success_rate = r.metrics.success_rate;
+  out.test_starts = r.metrics.test_starts;
   out.rank = r.rank;
   out.fallback_used = r.fallback_used;
   out.condition_estimate = r.condition;
@@ -152,6 +156,10 @@ void BindLearning(py::module_& m) {
       .def_readonly("fraction_optimal_ceiling", &LspiRun::fraction_optimal_ceiling,
                     "The best fraction_optimal any policy can score (below 1 when some states "
                     "cannot reach a goal).")
+      .def_readonly("success_rate", &LspiRun::success_rate,
+                    "The domain's policy test (the arm: the share of its starts from which the "
+                    "policy reaches the goal); nan for mazes.")
+      .def_readonly("test_starts", &LspiRun::test_starts, "Starts of that test (0 for mazes).")
       .def_readonly("rank", &LspiRun::rank, "LSTD-Q's rank in the last iteration.")
       .def_readonly("fallback_used", &LspiRun::fallback_used,
                     "Whether a solve fell back to the minimum-norm solution.")

@@ -133,3 +133,25 @@ def test_the_quickstart_example_runs(source, tmp_path):
 
     reached = int(re.search(r"reaches the end in (\d+) of 20", done.stdout).group(1))
     assert reached >= 18, done.stdout
+
+
+def test_continuous_kernels_follow_eq_21():
+    from scipy.sparse.csgraph import dijkstra
+    import scipy.sparse as sp
+
+    # Four units on a line, chained 0 - 1 - 2 - 3 by unit-length edges; a wall-free Eq. 21.
+    units = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [3.0, 0.0]])
+    chain = sp.csr_matrix(np.array([[0, 1, 0, 0], [1, 0, 1, 0], [0, 1, 0, 1], [0, 0, 1, 0.]]))
+    graph = ggk.Graph.from_scipy(chain)
+    ggk_kernels = ggk.ContinuousKernels.geodesic(graph, units, [0, 3], 1.5)
+    states = np.array([[0.1, 0.2], [2.9, -0.1], [1.6, 0.0]])
+    nearest = np.argmin(((states[:, None, :] - units[None, :, :]) ** 2).sum(axis=2), axis=1)
+    euclid = np.sqrt(((states - units[nearest]) ** 2).sum(axis=1))
+    sp_distance = dijkstra(chain, indices=[0, 3]).T[nearest]
+    distance = euclid[:, None] + sp_distance
+    np.testing.assert_allclose(ggk_kernels.distances(states), distance, rtol=1e-12)
+    np.testing.assert_allclose(ggk_kernels.features(states), np.exp(-distance ** 2 / (2 * 1.5 ** 2)),
+                               rtol=1e-12)
+    ogk = ggk.ContinuousKernels.ordinary(units, [0, 3], 1.5)
+    direct = ((states[:, None, :] - units[None, [0, 3], :]) ** 2).sum(axis=2)
+    np.testing.assert_allclose(ogk.features(states), np.exp(-direct / (2 * 1.5 ** 2)), rtol=1e-12)

@@ -101,3 +101,18 @@ def test_errors_carry_the_command_lines_message(setup):
         ggk.tune(maze, samples, objective="luck")
     with pytest.raises(FileNotFoundError):
         ggk.run_experiment("/nonexistent/config.json")
+
+
+def test_the_arm_loads_and_learns_as_on_the_command_line(source):
+    arm_path = str(source / "data" / "arm" / "paper.json")
+    arm = ggk.load_domain("arm:" + arm_path)
+    assert arm.coordinate_names == ["theta1", "theta2"]
+    samples = ggk.sample(arm, walks=5, length=200, seed=2)
+    mine = ggk.lspi(arm, samples, kernels=10, sigma=10.0, seed=2)
+    cli = json.loads(run_ggk("lspi", "--domain", "arm:" + arm_path, "--walks", 5, "--length", 200,
+                             "--seed", 2, "--kernels", 10, "--sigma", 10, "--json"))
+    assert mine.success_rate == cli["success_rate"]
+    assert mine.fraction_optimal == cli["fraction_optimal"]
+    assert 0.0 <= mine.success_rate <= 1.0 and mine.test_starts > 0
+    maze = ggk.load_maze(str(source / "data" / "mazes" / "sutton.txt"))
+    assert np.isnan(ggk.lspi(maze, ggk.sample(maze, 2, 50, 1), kernels=4).success_rate)
