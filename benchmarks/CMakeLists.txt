@@ -16,3 +16,16 @@ if(GGK_BUILD_TESTS)
   ggk_benchmark_smoke(shortest_path_benchmark "/grid30_")
   ggk_benchmark_smoke(knn_benchmark "/2000/2")
 endif()
+# The shortest-path benchmark on a user's file (--graph), and refusing a bad one.
+if(GGK_BUILD_TESTS)
+  add_test(NAME smoke_shortest_path_benchmark_user_graph
+    COMMAND $<TARGET_FILE:shortest_path_benchmark> --benchmark_min_time=0.001
+            --graph ${PROJECT_SOURCE_DIR}/data/fuzz/dimacs/sutton_samples.gr --sources 3
+            "--benchmark_filter=file:")
+  set_tests_properties(smoke_shortest_path_benchmark_user_graph PROPERTIES LABELS smoke
+    PASS_REGULAR_EXPRESSION "BM_OneToAll_binary/file:sutton_samples.gr.*BM_OneToAll_boost_dijkstra/file:sutton_samples.gr")
+  add_test(NAME smoke_shortest_path_benchmark_bad_graph
+    COMMAND $<TARGET_FILE:shortest_path_benchmark> --graph ${PROJECT_SOURCE_DIR}/data/fuzz/dimacs/missing.gr)
+  set_tests_properties(smoke_shortest_path_benchmark_bad_graph PROPERTIES LABELS smoke
+    WILL_FAIL TRUE)
+endif()

@@ -14,5 +14,6 @@ ggk_add_module(graph
     src/point_index.cc
     src/sample_graph.cc
     src/shortest_path_engine.cc
+    src/shortest_path_tree.cc
   DEPENDS ggk::core Threads::Threads
   PRIVATE_DEPENDS nanoflann::nanoflann)

@@ -2,11 +2,16 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <numeric>
+#include <span>
 #include <string>
 #include <thread>
 #include <vector>
@@ -15,10 +20,13 @@
 #include "flag_checks.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
+#include "ggk/core/memory_budget.h"
+#include "ggk/core/parallel_for.h"
 #include "ggk/core/stopwatch.h"
 #include "ggk/graph/graph_file.h"
 #include "ggk/graph/node_pairs.h"
 #include "ggk/graph/shortest_path_engine.h"
+#include "ggk/graph/shortest_path_tree.h"
 
 namespace ggk::cli {
 namespace {
@@ -26,6 +34,7 @@ namespace {
 struct SpFlags {
   std::string graph;
   std::string engine = "binary";
+  std::vector<std::string> compare;
   std::vector<std::uint64_t> sources;
   std::uint64_t num_sources = 0;
   std::string pairs;
@@ -34,10 +43,76 @@ struct SpFlags {
   int landmarks = 16;
   std::string landmark_strategy = "avoid";
   int threads = 1;
+  int repetitions = 1;
+  int warmup = 0;
   std::string out;
+  std::string paths;
   bool json = false;
   bool force = false;
 };
+
+// One engine's measurements over the measured repetitions.
+struct EngineRun {
+  std::unique_ptr<const ShortestPathEngine> engine;
+  double preprocess_ms = 0.0;
+  std::vector<double> query_ms;   // every measured query
+  std::vector<double> wall_ms;    // every measured repetition (the whole batch)
+  QueryStats stats;               // summed over the measured repetitions
+  std::vector<double> distances;  // the first measured repetition's answers
+};
+
+// The queries of one run: one-to-all sources, or point-to-point pairs.
+struct Queries {
+  bool point_to_point = false;
+  std::vector<NodeId> sources;
+  std::vector<NodePair> pairs;
+  std::size_t size() const { return point_to_point ? pairs.size() : sources.size(); }
+};
+
+// One batch of queries on `threads` threads (ParallelFor chunks, each with its own query object);
+// every query timed on its own. Distances land in `distances` (sources x n, or one per pair), the
+// same for every thread count.
+void RunBatch(const ShortestPathEngine& engine, const Queries& q, int threads, NodeId n,
+              std::vector<double>* query_ms, double* wall_ms, QueryStats* stats,
+              std::vector<double>* distances) {
+  const std::size_t k = q.size();
+  distances->assign(q.point_to_point ? k : k * static_cast<std::size_t>(n), 0.0);
+  std::vector<double> times(k, 0.0);
+  std::mutex mutex;
+  const Stopwatch wall;
+  ParallelFor(
+      k, threads,
+      [&](std::size_t begin, std::size_t end) {
+        const auto query = engine.CreateQuery();
+        for (std::size_t i = begin; i < end; ++i) {
+          const Stopwatch watch;
+          if (q.point_to_point) {
+            (*distances)[i] = query->PointToPoint(q.pairs[i].first, q.pairs[i].second);
+          } else {
+            query->OneToAll(q.sources[i], std::span<double>(distances->data() + i * n, n));
+          }
+          times[i] = watch.ElapsedMs();
+        }
+        std::lock_guard<std::mutex> lock(mutex);
+        *stats += query->stats();
+      },
+      /*min_chunk=*/1);
+  *wall_ms = wall.ElapsedMs();
+  query_ms->insert(query_ms->end(), times.begin(), times.end());
+}
+
+double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double at = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(at));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+double Mean(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
 
 void Run(const SpFlags& flags) {
   const int modes = (!flags.sources.empty()) + (flags.num_sources > 0) + (!flags.pairs.empty()) +
@@ -63,123 +138,240 @@ void Run(const SpFlags& flags) {
         "--threads {} is more than 4 x the {} hardware threads of this machine (0 uses all)",
         flags.threads, cores));
   }
+  // The engines: --compare's list (in its order, each once) or --engine.
+  std::vector<ShortestPathAlgorithm> algorithms;
+  for (const std::string& name :
+       flags.compare.empty() ? std::vector<std::string>{flags.engine} : flags.compare) {
+    const ShortestPathAlgorithm a = ShortestPathAlgorithmFromString(name);
+    if (std::find(algorithms.begin(), algorithms.end(), a) != algorithms.end())
+      throw InvalidArgument(fmt::format("--compare names engine '{}' twice", name));
+    algorithms.push_back(a);
+  }
+  Queries q;
+  q.point_to_point = !flags.pairs.empty() || flags.random_pairs > 0;
+  if (q.point_to_point) {
+    if (!flags.pairs.empty()) {
+      q.pairs = ReadNodePairs(flags.pairs, n);
+    } else {
+      Rng rng = Rng::ForStream(flags.seed, 0, StreamPurpose::kQueries);
+      q.pairs = RandomNodePairs(flags.random_pairs, n, rng);
+    }
+  } else if (!flags.sources.empty()) {
+    for (std::uint64_t s : flags.sources) {
+      if (s >= n)
+        throw InvalidArgument(
+            fmt::format("--sources: node {} is outside [0, {}) (ids are 0-based)", s, n));
+      q.sources.push_back(static_cast<NodeId>(s));
+    }
+  } else {
+    const std::uint64_t k = flags.num_sources > 0 ? flags.num_sources : 1;
+    for (std::uint64_t i = 0; i < k; ++i) q.sources.push_back(static_cast<NodeId>(i * n / k));
+  }
+  // Every one-to-all answer is kept per engine for the agreement check and the outputs.
+  if (!q.point_to_point) {
+    const double bytes = static_cast<double>(q.sources.size()) * n * sizeof(double) *
+                         static_cast<double>(algorithms.size() + 1);
+    CheckMemory(fmt::format("{} one-to-all distance rows of {} nodes for {} engine(s)",
+                            q.sources.size(), n, algorithms.size()),
+                bytes >= 1.8e19 ? std::numeric_limits<std::uint64_t>::max()
+                                : static_cast<std::uint64_t>(bytes));
+  }
   ShortestPathEngine::Options options;
-  options.algorithm = ShortestPathAlgorithmFromString(flags.engine);
   options.landmarks.num_landmarks = flags.landmarks;
   options.landmarks.strategy = LandmarkStrategyFromString(flags.landmark_strategy);
   options.landmarks.seed = flags.seed;
   options.num_threads = flags.threads;
   options.allow_slow = flags.force;
-  started.Restart();
-  const auto engine = ShortestPathEngine::Create(graph, options);
-  const double preprocess_ms = started.ElapsedMs();
-
-  const bool point_to_point = !flags.pairs.empty() || flags.random_pairs > 0;
-  QueryStats stats;
-  double checksum = 0.0;
-  double query_ms = 0.0;
-  std::size_t queries = 0;
-  if (point_to_point) {
-    std::vector<NodePair> pairs;
-    if (!flags.pairs.empty()) {
-      pairs = ReadNodePairs(flags.pairs, n);
-    } else {
-      Rng rng = Rng::ForStream(flags.seed, 0, StreamPurpose::kQueries);
-      pairs = RandomNodePairs(flags.random_pairs, n, rng);
-    }
-    std::vector<double> distances(pairs.size());
-    const auto query = engine->CreateQuery();
+  std::vector<EngineRun> runs(algorithms.size());
+  for (std::size_t e = 0; e < algorithms.size(); ++e) {
+    options.algorithm = algorithms[e];
     started.Restart();
-    for (std::size_t i = 0; i < pairs.size(); ++i)
-      distances[i] = query->PointToPoint(pairs[i].first, pairs[i].second);
-    query_ms = started.ElapsedMs();
-    stats = query->stats();
-    queries = pairs.size();
-    for (double d : distances) {
-      if (std::isfinite(d)) checksum += d;
-    }
-    if (!flags.out.empty()) {
-      WriteFileAtomically(flags.out, [&](std::ostream& out) {
-        out << "source,target,distance\n";
-        for (std::size_t i = 0; i < pairs.size(); ++i) {
-          out << fmt::format("{},{},{}\n", pairs[i].first, pairs[i].second, distances[i]);
-        }
-      });
-    }
-  } else {
-    std::vector<NodeId> sources;
-    if (!flags.sources.empty()) {
-      for (std::uint64_t s : flags.sources) {
-        if (s >= n)
-          throw InvalidArgument(
-              fmt::format("--sources: node {} is outside [0, {}) (ids are 0-based)", s, n));
-        sources.push_back(static_cast<NodeId>(s));
-      }
-    } else {
-      const std::uint64_t k = flags.num_sources > 0 ? flags.num_sources : 1;
-      for (std::uint64_t i = 0; i < k; ++i) sources.push_back(static_cast<NodeId>(i * n / k));
-    }
-    started.Restart();
-    const DistanceTable table = engine->ManyToAll(sources, &stats);
-    query_ms = started.ElapsedMs();
-    queries = sources.size();
-    for (std::size_t i = 0; i < table.num_sources(); ++i) {
-      for (double d : table.Row(i)) {
-        if (std::isfinite(d)) checksum += d;
-      }
-    }
-    if (!flags.out.empty()) {
-      WriteFileAtomically(flags.out, [&](std::ostream& out) {
-        out << "node";
-        for (NodeId s : sources) out << ",d_" << s;
-        out << '\n';
-        fmt::memory_buffer line;
-        for (NodeId v = 0; v < n; ++v) {
-          line.clear();
-          fmt::format_to(std::back_inserter(line), "{}", v);
-          for (std::size_t i = 0; i < table.num_sources(); ++i)
-            fmt::format_to(std::back_inserter(line), ",{}", table.at(i, v));
-          line.push_back('\n');
-          out.write(line.data(), static_cast<std::streamsize>(line.size()));
-        }
-      });
+    runs[e].engine = ShortestPathEngine::Create(graph, options);
+    runs[e].preprocess_ms = started.ElapsedMs();  // landmarks and the like, apart from queries
+  }
+  // Warm-up rounds, then measured ones; the engines alternate within every round.
+  std::vector<double> scratch;
+  for (int round = 0; round < flags.warmup + flags.repetitions; ++round) {
+    const bool measured = round >= flags.warmup;
+    for (EngineRun& run : runs) {
+      std::vector<double> times;
+      double wall = 0.0;
+      QueryStats stats;
+      const bool keep = measured && run.distances.empty();
+      RunBatch(*run.engine, q, flags.threads, n, &times, &wall, &stats,
+               keep ? &run.distances : &scratch);
+      if (!measured) continue;
+      run.query_ms.insert(run.query_ms.end(), times.begin(), times.end());
+      run.wall_ms.push_back(wall);
+      run.stats += stats;
     }
   }
-  const double mean_query_ms = queries > 0 ? query_ms / static_cast<double>(queries) : 0.0;
-  const double mean_settled =
-      queries > 0 ? static_cast<double>(stats.settled) / static_cast<double>(queries) : 0.0;
+  // All engines must give identical distances (they are tested to); say where they do not.
+  for (std::size_t e = 1; e < runs.size(); ++e) {
+    const auto& a = runs.front().distances;
+    const auto& b = runs[e].distances;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (a[i] != b[i] && !(std::isinf(a[i]) && std::isinf(b[i]))) {
+        throw InternalError(fmt::format("engines {} and {} disagree at answer {}: {} against {}",
+                                        ToString(algorithms.front()), ToString(algorithms[e]), i,
+                                        a[i], b[i]));
+      }
+    }
+  }
+  double checksum = 0.0;
+  for (double d : runs.front().distances) {
+    if (std::isfinite(d)) checksum += d;
+  }
+  const std::vector<double>& answers = runs.front().distances;
+  if (!flags.out.empty()) {
+    WriteFileAtomically(flags.out, [&](std::ostream& out) {
+      if (q.point_to_point) {
+        out << "source,target,distance\n";
+        for (std::size_t i = 0; i < q.pairs.size(); ++i)
+          out << fmt::format("{},{},{}\n", q.pairs[i].first, q.pairs[i].second, answers[i]);
+        return;
+      }
+      out << "node";
+      for (NodeId s : q.sources) out << ",d_" << s;
+      out << '\n';
+      fmt::memory_buffer line;
+      for (NodeId v = 0; v < n; ++v) {
+        line.clear();
+        fmt::format_to(std::back_inserter(line), "{}", v);
+        for (std::size_t i = 0; i < q.sources.size(); ++i)
+          fmt::format_to(std::back_inserter(line), ",{}", answers[i * n + v]);
+        line.push_back('\n');
+        out.write(line.data(), static_cast<std::streamsize>(line.size()));
+      }
+    });
+  }
+  if (!flags.paths.empty()) {
+    // Routes from the distances (shortest_path_tree.h); point-to-point pairs take one
+    // one-to-all search from their source with the first engine.
+    WriteFileAtomically(flags.paths, [&](std::ostream& out) {
+      if (!q.point_to_point) {
+        out << "node";
+        for (NodeId s : q.sources) out << ",pred_" << s;
+        out << '\n';
+        std::vector<std::vector<NodeId>> trees;
+        for (std::size_t i = 0; i < q.sources.size(); ++i) {
+          trees.push_back(TreeFromDistances(
+              graph, std::span<const double>(answers.data() + i * n, n), q.sources[i]));
+        }
+        for (NodeId v = 0; v < n; ++v) {
+          out << v;
+          for (const auto& tree : trees) {
+            out << ',';
+            if (tree[v] == kNoNode) {
+              out << -1;
+            } else {
+              out << tree[v];
+            }
+          }
+          out << '\n';
+        }
+        return;
+      }
+      out << "source,target,distance,path\n";
+      const auto query = runs.front().engine->CreateQuery();
+      std::vector<double> from(n);
+      for (std::size_t i = 0; i < q.pairs.size(); ++i) {
+        const auto [s, t] = q.pairs[i];
+        query->OneToAll(s, from);
+        const std::vector<NodeId> path = PathTo(TreeFromDistances(graph, from, s), s, t);
+        std::string nodes;
+        for (NodeId v : path) {
+          if (!nodes.empty()) nodes += ' ';
+          nodes += std::to_string(v);
+        }
+        out << fmt::format("{},{},{},{}\n", s, t, answers[i], nodes);
+      }
+    });
+  }
+  const std::size_t queries = q.size();
+  const auto per_query = [&](std::uint64_t total, const EngineRun& r) {
+    return r.query_ms.empty() ? 0.0
+                              : static_cast<double>(total) / static_cast<double>(r.query_ms.size());
+  };
+  const auto describe = [&](const EngineRun& r, ShortestPathAlgorithm a) {
+    const double wall = Mean(r.wall_ms);
+    nlohmann::json j = {
+        {"graph", flags.graph},
+        {"nodes", n},
+        {"arcs", graph.num_arcs()},
+        {"engine", ToString(a)},
+        {"engine_options",
+         {{"landmarks", flags.landmarks},
+          {"landmark_strategy", flags.landmark_strategy},
+          {"seed", flags.seed},
+          {"force", flags.force}}},
+        {"mode", q.point_to_point ? "point-to-point" : "one-to-all"},
+        {"threads", flags.threads},
+        {"seed", flags.seed},
+        {"queries", queries},
+        {"repetitions", flags.repetitions},
+        {"warmup", flags.warmup},
+        {"load_ms", load_ms},
+        {"preprocess_ms", r.preprocess_ms},
+        {"min_query_ms", Percentile(r.query_ms, 0.0)},
+        {"median_query_ms", Percentile(r.query_ms, 0.5)},
+        {"mean_query_ms", Mean(r.query_ms)},
+        {"max_query_ms", Percentile(r.query_ms, 1.0)},
+        {"wall_ms", wall},
+        {"queries_per_second", wall > 0 ? 1e3 * static_cast<double>(queries) / wall : 0.0},
+        {"mean_settled", per_query(r.stats.settled, r)},
+        {"total_settled", r.stats.settled},
+        {"mean_relaxed", per_query(r.stats.relaxed, r)},
+        {"total_relaxed", r.stats.relaxed},
+        {"mean_pushes", per_query(r.stats.pushes, r)},
+        {"total_pushes", r.stats.pushes},
+        {"mean_decrease_keys", per_query(r.stats.decrease_keys, r)},
+        {"total_decrease_keys", r.stats.decrease_keys},
+        {"checksum", checksum}};
+    if (q.point_to_point) {
+      j["pairs_file"] = flags.pairs.empty() ? nlohmann::json() : nlohmann::json(flags.pairs);
+    } else {
+      j["sources"] = q.sources;
+    }
+    return j;
+  };
   if (flags.json) {
-    nlohmann::json j = {{"graph", flags.graph},
-                        {"seed", flags.seed},
-                        {"threads", flags.threads},
-                        {"nodes", n},
-                        {"arcs", graph.num_arcs()},
-                        {"engine", ToString(options.algorithm)},
-                        {"queries", queries},
-                        {"load_ms", load_ms},
-                        {"preprocess_ms", preprocess_ms},
-                        {"mean_query_ms", mean_query_ms},
-                        {"mean_settled", mean_settled},
-                        {"checksum", checksum}};
-    std::cout << j.dump() << '\n';
+    if (flags.compare.empty()) {
+      std::cout << describe(runs.front(), algorithms.front()).dump() << '\n';
+    } else {
+      nlohmann::json list = nlohmann::json::array();
+      for (std::size_t e = 0; e < runs.size(); ++e)
+        list.push_back(describe(runs[e], algorithms[e]));
+      std::cout << list.dump() << '\n';
+    }
     return;
   }
   std::cout << fmt::format(
-      "{}: {} nodes, {} arcs, engine {}\n"
-      "{} {} queries{}\n"
-      "load {:.3f} ms, preprocess {:.3f} ms, mean query {:.4f} ms\n"
-      "mean settled {:.1f}, mean relaxed {:.1f}, pushes {}, decrease-keys {}\n"
-      "checksum {:.17g}\n",
-      flags.graph, n, graph.num_arcs(), ToString(options.algorithm), queries,
-      point_to_point ? "point-to-point" : "one-to-all",
-      point_to_point
-          ? ""
-          : fmt::format(" on {} thread(s)",
-                        flags.threads == 0 ? std::string("all") : std::to_string(flags.threads)),
-      load_ms, preprocess_ms, mean_query_ms, mean_settled,
-      queries > 0 ? static_cast<double>(stats.relaxed) / static_cast<double>(queries) : 0.0,
-      stats.pushes, stats.decrease_keys, checksum);
+      "{}: {} nodes, {} arcs; {} {} queries on {} thread(s), {} repetition(s) after {} warm-up; "
+      "load {:.3f} ms\n",
+      flags.graph, n, graph.num_arcs(), queries, q.point_to_point ? "point-to-point" : "one-to-all",
+      flags.threads == 0 ? std::string("all") : std::to_string(flags.threads), flags.repetitions,
+      flags.warmup, load_ms);
+  std::cout << fmt::format(
+      "{:<12} {:>13} {:>12} {:>12} {:>12} {:>12} {:>12} {:>12} {:>13} {:>13} {:>12} {:>13}\n",
+      "engine", "preprocess ms", "min ms", "median ms", "mean ms", "max ms", "wall ms", "queries/s",
+      "mean settled", "mean relaxed", "mean pushes", "mean decr-keys");
+  for (std::size_t e = 0; e < runs.size(); ++e) {
+    const nlohmann::json j = describe(runs[e], algorithms[e]);
+    std::cout << fmt::format(
+        "{:<12} {:>13.3f} {:>12.4f} {:>12.4f} {:>12.4f} {:>12.4f} {:>12.3f} {:>12.1f} {:>13.1f} "
+        "{:>13.1f} {:>12.1f} {:>13.1f}\n",
+        ToString(algorithms[e]), j["preprocess_ms"].get<double>(), j["min_query_ms"].get<double>(),
+        j["median_query_ms"].get<double>(), j["mean_query_ms"].get<double>(),
+        j["max_query_ms"].get<double>(), j["wall_ms"].get<double>(),
+        j["queries_per_second"].get<double>(), j["mean_settled"].get<double>(),
+        j["mean_relaxed"].get<double>(), j["mean_pushes"].get<double>(),
+        j["mean_decrease_keys"].get<double>());
+  }
+  std::cout << fmt::format("checksum {:.17g}{}\n", checksum,
+                           runs.size() > 1 ? " (every engine gave the same distances)" : "");
   if (!flags.out.empty()) std::cout << "wrote " << flags.out << '\n';
+  if (!flags.paths.empty()) std::cout << "wrote " << flags.paths << '\n';
 }
 
 }  // namespace
@@ -197,6 +389,20 @@ void AddSpCommand(CLI::App& app) {
                    "Engine: naive, binary, binary-lazy, fibonacci, alt, bfs")
       ->capture_default_str()
       ->check(CLI::IsMember(EnumNames(kShortestPathAlgorithmNames)));
+  command
+      ->add_option("--compare", flags->compare,
+                   "Several engines on the same queries, alternating in every repetition, in one "
+                   "table (and one JSON array): binary,binary-lazy,fibonacci,alt,bfs,...")
+      ->delimiter(',')
+      ->check(CLI::IsMember(EnumNames(kShortestPathAlgorithmNames)));
+  command
+      ->add_option("--repetitions", flags->repetitions,
+                   "Measured rounds of the whole query batch (statistics over every query)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  command->add_option("--warmup", flags->warmup, "Unmeasured rounds before the measured ones")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
   command->add_option("--sources", flags->sources, "One-to-all sources, 0-based, comma separated")
       ->delimiter(',');
   command
@@ -223,7 +429,11 @@ void AddSpCommand(CLI::App& app) {
   command->add_option(
       "--out", flags->out,
       "CSV of distances: node,d_<source>... (one-to-all) or source,target,distance");
-  command->add_flag("--json", flags->json, "Print the summary as one JSON object");
+  command->add_option("--paths", flags->paths,
+                      "CSV of routes: node,pred_<source>... (one-to-all; -1 for the source and "
+                      "unreached nodes) or source,target,distance,path (point-to-point)");
+  command->add_flag("--json", flags->json,
+                    "Print the summary as one JSON object (with --compare: one array)");
   command->add_flag("--force", flags->force,
                     "Run the naive engine even on graphs where it takes minutes");
   command->callback([flags] { Run(*flags); });

@@ -2,25 +2,36 @@
 //
 //   cmake --preset release && cmake --build build -j2 --target shortest_path_benchmark
 //   build/benchmarks/graph/shortest_path_benchmark [--benchmark_filter=grid1e6]
+//   build/benchmarks/graph/shortest_path_benchmark --graph my.gr [--graph other.mtx] [--sources K]
+//       --benchmark_filter=file:     # a user's graphs (also GGK_BENCHMARK_GRAPHS=FOLDER: every
+//                                     # .gr and .mtx file in it)
 //
 // Graphs: random grid mazes with 20% walls (largest component; about 1e3, 1e4, 1e5, 1e6 nodes;
-// unit weights and integer weights 1..100; 30 to 300 nodes for the naive crossover) and an
-// 8-nearest-neighbour graph of 5e4 random points in 8 dimensions, and complete graphs of 100 to
-// 3000 nodes (where the naive engine can win). One-to-all queries cycle through 8 fixed sources;
-// point-to-point queries through 256 fixed random pairs. Counters: settled and relaxed per query,
-// settled nodes per second.
+// unit weights and integer weights 1..100; 30 to 300 nodes for the naive crossover), an
+// 8-nearest-neighbour graph of 5e4 random points in 8 dimensions, complete graphs of 100 to 3000
+// nodes (where the naive engine can win), and the user's files ("file:NAME"). Every instance is
+// built on first use, so a filter that selects one builds only that one. One-to-all queries cycle
+// through K fixed sources k n / K (default 8); point-to-point queries through 256 fixed random
+// pairs. Counters: settled and relaxed per query, settled nodes per second.
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <boost/graph/breadth_first_search.hpp>
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "ggk/core/error.h"
+#include "ggk/graph/graph_file.h"
 #include "ggk/graph/grid_graph.h"
 #include "ggk/graph/knn_graph.h"
 #include "ggk/graph/node_pairs.h"
@@ -39,11 +50,15 @@ struct Instance {
   std::vector<ggk::NodePair> pairs;
 };
 
+// One-to-all sources per instance (--sources).
+NodeId g_num_sources = 8;
+
 Instance MakeInstance(std::string name, Graph graph) {
   Instance instance{std::move(name), std::move(graph), {}, {}};
   const NodeId n = instance.graph.num_nodes();
-  for (NodeId k = 0; k < 8; ++k)
-    instance.sources.push_back(static_cast<NodeId>(static_cast<std::uint64_t>(k) * n / 8));
+  const NodeId k = std::min(g_num_sources, n);
+  for (NodeId i = 0; i < k; ++i)
+    instance.sources.push_back(static_cast<NodeId>(static_cast<std::uint64_t>(i) * n / k));
   ggk::Rng rng = ggk::Rng::ForStream(1, 0, ggk::StreamPurpose::kQueries);
   instance.pairs = ggk::RandomNodePairs(256, n, rng);
   return instance;
@@ -85,6 +100,20 @@ Instance Knn() {
   return MakeInstance("knn8d_5e4", ggk::GenerateKnnGraph(options));
 }
 
+// An instance built on first use (benchmarks run one at a time, so no lock): registration needs
+// only its name, size and weight kind.
+struct LazyInstance {
+  std::string name;
+  NodeId nodes = 0;  // exact for files, approximate for generated grids
+  bool unit = false;
+  std::function<Instance()> make;
+  std::unique_ptr<Instance> built;
+  const Instance& Get() {
+    if (!built) built = std::make_unique<Instance>(make());
+    return *built;
+  }
+};
+
 void Count(benchmark::State& state, const ggk::QueryStats& stats) {
   const double queries = static_cast<double>(std::max<std::uint64_t>(stats.queries, 1));
   state.counters["settled"] = static_cast<double>(stats.settled) / queries;
@@ -104,7 +133,8 @@ std::unique_ptr<const ggk::ShortestPathEngine> Prepared(ShortestPathAlgorithm al
   return engine;
 }
 
-void OneToAll(benchmark::State& state, const Instance* instance, ShortestPathAlgorithm algorithm) {
+void OneToAll(benchmark::State& state, LazyInstance* lazy, ShortestPathAlgorithm algorithm) {
+  const Instance* instance = &lazy->Get();
   const auto engine = Prepared(algorithm, instance->graph);
   const auto query = engine->CreateQuery();
   std::vector<double> dist(instance->graph.num_nodes());
@@ -117,8 +147,8 @@ void OneToAll(benchmark::State& state, const Instance* instance, ShortestPathAlg
   state.counters["nodes"] = instance->graph.num_nodes();
 }
 
-void PointToPoint(benchmark::State& state, const Instance* instance,
-                  ShortestPathAlgorithm algorithm) {
+void PointToPoint(benchmark::State& state, LazyInstance* lazy, ShortestPathAlgorithm algorithm) {
+  const Instance* instance = &lazy->Get();
   const auto engine = Prepared(algorithm, instance->graph);
   const auto query = engine->CreateQuery();
   std::size_t i = 0;
@@ -148,7 +178,8 @@ BoostGraph ToBoost(const Graph& graph) {
                     graph.num_nodes());
 }
 
-void BoostDijkstra(benchmark::State& state, const Instance* instance) {
+void BoostDijkstra(benchmark::State& state, LazyInstance* lazy) {
+  const Instance* instance = &lazy->Get();
   const BoostGraph g = ToBoost(instance->graph);
   const std::size_t n = instance->graph.num_nodes();
   std::vector<double> dist(n);
@@ -166,7 +197,8 @@ void BoostDijkstra(benchmark::State& state, const Instance* instance) {
   state.counters["nodes"] = static_cast<double>(n);
 }
 
-void BoostBfs(benchmark::State& state, const Instance* instance) {
+void BoostBfs(benchmark::State& state, LazyInstance* lazy) {
+  const Instance* instance = &lazy->Get();
   const BoostGraph g = ToBoost(instance->graph);
   const std::size_t n = instance->graph.num_nodes();
   std::vector<std::uint32_t> dist(n);
@@ -186,18 +218,84 @@ void BoostBfs(benchmark::State& state, const Instance* instance) {
 
 }  // namespace
 
+// The user's graphs: --graph FILE (repeatable) and every .gr / .mtx file of
+// GGK_BENCHMARK_GRAPHS; read here, so that a bad file is reported before anything runs.
+std::vector<std::string> UserGraphFiles(int argc, char** argv) {
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto value = [&](const std::string& flag) -> std::string {
+      if (arg.rfind(flag + "=", 0) == 0) return arg.substr(flag.size() + 1);
+      if (i + 1 >= argc) throw ggk::InvalidArgument(flag + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--graph" || arg.rfind("--graph=", 0) == 0) {
+      files.push_back(value("--graph"));
+    } else if (arg == "--sources" || arg.rfind("--sources=", 0) == 0) {
+      const std::string text = value("--sources");
+      char* end = nullptr;
+      const unsigned long k = std::strtoul(text.c_str(), &end, 10);
+      if (text.empty() || *end != '\0' || k < 1 || k > 100000)
+        throw ggk::InvalidArgument("--sources '" + text + "' must be an integer in [1, 100000]");
+      g_num_sources = static_cast<NodeId>(k);
+    } else {
+      throw ggk::InvalidArgument("unknown argument '" + arg +
+                                 "' (use --graph FILE, --sources K or --benchmark_* flags)");
+    }
+  }
+  if (const char* folder = std::getenv("GGK_BENCHMARK_GRAPHS"); folder != nullptr && *folder) {
+    std::error_code error;
+    std::vector<std::string> found;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+      const std::string ext = entry.path().extension().string();
+      if (entry.is_regular_file() && (ext == ".gr" || ext == ".mtx"))
+        found.push_back(entry.path().string());
+    }
+    if (error) {
+      throw ggk::InvalidArgument(std::string("GGK_BENCHMARK_GRAPHS=") + folder +
+                                 ": cannot list the folder (" + error.message() + ")");
+    }
+    std::sort(found.begin(), found.end());
+    files.insert(files.end(), found.begin(), found.end());
+  }
+  return files;
+}
+
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  // Instances live for the whole run; registration is cheap, graphs are built once here.
-  static std::vector<std::unique_ptr<Instance>> instances;
+  // Instances live for the whole run and are built when a selected benchmark first needs one.
+  static std::vector<std::unique_ptr<LazyInstance>> instances;
+  try {
+    for (const std::string& file : UserGraphFiles(argc, argv)) {
+      auto graph = std::make_shared<Graph>(ggk::ReadGraphFile(file));
+      const std::string name = "file:" + std::filesystem::path(file).filename().string();
+      instances.push_back(std::make_unique<LazyInstance>(
+          LazyInstance{name, graph->num_nodes(), graph->has_unit_weights(),
+                       [graph, name] { return MakeInstance(name, *graph); }, nullptr}));
+    }
+  } catch (const ggk::Error& e) {
+    std::cerr << "shortest_path_benchmark: " << e.what() << '\n';
+    return 2;
+  }
   // 30 to 300 nodes locate the crossover of the naive O(n^2) engine.
   for (int size : {30, 100, 300, 1000, 10000, 100000, 1000000}) {
-    for (bool unit : {true, false})
-      instances.push_back(std::make_unique<Instance>(Grid(size, unit)));
+    for (bool unit : {true, false}) {
+      const std::string label = size >= 1000000  ? "1e6"
+                                : size >= 100000 ? "1e5"
+                                : size >= 10000  ? "1e4"
+                                : size >= 1000   ? "1e3"
+                                                 : std::to_string(size);
+      instances.push_back(std::make_unique<LazyInstance>(
+          LazyInstance{"grid" + label + (unit ? "_unit" : "_w100"), static_cast<NodeId>(size), unit,
+                       [size, unit] { return Grid(size, unit); }, nullptr}));
+    }
   }
-  instances.push_back(std::make_unique<Instance>(Knn()));
-  for (NodeId n : {100u, 300u, 1000u, 3000u})
-    instances.push_back(std::make_unique<Instance>(Dense(n)));
+  instances.push_back(
+      std::make_unique<LazyInstance>(LazyInstance{"knn8d_5e4", 50000, false, Knn, nullptr}));
+  for (NodeId n : {100u, 300u, 1000u, 3000u}) {
+    instances.push_back(std::make_unique<LazyInstance>(
+        LazyInstance{"dense" + std::to_string(n), n, false, [n] { return Dense(n); }, nullptr}));
+  }
 
   const std::vector<ShortestPathAlgorithm> engines = {ShortestPathAlgorithm::kNaive,
                                                       ShortestPathAlgorithm::kBinaryHeap,
@@ -206,19 +304,19 @@ int main(int argc, char** argv) {
                                                       ShortestPathAlgorithm::kAlt,
                                                       ShortestPathAlgorithm::kBfs};
   for (const auto& instance : instances) {
-    const Instance* in = instance.get();
-    const bool unit = in->graph.has_unit_weights();
+    LazyInstance* in = instance.get();
+    const bool unit = in->unit;
     for (ShortestPathAlgorithm e : engines) {
       if (e == ShortestPathAlgorithm::kBfs && !unit) continue;
       // Naive is O(n^2) per query: run it up to 1e5 nodes to show the crossover.
-      if (e == ShortestPathAlgorithm::kNaive && in->graph.num_nodes() > 150000) continue;
+      if (e == ShortestPathAlgorithm::kNaive && in->nodes > 150000) continue;
       const std::string engine = ggk::ToString(e);
       if (e != ShortestPathAlgorithm::kAlt) {  // ALT's one-to-all is the binary heap
         benchmark::RegisterBenchmark(("BM_OneToAll_" + engine + "/" + in->name).c_str(), OneToAll,
                                      in, e)
             ->Unit(benchmark::kMillisecond);
       }
-      if (e != ShortestPathAlgorithm::kNaive || in->graph.num_nodes() < 20000) {
+      if (e != ShortestPathAlgorithm::kNaive || in->nodes < 20000) {
         benchmark::RegisterBenchmark(("BM_PointToPoint_" + engine + "/" + in->name).c_str(),
                                      PointToPoint, in, e)
             ->Unit(benchmark::kMillisecond);

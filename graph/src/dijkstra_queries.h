@@ -12,6 +12,7 @@
 #include "ggk/graph/fibonacci_heap.h"
 #include "ggk/graph/graph.h"
 #include "ggk/graph/landmark_index.h"
+#include "ggk/graph/radix_heap.h"
 #include "ggk/graph/shortest_path_engine.h"
 
 namespace ggk::internal {
@@ -200,6 +201,67 @@ class LazyHeapQuery final : public ShortestPathQuery {
   std::vector<double> dist_;
   std::vector<std::uint8_t> settled_;
   std::vector<Entry> heap_;
+  std::vector<NodeId> touched_;
+};
+
+/// Dijkstra over a radix heap, for integer weights (the engine checks them): distances are exact
+/// integers below 2^53, so the double labels equal every other engine's bit for bit.
+class RadixQuery final : public ShortestPathQuery {
+ public:
+  explicit RadixQuery(const Graph& graph)
+      : ShortestPathQuery(graph.num_nodes()),
+        graph_(graph),
+        dist_(graph.num_nodes(), kInf),
+        settled_(graph.num_nodes(), 0) {}
+
+  void RunOneToAll(NodeId source, std::span<double> distances) override {
+    std::fill(distances.begin(), distances.end(), kInf);
+    Run(source, kNoNode, distances.data());
+    for (NodeId v : touched_) settled_[v] = 0;
+    touched_.clear();
+  }
+  double RunPointToPoint(NodeId s, NodeId t) override {
+    const double d = Run(s, t, dist_.data());
+    for (NodeId v : touched_) {
+      settled_[v] = 0;
+      dist_[v] = kInf;
+    }
+    touched_.clear();
+    return d;
+  }
+
+ private:
+  double Run(NodeId s, NodeId t, double* dist) {
+    ++stats_.queries;
+    heap_.Clear();
+    dist[s] = 0.0;
+    touched_.push_back(s);
+    heap_.Push(0, s);
+    ++stats_.pushes;
+    while (!heap_.empty()) {
+      const auto [key, u] = heap_.Pop();
+      if (settled_[u] || static_cast<double>(key) > dist[u]) continue;  // stale entry
+      settled_[u] = 1;
+      ++stats_.settled;
+      if (u == t) return dist[t];
+      RelaxArcs(graph_, u, dist[u], dist, stats_, [&](NodeId w, double nd) {
+        if (dist[w] == kInf) {
+          touched_.push_back(w);
+        } else {
+          ++stats_.decrease_keys;
+        }
+        dist[w] = nd;
+        heap_.Push(static_cast<std::uint64_t>(nd), w);
+        ++stats_.pushes;
+      });
+    }
+    return kInf;
+  }
+
+  const Graph& graph_;
+  std::vector<double> dist_;
+  std::vector<std::uint8_t> settled_;
+  RadixHeap heap_;
   std::vector<NodeId> touched_;
 };
 

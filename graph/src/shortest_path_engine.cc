@@ -2,10 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <thread>
 #include <vector>
 
+#include "bidirectional_query.h"
 #include "dijkstra_queries.h"
 #include "ggk/core/error.h"
 
@@ -92,6 +95,62 @@ class AltEngine final : public ShortestPathEngine {
   LandmarkIndex index_;
 };
 
+// Integer weights for the radix heap: every weight an integer in [0, 2^32), every path length
+// (at most (n - 1) times the largest weight) below 2^53, where doubles hold integers exactly.
+class RadixEngine final : public ShortestPathEngine {
+ public:
+  explicit RadixEngine(const Options& options) : ShortestPathEngine(options) {}
+  void Prepare(const Graph& graph) override {
+    double largest = 0.0;
+    for (NodeId u = 0; u < graph.num_nodes(); ++u) {
+      const auto weights = graph.Weights(u);
+      for (std::size_t k = 0; k < weights.size(); ++k) {
+        const double w = weights[k];
+        if (w != std::floor(w) || w >= 4294967296.0) {
+          throw InvalidArgument(fmt::format(
+              "engine radix needs integer weights below 2^32, but arc {} -> {} has weight {}; use "
+              "the binary engine",
+              u, graph.Neighbors(u)[k], w));
+        }
+        largest = std::max(largest, w);
+      }
+    }
+    if (largest * std::max<double>(1.0, graph.num_nodes() - 1.0) >= 9007199254740992.0) {
+      throw InvalidArgument(fmt::format(
+          "engine radix: paths of up to {} arcs of weight {} can exceed 2^53, where doubles stop "
+          "being exact integers; use the binary engine",
+          graph.num_nodes() - 1, largest));
+    }
+  }
+  std::unique_ptr<ShortestPathQuery> CreateQuery() const override {
+    return std::make_unique<internal::RadixQuery>(*graph_);
+  }
+};
+
+// Bidirectional search, with ALT's landmarks for kBidirectionalAlt; the backward search runs on
+// the reversed graph (the graph itself when it is symmetric).
+class BidirectionalEngine final : public ShortestPathEngine {
+ public:
+  explicit BidirectionalEngine(const Options& options) : ShortestPathEngine(options) {}
+  void Prepare(const Graph& graph) override {
+    if (!graph.is_symmetric()) reversed_ = graph.Reversed();
+    if (options_.algorithm == ShortestPathAlgorithm::kBidirectionalAlt)
+      index_ = LandmarkIndex::Build(graph, options_.landmarks);
+  }
+  std::unique_ptr<ShortestPathQuery> CreateQuery() const override {
+    const bool alt = options_.algorithm == ShortestPathAlgorithm::kBidirectionalAlt;
+    return std::make_unique<internal::BidirectionalQuery>(
+        *graph_, reversed_.num_nodes() > 0 ? reversed_ : *graph_, alt ? &index_ : nullptr);
+  }
+  const LandmarkIndex* landmark_index() const override {
+    return options_.algorithm == ShortestPathAlgorithm::kBidirectionalAlt ? &index_ : nullptr;
+  }
+
+ private:
+  Graph reversed_;
+  LandmarkIndex index_;
+};
+
 }  // namespace
 
 std::string ToString(ShortestPathAlgorithm algorithm) {
@@ -108,7 +167,9 @@ void ShortestPathEngine::Options::Validate() const {
         fmt::format("ShortestPathEngine: num_threads = {} must be >= 0 (0 = all hardware threads)",
                     num_threads));
   }
-  if (algorithm == ShortestPathAlgorithm::kAlt) landmarks.Validate();
+  if (algorithm == ShortestPathAlgorithm::kAlt ||
+      algorithm == ShortestPathAlgorithm::kBidirectionalAlt)
+    landmarks.Validate();
 }
 
 void ShortestPathQuery::OneToAll(NodeId source, std::span<double> distances) {
@@ -151,6 +212,13 @@ std::unique_ptr<const ShortestPathEngine> ShortestPathEngine::Create(const Graph
       break;
     case ShortestPathAlgorithm::kBfs:
       engine = std::make_unique<BfsEngine>(options);
+      break;
+    case ShortestPathAlgorithm::kRadix:
+      engine = std::make_unique<RadixEngine>(options);
+      break;
+    case ShortestPathAlgorithm::kBidirectional:
+    case ShortestPathAlgorithm::kBidirectionalAlt:
+      engine = std::make_unique<BidirectionalEngine>(options);
       break;
   }
   GGK_CHECK(engine != nullptr);

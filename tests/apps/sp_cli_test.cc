@@ -71,6 +71,139 @@ TEST_F(GgkSp, EveryEngineReportsTheSameChecksumAsTheLibrary) {
   }
 }
 
+TEST_F(GgkSp, CompareAlternatesEnginesAndReportsStatisticsNamedAsMeansOrTotals) {
+  const CommandResult run =
+      Ggk("sp --graph " + folder_.File("g.gr") +
+          " --compare binary,fibonacci,alt,bfs --num-sources 4 --repetitions 3 --warmup 1 "
+          "--threads 2 --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const nlohmann::json list = nlohmann::json::parse(run.out);
+  ASSERT_TRUE(list.is_array());
+  ASSERT_EQ(list.size(), 4u);
+  const Graph graph = ReadGraphFile(folder_.File("g.gr"));
+  for (const nlohmann::json& j : list) {
+    const std::string e = j["engine"];
+    EXPECT_EQ(j["checksum"], list[0]["checksum"]) << e;
+    EXPECT_EQ(j["queries"], 4);
+    EXPECT_EQ(j["repetitions"], 3);
+    EXPECT_EQ(j["warmup"], 1);
+    EXPECT_EQ(j["threads"], 2);
+    EXPECT_EQ(j["sources"].size(), 4u);
+    EXPECT_EQ(j["graph"], folder_.File("g.gr"));
+    EXPECT_EQ(j["engine_options"]["landmarks"], 16);
+    // Statistics over the 3 x 4 measured queries, in order, and counters as means and totals.
+    EXPECT_LE(j["min_query_ms"].get<double>(), j["median_query_ms"].get<double>()) << e;
+    EXPECT_LE(j["median_query_ms"].get<double>(), j["max_query_ms"].get<double>()) << e;
+    EXPECT_LE(j["min_query_ms"].get<double>(), j["mean_query_ms"].get<double>()) << e;
+    EXPECT_LE(j["mean_query_ms"].get<double>(), j["max_query_ms"].get<double>()) << e;
+    EXPECT_GT(j["queries_per_second"].get<double>(), 0.0) << e;
+    EXPECT_EQ(j["total_settled"].get<double>(), 12 * j["mean_settled"].get<double>()) << e;
+    EXPECT_EQ(j["total_pushes"].get<double>(), 12 * j["mean_pushes"].get<double>()) << e;
+    // One-to-all settles every node reachable from each source, whatever the engine.
+    EXPECT_LE(j["mean_settled"].get<double>(), graph.num_nodes()) << e;
+  }
+  // ALT's landmarks are preprocessing, timed apart from the queries.
+  EXPECT_GT(list[2]["preprocess_ms"].get<double>(), 0.0);
+  const CommandResult text = Ggk("sp --graph " + folder_.File("g.gr") +
+                                 " --compare binary,binary-lazy --random-pairs 20 --repetitions 2");
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_THAT(text.out, HasSubstr("mean settled"));
+  EXPECT_THAT(text.out, HasSubstr("every engine gave the same distances"));
+  EXPECT_THAT(text.out, HasSubstr("20 point-to-point queries"));
+  const CommandResult twice =
+      Ggk("sp --graph " + folder_.File("g.gr") + " --compare binary,binary");
+  EXPECT_EQ(twice.status, 2);
+  EXPECT_THAT(twice.err, HasSubstr("names engine 'binary' twice"));
+  const CommandResult zero = Ggk("sp --graph " + folder_.File("g.gr") + " --repetitions 0");
+  EXPECT_EQ(zero.status, 2);
+}
+
+TEST_F(GgkSp, PlotEnginesDrawsComparisonsAcrossGraphSizes) {
+  std::string inputs;
+  for (const char* size : {"20x20", "40x40"}) {
+    const std::string grid = folder_.File(std::string("grid") + size + ".gr");
+    ASSERT_EQ(
+        Ggk(std::string("graph --random-grid ") + size + " --grid-weights random --out " + grid)
+            .status,
+        0);
+    const CommandResult run =
+        Ggk("sp --graph " + grid +
+            " --compare binary,radix,bidirectional,bidirectional-alt --random-pairs 30 --json");
+    ASSERT_EQ(run.status, 0) << run.err;
+    const std::string json = folder_.Write(std::string("sp") + size + ".json", run.out);
+    inputs += " " + json;
+  }
+  const std::string png = folder_.File("engines.png");
+  const CommandResult plot =
+      Shell(testing::SourcePath("scripts/plot") + " engines" + inputs + " --out " + png);
+  ASSERT_EQ(plot.status, 0) << plot.err;
+  EXPECT_EQ(ReadAll(png).substr(1, 3), "PNG");
+  const std::string bad = folder_.Write("bad.json", "{\"engine\": \"binary\"}");
+  const CommandResult refused =
+      Shell(testing::SourcePath("scripts/plot") + " engines " + bad + " --out " + png);
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.err, HasSubstr("not the JSON of ggk sp --json"));
+}
+
+TEST_F(GgkSp, PathsAreShortestRoutesOfTheGraph) {
+  const Graph graph = ReadGraphFile(folder_.File("g.gr"));
+  const auto query = ShortestPathEngine::Create(graph, {})->CreateQuery();
+  ASSERT_EQ(Ggk("sp --graph " + folder_.File("g.gr") + " --sources 3,10 --paths " +
+                folder_.File("tree.csv"))
+                .status,
+            0);
+  std::istringstream tree(ReadAll(folder_.File("tree.csv")));
+  std::string line;
+  std::getline(tree, line);
+  EXPECT_EQ(line, "node,pred_3,pred_10");
+  std::vector<double> from3(graph.num_nodes());
+  query->OneToAll(3, from3);
+  const auto weight = [&](NodeId u, NodeId v) {
+    const auto heads = graph.Neighbors(u);
+    for (std::size_t k = 0; k < heads.size(); ++k) {
+      if (heads[k] == v) return graph.Weights(u)[k];
+    }
+    return std::nan("");
+  };
+  int checked = 0;
+  for (NodeId v = 0; std::getline(tree, line); ++v) {
+    const long pred = std::stol(line.substr(line.find(',') + 1));
+    if (v == 3 || std::isinf(from3[v])) {
+      EXPECT_EQ(pred, -1) << line;
+      continue;
+    }
+    // The predecessor's arc is tight: d(pred) + w(pred, v) = d(v).
+    const auto u = static_cast<NodeId>(pred);
+    EXPECT_EQ(from3[u] + weight(u, v), from3[v]) << line;
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+  const std::string pairs = folder_.Write("pairs.txt", "0 5\n7 2\n");
+  ASSERT_EQ(Ggk("sp --graph " + folder_.File("g.gr") + " --engine alt --pairs " + pairs +
+                " --paths " + folder_.File("routes.csv"))
+                .status,
+            0);
+  std::istringstream routes(ReadAll(folder_.File("routes.csv")));
+  std::getline(routes, line);
+  EXPECT_EQ(line, "source,target,distance,path");
+  while (std::getline(routes, line)) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+    ASSERT_GE(f.size(), 3u);
+    if (f[2] == "inf") continue;
+    std::istringstream nodes(f[3]);
+    std::vector<NodeId> path;
+    for (NodeId v; nodes >> v;) path.push_back(v);
+    ASSERT_FALSE(path.empty()) << line;
+    EXPECT_EQ(path.front(), static_cast<NodeId>(std::stoul(f[0])));
+    EXPECT_EQ(path.back(), static_cast<NodeId>(std::stoul(f[1])));
+    double length = 0.0;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) length += weight(path[i], path[i + 1]);
+    EXPECT_EQ(length, std::stod(f[2])) << line;
+  }
+}
+
 TEST_F(GgkSp, WritesDistanceTablesAndPairDistances) {
   const Graph graph = ReadGraphFile(folder_.File("g.gr"));
   auto engine = ShortestPathEngine::Create(graph, ShortestPathEngine::Options());

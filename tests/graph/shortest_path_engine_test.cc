@@ -100,7 +100,9 @@ INSTANTIATE_TEST_SUITE_P(
     Engines, EveryEngine,
     ::testing::Values(ShortestPathAlgorithm::kNaive, ShortestPathAlgorithm::kBinaryHeap,
                       ShortestPathAlgorithm::kBinaryHeapLazy, ShortestPathAlgorithm::kFibonacciHeap,
-                      ShortestPathAlgorithm::kAlt, ShortestPathAlgorithm::kBfs),
+                      ShortestPathAlgorithm::kAlt, ShortestPathAlgorithm::kBfs,
+                      ShortestPathAlgorithm::kRadix, ShortestPathAlgorithm::kBidirectional,
+                      ShortestPathAlgorithm::kBidirectionalAlt),
     [](const auto& param_info) {
       std::string name = ToString(param_info.param);
       std::replace(name.begin(), name.end(), '-', '_');
@@ -135,6 +137,24 @@ TEST(BfsEngine, RefusesWeightedGraphsNamingTheArc) {
 }
 
 // Every query checks its nodes once: out of range is an error, not a wild read.
+TEST(RadixEngine, RefusesWeightsItCannotKeepExact) {
+  ShortestPathEngine::Options radix;
+  radix.algorithm = ShortestPathAlgorithm::kRadix;
+  const Graph fractional = Graph::Directed(3, {{0, 1, 1.0}, {1, 2, 2.5}});
+  EXPECT_THAT(
+      [&] { ShortestPathEngine::Create(fractional, radix); },
+      ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr("arc 1 -> 2 has weight 2.5")));
+  const Graph huge = Graph::Directed(3, {{0, 1, 4294967296.0}});
+  EXPECT_THAT([&] { ShortestPathEngine::Create(huge, radix); },
+              ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr("below 2^32")));
+  // Path lengths past 2^53 would stop being exact: refused by the bound (n - 1) * largest.
+  std::vector<Arc> chain;
+  for (NodeId v = 0; v + 1 < 3000000; v += 1000) chain.push_back({v, v + 1, 4e9});
+  const Graph long_paths = Graph::Directed(3000000, chain);
+  EXPECT_THAT([&] { ShortestPathEngine::Create(long_paths, radix); },
+              ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr("2^53")));
+}
+
 TEST(ShortestPathQuery, ChecksItsNodesOnce) {
   const Graph graph = Graph::Directed(3, {{0, 1, 1.0}, {1, 2, 1.0}});
   for (auto algorithm :

@@ -24,23 +24,37 @@ namespace ggk {
 /// - kFibonacciHeap: Dijkstra with ggk's Fibonacci heap, O(n log n + m).
 /// - kAlt: A* with landmarks for point-to-point queries (exact); one-to-all runs kBinaryHeap.
 /// - kBfs: breadth-first search; only for graphs whose weights are all exactly 1.
-/// All engines return bit-identical distances (the floating-point shortest-path fixed point).
+/// - kRadix: Dijkstra with a radix heap (monotone integer keys), O(m + n log C); only for integer
+///   weights below 2^32 whose path lengths stay below 2^53 (the engine checks).
+/// - kBidirectional: bidirectional Dijkstra for point-to-point queries (forward from s, backward
+///   from t on the reversed graph); one-to-all runs kBinaryHeap.
+/// - kBidirectionalAlt: bidirectional search with ALT's landmarks (average potentials);
+///   one-to-all runs kBinaryHeap.
+/// All engines return bit-identical distances (the floating-point shortest-path fixed point); the
+/// bidirectional ones sum their answer along the meeting path from the source, which equals the
+/// forward sum whenever the shortest path is unique and always for integer weights.
 enum class ShortestPathAlgorithm {
   kNaive,
   kBinaryHeap,
   kBinaryHeapLazy,
   kFibonacciHeap,
   kAlt,
-  kBfs
+  kBfs,
+  kRadix,
+  kBidirectional,
+  kBidirectionalAlt
 };
 /// The names of ShortestPathAlgorithm, in the order the command line and configs list them.
-inline constexpr std::array<EnumName<ShortestPathAlgorithm>, 6> kShortestPathAlgorithmNames = {{
+inline constexpr std::array<EnumName<ShortestPathAlgorithm>, 9> kShortestPathAlgorithmNames = {{
     {ShortestPathAlgorithm::kNaive, "naive"},
     {ShortestPathAlgorithm::kBinaryHeap, "binary"},
     {ShortestPathAlgorithm::kBinaryHeapLazy, "binary-lazy"},
     {ShortestPathAlgorithm::kFibonacciHeap, "fibonacci"},
     {ShortestPathAlgorithm::kAlt, "alt"},
     {ShortestPathAlgorithm::kBfs, "bfs"},
+    {ShortestPathAlgorithm::kRadix, "radix"},
+    {ShortestPathAlgorithm::kBidirectional, "bidirectional"},
+    {ShortestPathAlgorithm::kBidirectionalAlt, "bidirectional-alt"},
 }};
 
 /// "naive", "binary", "binary-lazy", "fibonacci", "alt", "bfs".
