@@ -178,8 +178,10 @@ void AddBasisCommand(CLI::App& app) {
       ->delimiter(',');
   AddSeedOption(command, flags->seed, "Seed of the center choice");
   command
-      ->add_option("--engine", flags->engine,
-                   "GGK shortest paths: auto, naive, binary, binary-lazy, fibonacci, alt, bfs")
+      ->add_option(
+          "--engine", flags->engine,
+          "GGK shortest paths: auto, naive, binary, binary-lazy, fibonacci, alt, bfs, radix, "
+          "bidirectional, bidirectional-alt")
       ->capture_default_str()
       ->check(CLI::IsMember(WithAuto(EnumNames(kShortestPathAlgorithmNames))));
   command->add_flag("--normalized", flags->normalized,

@@ -385,8 +385,10 @@ void AddSpCommand(CLI::App& app) {
                    "Graph file: FILE.gr (DIMACS) or FILE.mtx (Matrix Market)")
       ->required();
   command
-      ->add_option("--engine", flags->engine,
-                   "Engine: naive, binary, binary-lazy, fibonacci, alt, bfs")
+      ->add_option(
+          "--engine", flags->engine,
+          "Engine: naive, binary, binary-lazy, fibonacci, alt, bfs, radix (integer weights), "
+          "bidirectional, bidirectional-alt (point-to-point)")
       ->capture_default_str()
       ->check(CLI::IsMember(EnumNames(kShortestPathAlgorithmNames)));
   command

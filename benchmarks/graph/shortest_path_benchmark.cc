@@ -106,6 +106,7 @@ struct LazyInstance {
   std::string name;
   NodeId nodes = 0;  // exact for files, approximate for generated grids
   bool unit = false;
+  bool integer = false;  // the radix engine applies
   std::function<Instance()> make;
   std::unique_ptr<Instance> built;
   const Instance& Get() {
@@ -269,8 +270,17 @@ int main(int argc, char** argv) {
     for (const std::string& file : UserGraphFiles(argc, argv)) {
       auto graph = std::make_shared<Graph>(ggk::ReadGraphFile(file));
       const std::string name = "file:" + std::filesystem::path(file).filename().string();
+      // The radix engine's own rule decides whether it applies.
+      bool integer = true;
+      try {
+        ggk::ShortestPathEngine::Options radix;
+        radix.algorithm = ShortestPathAlgorithm::kRadix;
+        ggk::ShortestPathEngine::Create(*graph, radix);
+      } catch (const ggk::InvalidArgument&) {
+        integer = false;
+      }
       instances.push_back(std::make_unique<LazyInstance>(
-          LazyInstance{name, graph->num_nodes(), graph->has_unit_weights(),
+          LazyInstance{name, graph->num_nodes(), graph->has_unit_weights(), integer,
                        [graph, name] { return MakeInstance(name, *graph); }, nullptr}));
     }
   } catch (const ggk::Error& e) {
@@ -287,14 +297,14 @@ int main(int argc, char** argv) {
                                                  : std::to_string(size);
       instances.push_back(std::make_unique<LazyInstance>(
           LazyInstance{"grid" + label + (unit ? "_unit" : "_w100"), static_cast<NodeId>(size), unit,
-                       [size, unit] { return Grid(size, unit); }, nullptr}));
+                       true, [size, unit] { return Grid(size, unit); }, nullptr}));
     }
   }
   instances.push_back(
-      std::make_unique<LazyInstance>(LazyInstance{"knn8d_5e4", 50000, false, Knn, nullptr}));
+      std::make_unique<LazyInstance>(LazyInstance{"knn8d_5e4", 50000, false, false, Knn, nullptr}));
   for (NodeId n : {100u, 300u, 1000u, 3000u}) {
-    instances.push_back(std::make_unique<LazyInstance>(
-        LazyInstance{"dense" + std::to_string(n), n, false, [n] { return Dense(n); }, nullptr}));
+    instances.push_back(std::make_unique<LazyInstance>(LazyInstance{
+        "dense" + std::to_string(n), n, false, true, [n] { return Dense(n); }, nullptr}));
   }
 
   const std::vector<ShortestPathAlgorithm> engines = {ShortestPathAlgorithm::kNaive,
@@ -302,16 +312,23 @@ int main(int argc, char** argv) {
                                                       ShortestPathAlgorithm::kBinaryHeapLazy,
                                                       ShortestPathAlgorithm::kFibonacciHeap,
                                                       ShortestPathAlgorithm::kAlt,
-                                                      ShortestPathAlgorithm::kBfs};
+                                                      ShortestPathAlgorithm::kBfs,
+                                                      ShortestPathAlgorithm::kRadix,
+                                                      ShortestPathAlgorithm::kBidirectional,
+                                                      ShortestPathAlgorithm::kBidirectionalAlt};
   for (const auto& instance : instances) {
     LazyInstance* in = instance.get();
     const bool unit = in->unit;
     for (ShortestPathAlgorithm e : engines) {
       if (e == ShortestPathAlgorithm::kBfs && !unit) continue;
+      if (e == ShortestPathAlgorithm::kRadix && !in->integer) continue;
+      // The bidirectional engines' one-to-all is the binary heap: point-to-point only.
+      const bool point_to_point_only = e == ShortestPathAlgorithm::kBidirectional ||
+                                       e == ShortestPathAlgorithm::kBidirectionalAlt;
       // Naive is O(n^2) per query: run it up to 1e5 nodes to show the crossover.
       if (e == ShortestPathAlgorithm::kNaive && in->nodes > 150000) continue;
       const std::string engine = ggk::ToString(e);
-      if (e != ShortestPathAlgorithm::kAlt) {  // ALT's one-to-all is the binary heap
+      if (e != ShortestPathAlgorithm::kAlt && !point_to_point_only) {  // ALT's: the binary heap
         benchmark::RegisterBenchmark(("BM_OneToAll_" + engine + "/" + in->name).c_str(), OneToAll,
                                      in, e)
             ->Unit(benchmark::kMillisecond);

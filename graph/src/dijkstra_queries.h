@@ -129,30 +129,20 @@ class HeapQuery final : public ShortestPathQuery {
   std::vector<NodeId> touched_;
 };
 
-/// Dijkstra over a plain binary heap of (key, node) with lazy deletion: a relaxation pushes a new
-/// entry instead of decreasing a key, and stale entries are skipped when popped.
-class LazyHeapQuery final : public ShortestPathQuery {
+/// The queue of binary-lazy: a plain binary heap of (key, node) entries (std::push_heap).
+class LazyBinaryQueue {
  public:
-  explicit LazyHeapQuery(const Graph& graph)
-      : ShortestPathQuery(graph.num_nodes()),
-        graph_(graph),
-        dist_(graph.num_nodes(), kInf),
-        settled_(graph.num_nodes(), 0) {}
-
-  void RunOneToAll(NodeId source, std::span<double> distances) override {
-    std::fill(distances.begin(), distances.end(), kInf);
-    Run(source, kNoNode, distances.data());
-    for (NodeId v : touched_) settled_[v] = 0;
-    touched_.clear();
+  bool empty() const { return heap_.empty(); }
+  void Clear() { heap_.clear(); }
+  void Push(double key, NodeId v) {
+    heap_.push_back({key, v});
+    std::push_heap(heap_.begin(), heap_.end());
   }
-  double RunPointToPoint(NodeId s, NodeId t) override {
-    const double d = Run(s, t, dist_.data());
-    for (NodeId v : touched_) {
-      settled_[v] = 0;
-      dist_[v] = kInf;
-    }
-    touched_.clear();
-    return d;
+  NodeId Pop() {
+    std::pop_heap(heap_.begin(), heap_.end());
+    const NodeId v = heap_.back().node;
+    heap_.pop_back();
+    return v;
   }
 
  private:
@@ -161,54 +151,28 @@ class LazyHeapQuery final : public ShortestPathQuery {
     NodeId node;
     bool operator<(const Entry& o) const { return key > o.key; }  // min-heap via std::*_heap
   };
-
-  double Run(NodeId s, NodeId t, double* dist) {
-    ++stats_.queries;
-    heap_.clear();
-    dist[s] = 0.0;
-    touched_.push_back(s);
-    heap_.push_back({0.0, s});
-    ++stats_.pushes;
-    double result = kInf;
-    while (!heap_.empty()) {
-      std::pop_heap(heap_.begin(), heap_.end());
-      const Entry e = heap_.back();
-      heap_.pop_back();
-      if (settled_[e.node]) continue;  // stale entry
-      settled_[e.node] = 1;
-      ++stats_.settled;
-      const NodeId u = e.node;
-      if (u == t) {
-        result = dist[t];
-        break;
-      }
-      RelaxArcs(graph_, u, dist[u], dist, stats_, [&](NodeId w, double nd) {
-        if (dist[w] == kInf) {
-          touched_.push_back(w);
-        } else {
-          ++stats_.decrease_keys;
-        }
-        dist[w] = nd;
-        heap_.push_back({nd, w});
-        std::push_heap(heap_.begin(), heap_.end());
-        ++stats_.pushes;
-      });
-    }
-    return result;
-  }
-
-  const Graph& graph_;
-  std::vector<double> dist_;
-  std::vector<std::uint8_t> settled_;
   std::vector<Entry> heap_;
-  std::vector<NodeId> touched_;
 };
 
-/// Dijkstra over a radix heap, for integer weights (the engine checks them): distances are exact
-/// integers below 2^53, so the double labels equal every other engine's bit for bit.
-class RadixQuery final : public ShortestPathQuery {
+/// The queue of radix: a radix heap over the labels, which the engine has checked are integers
+/// below 2^53 (so the conversion to uint64 is exact).
+class RadixQueue {
  public:
-  explicit RadixQuery(const Graph& graph)
+  bool empty() const { return heap_.empty(); }
+  void Clear() { heap_.Clear(); }
+  void Push(double key, NodeId v) { heap_.Push(static_cast<std::uint64_t>(key), v); }
+  NodeId Pop() { return heap_.Pop().second; }
+
+ private:
+  RadixHeap heap_;
+};
+
+/// Dijkstra with lazy deletion over `Queue` (LazyBinaryQueue, RadixQueue): a relaxation pushes a
+/// new entry instead of decreasing a key, and entries of settled nodes are skipped when popped.
+template <class Queue>
+class LazyQuery final : public ShortestPathQuery {
+ public:
+  explicit LazyQuery(const Graph& graph)
       : ShortestPathQuery(graph.num_nodes()),
         graph_(graph),
         dist_(graph.num_nodes(), kInf),
@@ -233,14 +197,14 @@ class RadixQuery final : public ShortestPathQuery {
  private:
   double Run(NodeId s, NodeId t, double* dist) {
     ++stats_.queries;
-    heap_.Clear();
+    queue_.Clear();
     dist[s] = 0.0;
     touched_.push_back(s);
-    heap_.Push(0, s);
+    queue_.Push(0.0, s);
     ++stats_.pushes;
-    while (!heap_.empty()) {
-      const auto [key, u] = heap_.Pop();
-      if (settled_[u] || static_cast<double>(key) > dist[u]) continue;  // stale entry
+    while (!queue_.empty()) {
+      const NodeId u = queue_.Pop();
+      if (settled_[u]) continue;  // stale entry
       settled_[u] = 1;
       ++stats_.settled;
       if (u == t) return dist[t];
@@ -251,7 +215,7 @@ class RadixQuery final : public ShortestPathQuery {
           ++stats_.decrease_keys;
         }
         dist[w] = nd;
-        heap_.Push(static_cast<std::uint64_t>(nd), w);
+        queue_.Push(nd, w);
         ++stats_.pushes;
       });
     }
@@ -261,9 +225,12 @@ class RadixQuery final : public ShortestPathQuery {
   const Graph& graph_;
   std::vector<double> dist_;
   std::vector<std::uint8_t> settled_;
-  RadixHeap heap_;
+  Queue queue_;
   std::vector<NodeId> touched_;
 };
+
+using LazyHeapQuery = LazyQuery<LazyBinaryQueue>;
+using RadixQuery = LazyQuery<RadixQueue>;
 
 /// Dijkstra with an array scan for the minimum: O(n) per settled node, O(n^2) per query.
 class NaiveQuery final : public ShortestPathQuery {

@@ -144,7 +144,8 @@ void BindGraphs(py::module_& m) {
       py::arg("landmarks") = 16,
       "Distances from each source to every node: a len(sources) x num_nodes float64 array, inf "
       "where unreachable. Engines: naive, binary, binary-lazy, fibonacci, alt (landmarks), bfs "
-      "(unit weights); all give identical distances. threads = 0 uses every core; the result "
+      "(unit weights), radix (integer weights), bidirectional, bidirectional-alt; all give "
+      "identical distances. threads = 0 uses every core; the result "
       "does not depend on it. The GIL is released during the search.");
 }
 

@@ -19,7 +19,7 @@ namespace ggk {
 ///   a reached node has no tight path from the source (the distances are not this graph's).
 /// Complexity O(n + m).
 std::vector<NodeId> TreeFromDistances(const Graph& graph, std::span<const double> distances,
-                                     NodeId source);
+                                      NodeId source);
 
 /// The nodes source, ..., target along `predecessors` (TreeFromDistances's), or an empty vector
 /// when the target was not reached. \throws InvalidArgument for ids out of range or a
