@@ -9,11 +9,11 @@
 namespace ggk {
 
 std::vector<NodeId> TreeFromDistances(const Graph& graph, std::span<const double> distances,
-                                     NodeId source) {
+                                      NodeId source) {
   const NodeId n = graph.num_nodes();
   if (distances.size() != n) {
-    throw InvalidArgument(
-        fmt::format("TreeFromDistances: {} distances for a graph of {} nodes", distances.size(), n));
+    throw InvalidArgument(fmt::format("TreeFromDistances: {} distances for a graph of {} nodes",
+                                      distances.size(), n));
   }
   if (source >= n || distances[source] != 0.0) {
     throw InvalidArgument(
