@@ -80,6 +80,17 @@ void RunBatch(const ShortestPathEngine& engine, const Queries& q, int threads, N
   std::vector<double> times(k, 0.0);
   std::mutex mutex;
   const Stopwatch wall;
+  if (!q.point_to_point && engine.batches_sources()) {
+    // multi-bfs answers its sources together: each query is charged the batch's mean.
+    const DistanceTable table = engine.ManyToAll(q.sources, stats);
+    *wall_ms = wall.ElapsedMs();
+    for (std::size_t i = 0; i < k; ++i) {
+      const auto row = table.Row(i);
+      std::copy(row.begin(), row.end(), distances->begin() + static_cast<std::ptrdiff_t>(i * n));
+    }
+    query_ms->insert(query_ms->end(), k, *wall_ms / static_cast<double>(k));
+    return;
+  }
   ParallelFor(
       k, threads,
       [&](std::size_t begin, std::size_t end) {
@@ -385,10 +396,11 @@ void AddSpCommand(CLI::App& app) {
                    "Graph file: FILE.gr (DIMACS) or FILE.mtx (Matrix Market)")
       ->required();
   command
-      ->add_option(
-          "--engine", flags->engine,
-          "Engine: naive, binary, binary-lazy, fibonacci, alt, bfs, radix (integer weights), "
-          "bidirectional, bidirectional-alt (point-to-point)")
+      ->add_option("--engine", flags->engine,
+                   "Engine: naive, binary, binary-lazy, fibonacci, alt, bfs, multi-bfs (sources in "
+                   "batches of 64), "
+                   "radix (integer weights), "
+                   "bidirectional, bidirectional-alt (point-to-point)")
       ->capture_default_str()
       ->check(CLI::IsMember(EnumNames(kShortestPathAlgorithmNames)));
   command

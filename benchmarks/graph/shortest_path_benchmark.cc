@@ -161,6 +161,27 @@ void PointToPoint(benchmark::State& state, LazyInstance* lazy, ShortestPathAlgor
   state.counters["nodes"] = instance->graph.num_nodes();
 }
 
+// 64 one-to-all searches at once (the kernel centers of a GGK basis): single BFS runs against
+// the bit-parallel multi-source BFS, one thread each.
+void ManyToAll64(benchmark::State& state, LazyInstance* lazy, ShortestPathAlgorithm algorithm) {
+  const Instance* instance = &lazy->Get();
+  ggk::ShortestPathEngine::Options options;
+  options.algorithm = algorithm;
+  options.num_threads = 1;
+  const auto engine = ggk::ShortestPathEngine::Create(instance->graph, options);
+  const NodeId n = instance->graph.num_nodes();
+  std::vector<NodeId> sources;
+  for (NodeId i = 0; i < 64; ++i)
+    sources.push_back(static_cast<NodeId>(static_cast<std::uint64_t>(i) * n / 64));
+  ggk::QueryStats stats;
+  for (auto _ : state) {
+    const ggk::DistanceTable table = engine->ManyToAll(sources, &stats);
+    benchmark::DoNotOptimize(table.Row(0).data());
+  }
+  Count(state, stats);
+  state.counters["nodes"] = n;
+}
+
 // Boost.Graph on the same CSR arcs: compressed_sparse_row_graph with a weight property.
 struct BoostArc {
   double weight;
@@ -343,6 +364,12 @@ int main(int argc, char** argv) {
                                  in)
         ->Unit(benchmark::kMillisecond);
     if (unit) {
+      for (ShortestPathAlgorithm e :
+           {ShortestPathAlgorithm::kBfs, ShortestPathAlgorithm::kMultiBfs}) {
+        benchmark::RegisterBenchmark(
+            ("BM_ManyToAll64_" + ggk::ToString(e) + "/" + in->name).c_str(), ManyToAll64, in, e)
+            ->Unit(benchmark::kMillisecond);
+      }
       benchmark::RegisterBenchmark(("BM_OneToAll_boost_bfs/" + in->name).c_str(), BoostBfs, in)
           ->Unit(benchmark::kMillisecond);
     }

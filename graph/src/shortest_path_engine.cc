@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <thread>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "bidirectional_query.h"
 #include "dijkstra_queries.h"
 #include "ggk/core/error.h"
+#include "ggk/core/parallel_for.h"
 
 namespace ggk {
 namespace {
@@ -33,26 +35,122 @@ class PlainEngine final : public ShortestPathEngine {
   }
 };
 
-class BfsEngine final : public ShortestPathEngine {
- public:
-  explicit BfsEngine(const Options& options) : ShortestPathEngine(options) {}
-  void Prepare(const Graph& graph) override {
-    if (!graph.has_unit_weights()) {
-      for (NodeId u = 0; u < graph.num_nodes(); ++u) {
-        const auto weights = graph.Weights(u);
-        for (std::size_t k = 0; k < weights.size(); ++k) {
-          if (weights[k] != 1.0) {
-            throw InvalidArgument(fmt::format(
-                "engine bfs needs unit weights, but arc {} -> {} has weight {}; use the binary "
-                "engine for weighted graphs",
-                u, graph.Neighbors(u)[k], weights[k]));
-          }
-        }
+// The breadth-first engines need every weight to be exactly 1; names the first arc that is not.
+void CheckUnitWeights(const Graph& graph, ShortestPathAlgorithm algorithm) {
+  if (graph.has_unit_weights()) return;
+  for (NodeId u = 0; u < graph.num_nodes(); ++u) {
+    const auto weights = graph.Weights(u);
+    for (std::size_t k = 0; k < weights.size(); ++k) {
+      if (weights[k] != 1.0) {
+        throw InvalidArgument(fmt::format(
+            "engine {} needs unit weights, but arc {} -> {} has weight {}; use the binary "
+            "engine for weighted graphs",
+            ToString(algorithm), u, graph.Neighbors(u)[k], weights[k]));
       }
     }
   }
+}
+
+class BfsEngine final : public ShortestPathEngine {
+ public:
+  explicit BfsEngine(const Options& options) : ShortestPathEngine(options) {}
+  void Prepare(const Graph& graph) override { CheckUnitWeights(graph, options_.algorithm); }
   std::unique_ptr<ShortestPathQuery> CreateQuery() const override {
     return std::make_unique<internal::BfsQuery>(*graph_);
+  }
+};
+
+// Multi-source BFS (Then et al., "The More the Merrier", VLDB 2014): up to 64 sources share one
+// search, bit i of a node's words standing for source i. A level expands every node whose frontier
+// word is non-zero once, so sources whose waves overlap share the arc scans. Batches of 64 are
+// independent and spread over the threads; row i depends only on sources[i].
+class MultiBfsEngine final : public ShortestPathEngine {
+ public:
+  explicit MultiBfsEngine(const Options& options) : ShortestPathEngine(options) {}
+  void Prepare(const Graph& graph) override { CheckUnitWeights(graph, options_.algorithm); }
+  std::unique_ptr<ShortestPathQuery> CreateQuery() const override {
+    return std::make_unique<internal::BfsQuery>(*graph_);
+  }
+  bool batches_sources() const override { return true; }
+
+ protected:
+  void RunManyToAll(std::span<const NodeId> sources, DistanceTable& table,
+                    QueryStats& stats) const override {
+    const std::size_t batches = (sources.size() + 63) / 64;
+    std::vector<QueryStats> per_batch(batches);
+    ParallelFor(
+        batches, options_.num_threads,
+        [&](std::size_t begin, std::size_t end) {
+          Workspace w(graph_->num_nodes());
+          for (std::size_t b = begin; b < end; ++b) {
+            const std::size_t first = 64 * b;
+            const std::size_t count = std::min<std::size_t>(64, sources.size() - first);
+            Batch(sources.subspan(first, count), first, table, w, per_batch[b]);
+          }
+        },
+        /*min_chunk=*/1);
+    for (const QueryStats& s : per_batch) stats += s;
+  }
+
+ private:
+  struct Workspace {
+    explicit Workspace(NodeId n) : seen(n, 0), frontier(n, 0), next(n, 0) {}
+    std::vector<std::uint64_t> seen, frontier, next;
+    std::vector<NodeId> active, reached, touched;
+  };
+
+  void Batch(std::span<const NodeId> sources, std::size_t first_row, DistanceTable& table,
+             Workspace& w, QueryStats& stats) const {
+    const Graph& g = *graph_;
+    const auto& offsets = g.offsets();
+    const NodeId* heads = g.heads().data();
+    for (std::size_t i = 0; i < sources.size(); ++i) {
+      auto row = table.MutableRow(first_row + i);
+      std::fill(row.begin(), row.end(), internal::kInf);
+      row[sources[i]] = 0.0;
+      const NodeId s = sources[i];
+      if (w.seen[s] == 0) {
+        w.active.push_back(s);
+        w.touched.push_back(s);
+      }
+      w.seen[s] |= std::uint64_t{1} << i;
+      w.frontier[s] |= std::uint64_t{1} << i;
+    }
+    stats.queries += sources.size();
+    stats.pushes += sources.size();
+    stats.settled += sources.size();
+    for (double level = 1.0; !w.active.empty(); level += 1.0) {
+      for (NodeId u : w.active) {
+        const std::uint64_t f = w.frontier[u];
+        stats.relaxed += offsets[u + 1] - offsets[u];
+        for (auto k = offsets[u]; k < offsets[u + 1]; ++k) {
+          const NodeId v = heads[k];
+          const std::uint64_t bits = f & ~w.seen[v];
+          if (bits == 0) continue;
+          if (w.next[v] == 0) w.reached.push_back(v);
+          w.next[v] |= bits;
+        }
+      }
+      for (NodeId u : w.active) w.frontier[u] = 0;
+      w.active.clear();
+      for (NodeId v : w.reached) {
+        std::uint64_t bits = w.next[v];
+        w.next[v] = 0;
+        if (w.seen[v] == 0) w.touched.push_back(v);
+        w.seen[v] |= bits;
+        w.frontier[v] = bits;
+        w.active.push_back(v);
+        const int count = std::popcount(bits);
+        stats.settled += static_cast<std::uint64_t>(count);
+        stats.pushes += static_cast<std::uint64_t>(count);
+        for (; bits != 0; bits &= bits - 1) {
+          table.MutableRow(first_row + static_cast<std::size_t>(std::countr_zero(bits)))[v] = level;
+        }
+      }
+      w.reached.clear();
+    }
+    for (NodeId v : w.touched) w.seen[v] = 0;
+    w.touched.clear();
   }
 };
 
@@ -220,6 +318,9 @@ std::unique_ptr<const ShortestPathEngine> ShortestPathEngine::Create(const Graph
     case ShortestPathAlgorithm::kBidirectionalAlt:
       engine = std::make_unique<BidirectionalEngine>(options);
       break;
+    case ShortestPathAlgorithm::kMultiBfs:
+      engine = std::make_unique<MultiBfsEngine>(options);
+      break;
   }
   GGK_CHECK(engine != nullptr);
   engine->graph_ = &graph;
@@ -238,6 +339,14 @@ DistanceTable ShortestPathEngine::ManyToAll(std::span<const NodeId> sources,
   }
   DistanceTable table(std::vector<NodeId>(sources.begin(), sources.end()), n);
   if (sources.empty()) return table;
+  QueryStats work;
+  RunManyToAll(sources, table, work);
+  if (stats != nullptr) *stats += work;
+  return table;
+}
+
+void ShortestPathEngine::RunManyToAll(std::span<const NodeId> sources, DistanceTable& table,
+                                      QueryStats& stats) const {
   std::size_t threads = options_.num_threads > 0
                             ? static_cast<std::size_t>(options_.num_threads)
                             : std::max(1u, std::thread::hardware_concurrency());
@@ -258,10 +367,7 @@ DistanceTable ShortestPathEngine::ManyToAll(std::span<const NodeId> sources,
     for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(work, t);
     for (auto& th : pool) th.join();
   }
-  if (stats != nullptr) {
-    for (const QueryStats& s : per_thread) *stats += s;
-  }
-  return table;
+  for (const QueryStats& s : per_thread) stats += s;
 }
 
 }  // namespace ggk

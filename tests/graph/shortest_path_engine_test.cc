@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "ggk/core/error.h"
 #include "ggk/graph/grid_graph.h"
 #include "testing/graph_oracles.h"
@@ -35,7 +37,8 @@ TEST_P(EveryEngine, EqualsFloydWarshallOnRandomGraphs) {
     spec.num_arcs = rng.UniformInt(4 * spec.num_nodes + 1);
     spec.directed = rng.UniformInt(2) == 0;
     spec.max_weight = static_cast<int>(rng.UniformInt(30));
-    spec.unit = algorithm == ShortestPathAlgorithm::kBfs;
+    spec.unit =
+        algorithm == ShortestPathAlgorithm::kBfs || algorithm == ShortestPathAlgorithm::kMultiBfs;
     const std::vector<Arc> arcs = testing::RandomArcs(spec, rng);
     const Graph graph = spec.directed ? Graph::Directed(spec.num_nodes, arcs)
                                       : Graph::Undirected(spec.num_nodes, arcs);
@@ -66,7 +69,9 @@ TEST_P(EveryEngine, ManyToAllDoesNotDependOnTheThreadCount) {
   options.maze.width = 40;
   options.maze.height = 40;
   options.weights =
-      GetParam() == ShortestPathAlgorithm::kBfs ? GridWeights::kUnit : GridWeights::kRandomInteger;
+      GetParam() == ShortestPathAlgorithm::kBfs || GetParam() == ShortestPathAlgorithm::kMultiBfs
+          ? GridWeights::kUnit
+          : GridWeights::kRandomInteger;
   const Graph graph = GenerateRandomGridGraph(options);
   std::vector<NodeId> sources;
   for (NodeId k = 0; k < 9; ++k) sources.push_back(k * graph.num_nodes() / 9);
@@ -102,7 +107,7 @@ INSTANTIATE_TEST_SUITE_P(
                       ShortestPathAlgorithm::kBinaryHeapLazy, ShortestPathAlgorithm::kFibonacciHeap,
                       ShortestPathAlgorithm::kAlt, ShortestPathAlgorithm::kBfs,
                       ShortestPathAlgorithm::kRadix, ShortestPathAlgorithm::kBidirectional,
-                      ShortestPathAlgorithm::kBidirectionalAlt),
+                      ShortestPathAlgorithm::kBidirectionalAlt, ShortestPathAlgorithm::kMultiBfs),
     [](const auto& param_info) {
       std::string name = ToString(param_info.param);
       std::replace(name.begin(), name.end(), '-', '_');
@@ -137,6 +142,36 @@ TEST(BfsEngine, RefusesWeightedGraphsNamingTheArc) {
 }
 
 // Every query checks its nodes once: out of range is an error, not a wild read.
+TEST(MultiBfsEngine, BatchesOf64EqualSingleBreadthFirstSearches) {
+  // 150 sources (three batches, the last partial), duplicates within a batch, on a random
+  // unit-weight graph with unreachable parts: every row equals the BFS engine's, and the work
+  // counts one settled node per (source, reached node).
+  Rng rng(9);
+  testing::RandomGraphSpec spec;
+  spec.num_nodes = 400;
+  spec.num_arcs = 700;
+  spec.unit = true;
+  const Graph graph = Graph::Directed(spec.num_nodes, testing::RandomArcs(spec, rng));
+  std::vector<NodeId> sources;
+  for (int i = 0; i < 150; ++i) sources.push_back(static_cast<NodeId>(rng.UniformInt(400)));
+  sources[5] = sources[6];
+  QueryStats multi_stats;
+  const DistanceTable multi =
+      Engine(ShortestPathAlgorithm::kMultiBfs, graph, 2)->ManyToAll(sources, &multi_stats);
+  EXPECT_EQ(multi, Engine(ShortestPathAlgorithm::kBfs, graph)->ManyToAll(sources));
+  std::uint64_t reached = 0;
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    for (double d : multi.Row(i)) reached += std::isfinite(d) ? 1 : 0;
+  }
+  EXPECT_EQ(multi_stats.settled, reached);
+  EXPECT_EQ(multi_stats.queries, 150u);
+  EXPECT_TRUE(Engine(ShortestPathAlgorithm::kMultiBfs, graph)->batches_sources());
+  const Graph weighted = Graph::Directed(2, {{0, 1, 2.0}});
+  EXPECT_THAT([&] { Engine(ShortestPathAlgorithm::kMultiBfs, weighted); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  HasSubstr("engine multi-bfs needs unit weights, but arc 0 -> 1")));
+}
+
 TEST(RadixEngine, RefusesWeightsItCannotKeepExact) {
   ShortestPathEngine::Options radix;
   radix.algorithm = ShortestPathAlgorithm::kRadix;

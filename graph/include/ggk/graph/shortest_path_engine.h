@@ -30,6 +30,9 @@ namespace ggk {
 ///   from t on the reversed graph); one-to-all runs kBinaryHeap.
 /// - kBidirectionalAlt: bidirectional search with ALT's landmarks (average potentials);
 ///   one-to-all runs kBinaryHeap.
+/// - kMultiBfs: breadth-first search from up to 64 sources at once, one bit per source in a
+///   64-bit word per node (Then et al. 2014), for ManyToAll on unit weights; single queries run
+///   kBfs.
 /// All engines return bit-identical distances (the floating-point shortest-path fixed point); the
 /// bidirectional ones sum their answer along the meeting path from the source, which equals the
 /// forward sum whenever the shortest path is unique and always for integer weights.
@@ -42,10 +45,11 @@ enum class ShortestPathAlgorithm {
   kBfs,
   kRadix,
   kBidirectional,
-  kBidirectionalAlt
+  kBidirectionalAlt,
+  kMultiBfs
 };
 /// The names of ShortestPathAlgorithm, in the order the command line and configs list them.
-inline constexpr std::array<EnumName<ShortestPathAlgorithm>, 9> kShortestPathAlgorithmNames = {{
+inline constexpr std::array<EnumName<ShortestPathAlgorithm>, 10> kShortestPathAlgorithmNames = {{
     {ShortestPathAlgorithm::kNaive, "naive"},
     {ShortestPathAlgorithm::kBinaryHeap, "binary"},
     {ShortestPathAlgorithm::kBinaryHeapLazy, "binary-lazy"},
@@ -55,6 +59,7 @@ inline constexpr std::array<EnumName<ShortestPathAlgorithm>, 9> kShortestPathAlg
     {ShortestPathAlgorithm::kRadix, "radix"},
     {ShortestPathAlgorithm::kBidirectional, "bidirectional"},
     {ShortestPathAlgorithm::kBidirectionalAlt, "bidirectional-alt"},
+    {ShortestPathAlgorithm::kMultiBfs, "multi-bfs"},
 }};
 
 /// "naive", "binary", "binary-lazy", "fibonacci", "alt", "bfs".
@@ -124,9 +129,13 @@ class ShortestPathEngine {
   virtual std::unique_ptr<ShortestPathQuery> CreateQuery() const = 0;
 
   /// One-to-all from every source, sources spread over num_threads threads, each with one query
-  /// object. Row i of the result depends only on sources[i]. Adds the work to *stats if given.
+  /// object (kMultiBfs: batches of 64 sources searched together). Row i of the result depends
+  /// only on sources[i]. Adds the work to *stats if given.
   /// \throws InvalidArgument when a source id is out of range.
   DistanceTable ManyToAll(std::span<const NodeId> sources, QueryStats* stats = nullptr) const;
+  /// Whether ManyToAll answers its sources together (kMultiBfs), so that a single source's time
+  /// is not measurable on its own.
+  virtual bool batches_sources() const { return false; }
 
   const Options& options() const { return options_; }
   /// The graph the engine was built for.
@@ -138,6 +147,10 @@ class ShortestPathEngine {
   explicit ShortestPathEngine(const Options& options) : options_(options) {}
   /// Called once, by Create: the engine's own preprocessing of `graph`.
   virtual void Prepare(const Graph& graph) = 0;
+  /// ManyToAll after its checks: fills `table` (sources x nodes) and adds the work to `stats`.
+  /// The default runs one query object per thread over the sources.
+  virtual void RunManyToAll(std::span<const NodeId> sources, DistanceTable& table,
+                            QueryStats& stats) const;
   Options options_;
   const Graph* graph_ = nullptr;
 };
