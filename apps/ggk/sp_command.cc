@@ -10,7 +10,6 @@
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <numeric>
 #include <span>
 #include <string>
 #include <thread>
@@ -27,6 +26,7 @@
 #include "ggk/graph/node_pairs.h"
 #include "ggk/graph/shortest_path_engine.h"
 #include "ggk/graph/shortest_path_tree.h"
+#include "ggk/validation/statistics.h"
 
 namespace ggk::cli {
 namespace {
@@ -112,17 +112,9 @@ void RunBatch(const ShortestPathEngine& engine, const Queries& q, int threads, N
   query_ms->insert(query_ms->end(), times.begin(), times.end());
 }
 
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double at = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(at));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-
-double Mean(const std::vector<double>& v) {
-  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+// Statistics of the measured query times (validation/statistics.h); 0 when nothing was timed.
+double QueryPercentile(const std::vector<double>& ms, double q) {
+  return ms.empty() ? 0.0 : Percentile(ms, q);
 }
 
 void Run(const SpFlags& flags) {
@@ -324,10 +316,10 @@ void Run(const SpFlags& flags) {
         {"warmup", flags.warmup},
         {"load_ms", load_ms},
         {"preprocess_ms", r.preprocess_ms},
-        {"min_query_ms", Percentile(r.query_ms, 0.0)},
-        {"median_query_ms", Percentile(r.query_ms, 0.5)},
+        {"min_query_ms", QueryPercentile(r.query_ms, 0.0)},
+        {"median_query_ms", QueryPercentile(r.query_ms, 0.5)},
         {"mean_query_ms", Mean(r.query_ms)},
-        {"max_query_ms", Percentile(r.query_ms, 1.0)},
+        {"max_query_ms", QueryPercentile(r.query_ms, 1.0)},
         {"wall_ms", wall},
         {"queries_per_second", wall > 0 ? 1e3 * static_cast<double>(queries) / wall : 0.0},
         {"mean_settled", per_query(r.stats.settled, r)},

@@ -320,8 +320,7 @@ void BindContinuous(py::module_& m) {
               "basis '{}': continuous states take ggk (Eq. 21) or ogk, the kernels on units",
               basis));
         }
-        if (!(gamma >= 0.0 && gamma < 1.0))
-          throw InvalidArgument(fmt::format("gamma = {} must be in [0, 1)", gamma));
+        CheckGamma(gamma);
         ContinuousMethodSpec method;
         method.name = basis == "ggk" ? "GGK" : "OGK";
         method.basis = BasisTypeFromString(basis);

@@ -154,8 +154,7 @@ void BindDomains(py::module_& m) {
   m.def(
       "solve",
       [](const Domain& domain, double gamma, const std::string& method, double tolerance) {
-        if (!(gamma >= 0.0 && gamma < 1.0))
-          throw InvalidArgument(fmt::format("gamma = {} must be in [0, 1)", gamma));
+        CheckGamma(gamma);
         ExactSolverOptions options;
         options.method = ExactMethodFromString(method);
         options.tolerance = tolerance;

@@ -102,11 +102,6 @@ void SetLspiOptions(MethodSpec* method, int max_iterations, const std::string& s
   method->basis.Validate();
 }
 
-void CheckGamma(double gamma) {
-  if (!(gamma >= 0.0 && gamma < 1.0))
-    throw InvalidArgument(fmt::format("gamma = {} must be in [0, 1)", gamma));
-}
-
 py::dict SummaryRowDict(const SummaryRow& r) {
   py::dict d;
   d["goal"] = r.goal;

@@ -2,12 +2,15 @@
 // Shared declarations of the _ggk extension module: one Bind function per area, and the helpers
 // that hand C++ buffers to numpy without copies.
 
+#include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include <memory>
 #include <utility>
 #include <vector>
+
+#include "ggk/core/error.h"
 
 namespace ggk::python {
 
@@ -19,6 +22,12 @@ void BindGraphs(py::module_& m);
 void BindBases(py::module_& m);
 void BindLearning(py::module_& m);
 void BindContinuous(py::module_& m);
+
+// The discount factor every learning call takes: gamma in [0, 1).
+inline void CheckGamma(double gamma) {
+  if (!(gamma >= 0.0 && gamma < 1.0))
+    throw InvalidArgument(fmt::format("gamma = {} must be in [0, 1)", gamma));
+}
 
 // A numpy array over `values` (row-major `shape`), which it takes over: the capsule owns the
 // vector, so the array stays valid after every C++ object is gone, and nothing is copied.
