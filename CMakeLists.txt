@@ -28,6 +28,10 @@ if(GGK_SANITIZE OR GGK_FUZZ)
   set(_ggk_python_default OFF)
 endif()
 option(GGK_PYTHON "Build the Python package ggk (pybind11)" ${_ggk_python_default})
+# MPI for ggk experiment / reproduce under mpirun (docs/distributed.md). The sanitizer and fuzz
+# builds skip it (Open MPI's own allocations would flood LeakSanitizer); its tests run in the
+# release build.
+option(GGK_MPI "Build ggk experiment with MPI (Open MPI)" ${_ggk_python_default})
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 include(cmake/GgkDependencies.cmake)

@@ -30,6 +30,10 @@ if(GGK_BUILD_BENCHMARKS)
   ggk_find(Boost libboost-graph-dev 1.74)
 endif()
 
+if(GGK_MPI)
+  ggk_find(MPI "libopenmpi-dev;openmpi-bin" COMPONENTS CXX)
+endif()
+
 if(GGK_PYTHON)
   # Debian's python3-numpy, python3-scipy and python3-pybind11 serve the system interpreter; a
   # python3 earlier on PATH (pyenv, a virtualenv) has none of them. -DPython3_EXECUTABLE=...

@@ -76,6 +76,13 @@ ggk_add_test(apps lspi_cli nlohmann_json::nlohmann_json)
 add_dependencies(apps_lspi_cli_test ggk_cli)
 ggk_add_test(apps hardening_cli)
 add_dependencies(apps_hardening_cli_test ggk_cli)
+target_compile_definitions(apps_hardening_cli_test PRIVATE GGK_HAVE_MPI=$<BOOL:${GGK_MPI}>)
+# ggk experiment under mpirun (built with MPI only; the sanitizer build has none).
+if(GGK_MPI)
+  ggk_add_test(apps mpi_cli)
+  add_dependencies(apps_mpi_cli_test ggk_cli)
+  target_compile_definitions(apps_mpi_cli_test PRIVATE GGK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 
 # find_package(ggk) from an install prefix works for a downstream project (labelled slow: it
 # configures and builds a second project). Not in sanitizer builds: their static libraries need

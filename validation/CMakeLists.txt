@@ -12,6 +12,7 @@ ggk_add_module(validation
     src/statistics.cc
     src/trial.cc
     src/trial_diagnostics.cc
+    src/trial_queue.cc
     src/trial_table.cc
     src/tuning_comparison.cc
     src/tuned_trial.cc

@@ -8,6 +8,7 @@ add_executable(ggk_cli
   graph_command.cc
   continuous_lspi_command.cc
   lspi_command.cc
+  mpi_session.cc
   policy_command.cc
   sample_command.cc
   solve_command.cc
@@ -16,6 +17,15 @@ add_executable(ggk_cli
 set_target_properties(ggk_cli PROPERTIES OUTPUT_NAME ggk RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(ggk_cli PRIVATE ggk::ggk CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   ggk_build_flags)
+# Under mpirun the experiment runner spreads trials over ranks (mpi_trial_queue.cc); MPI stays a
+# dependency of the command line only, not of the libraries or the Python package.
+if(GGK_MPI)
+  target_sources(ggk_cli PRIVATE mpi_trial_queue.cc)
+  target_link_libraries(ggk_cli PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(ggk_cli PRIVATE GGK_HAVE_MPI=1)
+else()
+  target_compile_definitions(ggk_cli PRIVATE GGK_HAVE_MPI=0)
+endif()
 # The binary finds the paper's mazes and configs at <its folder>/../share/ggk/data: installed, that
 # is PREFIX/share/ggk/data; in the build tree a link to the source tree's data/. No absolute path
 # is compiled in.

@@ -2,8 +2,18 @@
 // Registration of the ggk subcommands: one file per subcommand, each adding itself to the app.
 
 #include <CLI/CLI.hpp>
+#include <string>
 
 namespace ggk::cli {
+
+/// Prints "ggk: MESSAGE" on stderr as one line, main's format for every error.
+void PrintError(const std::string& message);
+
+/// Thrown to end ggk with `status` when the message has been printed already (MPI ranks print
+/// before MPI_Finalize, docs/distributed.md).
+struct ExitStatus {
+  int status = 1;
+};
 
 void AddSolveCommand(CLI::App& app);
 void AddSampleCommand(CLI::App& app);

@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,10 @@
 #include "ggk/core/error.h"
 #include "ggk/validation/experiment.h"
 #include "ggk/validation/tuning_comparison.h"
+#include "mpi_session.h"
+#if GGK_HAVE_MPI
+#include "mpi_trial_queue.h"
+#endif
 
 namespace ggk::cli {
 namespace {
@@ -27,6 +33,7 @@ struct ExperimentFlags {
   int jobs = 1;
   bool quick = false;
   bool keys = false;
+  double rank_timeout = 120.0;
 };
 
 // The data folder next to the binary: <folder of ggk>/../share/ggk/data (installed, or the build
@@ -136,7 +143,7 @@ void PrintTuningTable(const ExperimentConfig& config, const std::vector<SummaryR
   }
 }
 
-// Progress on stderr: one line per event.
+// Progress on stderr: one line per event; under MPI each rank counts its own trials.
 void PrintProgress(const std::string& name, const ExperimentEvent& e) {
   switch (e.kind) {
     case ExperimentEvent::Kind::kTrialFinished:
@@ -156,17 +163,131 @@ void PrintProgress(const std::string& name, const ExperimentEvent& e) {
   }
 }
 
-void RunOne(const std::string& path, const std::string& out, int jobs, bool quick) {
-  const ExperimentConfig config = ExperimentConfig::FromFile(path);
+// Runs one config: alone (session empty) or as this rank's share of an MPI job.
+void RunOne(const std::string& path, const std::string& out, const ExperimentFlags& flags,
+            MpiSession* session) {
   ExperimentOptions options;
-  options.out_folder = out.empty() ? (fs::path("results") / config.name).string() : out;
-  options.jobs = jobs;
-  options.quick = quick;
-  options.progress = [name = config.name](const ExperimentEvent& e) { PrintProgress(name, e); };
-  const auto rows = RunExperiment(config, options);
+  options.jobs = flags.jobs;
+  options.quick = flags.quick;
+#if GGK_HAVE_MPI
+  std::unique_ptr<MpiTrialQueue> queue;
+  if (session != nullptr) {
+    MpiQueueOptions mpi;
+    mpi.timeout_seconds = flags.rank_timeout;
+    queue = std::make_unique<MpiTrialQueue>(*session, mpi);
+    options.queue = queue.get();
+  }
+#endif
+  const std::string prefix = session != nullptr ? session->Prefix() : std::string();
+  ExperimentConfig config;
+  std::vector<SummaryRow> rows;
+  try {
+    config = ExperimentConfig::FromFile(path);
+    options.out_folder = out.empty() ? (fs::path("results") / config.name).string() : out;
+    options.progress = [name = prefix + config.name](const ExperimentEvent& e) {
+      PrintProgress(name, e);
+    };
+    rows = RunExperiment(config, options);
+  } catch (const ExitStatus&) {
+    throw;
+#if GGK_HAVE_MPI
+  } catch (const RankFailure&) {
+    throw;
+  } catch (...) {
+    if (!queue) throw;
+    // Before the run: agree with the other ranks so that none waits for this one. During it:
+    // a failure rank 0 has heard of is printed there, once.
+    int status = 2;
+    std::string message = "unexpected error";
+    try {
+      throw;
+    } catch (const std::bad_alloc&) {
+      status = 3;
+      message = "out of memory";
+    } catch (const std::exception& e) {
+      message = e.what();
+    }
+    if (!queue->entered_setup()) queue->Withdraw(message, status);
+    if (session->rank() != 0 && queue->reported()) throw RankFailure("", status, true, false);
+    throw;
+#endif
+  }
+  if (session != nullptr && session->rank() != 0) return;  // rank 0 prints the tables
   PrintTable(config, rows);
   PrintTuningTable(config, rows, options.out_folder);
   std::cout << fmt::format("  results in {}/ (trials.csv, summary.csv)\n", options.out_folder);
+#if GGK_HAVE_MPI
+  if (queue && session->size() > 1) {
+    // The queue's cost per trial: how long workers waited for their next trial number.
+    std::string per_rank;
+    int requests = 0;
+    double wait = 0.0;
+    double max_wait = 0.0;
+    for (const MpiQueueStats& s : queue->stats()) {
+      per_rank += fmt::format("{}{}", per_rank.empty() ? "" : ", ", s.trials);
+      requests += s.requests;
+      wait += s.wait_seconds;
+      max_wait = std::max(max_wait, s.max_wait_seconds);
+    }
+    std::cerr << fmt::format(
+        "{}: {} ranks ran {} trials; waiting for a trial took {:.3f} ms on average over {} "
+        "requests (at most {:.3f} ms)\n",
+        config.name, session->size(), per_rank, requests > 0 ? 1e3 * wait / requests : 0.0,
+        requests, 1e3 * max_wait);
+  }
+#endif
+}
+
+// Runs `body` alone, or inside an MPI session when a launcher started this process as one of
+// several ranks. Under MPI every message is printed before MPI_Finalize (a rank that exits
+// non-zero makes mpirun stop the others) and the process then ends with its status.
+void WithRanks(const std::function<void(MpiSession*)>& body) {
+  const int ranks = LaunchedAsRanks();
+  if (ranks == 0 || (ranks == 1 && !BuiltWithMpi())) {
+    body(nullptr);
+    return;
+  }
+  int status = 0;
+  {
+    MpiSession session;
+    try {
+      body(&session);
+#if GGK_HAVE_MPI
+    } catch (const RankFailure& e) {
+      if (!e.quiet()) PrintError(e.what());
+      status = e.status();
+      if (e.abort()) {
+        std::cerr.flush();
+        session.Abort(status);
+      }
+#endif
+    } catch (const ExitStatus& e) {
+      status = e.status;
+    } catch (const CLI::Error&) {
+      throw;
+    } catch (const Error& e) {
+      PrintError(session.Prefix() + e.what());
+      status = 2;
+    } catch (const std::bad_alloc&) {
+      PrintError(session.Prefix() + "out of memory");
+      status = 3;
+    } catch (const std::exception& e) {
+      PrintError(session.Prefix() + "unexpected error: " + e.what());
+      status = 1;
+    }
+    std::cout.flush();
+    std::cerr.flush();
+  }
+  if (status != 0) throw ExitStatus{status};
+}
+
+void AddRankTimeout(CLI::App& command, ExperimentFlags& flags) {
+  command
+      .add_option("--rank-timeout", flags.rank_timeout,
+                  "Under mpirun: seconds of silence after which a rank is taken for dead "
+                  "(docs/distributed.md)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 86400.0));
 }
 
 }  // namespace
@@ -186,6 +307,7 @@ void AddExperimentCommands(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, ExperimentOptions::kMaxJobs));
   experiment->add_flag("--quick", flags->quick, "Run the config's quick_trials instead of trials");
+  AddRankTimeout(*experiment, *flags);
   experiment->callback([flags] {
     if (flags->keys) {
       std::cout << ConfigKeysMarkdown();
@@ -193,7 +315,7 @@ void AddExperimentCommands(CLI::App& app) {
     }
     if (flags->config.empty())
       throw InvalidArgument("experiment: a config file is required (or --keys)");
-    RunOne(flags->config, flags->out, flags->jobs, flags->quick);
+    WithRanks([&](MpiSession* session) { RunOne(flags->config, flags->out, *flags, session); });
   });
 
   auto rflags = std::make_shared<ExperimentFlags>();
@@ -217,6 +339,7 @@ void AddExperimentCommands(CLI::App& app) {
       ->check(CLI::Range(1, ExperimentOptions::kMaxJobs));
   reproduce->add_flag("--quick", rflags->quick,
                       "Fewer trials (each config's quick_trials), same figures");
+  AddRankTimeout(*reproduce, *rflags);
   reproduce->callback([rflags] {
     std::vector<std::string> configs;
     for (const auto& [name, list] : Reproductions()) {
@@ -226,12 +349,14 @@ void AddExperimentCommands(CLI::App& app) {
       }
     }
     const std::string data = rflags->data.empty() ? DefaultDataFolder() : rflags->data;
-    for (const std::string& c : configs) {
-      const std::string path = (fs::path(data) / "experiments" / (c + ".json")).string();
-      const std::string parent = rflags->out.empty() ? "results" : rflags->out;
-      const std::string folder = (fs::path(parent) / (rflags->quick ? c + "-quick" : c)).string();
-      RunOne(path, folder, rflags->jobs, rflags->quick);
-    }
+    WithRanks([&](MpiSession* session) {
+      for (const std::string& c : configs) {
+        const std::string path = (fs::path(data) / "experiments" / (c + ".json")).string();
+        const std::string parent = rflags->out.empty() ? "results" : rflags->out;
+        const std::string folder = (fs::path(parent) / (rflags->quick ? c + "-quick" : c)).string();
+        RunOne(path, folder, *rflags, session);
+      }
+    });
   });
 }
 

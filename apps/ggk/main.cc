@@ -16,10 +16,6 @@ namespace {
 // Messages are one line of at most about 300 characters, with unprintable bytes escaped.
 constexpr std::size_t kMaxMessage = 290;
 
-void PrintError(const std::string& message) {
-  std::cerr << "ggk: " << ggk::Printable(message, kMaxMessage) << "\n";
-}
-
 // The deepest subcommand that was parsed, for "run 'ggk <command> --help'".
 std::string HelpHint(const CLI::App& app) {
   for (const CLI::App* sub : app.get_subcommands()) {
@@ -29,6 +25,10 @@ std::string HelpHint(const CLI::App& app) {
 }
 
 }  // namespace
+
+void ggk::cli::PrintError(const std::string& message) {
+  std::cerr << "ggk: " << ggk::Printable(message, kMaxMessage) << "\n";
+}
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -56,26 +56,29 @@ int main(int argc, char** argv) {
       names += (names.empty() ? "" : ", ") + sub->get_name();
     }
     if (!known) {
-      PrintError("'" + name + "' is not a command (commands: " + names + "; run 'ggk --help')");
+      ggk::cli::PrintError("'" + name + "' is not a command (commands: " + names +
+                           "; run 'ggk --help')");
       return 2;
     }
   }
   try {
     app.parse(argc, argv);
+  } catch (const ggk::cli::ExitStatus& e) {
+    return e.status;
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    PrintError(std::string(e.what()) + " (" + HelpHint(app) + ")");
+    ggk::cli::PrintError(std::string(e.what()) + " (" + HelpHint(app) + ")");
     return 2;
   } catch (const ggk::Error& e) {
-    PrintError(e.what());
+    ggk::cli::PrintError(e.what());
     return 2;
   } catch (const std::bad_alloc&) {
-    PrintError(
+    ggk::cli::PrintError(
         "out of memory: the input needs more memory than this machine has free (use a smaller "
         "input, or lower the sizes it asks for)");
     return 3;
   } catch (const std::exception& e) {
-    PrintError(std::string("unexpected error: ") + e.what());
+    ggk::cli::PrintError(std::string("unexpected error: ") + e.what());
     return 1;
   }
   return 0;

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
@@ -72,20 +73,48 @@ void Sync(const std::string& path, bool folder) {
   }
 }
 
-// The PID in "NAME.tmp-PID-N", or 0 when `name` is not such a file (or not of `target` when
-// given).
+// This machine's name as it appears in temporary files: letters, digits and dots only, so that
+// processes of several machines sharing a folder (MPI ranks, docs/distributed.md) can tell their
+// own temporaries from the others'.
+const std::string& HostTag() {
+  static const std::string tag = [] {
+    char name[256] = {0};
+    if (::gethostname(name, sizeof(name) - 1) != 0) return std::string("host");
+    std::string t;
+    for (const char* c = name; *c != '\0' && t.size() < 64; ++c) {
+      if (std::isalnum(static_cast<unsigned char>(*c)) || *c == '.') t += *c;
+    }
+    return t.empty() ? std::string("host") : t;
+  }();
+  return tag;
+}
+
+// The PID in "NAME.tmp-HOST-PID-N" written on this machine (or in the older "NAME.tmp-PID-N"),
+// or 0 when `name` is not such a file, is another machine's, or is not of `target` when given.
 long TemporaryPid(const std::string& name, const std::string& target) {
   const std::size_t at = name.rfind(".tmp-");
   if (at == std::string::npos || at == 0) return 0;
   if (!target.empty() && name.substr(0, at) != target) return 0;
-  const char* begin = name.c_str() + at + 5;
-  const char* end = name.c_str() + name.size();
+  const std::string rest = name.substr(at + 5);
+  const std::size_t last = rest.rfind('-');
+  if (last == std::string::npos || last == 0) return 0;
+  const std::size_t before = rest.rfind('-', last - 1);
+  const std::string host = before == std::string::npos ? "" : rest.substr(0, before);
+  const std::string pid_text = before == std::string::npos
+                                   ? rest.substr(0, last)
+                                   : rest.substr(before + 1, last - before - 1);
+  const std::string counter_text = rest.substr(last + 1);
+  if (before != std::string::npos && host != HostTag()) return 0;
   long pid = 0;
-  const auto [next, ec] = std::from_chars(begin, end, pid);
-  if (ec != std::errc() || next == end || *next != '-' || pid <= 0) return 0;
+  const auto [end1, ec1] = std::from_chars(pid_text.data(), pid_text.data() + pid_text.size(), pid);
+  if (ec1 != std::errc() || end1 != pid_text.data() + pid_text.size() || pid <= 0) return 0;
   long counter = 0;
-  const auto [last, ec2] = std::from_chars(next + 1, end, counter);
-  if (ec2 != std::errc() || last != end) return 0;
+  const auto [end2, ec2] =
+      std::from_chars(counter_text.data(), counter_text.data() + counter_text.size(), counter);
+  if (ec2 != std::errc() || end2 != counter_text.data() + counter_text.size() ||
+      counter_text.empty()) {
+    return 0;
+  }
   return pid;
 }
 
@@ -118,8 +147,8 @@ void WriteFileAtomically(const std::string& path, const std::function<void(std::
   const fs::path target(path);
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
   RemoveStale(folder, target.filename().string());
-  const std::string temporary =
-      fmt::format("{}.tmp-{}-{}", path, static_cast<long>(::getpid()), counter.fetch_add(1));
+  const std::string temporary = fmt::format("{}.tmp-{}-{}-{}", path, HostTag(),
+                                            static_cast<long>(::getpid()), counter.fetch_add(1));
   const int slot = Register(temporary);
   try {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);

@@ -184,5 +184,20 @@ TEST(GgkHardening, NaiveEngineNeedsForceOnLargeGraphs) {
   EXPECT_THAT(refused.err, HasSubstr("unless forced (--force)"));
 }
 
+#if !GGK_HAVE_MPI
+// Built without MPI (the sanitizer build), ggk started as one of several ranks refuses to run
+// instead of running every trial in every rank.
+TEST(GgkHardening, RanksWithoutMpiAreRefused) {
+  testing::TemporaryFolder folder;
+  const CommandResult run = testing::Shell(
+      "env OMPI_COMM_WORLD_SIZE=2 " + std::string(GGK_BINARY) + " experiment " +
+      testing::SourcePath("data/experiments/fig1-4.json") + " --quick --out " + folder.File("x"));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr("built without MPI"));
+  ExpectOneLine(run);
+  EXPECT_FALSE(std::filesystem::exists(folder.File("x")));
+}
+#endif
+
 }  // namespace
 }  // namespace ggk

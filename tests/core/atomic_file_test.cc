@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 
@@ -64,6 +65,34 @@ TEST(WriteFileAtomically, StaleTemporaryFilesOfDeadProcessesAreRemoved) {
   EXPECT_FALSE(std::filesystem::exists(folder.File("other.txt.tmp-999999999-0")));
   EXPECT_TRUE(std::filesystem::exists(live));
   EXPECT_TRUE(std::filesystem::exists(folder.File("unrelated.tmp-x")));
+}
+
+// In a folder that several machines share (MPI ranks), a machine removes its own dead processes'
+// temporaries (PATH.tmp-HOST-PID-N with HOST its name, letters, digits and dots) and never
+// another machine's, whose PIDs it cannot check.
+TEST(WriteFileAtomically, TemporaryFilesOfOtherMachinesAreKept) {
+  testing::TemporaryFolder folder;
+  const std::string path = folder.File("a.txt");
+  char name[256] = {0};
+  ASSERT_EQ(::gethostname(name, sizeof(name) - 1), 0);
+  std::string host;
+  for (const char* c = name; *c != '\0' && host.size() < 64; ++c) {
+    if (std::isalnum(static_cast<unsigned char>(*c)) || *c == '.') host += *c;
+  }
+  if (host.empty()) host = "host";
+  const std::string mine = path + ".tmp-" + host + "-999999999-1";
+  const std::string theirs = path + ".tmp-" + host + "x.other-999999999-2";
+  const std::string live = path + ".tmp-" + host + "-" + std::to_string(::getpid()) + "-7";
+  std::ofstream(mine) << "stale, this machine";
+  std::ofstream(theirs) << "another machine's write";
+  std::ofstream(live) << "in progress here";
+  WriteFileAtomically(path, [](std::ostream& o) { o << "new"; });
+  EXPECT_FALSE(std::filesystem::exists(mine));
+  EXPECT_TRUE(std::filesystem::exists(theirs));
+  EXPECT_TRUE(std::filesystem::exists(live));
+  EXPECT_EQ(RemoveStaleTemporaryFiles(folder.File("")), 0);
+  EXPECT_TRUE(std::filesystem::exists(theirs));
+  EXPECT_EQ(testing::ReadAll(path), "new");
 }
 
 // A process interrupted by SIGINT in the middle of a write leaves neither the file nor its

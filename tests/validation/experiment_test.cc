@@ -4,16 +4,23 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <latch>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 #include "ggk/core/domain_spec.h"
 #include "ggk/core/error.h"
 #include "ggk/core/random_walk_sampler.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/policy_error_record.h"
+#include "ggk/validation/trial_queue.h"
 #include "testing/cli_runner.h"
 #include "testing/test_support.h"
 #include "testing/trial_files.h"
@@ -63,6 +70,119 @@ TEST_F(Experiment, ResultsDoNotDependOnTheNumberOfJobs) {
   // 1 header + 4 trials x 5 runs.
   const std::string trials = ReadAll(folder_.File("one/trials.csv"));
   EXPECT_EQ(std::count(trials.begin(), trials.end(), '\n'), 21);
+}
+
+// A queue shared by `processes` RunExperiment calls on threads, standing in for processes that
+// share a folder (the command line's MPI queue): one sets the folder up while the others wait,
+// trials go out in a scrambled order, and process 0 merges after everyone is done.
+class SharedQueue {
+ public:
+  SharedQueue(int processes, std::vector<int> order)
+      : order_(std::move(order)), ready_(processes), finished_(processes) {}
+
+  class View final : public TrialQueue {
+   public:
+    View(SharedQueue& shared, int process) : shared_(shared), process_(process) {}
+    void Setup(const std::function<void()>& setup) override {
+      if (process_ == 0) setup();
+      shared_.ready_.arrive_and_wait();
+    }
+    void Start(int trials) override { EXPECT_EQ(trials, static_cast<int>(shared_.order_.size())); }
+    std::optional<int> Next() override {
+      const int i = shared_.next_.fetch_add(1);
+      if (i >= static_cast<int>(shared_.order_.size())) return std::nullopt;
+      return shared_.order_[static_cast<std::size_t>(i)];
+    }
+    void Finished(int t) override {
+      std::lock_guard<std::mutex> lock(shared_.mutex_);
+      ++shared_.finished_trials_[t];
+    }
+    void Fail(const std::string& message, int) override { ADD_FAILURE() << message; }
+    bool Finish() override {
+      shared_.finished_.arrive_and_wait();
+      return process_ == 0;
+    }
+
+   private:
+    SharedQueue& shared_;
+    int process_;
+  };
+
+  std::mutex mutex_;
+  std::map<int, int> finished_trials_;
+
+ private:
+  std::vector<int> order_;
+  std::atomic<int> next_{0};
+  std::latch ready_;
+  std::latch finished_;
+};
+
+TEST_F(Experiment, ProcessesSharingAQueueWriteTheTablesOfOne) {
+  const ExperimentConfig config =
+      ExperimentConfig::FromFile(WriteConfig(methods_, ", \"policy_errors\": true"));
+  RunExperiment(config, Options("alone", 1));
+  SharedQueue shared(3, {2, 0, 3, 1});
+  std::vector<std::vector<SummaryRow>> summaries(3);
+  std::vector<std::unique_ptr<SharedQueue::View>> views;
+  for (int p = 0; p < 3; ++p) views.push_back(std::make_unique<SharedQueue::View>(shared, p));
+  {
+    std::vector<std::thread> processes;
+    for (int p = 0; p < 3; ++p) {
+      processes.emplace_back([&, p] {
+        ExperimentOptions options = Options("shared", p == 1 ? 2 : 1);
+        options.queue = views[static_cast<std::size_t>(p)].get();
+        summaries[static_cast<std::size_t>(p)] = RunExperiment(config, options);
+      });
+    }
+    for (std::thread& t : processes) t.join();
+  }
+  EXPECT_EQ(shared.finished_trials_, (std::map<int, int>{{0, 1}, {1, 1}, {2, 1}, {3, 1}}));
+  EXPECT_FALSE(summaries[0].empty());  // process 0 merged
+  EXPECT_TRUE(summaries[1].empty());
+  EXPECT_TRUE(summaries[2].empty());
+  const std::string trials = ReadAll(folder_.File("alone/trials.csv"));
+  ASSERT_FALSE(trials.empty());
+  EXPECT_EQ(WithoutTimings(trials), WithoutTimings(ReadAll(folder_.File("shared/trials.csv"))));
+  EXPECT_EQ(ReadAll(folder_.File("alone/policy_errors.csv")),
+            ReadAll(folder_.File("shared/policy_errors.csv")));
+  const auto alone = Summarize(ReadTrialFile(folder_.File("alone/trials.csv")));
+  ASSERT_EQ(alone.size(), summaries[0].size());
+  for (std::size_t i = 0; i < alone.size(); ++i) {
+    EXPECT_EQ(alone[i].fraction_optimal.mean, summaries[0][i].fraction_optimal.mean);
+    EXPECT_EQ(alone[i].mse.mean, summaries[0][i].mse.mean);
+  }
+}
+
+// The merging process refuses to write tables from a trial file another process should have
+// written but that is not there (a folder that is not shared).
+TEST_F(Experiment, TheMergingProcessNamesATrialFileItCannotSee) {
+  const ExperimentConfig config = ExperimentConfig::FromFile(WriteConfig(methods_));
+  class Skipping final : public TrialQueue {
+   public:
+    void Setup(const std::function<void()>& setup) override { setup(); }
+    void Start(int) override {}
+    std::optional<int> Next() override {
+      if (next_ > 0) return std::nullopt;  // trials 1-3 "ran elsewhere"
+      return next_++;
+    }
+    void Finished(int) override {}
+    void Fail(const std::string&, int) override {}
+    bool Finish() override { return true; }
+
+   private:
+    int next_ = 0;
+  } queue;
+  ExperimentOptions options = Options("unshared", 1);
+  options.queue = &queue;
+  try {
+    RunExperiment(config, options);
+    ADD_FAILURE() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("trial_0001.csv"));
+    EXPECT_THAT(e.what(), HasSubstr("ran in another process"));
+  }
+  EXPECT_FALSE(std::filesystem::exists(folder_.File("unshared/summary.csv")));
 }
 
 TEST_F(Experiment, ResumesFromTheTrialsAlreadyFinished) {

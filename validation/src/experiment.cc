@@ -12,8 +12,10 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <thread>
+#include <utility>
 
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/domain_spec.h"
@@ -23,6 +25,7 @@
 #include "ggk/validation/continuous_trial.h"
 #include "ggk/validation/policy_error_record.h"
 #include "ggk/validation/state_table.h"
+#include "ggk/validation/trial_queue.h"
 #include "ggk/validation/tuned_trial.h"
 #include "ggk/validation/tuning_comparison.h"
 
@@ -107,6 +110,21 @@ void CheckOrWriteConfig(const ExperimentConfig& config, const fs::path& out) {
   WriteFileAtomically(saved.string(), [&](std::ostream& o) { o << canonical; });
 }
 
+// A worker's error as a message and the exit status it deserves (2 bad input, 3 resources).
+std::pair<std::string, int> Describe(const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const std::bad_alloc&) {
+    return {"out of memory", 3};
+  } catch (const Error& e) {
+    return {e.what(), 2};
+  } catch (const std::exception& e) {
+    return {fmt::format("unexpected error: {}", e.what()), 1};
+  } catch (...) {
+    return {"unexpected error", 1};
+  }
+}
+
 }  // namespace
 
 std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
@@ -135,29 +153,33 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
   }
 
   const fs::path out(options.out_folder);
-  std::error_code error;
-  fs::create_directories(out / "trials", error);
-  if (error) {
-    throw IoError(
-        fmt::format("{}: cannot create the output folder ({})", out.string(), error.message()));
-  }
-  CheckOrWriteConfig(config, out);
-
+  LocalTrialQueue local_queue;
+  TrialQueue& queue = options.queue != nullptr ? *options.queue : local_queue;
   std::mutex mutex;  // serialises progress calls and guards `failure`
   const auto report = [&](const ExperimentEvent& event) {
     if (!options.progress) return;
     std::lock_guard<std::mutex> lock(mutex);
     options.progress(event);
   };
-  int stale = 0;
-  for (const fs::path& folder : {out, out / "trials", out / "states", out / "trajectories"})
-    stale += RemoveStaleTemporaryFiles(folder.string());
-  if (stale > 0) {
-    ExperimentEvent event;
-    event.kind = ExperimentEvent::Kind::kStaleFilesRemoved;
-    event.count = stale;
-    report(event);
-  }
+  // The folder, config.json and the clean-up of killed runs, in one process before any trial.
+  queue.Setup([&] {
+    std::error_code error;
+    fs::create_directories(out / "trials", error);
+    if (error) {
+      throw IoError(
+          fmt::format("{}: cannot create the output folder ({})", out.string(), error.message()));
+    }
+    CheckOrWriteConfig(config, out);
+    int stale = 0;
+    for (const fs::path& folder : {out, out / "trials", out / "states", out / "trajectories"})
+      stale += RemoveStaleTemporaryFiles(folder.string());
+    if (stale > 0) {
+      ExperimentEvent event;
+      event.kind = ExperimentEvent::Kind::kStaleFilesRemoved;
+      event.count = stale;
+      report(event);
+    }
+  });
 
   const int trials = options.quick ? config.quick_trials : config.trials;
   const int rows_per_trial = static_cast<int>(config.RunsPerTrial());
@@ -200,7 +222,8 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
   // Each trial's rows, kept or computed; merged after the run without reading the files again.
   std::vector<std::vector<TrialRecord>> trial_rows(static_cast<std::size_t>(trials));
   std::vector<std::vector<PolicyErrorRecord>> error_rows(static_cast<std::size_t>(trials));
-  std::atomic<int> next{0};
+  // Which trials this process holds rows of; the merging process reads the others' files.
+  std::vector<char> have(static_cast<std::size_t>(trials), 0);
   std::atomic<int> done{0};
   std::exception_ptr failure;
   const auto failed = [&] {
@@ -210,7 +233,8 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
   const Stopwatch started;
   const auto seconds = [&] { return started.ElapsedSeconds(); };
   const auto work = [&] {
-    for (int t = next.fetch_add(1); t < trials && !failed(); t = next.fetch_add(1)) {
+    for (std::optional<int> next = queue.Next(); next && !failed(); next = queue.Next()) {
+      const int t = *next;
       try {
         std::string reason;
         if (auto kept = ReadCompleteTrialFile(trial_file(t), t, rows_per_trial, &reason)) {
@@ -218,6 +242,8 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
           if (!config.policy_errors || (errors = kept_errors(t, &reason))) {
             trial_rows[static_cast<std::size_t>(t)] = std::move(*kept);
             if (errors) error_rows[static_cast<std::size_t>(t)] = std::move(*errors);
+            have[static_cast<std::size_t>(t)] = 1;
+            queue.Finished(t);
             report({ExperimentEvent::Kind::kTrialKept, t, ++done, trials, 0, seconds(), ""});
             continue;
           }
@@ -278,15 +304,24 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
         });
         trial_rows[static_cast<std::size_t>(t)] = std::move(records);
         error_rows[static_cast<std::size_t>(t)] = std::move(errors);
+        have[static_cast<std::size_t>(t)] = 1;
+        queue.Finished(t);
         report({ExperimentEvent::Kind::kTrialFinished, t, ++done, trials, 0, seconds(), ""});
       } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
+        const std::exception_ptr error = std::current_exception();
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          if (failure) return;
+          failure = error;
+        }
+        const auto [message, status] = Describe(error);
+        queue.Fail(fmt::format("trial {}: {}", t, message), status);
         return;
       }
     }
   };
-  const int jobs = std::min(options.jobs, trials);
+  queue.Start(trials);
+  const int jobs = std::max(1, std::min(options.jobs, trials));
   if (jobs == 1) {
     work();
   } else {
@@ -294,7 +329,34 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
     for (int j = 0; j < jobs; ++j) pool.emplace_back(work);
     for (auto& th : pool) th.join();
   }
-  if (failure) std::rethrow_exception(failure);
+  if (failure) {
+    // The other processes learn of it through the queue; this process's error is the one to
+    // report here.
+    try {
+      queue.Finish();
+    } catch (const Error&) {
+    }
+    std::rethrow_exception(failure);
+  }
+  if (!queue.Finish()) return {};
+
+  // Trials other processes ran: their files, complete, on the shared output folder.
+  for (int t = 0; t < trials; ++t) {
+    if (have[static_cast<std::size_t>(t)]) continue;
+    std::string reason;
+    std::optional<std::vector<TrialRecord>> rows =
+        ReadCompleteTrialFile(trial_file(t), t, rows_per_trial, &reason);
+    std::optional<std::vector<PolicyErrorRecord>> errors;
+    if (rows && config.policy_errors && !(errors = kept_errors(t, &reason))) rows.reset();
+    if (!rows) {
+      throw IoError(fmt::format(
+          "{}: trial {} ran in another process but its file is not complete here ({}); the "
+          "output folder must be one file system that every process sees (docs/distributed.md)",
+          trial_file(t), t, reason));
+    }
+    trial_rows[static_cast<std::size_t>(t)] = std::move(*rows);
+    if (errors) error_rows[static_cast<std::size_t>(t)] = std::move(*errors);
+  }
 
   // Merge the finished trials in trial order and aggregate.
   std::vector<TrialRecord> records;

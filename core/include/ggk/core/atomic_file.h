@@ -8,18 +8,20 @@
 
 namespace ggk {
 
-/// Calls `write` on a stream to a temporary file `PATH.tmp-PID-N` beside `path`, flushes it to
+/// Calls `write` on a stream to a temporary file `PATH.tmp-HOST-PID-N` beside `path`, flushes it to
 /// disk (fsync), renames it onto `path` and syncs the folder, so that after a crash `path` holds
 /// either the old or the new content, complete. On any failure (including an exception from
 /// `write`) the temporary file is removed, `path` is left as it was, and IoError (or the
 /// callback's exception) propagates. Stale temporary files of `path` left by a killed process
-/// (one whose PID no longer runs) are removed first. While a write is in progress its temporary
-/// file is registered, so RemoveTemporaryFilesOnSignal can delete it when the process is
+/// of this machine (HOST is its name; one whose PID no longer runs) are removed first; other
+/// machines' temporaries in a shared folder are left to them. While a write is in progress its
+/// temporary file is registered, so RemoveTemporaryFilesOnSignal can delete it when the process is
 /// interrupted. Thread-safe.
 void WriteFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
-/// Removes, in `folder` (not recursively), every temporary file `NAME.tmp-PID-N` of
-/// WriteFileAtomically whose process PID no longer runs. Returns how many were removed.
+/// Removes, in `folder` (not recursively), every temporary file `NAME.tmp-HOST-PID-N` of
+/// WriteFileAtomically written on this machine whose process PID no longer runs (and those of the
+/// older form `NAME.tmp-PID-N`). Returns how many were removed.
 int RemoveStaleTemporaryFiles(const std::string& folder);
 
 /// Installs SIGINT and SIGTERM handlers that delete the temporary files of the writes in progress,

@@ -11,6 +11,7 @@
 
 #include "ggk/validation/experiment_config.h"
 #include "ggk/validation/experiment_summary.h"
+#include "ggk/validation/trial_queue.h"
 #include "ggk/validation/trial_table.h"
 
 namespace ggk {
@@ -46,16 +47,22 @@ struct ExperimentOptions {
   bool quick = false;
   /// Called for every event, one call at a time (from the worker threads); may be empty.
   std::function<void(const ExperimentEvent&)> progress;
+  /// Where the trials come from (trial_queue.h); empty: this process runs them all. With a queue
+  /// that spreads them over processes, every process calls RunExperiment with the same config
+  /// and folder.
+  TrialQueue* queue = nullptr;
 
   static constexpr int kMaxJobs = 1024;
 };
 
-/// Runs (or resumes) the experiment. Trial t draws its samples from
-/// Rng::ForStream(seed, t, kSampling) and its centers from Rng::ForStream(seed, t, kCenters), so
-/// finished trials kept in out_folder are reused when the same config runs again there; a trial
-/// file that is empty, truncated or malformed is run again. Nothing is written before the config
-/// has been checked against its domain (maze loads, p and explicit centers fit its states).
-/// \throws InvalidArgument when out_folder holds results of a different config, or the config
+/// Runs (or resumes) the experiment, or this process's share of it (ExperimentOptions::queue).
+/// Trial t draws its samples from Rng::ForStream(seed, t, kSampling) and its centers from
+/// Rng::ForStream(seed, t, kCenters), so finished trials kept in out_folder are reused when the
+/// same config runs again there; a trial file that is empty, truncated or malformed is run again.
+/// Nothing is written before the config has been checked against its domain (maze loads, p and
+/// explicit centers fit its states). Returns the summary in the process that writes the tables, and
+/// nothing in the others. \throws InvalidArgument when out_folder holds results of a different
+/// config, or the config
 ///   does not fit its domain; ParseError for a bad maze.
 std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
                                       const ExperimentOptions& options);
