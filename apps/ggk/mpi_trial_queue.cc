@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <mpi.h>
 #include <signal.h>
+#include <sys/prctl.h>
 
 #include <algorithm>
 #include <charconv>
@@ -13,9 +14,7 @@
 namespace ggk::cli {
 namespace {
 
-// Message tags; every payload is text, so one receive path serves them all.
-constexpr int kRequest = 11;    // rank > 0 asks for a trial
-constexpr int kTrial = 12;      // rank 0 answers: the trial, or -1 for none
+// Message tags (ranks > 0 to rank 0); every payload is text, so one receive path serves them all.
 constexpr int kDone = 13;       // a trial's file is complete
 constexpr int kHeartbeat = 14;  // still alive
 constexpr int kFail = 15;       // "STATUS\nMESSAGE"
@@ -25,22 +24,40 @@ using Clock = std::chrono::steady_clock;
 
 std::chrono::duration<double> Seconds(double s) { return std::chrono::duration<double>(s); }
 
-// Polling with a back-off from 10 to 200 microseconds: fast answers without spinning a core.
+// Polling with a back-off from 5 to `cap` microseconds: fast answers without spinning a core.
+// The calling thread's timer slack is cut to 1 microsecond first: Linux's default (50) makes a
+// 5-microsecond sleep last about 90 (measured here), which used to double the queue's round trip.
 class Backoff {
  public:
-  void Reset() { delay_ = std::chrono::microseconds(10); }
+  explicit Backoff(int cap_microseconds) : cap_(cap_microseconds) {
+    thread_local const bool precise = [] {
+      ::prctl(PR_SET_TIMERSLACK, 1000UL, 0UL, 0UL, 0UL);
+      return true;
+    }();
+    (void)precise;
+  }
+  void Reset() { delay_ = std::chrono::microseconds(5); }
   void Wait() {
     std::this_thread::sleep_for(delay_);
-    delay_ = std::min(delay_ * 2, std::chrono::microseconds(200));
+    delay_ = std::min(delay_ * 2, cap_);
   }
 
  private:
-  std::chrono::microseconds delay_{10};
+  std::chrono::microseconds cap_;
+  std::chrono::microseconds delay_{5};
 };
 
+// The dispatcher sleeps at most this long between polls when idle (it also drives the progress of
+// one-sided operations where the network cannot do them alone); a rank waiting for its trial
+// polls more often, since it has nothing else to do; the final barrier waits gently.
+constexpr int kDispatcherPollMicroseconds = 200;
+constexpr int kAnswerPollMicroseconds = 20;
+constexpr int kBarrierPollMicroseconds = 1000;
+
 // Waits for a non-blocking operation until `deadline`; false when it passed.
-bool WaitUntil(MPI_Request* request, Clock::time_point deadline) {
-  Backoff backoff;
+bool WaitUntil(MPI_Request* request, Clock::time_point deadline,
+               int poll_microseconds = kAnswerPollMicroseconds) {
+  Backoff backoff(poll_microseconds);
   for (;;) {
     int flag = 0;
     MPI_Test(request, &flag, MPI_STATUS_IGNORE);
@@ -158,20 +175,47 @@ void MpiTrialQueue::Withdraw(const std::string& message, int status) {
 
 void MpiTrialQueue::Start(int trials) {
   trials_ = trials;
+  // The counter: one integer in rank 0's window, set to 0 before anyone fetches from it.
+  MPI_Win_allocate(session_.rank() == 0 ? static_cast<MPI_Aint>(sizeof(int)) : 0,
+                   static_cast<int>(sizeof(int)), MPI_INFO_NULL, MPI_COMM_WORLD, &counter_,
+                   &window_);
   if (session_.rank() == 0) {
-    owner_.assign(static_cast<std::size_t>(trials), -1);
+    MPI_Win_lock(MPI_LOCK_EXCLUSIVE, 0, 0, window_);
+    *counter_ = 0;
+    MPI_Win_unlock(0, window_);
     done_.assign(static_cast<std::size_t>(trials), 0);
+  }
+  MPI_Request request;
+  MPI_Ibarrier(MPI_COMM_WORLD, &request);
+  if (!WaitUntil(&request, Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                              Seconds(options_.timeout_seconds)))) {
+    throw RankFailure(fmt::format("{}not every rank reached the first trial within {:g} s",
+                                  session_.Prefix(), options_.timeout_seconds),
+                      3, false, true);
+  }
+  MPI_Win_lock_all(0, window_);
+  if (session_.rank() == 0) {
     if (session_.size() > 1) dispatcher_ = std::thread([this] { Dispatch(); });
   } else {
     heartbeat_ = std::thread([this] { Beat(); });
   }
 }
 
-std::optional<int> MpiTrialQueue::Take(int rank) {
-  std::lock_guard<std::mutex> lock(state_mutex_);
-  if (stopping_ || next_ >= trials_) return std::nullopt;
-  owner_[static_cast<std::size_t>(next_)] = rank;
-  return next_++;
+std::optional<int> MpiTrialQueue::FetchAdd(int amount) {
+  int old = 0;
+  MPI_Request request;
+  MPI_Rget_accumulate(&amount, 1, MPI_INT, &old, 1, MPI_INT, 0, 0, 1, MPI_INT, MPI_SUM, window_,
+                      &request);
+  const Clock::time_point deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(Seconds(options_.timeout_seconds));
+  if (!WaitUntil(&request, deadline)) return std::nullopt;
+  return old;
+}
+
+void MpiTrialQueue::Stop() {
+  if (stopped_) return;
+  stopped_ = true;
+  FetchAdd(trials_);  // every later fetch sees at least trials_: none left
 }
 
 void MpiTrialQueue::Dispatch() {
@@ -182,31 +226,35 @@ void MpiTrialQueue::Dispatch() {
   int remaining = size - 1;
   const auto timeout =
       std::chrono::duration_cast<Clock::duration>(Seconds(options_.timeout_seconds));
-  Backoff backoff;
+  Backoff backoff(kDispatcherPollMicroseconds);
   while (remaining > 0) {
     int flag = 0;
     MPI_Status status;
-    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+    std::string payload;
+    {
+      std::lock_guard<std::mutex> mpi(mpi_mutex_);
+      MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+      if (flag) payload = Receive(status);
+    }
     if (!flag) {
       const Clock::time_point now = Clock::now();
       for (int r = 1; r < size; ++r) {
         if (out[static_cast<std::size_t>(r)] || now - last[static_cast<std::size_t>(r)] <= timeout)
           continue;
-        std::lock_guard<std::mutex> lock(state_mutex_);
-        std::vector<int> lost;
-        for (int t = 0; t < trials_; ++t) {
-          if (owner_[static_cast<std::size_t>(t)] == r && !done_[static_cast<std::size_t>(t)])
-            lost.push_back(t);
+        {
+          std::lock_guard<std::mutex> lock(state_mutex_);
+          if (failure_.empty()) {
+            failure_ = fmt::format(
+                "rank {} of {} sent nothing for {:g} s (--rank-timeout): it died or hangs", r, size,
+                options_.timeout_seconds);
+            failure_status_ = 3;
+          }
+          rank_lost_ = true;
         }
-        if (failure_.empty()) {
-          failure_ = fmt::format(
-              "rank {} of {} sent nothing for {:g} s (--rank-timeout): it died or hangs, with {} "
-              "unfinished",
-              r, size, options_.timeout_seconds, ListTrials(lost));
-          failure_status_ = 3;
+        {
+          std::lock_guard<std::mutex> mpi(mpi_mutex_);
+          Stop();
         }
-        rank_lost_ = true;
-        stopping_ = true;
         out[static_cast<std::size_t>(r)] = 1;
         --remaining;
       }
@@ -214,18 +262,10 @@ void MpiTrialQueue::Dispatch() {
       continue;
     }
     backoff.Reset();
-    const std::string payload = Receive(status);
     const int r = status.MPI_SOURCE;
     last[static_cast<std::size_t>(r)] = Clock::now();
     if (out[static_cast<std::size_t>(r)]) continue;  // late word of a rank taken for dead
     switch (status.MPI_TAG) {
-      case kRequest: {
-        const std::optional<int> t = Take(r);
-        const std::string answer = std::to_string(t ? *t : -1);
-        MPI_Send(answer.data(), static_cast<int>(answer.size()), MPI_CHAR, r, kTrial,
-                 MPI_COMM_WORLD);
-        break;
-      }
       case kDone: {
         const int t = ToInt(payload);
         std::lock_guard<std::mutex> lock(state_mutex_);
@@ -234,12 +274,15 @@ void MpiTrialQueue::Dispatch() {
       }
       case kFail: {
         const std::size_t cut = payload.find('\n');
-        std::lock_guard<std::mutex> lock(state_mutex_);
-        if (failure_.empty()) {
-          failure_ = payload.substr(cut == std::string::npos ? 0 : cut + 1);
-          failure_status_ = std::max(1, ToInt(payload.substr(0, cut)));
+        {
+          std::lock_guard<std::mutex> lock(state_mutex_);
+          if (failure_.empty()) {
+            failure_ = payload.substr(cut == std::string::npos ? 0 : cut + 1);
+            failure_status_ = std::max(1, ToInt(payload.substr(0, cut)));
+          }
         }
-        stopping_ = true;
+        std::lock_guard<std::mutex> mpi(mpi_mutex_);
+        Stop();
         break;
       }
       case kFinished: {
@@ -247,6 +290,7 @@ void MpiTrialQueue::Dispatch() {
         s.rank = r;
         std::sscanf(payload.c_str(), "%d %d %lf %lf", &s.trials, &s.requests, &s.wait_seconds,
                     &s.max_wait_seconds);
+        std::lock_guard<std::mutex> lock(state_mutex_);
         stats_.push_back(s);
         out[static_cast<std::size_t>(r)] = 1;
         --remaining;
@@ -261,30 +305,15 @@ void MpiTrialQueue::Dispatch() {
 std::optional<int> MpiTrialQueue::Next() {
   const Clock::time_point started = Clock::now();
   std::optional<int> t;
-  if (session_.rank() == 0) {
-    t = Take(0);
-  } else {
+  {
     std::lock_guard<std::mutex> lock(mpi_mutex_);
-    if (leader_lost_) return std::nullopt;
-    Send(kRequest, "");
-    const Clock::time_point deadline =
-        started + std::chrono::duration_cast<Clock::duration>(Seconds(options_.timeout_seconds));
-    Backoff backoff;
-    for (;;) {
-      int flag = 0;
-      MPI_Status status;
-      MPI_Iprobe(0, kTrial, MPI_COMM_WORLD, &flag, &status);
-      if (flag) {
-        const int answer = ToInt(Receive(status));
-        if (answer >= 0) t = answer;
-        break;
-      }
-      if (Clock::now() > deadline) {
-        leader_lost_ = true;
-        return std::nullopt;
-      }
-      backoff.Wait();
+    if (leader_lost_ || stopped_) return std::nullopt;
+    const std::optional<int> old = FetchAdd(1);
+    if (!old) {
+      leader_lost_ = true;
+      return std::nullopt;
     }
+    if (*old < trials_) t = *old;
   }
   const double waited = std::chrono::duration<double>(Clock::now() - started).count();
   std::lock_guard<std::mutex> lock(state_mutex_);
@@ -327,12 +356,15 @@ void MpiTrialQueue::InjectFault(int finished) {
 
 void MpiTrialQueue::Fail(const std::string& message, int status) {
   if (session_.rank() == 0) {
-    std::lock_guard<std::mutex> lock(state_mutex_);
-    if (failure_.empty()) {
-      failure_ = session_.Prefix() + message;
-      failure_status_ = status;
+    {
+      std::lock_guard<std::mutex> lock(state_mutex_);
+      if (failure_.empty()) {
+        failure_ = session_.Prefix() + message;
+        failure_status_ = status;
+      }
     }
-    stopping_ = true;
+    std::lock_guard<std::mutex> mpi(mpi_mutex_);
+    Stop();
     return;
   }
   std::lock_guard<std::mutex> lock(mpi_mutex_);
@@ -348,6 +380,20 @@ void MpiTrialQueue::Beat() {
     std::lock_guard<std::mutex> mpi(mpi_mutex_);
     Send(kHeartbeat, "");
   }
+}
+
+// Ends the passive epoch and frees the window once every rank is done with it. The barrier is
+// waited for gently and without a deadline: rank 0 may still be running a long last trial, and a
+// rank that died ends the job through mpirun.
+void MpiTrialQueue::CloseWindow() {
+  if (window_ == MPI_WIN_NULL) return;
+  std::lock_guard<std::mutex> lock(mpi_mutex_);
+  MPI_Win_unlock_all(window_);
+  MPI_Request request;
+  MPI_Ibarrier(MPI_COMM_WORLD, &request);
+  WaitUntil(&request, Clock::time_point::max(), kBarrierPollMicroseconds);
+  MPI_Win_free(&window_);
+  window_ = MPI_WIN_NULL;
 }
 
 bool MpiTrialQueue::Finish() {
@@ -369,13 +415,14 @@ bool MpiTrialQueue::Finish() {
                                     session_.Prefix(), options_.timeout_seconds),
                         3, false, true);
     }
+    CloseWindow();
     return false;
   }
   if (dispatcher_.joinable()) dispatcher_.join();
+  if (!rank_lost_) CloseWindow();  // a lost rank never joins the barrier; the job is aborted
   stats_.push_back(mine_);
   std::sort(stats_.begin(), stats_.end(),
             [](const MpiQueueStats& a, const MpiQueueStats& b) { return a.rank < b.rank; });
-  std::lock_guard<std::mutex> lock(state_mutex_);
   if (failure_.empty()) return true;
   std::vector<int> unfinished;
   for (int t = 0; t < trials_; ++t) {

@@ -1,8 +1,11 @@
 #pragma once
-// The experiment's trials spread over MPI ranks (docs/distributed.md): rank 0 hands them out one
-// at a time to whichever rank asks (dynamic load balancing, so a long trial stalls nobody), from a
-// dispatcher thread beside its own workers; every rank writes its trial files into the shared
-// output folder and rank 0 merges them. Ranks that go silent are noticed by a timeout.
+// The experiment's trials spread over MPI ranks (docs/distributed.md): each worker thread of every
+// rank takes the next trial from a counter in rank 0's memory when it is idle (dynamic load
+// balancing, so a long trial stalls nobody); a dispatcher thread on rank 0 collects completions,
+// failures and heartbeats; every rank writes its trial files into the shared output folder and
+// rank 0 merges them. Ranks that go silent are noticed by a timeout.
+
+#include <mpi.h>
 
 #include <atomic>
 #include <chrono>
@@ -83,10 +86,14 @@ class MpiTrialQueue final : public TrialQueue {
   // Agreement before the run: every rank's status (0 ready), rank 0's status. Returns
   // {max status, rank 0's status}.
   std::pair<int, int> Agree(int status);
-  void Dispatch();  // rank 0's thread
-  std::optional<int> Take(int rank);
-  void Beat();  // the heartbeat thread of ranks > 0
+  // Adds `amount` to the trial counter in rank 0's window and returns its old value, or nothing
+  // when rank 0 did not answer within the timeout. Call with mpi_mutex_ held.
+  std::optional<int> FetchAdd(int amount);
+  void Stop();      // no trial is handed out any more (rank 0, mpi_mutex_ held)
+  void Dispatch();  // rank 0's thread: done, failure, heartbeat and finish messages
+  void Beat();      // the heartbeat thread of ranks > 0
   void Send(int tag, const std::string& payload);
+  void CloseWindow();
   void InjectFault(int finished);
 
   MpiSession& session_;
@@ -94,11 +101,16 @@ class MpiTrialQueue final : public TrialQueue {
   bool entered_setup_ = false;
   int trials_ = 0;
 
-  // Rank 0: the hand-out state, shared by the dispatcher and the local workers.
+  // Every rank: MPI calls from its threads are serialised by mpi_mutex_ (MPI_THREAD_SERIALIZED).
+  // The trials are handed out by an atomic fetch-and-add on one integer in rank 0's window
+  // (MPI one-sided), so taking a trial needs no thread of rank 0 to be scheduled.
+  std::mutex mpi_mutex_;
+  MPI_Win window_ = MPI_WIN_NULL;
+  int* counter_ = nullptr;
+  bool stopped_ = false;
+
+  // Rank 0: what the dispatcher learns, read by Finish after it joined.
   std::mutex state_mutex_;
-  int next_ = 0;
-  bool stopping_ = false;
-  std::vector<int> owner_;  // trial -> rank it was handed to, -1 not yet
   std::vector<char> done_;  // trial -> complete
   std::string failure_;     // the first failure, with its rank
   int failure_status_ = 0;
@@ -106,8 +118,7 @@ class MpiTrialQueue final : public TrialQueue {
   std::thread dispatcher_;
   std::vector<MpiQueueStats> stats_;
 
-  // Ranks > 0: MPI calls are serialised by mpi_mutex_ (MPI_THREAD_SERIALIZED).
-  std::mutex mpi_mutex_;
+  // Ranks > 0.
   std::thread heartbeat_;
   std::mutex beat_mutex_;
   std::condition_variable beat_stop_;

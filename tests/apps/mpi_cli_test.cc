@@ -116,22 +116,30 @@ TEST(Mpi, AnyNumberOfRanksAndThreadsWritesTheTablesOfOneProcess) {
 
 TEST(Mpi, ARunCutShortByADeadRankResumesWithAnotherNumberOfRanks) {
   TemporaryFolder folder;
-  // Enough trials that the others are still busy when mpirun ends the job.
-  const std::string config = Config(folder, 40, 300);
-  const CommandResult alone = Ggk("experiment " + config + " --out " + folder.File("alone"));
+  // The Figure 8-9 methods (about half a second per trial), so that the other ranks are still busy
+  // when mpirun ends the job.
+  const std::string config = folder.Write(
+      "heavy.json", "{\"name\": \"heavy\", \"domain\": \"maze:" + testing::MazePath("sutton") +
+                        "\", \"walks\": 20, \"length\": 300, \"trials\": 12, \"seed\": 1, "
+                        "\"policy_errors\": true, \"methods\": ["
+                        "{\"name\": \"GGK\", \"basis\": \"ggk\", \"extension\": \"shift\", "
+                        "\"sigma\": [1, 5, 9], \"kernels\": [5, 10, 15, 20, 25, 30, 35, 40]},"
+                        "{\"name\": \"OGK\", \"basis\": \"ogk\", \"extension\": \"copy\", "
+                        "\"sigma\": [1, 5, 9], \"kernels\": [5, 10, 15, 20, 25, 30, 35, 40]}]}");
+  const CommandResult alone =
+      Ggk("experiment " + config + " --jobs 2 --out " + folder.File("alone"));
   ASSERT_EQ(alone.status, 0) << alone.err;
   const std::string out = folder.File("cut");
-  // Rank 0, which hands out the trials, dies (exit without a word) after its first trial, so no
-  // rank can take another one; mpirun ends the job.
+  // Rank 1 dies (exits without a word) after its first trial: mpirun ends the job.
   const CommandResult cut =
-      Mpirun(3, "experiment " + config + " --out " + out, "-x GGK_MPI_FAULT=0:1:exit");
+      Mpirun(3, "experiment " + config + " --out " + out, "-x GGK_MPI_FAULT=1:1:exit");
   EXPECT_NE(cut.status, 0);
   EXPECT_FALSE(std::filesystem::exists(out + "/summary.csv"));
   int kept = 0;
   for (const auto& entry : std::filesystem::directory_iterator(out + "/trials"))
     kept += entry.path().filename().string().rfind("trial_", 0) == 0;
   EXPECT_GE(kept, 1);
-  EXPECT_LT(kept, 40);
+  EXPECT_LT(kept, 12);
   const CommandResult resumed = Mpirun(2, "experiment " + config + " --out " + out);
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   ExpectSameTables(Read(folder.File("alone")), Read(out));
