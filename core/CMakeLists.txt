@@ -22,6 +22,7 @@ ggk_add_module(core
     src/memory_budget.cc
     src/random.cc
     src/random_maze.cc
+    src/room_maze.cc
     src/random_walk_sampler.cc
     src/sample_set.cc
   DEPENDS Eigen3::Eigen fmt::fmt)

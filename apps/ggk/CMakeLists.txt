@@ -8,6 +8,7 @@ add_executable(ggk_cli
   graph_command.cc
   continuous_lspi_command.cc
   lspi_command.cc
+  maze_command.cc
   mpi_session.cc
   policy_command.cc
   sample_command.cc

@@ -25,5 +25,6 @@ void AddExperimentCommands(CLI::App& app);
 void AddTuneCommand(CLI::App& app);
 void AddPolicyCommand(CLI::App& app);
 void AddCompareCommand(CLI::App& app);
+void AddMazeCommand(CLI::App& app);
 
 }  // namespace ggk::cli

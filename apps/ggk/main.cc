@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   ggk::cli::AddTuneCommand(app);
   ggk::cli::AddPolicyCommand(app);
   ggk::cli::AddCompareCommand(app);
+  ggk::cli::AddMazeCommand(app);
   ggk::RemoveTemporaryFilesOnSignal();
   if (argc > 1 && argv[1][0] != '-') {
     const std::string name = argv[1];
