@@ -27,7 +27,7 @@ struct TuneFlags {
   double sigma = 5.0;
   bool per_kernel = false;
   double shrinkage = 0.0;
-  std::string objective = "cv-td";
+  std::string objective = "policy-value";
   int folds = 5;
   std::vector<double> starts = WidthTuner::Options().starts;
   bool all_starts = false;
@@ -104,7 +104,10 @@ void Run(const TuneFlags& flags) {
       r.trial.metrics.mse, r.tune_ms, r.evaluations, r.tune_ms / std::max(r.trial.lspi_ms, 1e-9),
       r.trial.lspi_ms);
   if (!r.scan.empty()) {
-    std::cout << "objective of the last round's policy (one global width):\n";
+    std::cout << (tuning.objective == WidthObjective::kPolicyValue
+                      ? "score of every width tried (policy-value):\n"
+                      : "objective of the last round's policy (one global "
+                        "width):\n");
     for (const auto& [width, value] : r.scan)
       std::cout << fmt::format("  {:8.4g}  {:.6g}\n", width, value);
   }
@@ -136,7 +139,9 @@ void AddTuneCommand(CLI::App& app) {
   command
       ->add_option(
           "--objective", flags->objective,
-          "cv-td or mspbe (from samples, cross-validated) or oracle-mse (studies only: uses V*)")
+          "policy-value (each width's greedy policy valued on the samples' model; a search over "
+          "LSPI runs), cv-td or mspbe (Ceres, cross-validated), or oracle-mse (studies only: uses "
+          "V*)")
       ->capture_default_str()
       ->check(CLI::IsMember(EnumNames(kWidthObjectiveNames)));
   command->add_option("--folds", flags->folds, "Folds of cv-td and mspbe")

@@ -113,7 +113,15 @@ void WidthTuner::Options::Validate() const {
   }
 }
 
-WidthTuner::WidthTuner(const Options& options) : options_(options) { options_.Validate(); }
+WidthTuner::WidthTuner(const Options& options) : options_(options) {
+  options_.Validate();
+  if (options_.objective == WidthObjective::kPolicyValue) {
+    throw InvalidArgument(
+        "WidthTuner: policy-value is not smooth in the width, so it is searched over LSPI runs "
+        "(RunTunedTrial, ggk tune) instead of minimised by Ceres; WidthTuner takes cv-td, "
+        "mspbe or oracle-mse");
+  }
+}
 
 void WidthTuner::Residuals(const Problem& problem, const std::vector<ActionId>& policy,
                            const Eigen::VectorXd& log_sigmas, Eigen::VectorXd* residuals,

@@ -104,9 +104,11 @@ namespace {
 TEST(GgkTune, ReportsTheTunedWidthsAndTheirPolicy) {
   const std::string base = "tune --domain maze:" + testing::MazePath("sutton") +
                            " --kernels 10 --walks 10 --length 200 --json";
+  // The Ceres objectives (minimised).
   for (const char* flags :
-       {"", " --per-kernel", " --objective mspbe", " --objective mspbe --per-kernel",
-        " --per-kernel --shrinkage 0.1", " --objective oracle-mse", " --basis ogk"}) {
+       {" --objective cv-td", " --objective cv-td --per-kernel", " --objective mspbe",
+        " --objective mspbe --per-kernel", " --objective cv-td --per-kernel --shrinkage 0.1",
+        " --objective oracle-mse", " --objective cv-td --basis ogk"}) {
     const testing::CommandResult run = testing::Ggk(base + flags);
     ASSERT_EQ(run.status, 0) << flags << ": " << run.err;
     const nlohmann::json j = nlohmann::json::parse(run.out);
@@ -124,6 +126,24 @@ TEST(GgkTune, ReportsTheTunedWidthsAndTheirPolicy) {
       EXPECT_EQ(j["sigmas"].size(), 10u);
     }
   }
+  // The default, policy-value (maximised): a search whose evaluations are LSPI runs, one per
+  // width tried, each listed with its score.
+  for (const char* flags : {"", " --basis ogk"}) {
+    const testing::CommandResult run = testing::Ggk(base + flags);
+    ASSERT_EQ(run.status, 0) << flags << ": " << run.err;
+    const nlohmann::json j = nlohmann::json::parse(run.out);
+    EXPECT_EQ(j["objective"], "policy-value");
+    EXPECT_EQ(j["scan"].size(), j["evaluations"].get<std::size_t>());
+    double best = -1.0;
+    for (const auto& tried : j["scan"]) best = std::max(best, tried[1].get<double>());
+    EXPECT_EQ(j["objective_after"].get<double>(), best) << flags;
+    EXPECT_LE(j["evaluations"].get<int>(), 14);
+    EXPECT_GE(j["sigma"].get<double>(), 0.25);
+    EXPECT_LE(j["sigma"].get<double>(), 30.0);
+  }
+  const testing::CommandResult refused = testing::Ggk(base + " --per-kernel");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.err, ::testing::HasSubstr("per-kernel widths need cv-td or mspbe"));
   const testing::CommandResult text =
       testing::Ggk("tune --domain maze:" + testing::MazePath("sutton") +
                    " --kernels 10 --walks 10 --length 200 --objective mspbe");

@@ -12,7 +12,10 @@
 #include "ggk/bases/kernel_distances.h"
 #include "ggk/core/error.h"
 #include "ggk/core/estimated_model.h"
+#include "ggk/core/merged_transitions.h"
 #include "ggk/core/stopwatch.h"
+#include "ggk/solvers/estimated_policy_value.h"
+#include "ggk/solvers/width_search.h"
 
 namespace ggk {
 double TunedTrialResult::median_sigma() const {
@@ -60,6 +63,55 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
     const StateActionBasis features(basis, domain.num_actions(), method.extension, &model);
     return LearnAndScore(method, features, domain, samples, exact, gamma);
   };
+
+  if (tuning.objective == WidthObjective::kPolicyValue) {
+    // Policy-aware: each width's greedy LSPI policy scored on the model the samples estimate; a
+    // search over log sigma, since the score jumps where the policy changes.
+    tuning.Validate();
+    if (tuning.per_kernel) {
+      throw InvalidArgument(
+          "policy-value tunes one global width; per-kernel widths need cv-td or mspbe");
+    }
+    if (!scan.empty()) {
+      throw InvalidArgument(
+          "a scan shows a Ceres objective's landscape; policy-value lists every width it tried "
+          "instead");
+    }
+    const MergedTransitions merged = MergedTransitions::Of(samples);
+    WidthSearchOptions search;
+    search.min_sigma = tuning.min_sigma;
+    search.max_sigma = tuning.max_sigma;
+    std::vector<TrialResult> runs;
+    const Stopwatch t0;
+    const WidthSearchResult found = MaximizeOverLogWidth(
+        [&](double sigma) {
+          runs.push_back(learn({sigma}));
+          return EstimatedPolicyValue::Of(merged, n, runs.back().lspi.policy, gamma).mean;
+        },
+        search);
+    TunedTrialResult out;
+    out.tune_ms = t0.ElapsedMs();
+    out.sigmas = {found.sigma};
+    out.rounds = 1;
+    out.evaluations = static_cast<int>(found.tried.size());
+    out.objective_before = found.tried.front().second;
+    out.objective_after = found.score;
+    out.scan = found.tried;
+    out.ceres_report = fmt::format("policy-value search: {} LSPI runs over [{:g}, {:g}]",
+                                   found.tried.size(), search.min_sigma, search.max_sigma);
+    for (std::size_t i = 0; i < found.tried.size(); ++i) {
+      if (found.tried[i].first == found.sigma) {
+        out.trial = std::move(runs[i]);
+        break;
+      }
+    }
+    out.trial.graph_ms = graph_ms;
+    out.trial.basis_ms = basis_ms;
+    out.trial.tuned_sigma = found.sigma;
+    out.trial.tune_ms = out.tune_ms;
+    out.trial.total_ms = started.ElapsedMs();
+    return out;
+  }
 
   WidthTuner::Problem problem;
   problem.distances = &distances;

@@ -33,14 +33,19 @@ namespace ggk {
 ///   ridge) for every width and cannot rank widths.
 /// - kOracleMse: for studies only, never from samples alone: the mean squared error of
 ///   V-hat(s) = Q-hat(s, pi-hat(s)) against V* over non-goal states, w fitted on all samples.
-enum class WidthObjective { kCvTd, kMspbe, kOracleMse };
+/// - kPolicyValue (the default of ggk tune): policy-aware and not smooth in the width, so it is
+///   not a WidthTuner objective but a search (MaximizeOverLogWidth, width_search.h) run by
+///   RunTunedTrial: each width's LSPI greedy policy is scored by its value on the model the
+///   samples estimate (EstimatedPolicyValue), from samples alone.
+enum class WidthObjective { kCvTd, kMspbe, kOracleMse, kPolicyValue };
 /// The names of WidthObjective, in the order the command line and configs list them.
-inline constexpr std::array<EnumName<WidthObjective>, 3> kWidthObjectiveNames = {{
+inline constexpr std::array<EnumName<WidthObjective>, 4> kWidthObjectiveNames = {{
     {WidthObjective::kCvTd, "cv-td"},
     {WidthObjective::kMspbe, "mspbe"},
     {WidthObjective::kOracleMse, "oracle-mse"},
+    {WidthObjective::kPolicyValue, "policy-value"},
 }};
-/// "cv-td", "mspbe" or "oracle-mse".
+/// "cv-td", "mspbe", "oracle-mse" or "policy-value".
 std::string ToString(WidthObjective objective);
 WidthObjective WidthObjectiveFromString(std::string_view text);
 

@@ -38,6 +38,10 @@ struct TunedTrialResult {
 /// then up to `max_rounds` of (tune for the current policy, LSPI with the tuned widths), stopping
 /// early when no width moves by more than 1%. Later rounds start from the previous widths only.
 /// `scan`: global widths at which to report the objective of the last round's policy.
+/// With the policy-value objective there are no rounds: MaximizeOverLogWidth over
+/// [tuning.min_sigma, tuning.max_sigma] runs LSPI at each width it tries, scores the greedy
+/// policy by EstimatedPolicyValue, and keeps the best run; `scan` then lists every width tried
+/// with its score, and `evaluations` counts the LSPI runs.
 /// \throws InvalidArgument for a family other than GGK and OGK.
 TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Options& tuning,
                                const Domain& domain, const SampleSet& samples,

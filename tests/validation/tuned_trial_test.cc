@@ -1,0 +1,99 @@
+// RunTunedTrial with the policy-value search (docs/tuning.md): the run it keeps is LSPI at the
+// chosen width, every score it saw is the estimated value of that width's greedy policy, and the
+// search is deterministic and within its budget.
+
+#include "ggk/validation/tuned_trial.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "ggk/core/error.h"
+#include "ggk/core/grid_world.h"
+#include "ggk/core/merged_transitions.h"
+#include "ggk/core/random_walk_sampler.h"
+#include "ggk/solvers/estimated_policy_value.h"
+#include "ggk/solvers/exact_solver.h"
+#include "ggk/solvers/width_search.h"
+#include "ggk/validation/trial.h"
+#include "testing/test_support.h"
+
+namespace ggk {
+namespace {
+
+struct TuningCase {
+  GridWorld maze;
+  SampleSet samples;
+  ExactSolution exact;
+  MethodSpec method;
+};
+
+TuningCase Make(const std::string& name, std::uint64_t seed, int kernels) {
+  GridWorld maze = GridWorld::FromFile(testing::MazePath(name));
+  RandomWalkSampler::Options sampling;
+  sampling.num_walks = 20;
+  sampling.walk_length = 200;
+  Rng rng = Rng::ForStream(seed, 0, StreamPurpose::kSampling);
+  SampleSet samples = RandomWalkSampler(sampling).Sample(maze, rng);
+  ExactSolution exact = SolveExactly(maze.TrueMdp(0.9), ExactSolverOptions());
+  MethodSpec method = MethodForBasis("ggk", kernels, 5.0, "", "", maze.num_states());
+  return {std::move(maze), std::move(samples), std::move(exact), method};
+}
+
+WidthTuner::Options PolicyValue() {
+  WidthTuner::Options tuning;
+  tuning.objective = WidthObjective::kPolicyValue;
+  tuning.min_sigma = 0.5;
+  tuning.max_sigma = 30.0;
+  return tuning;
+}
+
+TEST(PolicyValueTuning, KeepsLspiAtTheBestWidthItScored) {
+  for (const std::string name : {"sutton", "three_room"}) {
+    SCOPED_TRACE(name);
+    const TuningCase s = Make(name, 3, 10);
+    const TunedTrialResult r =
+        RunTunedTrial(s.method, PolicyValue(), s.maze, s.samples, s.exact, 0.9, 7, 0);
+    ASSERT_EQ(r.sigmas.size(), 1u);
+    const WidthSearchOptions search;
+    EXPECT_EQ(r.evaluations, static_cast<int>(r.scan.size()));
+    EXPECT_LE(r.evaluations, search.grid + search.refine + 1);
+    double best = r.scan.front().second;
+    for (const auto& [sigma, score] : r.scan) best = std::max(best, score);
+    EXPECT_EQ(r.objective_after, best);
+    // The kept run is LSPI at the chosen width, as RunTrial gives it.
+    MethodSpec at = s.method;
+    at.basis.sigma = r.sigmas[0];
+    const TrialResult direct = RunTrial(at, s.maze, s.samples, s.exact, 0.9, 7, 0);
+    EXPECT_EQ(direct.lspi.weights, r.trial.lspi.weights);
+    EXPECT_EQ(direct.metrics.fraction_optimal, r.trial.metrics.fraction_optimal);
+    // Every score is the estimated value of that width's greedy policy, recomputed here.
+    const MergedTransitions merged = MergedTransitions::Of(s.samples);
+    for (std::size_t i = 0; i < r.scan.size(); i += 3) {
+      MethodSpec m = s.method;
+      m.basis.sigma = r.scan[i].first;
+      const TrialResult run = RunTrial(m, s.maze, s.samples, s.exact, 0.9, 7, 0);
+      EXPECT_EQ(EstimatedPolicyValue::Of(merged, s.maze.num_states(), run.lspi.policy, 0.9).mean,
+                r.scan[i].second);
+    }
+  }
+}
+
+TEST(PolicyValueTuning, IsDeterministicAndRefusesPerKernelWidths) {
+  const TuningCase s = Make("sutton", 5, 20);
+  const TunedTrialResult a =
+      RunTunedTrial(s.method, PolicyValue(), s.maze, s.samples, s.exact, 0.9, 1, 2);
+  const TunedTrialResult b =
+      RunTunedTrial(s.method, PolicyValue(), s.maze, s.samples, s.exact, 0.9, 1, 2);
+  EXPECT_EQ(a.sigmas, b.sigmas);
+  EXPECT_EQ(a.scan, b.scan);
+  WidthTuner::Options per_kernel = PolicyValue();
+  per_kernel.per_kernel = true;
+  EXPECT_THROW(RunTunedTrial(s.method, per_kernel, s.maze, s.samples, s.exact, 0.9, 1, 2),
+               InvalidArgument);
+  // WidthTuner itself (Ceres) does not take it.
+  EXPECT_THROW(WidthTuner{PolicyValue()}, InvalidArgument);
+}
+
+}  // namespace
+}  // namespace ggk
