@@ -21,6 +21,7 @@ ggk_add_module(core
     src/merged_transitions.cc
     src/memory_budget.cc
     src/random.cc
+    src/grid_components.cc
     src/random_maze.cc
     src/room_maze.cc
     src/random_walk_sampler.cc

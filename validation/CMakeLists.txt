@@ -14,6 +14,7 @@ ggk_add_module(validation
     src/trial_diagnostics.cc
     src/trial_queue.cc
     src/trial_table.cc
+    src/tuning_benchmark.cc
     src/tuning_comparison.cc
     src/tuned_trial.cc
   DEPENDS ggk::solvers

@@ -32,7 +32,7 @@ endif()
 # is compiled in.
 install(TARGETS ggk_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/mazes ${PROJECT_SOURCE_DIR}/data/arm
-        ${PROJECT_SOURCE_DIR}/data/khepera
+        ${PROJECT_SOURCE_DIR}/data/khepera ${PROJECT_SOURCE_DIR}/data/tuning
         ${PROJECT_SOURCE_DIR}/data/experiments
   DESTINATION ${CMAKE_INSTALL_DATADIR}/ggk/data)
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/ggk)

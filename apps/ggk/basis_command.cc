@@ -169,7 +169,7 @@ void AddBasisCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   command
       ->add_option("--center-strategy", flags->center_strategy,
-                   "goals-uniform, uniform, evenly-spaced or explicit")
+                   "goals-uniform, uniform, evenly-spaced, goals-farthest or explicit")
       ->capture_default_str()
       ->check(CLI::IsMember(EnumNames(kCenterStrategyNames)));
   command

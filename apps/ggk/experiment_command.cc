@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -12,8 +13,10 @@
 #include <vector>
 
 #include "command.h"
+#include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
 #include "ggk/validation/experiment.h"
+#include "ggk/validation/tuning_benchmark.h"
 #include "ggk/validation/tuning_comparison.h"
 #include "mpi_session.h"
 #if GGK_HAVE_MPI
@@ -64,6 +67,48 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& Reproductio
       {"khepera", {"fig14-19-khepera"}},
   };
   return table;
+}
+
+// The width-selection benchmark: every config in <data>/experiments/tuning/, by name.
+std::vector<std::string> TuningBenchmarkConfigs(const std::string& data) {
+  std::vector<std::string> names;
+  std::error_code error;
+  const fs::path folder = fs::path(data) / "experiments" / "tuning";
+  for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
+    if (it->path().extension() == ".json") names.push_back("tuning/" + it->path().stem().string());
+  }
+  if (names.empty()) {
+    throw InvalidArgument(
+        fmt::format("{}: no benchmark configs (*.json) there; data/tuning/generate writes them",
+                    folder.string()));
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// The benchmark's distribution per half, tuned method and p; written beside the layouts' results.
+void ReportTuningBenchmark(const std::vector<TuningBenchmarkRow>& rows, const fs::path& folder,
+                           const std::string& suffix) {
+  const std::vector<TuningBenchmarkSummary> summary = SummarizeTuningBenchmark(rows);
+  std::cout << fmt::format(
+      "\nwidth-selection benchmark: share of the best grid width's fraction of optimal states\n"
+      "  {:<8} {:<10} {:>4} {:>7} {:>10} {:>12} {:>10} {:<20} {:>9} {:>10} {:>13}\n",
+      "half", "method", "p", "layouts", "mean share", "median share", "min share", "(layout)",
+      "below 80%", "LSPI runs", "tuned optimal");
+  for (const TuningBenchmarkSummary& s : summary) {
+    std::cout << fmt::format(
+        "  {:<8} {:<10} {:>4} {:>7} {:>9.1f}% {:>11.1f}% {:>9.1f}% {:<20} {:>9} {:>10.1f} "
+        "{:>13.3f}\n",
+        s.split, s.method, s.kernels, s.layouts, 100.0 * s.mean_share, 100.0 * s.median_share,
+        100.0 * s.min_share, s.worst_layout, s.below_80, s.mean_lspi_runs, s.mean_tuned_optimal);
+  }
+  WriteFileAtomically((folder / ("benchmark" + suffix + ".csv")).string(),
+                      [&](std::ostream& o) { o << TuningBenchmarkCsv(rows); });
+  WriteFileAtomically((folder / ("benchmark-summary" + suffix + ".csv")).string(),
+                      [&](std::ostream& o) { o << TuningBenchmarkSummaryCsv(summary); });
+  std::cout << fmt::format(
+      "  per layout in {}/benchmark{}.csv, this table in benchmark-summary{}.csv\n",
+      folder.string(), suffix, suffix);
 }
 
 void PrintTable(const ExperimentConfig& config, const std::vector<SummaryRow>& rows) {
@@ -118,14 +163,15 @@ void PrintTable(const ExperimentConfig& config, const std::vector<SummaryRow>& r
 
 // For each tuned method and p (tuning_comparison.h): the best grid width in hindsight against
 // the tuned widths, the paired difference and the tuning time in LSPI runs.
-void PrintTuningTable(const ExperimentConfig& config, const std::vector<SummaryRow>& rows,
-                      const std::string& out_folder) {
+std::vector<TuningComparison> PrintTuningTable(const ExperimentConfig& config,
+                                               const std::vector<SummaryRow>& rows,
+                                               const std::string& out_folder) {
   bool tuned = false;
   for (const MethodSweep& sweep : config.methods) tuned = tuned || sweep.method.tune;
-  if (!tuned) return;
+  if (!tuned) return {};
   const std::vector<TuningComparison> comparisons = CompareTunedWithGrid(
       config, rows, ReadTrialFile((fs::path(out_folder) / "trials.csv").string()));
-  if (comparisons.empty()) return;
+  if (comparisons.empty()) return {};
   std::cout << fmt::format(
       "\n  tuned widths against the best grid width in hindsight (tuning.csv)\n"
       "  {:<11} {:<17} {:>4} {:>11} {:>17} {:>12} {:>17} {:>7} {:>24} {:>13}\n",
@@ -141,6 +187,7 @@ void PrintTuningTable(const ExperimentConfig& config, const std::vector<SummaryR
                     c.difference.high),
         c.tune_in_lspi_runs);
   }
+  return comparisons;
 }
 
 // Progress on stderr: one line per event; under MPI each rank counts its own trials.
@@ -163,9 +210,10 @@ void PrintProgress(const std::string& name, const ExperimentEvent& e) {
   }
 }
 
-// Runs one config: alone (session empty) or as this rank's share of an MPI job.
-void RunOne(const std::string& path, const std::string& out, const ExperimentFlags& flags,
-            MpiSession* session) {
+// Runs one config: alone (session empty) or as this rank's share of an MPI job. Returns its
+// tuned-against-grid comparisons (tuning.csv) in the process that wrote the tables.
+std::vector<TuningComparison> RunOne(const std::string& path, const std::string& out,
+                                     const ExperimentFlags& flags, MpiSession* session) {
   ExperimentOptions options;
   options.jobs = flags.jobs;
   options.quick = flags.quick;
@@ -212,9 +260,9 @@ void RunOne(const std::string& path, const std::string& out, const ExperimentFla
     throw;
 #endif
   }
-  if (session != nullptr && session->rank() != 0) return;  // rank 0 prints the tables
+  if (session != nullptr && session->rank() != 0) return {};  // rank 0 prints the tables
   PrintTable(config, rows);
-  PrintTuningTable(config, rows, options.out_folder);
+  std::vector<TuningComparison> comparisons = PrintTuningTable(config, rows, options.out_folder);
   std::cout << fmt::format("  results in {}/ (trials.csv, summary.csv)\n", options.out_folder);
 #if GGK_HAVE_MPI
   if (queue && session->size() > 1) {
@@ -236,6 +284,7 @@ void RunOne(const std::string& path, const std::string& out, const ExperimentFla
         requests, 1e3 * max_wait);
   }
 #endif
+  return comparisons;
 }
 
 // Runs `body` alone, or inside an MPI session when a launcher started this process as one of
@@ -326,10 +375,11 @@ void AddExperimentCommands(CLI::App& app) {
                                            "study (sensitivity), or all");
   reproduce
       ->add_option("name", rflags->name,
-                   "fig1-4, fig6-7, fig8-9, fig10, arm, khepera, sensitivity or all")
+                   "fig1-4, fig6-7, fig8-9, fig10, arm, khepera, sensitivity, tuning (the "
+                   "width-selection benchmark over 40 room mazes, not part of all) or all")
       ->required()
-      ->check(CLI::IsMember(
-          {"fig1-4", "fig6-7", "fig8-9", "fig10", "arm", "khepera", "sensitivity", "all"}));
+      ->check(CLI::IsMember({"fig1-4", "fig6-7", "fig8-9", "fig10", "arm", "khepera", "sensitivity",
+                             "tuning", "all"}));
   reproduce->add_option("--out", rflags->out, "Parent folder of the results (default results/)");
   reproduce->add_option("--data", rflags->data,
                         "Folder with experiments/*.json and mazes/ (default: the data installed "
@@ -349,12 +399,20 @@ void AddExperimentCommands(CLI::App& app) {
       }
     }
     const std::string data = rflags->data.empty() ? DefaultDataFolder() : rflags->data;
+    const bool benchmark = rflags->name == "tuning";
+    if (benchmark) configs = TuningBenchmarkConfigs(data);
+    const std::string parent = rflags->out.empty() ? "results" : rflags->out;
     WithRanks([&](MpiSession* session) {
+      std::vector<TuningBenchmarkRow> rows;
       for (const std::string& c : configs) {
         const std::string path = (fs::path(data) / "experiments" / (c + ".json")).string();
-        const std::string parent = rflags->out.empty() ? "results" : rflags->out;
         const std::string folder = (fs::path(parent) / (rflags->quick ? c + "-quick" : c)).string();
-        RunOne(path, folder, *rflags, session);
+        const std::string name = fs::path(c).filename().string();
+        for (TuningComparison& comparison : RunOne(path, folder, *rflags, session))
+          rows.push_back({name, TuningSplit(name), std::move(comparison)});
+      }
+      if (benchmark && (session == nullptr || session->rank() == 0)) {
+        ReportTuningBenchmark(rows, fs::path(parent) / "tuning", rflags->quick ? "-quick" : "");
       }
     });
   });

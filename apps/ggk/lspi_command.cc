@@ -223,8 +223,9 @@ void AddLspiCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   command
       ->add_option("--center-strategy", flags->center_strategy,
-                   "goals-uniform (default; uniform for ggk-copy), uniform, evenly-spaced")
-      ->check(CLI::IsMember({"goals-uniform", "uniform", "evenly-spaced"}));
+                   "goals-uniform (default; uniform for ggk-copy), uniform, evenly-spaced, "
+                   "goals-farthest")
+      ->check(CLI::IsMember({"goals-uniform", "uniform", "evenly-spaced", "goals-farthest"}));
   command
       ->add_option("--extension", flags->extension,
                    "copy or shift (default: shift for ggk, copy otherwise)")

@@ -17,8 +17,10 @@ std::vector<StateId> DrawWithoutReplacement(std::vector<StateId> pool, std::size
   return pool;
 }
 
+// Farthest-point sampling from `seeds` (all of them chosen first; none: the first goal, or a
+// random state when there is no goal).
 std::vector<StateId> FarthestPoint(const Domain& domain, const Graph& graph, std::size_t p,
-                                   Rng& rng) {
+                                   Rng& rng, std::vector<StateId> seeds = {}) {
   const NodeId n = graph.num_nodes();
   ShortestPathEngine::Options options;
   options.algorithm =
@@ -29,14 +31,22 @@ std::vector<StateId> FarthestPoint(const Domain& domain, const Graph& graph, std
   std::vector<double> dist(n);
   std::vector<StateId> centers;
   std::vector<std::uint8_t> chosen(n, 0);
-  StateId next =
-      domain.goals().empty() ? static_cast<StateId>(rng.UniformInt(n)) : domain.goals()[0];
+  if (seeds.empty()) {
+    seeds.push_back(domain.goals().empty() ? static_cast<StateId>(rng.UniformInt(n))
+                                           : domain.goals()[0]);
+  }
+  std::size_t seeded = 0;
+  StateId next = seeds[0];
   while (true) {
     centers.push_back(next);
     chosen[next] = 1;
     if (centers.size() == p) break;
     query->OneToAll(static_cast<NodeId>(next), dist);
     for (NodeId v = 0; v < n; ++v) nearest[v] = std::min(nearest[v], dist[v]);
+    if (++seeded < seeds.size()) {
+      next = seeds[seeded];
+      continue;
+    }
     // Farthest non-isolated node first; isolated nodes only when nothing else is left.
     StateId best = -1;
     for (int pass = 0; pass < 2 && best < 0; ++pass) {
@@ -125,6 +135,12 @@ std::vector<StateId> SelectCenters(const CenterOptions& options, const Domain& d
     }
     case CenterStrategy::kEvenlySpaced:
       return FarthestPoint(domain, graph, p, rng);
+    case CenterStrategy::kGoalsFarthest: {
+      const auto goals = domain.goals();
+      std::vector<StateId> seeds(goals.begin(), goals.end());
+      if (p < static_cast<int>(seeds.size())) return DrawWithoutReplacement(seeds, p, rng);
+      return FarthestPoint(domain, graph, p, rng, std::move(seeds));
+    }
     case CenterStrategy::kExplicit:
       break;
   }

@@ -6,6 +6,7 @@
 
 #include "ggk/core/error.h"
 #include "ggk/core/random.h"
+#include "grid_components.h"
 
 namespace ggk {
 
@@ -33,33 +34,8 @@ std::string GenerateRandomMaze(const RandomMazeOptions& options) {
   std::vector<char> wall(cells);
   for (std::size_t i = 0; i < cells; ++i) wall[i] = rng.UniformDouble() < options.wall_probability;
 
-  // Label 4-connected components of free cells with an explicit stack (no recursion).
-  std::vector<int> label(cells, -1);
   std::vector<std::size_t> size_of;
-  std::vector<std::size_t> stack;
-  for (std::size_t start = 0; start < cells; ++start) {
-    if (wall[start] || label[start] >= 0) continue;
-    const int id = static_cast<int>(size_of.size());
-    size_of.push_back(0);
-    label[start] = id;
-    stack.push_back(start);
-    while (!stack.empty()) {
-      const std::size_t u = stack.back();
-      stack.pop_back();
-      ++size_of[id];
-      const std::size_t r = u / w;
-      const std::size_t c = u % w;
-      const std::size_t nbrs[4] = {
-          r > 0 ? u - w : cells, r + 1 < static_cast<std::size_t>(h) ? u + w : cells,
-          c > 0 ? u - 1 : cells, c + 1 < static_cast<std::size_t>(w) ? u + 1 : cells};
-      for (std::size_t v : nbrs) {
-        if (v < cells && !wall[v] && label[v] < 0) {
-          label[v] = id;
-          stack.push_back(v);
-        }
-      }
-    }
-  }
+  std::vector<int> label = internal::LabelFreeComponents(wall, w, h, &size_of);
   if (size_of.empty()) {
     // Every cell became a wall: open the top-right corner so that the maze is valid.
     wall[static_cast<std::size_t>(w) - 1] = 0;

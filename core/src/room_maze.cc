@@ -8,6 +8,7 @@
 
 #include "ggk/core/error.h"
 #include "ggk/core/random.h"
+#include "grid_components.h"
 
 namespace ggk {
 namespace {
@@ -23,40 +24,11 @@ class Grid {
   Grid(int w, int h) : w_(w), h_(h), wall_(static_cast<std::size_t>(w) * h, 0) {}
   bool wall(int x, int y) const { return wall_[Index(x, y)] != 0; }
   void set(int x, int y, bool v) { wall_[Index(x, y)] = v ? 1 : 0; }
-  bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < w_ && y < h_; }
   // Whether every free cell is reachable from every other (4-neighbourhood).
   bool Connected() const {
-    std::vector<char> seen(wall_.size(), 0);
-    std::vector<std::size_t> stack;
-    std::size_t free = 0;
-    for (std::size_t i = 0; i < wall_.size(); ++i) {
-      if (wall_[i]) continue;
-      ++free;
-      if (stack.empty() && !seen[i] && free == 1) {
-        seen[i] = 1;
-        stack.push_back(i);
-      }
-    }
-    std::size_t reached = 0;
-    while (!stack.empty()) {
-      const std::size_t u = stack.back();
-      stack.pop_back();
-      ++reached;
-      const int x = static_cast<int>(u % w_);
-      const int y = static_cast<int>(u / w_);
-      const int dx[4] = {1, -1, 0, 0};
-      const int dy[4] = {0, 0, 1, -1};
-      for (int d = 0; d < 4; ++d) {
-        const int nx = x + dx[d];
-        const int ny = y + dy[d];
-        if (!inside(nx, ny)) continue;
-        const std::size_t v = Index(nx, ny);
-        if (wall_[v] || seen[v]) continue;
-        seen[v] = 1;
-        stack.push_back(v);
-      }
-    }
-    return reached == free;
+    std::vector<std::size_t> sizes;
+    internal::LabelFreeComponents(wall_, w_, h_, &sizes);
+    return sizes.size() <= 1;
   }
 
  private:

@@ -74,6 +74,47 @@ TEST_F(Centers, EvenlySpacedIsFarthestPointSampling) {
   }
 }
 
+// goals-farthest on a maze with three goals: the goals first, then each center maximises the
+// distance to all chosen ones (brute-force oracle over a full distance table).
+TEST(CentersGoalsFarthest, StartsFromEveryGoalThenFarthestPoint) {
+  const GridWorld maze = GridWorld::FromString(
+      "G.......#.......\n"
+      "........#.......\n"
+      "...............G\n"
+      "........#.......\n"
+      "G.......#.......\n",
+      "three goals");
+  const Graph graph = BuildGridGraph(maze);
+  CenterOptions options;
+  options.strategy = CenterStrategyFromString("goals-farthest");
+  options.num_centers = 8;
+  Rng rng(4);
+  const std::vector<StateId> centers = SelectCenters(options, maze, graph, rng);
+  ASSERT_EQ(centers.size(), 8u);
+  const auto goals = maze.goals();
+  EXPECT_EQ(std::vector<StateId>(centers.begin(), centers.begin() + 3),
+            std::vector<StateId>(goals.begin(), goals.end()));
+  auto engine = ShortestPathEngine::Create(graph, ShortestPathEngine::Options());
+  std::vector<NodeId> all(graph.num_nodes());
+  for (NodeId v = 0; v < graph.num_nodes(); ++v) all[v] = v;
+  const DistanceTable d = engine->ManyToAll(all);
+  for (std::size_t k = 3; k < centers.size(); ++k) {
+    auto nearest = [&](NodeId v) {
+      double best = kUnreachable;
+      for (std::size_t i = 0; i < k; ++i) best = std::min(best, d.at(centers[i], v));
+      return best;
+    };
+    double farthest = 0.0;
+    for (NodeId v = 0; v < graph.num_nodes(); ++v) farthest = std::max(farthest, nearest(v));
+    EXPECT_EQ(nearest(centers[k]), farthest) << "center " << k;
+  }
+  // Fewer centers than goals: p of the goals.
+  options.num_centers = 2;
+  const std::vector<StateId> two = SelectCenters(options, maze, graph, rng);
+  ASSERT_EQ(two.size(), 2u);
+  for (StateId c : two) EXPECT_TRUE(maze.IsGoal(c));
+}
+
 TEST_F(Centers, ExplicitListIsValidated) {
   CenterOptions options;
   options.strategy = CenterStrategy::kExplicit;

@@ -169,8 +169,10 @@ TEST_F(ExperimentConfigTest, DefaultsFollowTheSchema) {
 // CanonicalJson -> FromText unchanged (the saved config.json of a run loads back).
 TEST_F(ExperimentConfigTest, CanonicalJsonRoundTrips) {
   int checked = 0;
+  // Every shipped config, the width-selection benchmark's in experiments/tuning/ too.
   for (const auto& entry :
-       std::filesystem::directory_iterator(testing::SourcePath("data/experiments"))) {
+       std::filesystem::recursive_directory_iterator(testing::SourcePath("data/experiments"))) {
+    if (entry.path().extension() != ".json") continue;
     const ExperimentConfig c = ExperimentConfig::FromFile(entry.path().string());
     const std::string canonical = c.CanonicalJson();
     const ExperimentConfig back = ExperimentConfig::FromText(canonical, "canonical.json", "/else");
@@ -185,7 +187,7 @@ TEST_F(ExperimentConfigTest, CanonicalJsonRoundTrips) {
     }
     ++checked;
   }
-  EXPECT_GE(checked, 7);
+  EXPECT_GE(checked, 7 + 42);
   const std::string full = Config(
       "{\"name\": \"T\", \"basis\": \"ogk\", \"extension\": \"shift\", \"centers\": \"uniform\", "
       "\"weights\": \"euclidean\", \"solver\": \"sparse-lu\", \"ridge\": 1e-7, \"form\": "

@@ -25,16 +25,21 @@ namespace ggk {
 ///   chosen ones. Unreachable counts as farthest, so every component gets a center, but isolated
 ///   nodes (degree 0, states the samples never visited) are taken only when nothing else is left.
 /// - kExplicit: the given list, in order.
-enum class CenterStrategy { kGoalsPlusUniform, kUniform, kEvenlySpaced, kExplicit };
+/// - kGoalsFarthest (data-driven, issue 15): one center on every goal (p of them, drawn uniformly,
+///   when p is smaller), then farthest-point sampling on the sample graph from all of them, so
+///   the kernels spread over what the samples reached, away from the goals; isolated nodes last,
+///   as for kEvenlySpaced.
+enum class CenterStrategy { kGoalsPlusUniform, kUniform, kEvenlySpaced, kExplicit, kGoalsFarthest };
 /// The names of CenterStrategy, in the order the command line and configs list them.
-inline constexpr std::array<EnumName<CenterStrategy>, 4> kCenterStrategyNames = {{
+inline constexpr std::array<EnumName<CenterStrategy>, 5> kCenterStrategyNames = {{
     {CenterStrategy::kGoalsPlusUniform, "goals-uniform"},
     {CenterStrategy::kUniform, "uniform"},
     {CenterStrategy::kEvenlySpaced, "evenly-spaced"},
     {CenterStrategy::kExplicit, "explicit"},
+    {CenterStrategy::kGoalsFarthest, "goals-farthest"},
 }};
 
-/// "goals-uniform", "uniform", "evenly-spaced", "explicit".
+/// "goals-uniform", "uniform", "evenly-spaced", "explicit", "goals-farthest".
 std::string ToString(CenterStrategy strategy);
 CenterStrategy CenterStrategyFromString(std::string_view text);
 
