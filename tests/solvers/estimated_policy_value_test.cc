@@ -9,51 +9,29 @@
 #include "ggk/core/grid_world.h"
 #include "ggk/core/merged_transitions.h"
 #include "ggk/core/random.h"
+#include "testing/policy_oracles.h"
 #include "testing/test_support.h"
 
 namespace ggk {
 namespace {
 
-// Every allowed (s, a) of the maze sampled once, and a random policy over the allowed actions.
+// Full coverage and a random policy over the allowed actions.
 struct Coverage {
   SampleSet samples;
   std::vector<ActionId> policy;
 };
 
 Coverage Cover(const GridWorld& maze, std::uint64_t seed) {
-  Rng rng = Rng::ForStream(seed, 0, StreamPurpose::kSampling);
-  std::vector<Sample> samples;
+  Rng rng = Rng::ForStream(seed, 1, StreamPurpose::kSampling);
   std::vector<ActionId> policy(static_cast<std::size_t>(maze.num_states()), 0);
   for (StateId s = 0; s < maze.num_states(); ++s) {
     std::vector<ActionId> allowed;
     for (ActionId a = 0; a < maze.num_actions(); ++a) {
-      if (!maze.IsAllowed(s, a)) continue;
-      allowed.push_back(a);
-      const Transition t = maze.Step(s, a, rng);
-      samples.push_back({s, a, t.reward, t.next, t.absorbing});
+      if (maze.IsAllowed(s, a)) allowed.push_back(a);
     }
     if (!allowed.empty()) policy[s] = allowed[rng.UniformInt(allowed.size())];
   }
-  return {SampleSet(std::move(samples)), policy};
-}
-
-// V^pi of the true model by a dense solve of (I - gamma P_pi) V = r_pi; terminal states 0.
-Eigen::VectorXd TrueValue(const GridWorld& maze, const std::vector<ActionId>& policy,
-                          double gamma) {
-  const Mdp mdp = maze.TrueMdp(gamma);
-  const int n = maze.num_states();
-  Eigen::MatrixXd m = Eigen::MatrixXd::Identity(n, n);
-  Eigen::VectorXd r = Eigen::VectorXd::Zero(n);
-  for (StateId s = 0; s < n; ++s) {
-    if (!maze.IsAllowed(s, policy[s])) continue;
-    r[s] = mdp.reward(s, policy[s]);
-    for (Eigen::SparseMatrix<double, Eigen::RowMajor, int>::InnerIterator it(
-             mdp.transitions(policy[s]), s);
-         it; ++it) {
-      m(s, it.col()) -= gamma * it.value();
-    }
-  }
-  return m.partialPivLu().solve(r);
+  return {testing::FullCoverage(maze, seed), policy};
 }
 
 TEST(EstimatedPolicyValue, EqualsTheTrueValueWhenTheSamplesCoverTheModel) {
@@ -63,7 +41,7 @@ TEST(EstimatedPolicyValue, EqualsTheTrueValueWhenTheSamplesCoverTheModel) {
       const Coverage c = Cover(maze, seed);
       const EstimatedPolicyValue v = EstimatedPolicyValue::Of(MergedTransitions::Of(c.samples),
                                                               maze.num_states(), c.policy, 0.9);
-      const Eigen::VectorXd truth = TrueValue(maze, c.policy, 0.9);
+      const Eigen::VectorXd truth = testing::TruePolicyValue(maze, c.policy, 0.9);
       EXPECT_LT((v.values - truth).cwiseAbs().maxCoeff(), 1e-8) << name << " seed " << seed;
       EXPECT_EQ(v.unsampled_choices, 0);
     }

@@ -16,6 +16,7 @@
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/solvers/width_search.h"
 #include "ggk/validation/trial.h"
+#include "testing/policy_oracles.h"
 #include "testing/test_support.h"
 
 namespace ggk {
@@ -75,6 +76,42 @@ TEST(PolicyValueTuning, KeepsLspiAtTheBestWidthItScored) {
       const TrialResult run = RunTrial(m, s.maze, s.samples, s.exact, 0.9, 7, 0);
       EXPECT_EQ(EstimatedPolicyValue::Of(merged, s.maze.num_states(), run.lspi.policy, 0.9).mean,
                 r.scan[i].second);
+    }
+  }
+}
+
+// When every (s, a) is sampled, the estimated model is the true one, so the width the search
+// keeps is, among the widths it tried, the one whose greedy policy has the largest true mean value
+// (an independent dense solve of the true model).
+TEST(PolicyValueTuning, WithAnExactModelKeepsTheTrulyBestWidthItTried) {
+  for (const std::string name : {"sutton", "three_room"}) {
+    SCOPED_TRACE(name);
+    const GridWorld maze = GridWorld::FromFile(testing::MazePath(name));
+    const SampleSet samples = testing::FullCoverage(maze, 2);
+    const ExactSolution exact = SolveExactly(maze.TrueMdp(0.9), ExactSolverOptions());
+    const MethodSpec method = MethodForBasis("ggk", 10, 5.0, "", "", maze.num_states());
+    const TunedTrialResult r =
+        RunTunedTrial(method, PolicyValue(), maze, samples, exact, 0.9, 4, 0);
+    // The mean over the states the samples start from: all but the goals, which have no move.
+    const auto true_mean = [&](const std::vector<ActionId>& policy) {
+      const Eigen::VectorXd v = testing::TruePolicyValue(maze, policy, 0.9);
+      double sum = 0.0;
+      int states = 0;
+      for (StateId s = 0; s < maze.num_states(); ++s) {
+        if (maze.IsGoal(s)) continue;
+        sum += v[s];
+        ++states;
+      }
+      return sum / states;
+    };
+    const double chosen = true_mean(r.trial.lspi.policy);
+    for (const auto& [sigma, score] : r.scan) {
+      MethodSpec m = method;
+      m.basis.sigma = sigma;
+      const TrialResult run = RunTrial(m, maze, samples, exact, 0.9, 4, 0);
+      EXPECT_LE(true_mean(run.lspi.policy), chosen + 1e-8) << "sigma " << sigma;
+      // Every state is sampled, so the score is the true mean value.
+      EXPECT_NEAR(score, true_mean(run.lspi.policy), 1e-8) << "sigma " << sigma;
     }
   }
 }

@@ -99,12 +99,14 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
     out.scan = found.tried;
     out.ceres_report = fmt::format("policy-value search: {} LSPI runs over [{:g}, {:g}]",
                                    found.tried.size(), search.min_sigma, search.max_sigma);
-    for (std::size_t i = 0; i < found.tried.size(); ++i) {
+    bool kept = false;
+    for (std::size_t i = 0; i < found.tried.size() && !kept; ++i) {
       if (found.tried[i].first == found.sigma) {
         out.trial = std::move(runs[i]);
-        break;
+        kept = true;
       }
     }
+    GGK_CHECK(kept);  // the search returns one of the widths it evaluated
     out.trial.graph_ms = graph_ms;
     out.trial.basis_ms = basis_ms;
     out.trial.tuned_sigma = found.sigma;
