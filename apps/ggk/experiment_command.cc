@@ -245,16 +245,7 @@ std::vector<TuningComparison> RunOne(const std::string& path, const std::string&
     if (!queue) throw;
     // Before the run: agree with the other ranks so that none waits for this one. During it:
     // a failure rank 0 has heard of is printed there, once.
-    int status = 2;
-    std::string message = "unexpected error";
-    try {
-      throw;
-    } catch (const std::bad_alloc&) {
-      status = 3;
-      message = "out of memory";
-    } catch (const std::exception& e) {
-      message = e.what();
-    }
+    const auto [message, status] = FailureOf(std::current_exception());
     if (!queue->entered_setup()) queue->Withdraw(message, status);
     if (session->rank() != 0 && queue->reported()) throw RankFailure("", status, true, false);
     throw;
@@ -314,15 +305,10 @@ void WithRanks(const std::function<void(MpiSession*)>& body) {
       status = e.status;
     } catch (const CLI::Error&) {
       throw;
-    } catch (const Error& e) {
-      PrintError(session.Prefix() + e.what());
-      status = 2;
-    } catch (const std::bad_alloc&) {
-      PrintError(session.Prefix() + "out of memory");
-      status = 3;
-    } catch (const std::exception& e) {
-      PrintError(session.Prefix() + "unexpected error: " + e.what());
-      status = 1;
+    } catch (...) {
+      const auto [message, failure] = FailureOf(std::current_exception());
+      PrintError(session.Prefix() + message);
+      status = failure;
     }
     std::cout.flush();
     std::cerr.flush();

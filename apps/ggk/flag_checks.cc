@@ -19,6 +19,24 @@ bool ParseNumber(const std::string& text, double& value) {
 
 }  // namespace
 
+std::pair<int, int> ParseWidthByHeight(const std::string& flag, const std::string& text, int min,
+                                       int max) {
+  const auto whole = [](const std::string& part, int* value) {
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), *value);
+    return !part.empty() && ec == std::errc() && end == part.data() + part.size();
+  };
+  const std::size_t x = text.find('x');
+  int w = 0;
+  int h = 0;
+  if (x == std::string::npos || !whole(text.substr(0, x), &w) || !whole(text.substr(x + 1), &h) ||
+      w < min || h < min || w > max || h > max) {
+    throw InvalidArgument(fmt::format(
+        "{} '{}' is not WIDTHxHEIGHT with both whole numbers from {} to {} (e.g. 30x20)", flag,
+        Printable(text), min, max));
+  }
+  return {w, h};
+}
+
 CLI::Validator IntegerIn(std::int64_t min, std::int64_t max) {
   return CLI::Validator(
       [min, max](std::string& text) -> std::string {

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 namespace ggk::cli {
 
@@ -17,6 +18,11 @@ CLI::Validator HalfOpen(double min, double max);
 
 /// Adds `--seed` (a decimal integer 0 .. 2^64-1, exactly; -1, 2^64 and 1e23 are refused).
 CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description);
+
+/// "WIDTHxHEIGHT" with both whole numbers in [min, max], e.g. 30x20; the flag's value otherwise
+/// gets a one-line InvalidArgument naming `flag`, the value and the rule.
+std::pair<int, int> ParseWidthByHeight(const std::string& flag, const std::string& text, int min,
+                                       int max);
 
 /// Adds `--gamma` (0 <= gamma < 1, default 0.9 shown).
 CLI::Option* AddGammaOption(CLI::App* command, double& gamma);

@@ -6,6 +6,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <tuple>
 
 #include "command.h"
 #include "domain_flags.h"
@@ -40,15 +41,8 @@ struct GraphFlags {
 Graph GenerateGraph(const GraphFlags& flags) {
   if (!flags.random_grid.empty()) {
     RandomGridGraphOptions options;
-    const auto x = flags.random_grid.find('x');
-    try {
-      if (x == std::string::npos) throw std::invalid_argument("no x");
-      options.maze.width = std::stoi(flags.random_grid.substr(0, x));
-      options.maze.height = std::stoi(flags.random_grid.substr(x + 1));
-    } catch (const std::exception&) {
-      throw InvalidArgument(fmt::format(
-          "--random-grid '{}' must read WIDTHxHEIGHT, for example 1000x1000", flags.random_grid));
-    }
+    std::tie(options.maze.width, options.maze.height) =
+        ParseWidthByHeight("--random-grid", flags.random_grid, 2, 1'000'000);
     options.maze.wall_probability = flags.wall_probability;
     options.maze.seed = flags.seed;
     options.weights =

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -29,26 +28,8 @@ struct MazeFlags {
   std::string out;
 };
 
-// "WxH" with both in 2 to 1000.
-std::pair<int, int> ParseSize(const std::string& text) {
-  const std::size_t x = text.find('x');
-  int w = 0;
-  int h = 0;
-  const auto whole = [](const std::string& part, int* value) {
-    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), *value);
-    return ec == std::errc() && end == part.data() + part.size() && !part.empty();
-  };
-  if (x == std::string::npos || !whole(text.substr(0, x), &w) || !whole(text.substr(x + 1), &h) ||
-      w < 2 || h < 2 || w > 1000 || h > 1000) {
-    throw InvalidArgument(fmt::format(
-        "--size '{}' is not WIDTHxHEIGHT with both whole numbers from 2 to 1000 (e.g. 30x20)",
-        Printable(text)));
-  }
-  return {w, h};
-}
-
 void Run(const MazeFlags& flags) {
-  const auto [w, h] = ParseSize(flags.size);
+  const auto [w, h] = ParseWidthByHeight("--size", flags.size, 2, 1000);
   std::string text;
   if (flags.random) {
     RandomMazeOptions options;

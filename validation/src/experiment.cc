@@ -110,21 +110,6 @@ void CheckOrWriteConfig(const ExperimentConfig& config, const fs::path& out) {
   WriteFileAtomically(saved.string(), [&](std::ostream& o) { o << canonical; });
 }
 
-// A worker's error as a message and the exit status it deserves (2 bad input, 3 resources).
-std::pair<std::string, int> Describe(const std::exception_ptr& error) {
-  try {
-    std::rethrow_exception(error);
-  } catch (const std::bad_alloc&) {
-    return {"out of memory", 3};
-  } catch (const Error& e) {
-    return {e.what(), 2};
-  } catch (const std::exception& e) {
-    return {fmt::format("unexpected error: {}", e.what()), 1};
-  } catch (...) {
-    return {"unexpected error", 1};
-  }
-}
-
 }  // namespace
 
 std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
@@ -314,7 +299,7 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
           if (failure) return;
           failure = error;
         }
-        const auto [message, status] = Describe(error);
+        const auto [message, status] = FailureOf(error);
         queue.Fail(fmt::format("trial {}: {}", t, message), status);
         return;
       }

@@ -1,6 +1,26 @@
 #include "ggk/validation/trial_queue.h"
 
+#include <fmt/format.h>
+
+#include <new>
+
+#include "ggk/core/error.h"
+
 namespace ggk {
+
+std::pair<std::string, int> FailureOf(const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const std::bad_alloc&) {
+    return {"out of memory", 3};
+  } catch (const Error& e) {
+    return {e.what(), 2};
+  } catch (const std::exception& e) {
+    return {fmt::format("unexpected error: {}", e.what()), 1};
+  } catch (...) {
+    return {"unexpected error", 1};
+  }
+}
 
 void LocalTrialQueue::Start(int trials) {
   std::lock_guard<std::mutex> lock(mutex_);

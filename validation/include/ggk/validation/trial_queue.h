@@ -8,12 +8,19 @@
 /// trials.csv and summary.csv. Trial t's result depends only on the config's seed and t, so the
 /// tables do not depend on which process ran which trial.
 
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace ggk {
+
+/// An exception as the message TrialQueue::Fail reports and the exit status it deserves: 3 for
+/// std::bad_alloc ("out of memory"), 2 for ggk::Error, 1 for anything else ("unexpected error:
+/// ..."). The one mapping of the runner and the command line's MPI path.
+std::pair<std::string, int> FailureOf(const std::exception_ptr& error);
 
 /// The interface RunExperiment schedules through. Calls from one process: Setup once, Start
 /// once, then Next and Finished from any number of worker threads, Fail at most once, Finish
