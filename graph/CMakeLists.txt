@@ -1,5 +1,6 @@
 ggk_add_module(graph
   SOURCES
+    src/bounded_search.cc
     src/components.cc
     src/dimacs.cc
     src/discretization.cc

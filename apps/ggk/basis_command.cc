@@ -90,7 +90,7 @@ void Run(const BasisFlags& flags) {
         line.clear();
         fmt::format_to(std::back_inserter(line), "{},{}", s, domain->CoordinateFields(s));
         for (int j = 0; j < p; ++j)
-          fmt::format_to(std::back_inserter(line), ",{}", basis->values()(s, j));
+          fmt::format_to(std::back_inserter(line), ",{}", basis->Value(s, j));
         line.push_back('\n');
         out.write(line.data(), static_cast<std::streamsize>(line.size()));
       }

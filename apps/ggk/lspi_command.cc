@@ -41,6 +41,16 @@ StateId TrajectoryStart(const Domain& domain, const std::string& from) {
   return s;
 }
 
+// Progress on stderr for runs past two seconds (off with --quiet): one line per LSPI iteration.
+void PrintLspiProgress(const Lspi::Iteration& iteration, int number, double elapsed_ms) {
+  if (elapsed_ms < 2000.0) return;
+  std::cerr << fmt::format(
+      "ggk lspi: iteration {}, ||dw|| = {:.3g}, {} policy changes, {} on {} features ({} "
+      "non-zeros), {:.1f} s\n",
+      number, iteration.weight_change, iteration.policy_changes, ToString(iteration.lstd.solver),
+      iteration.lstd.num_features, iteration.lstd.nnz, elapsed_ms / 1000.0);
+}
+
 void Run(const LspiFlags& flags) {
   if (!flags.continuous_samples.empty() || flags.domain.continuous()) {
     RunContinuousLspi(flags);
@@ -65,6 +75,8 @@ void Run(const LspiFlags& flags) {
   MethodSpec method = MethodForBasis(flags.basis, flags.kernels, flags.sigma, flags.center_strategy,
                                      flags.extension, domain->num_states());
   method.lspi.max_iterations = flags.max_iterations;
+  if (flags.support > 0.0) method.basis.support = flags.support;
+  if (!flags.quiet) method.lspi.progress = PrintLspiProgress;
   method.lspi.lstd.solver = LinearSolverTypeFromString(flags.solver);
   method.lspi.lstd.ridge = flags.ridge;
   method.lspi.lstd.form = LstdFormFromString(flags.form);
@@ -125,7 +137,22 @@ void Run(const LspiFlags& flags) {
     flags.domain.Record(j);
     flags.sampling.Record(j);
     j["gamma"] = flags.gamma;
-    j["solver"] = ToString(method.lspi.lstd.solver);
+    // The back-end asked for and the one that ran (auto resolved), with A's size.
+    j["solver_requested"] = ToString(method.lspi.lstd.solver);
+    if (!r.history.empty()) {
+      const LstdQ::Summary& last = r.history.back().lstd;
+      j["solver"] = ToString(last.solver);
+      j["nnz"] = last.nnz;
+      j["unsampled_features"] = last.unsampled_features;
+      j["fallback_reason"] = last.fallback_reason;
+      if (last.solver == LinearSolverType::kIterative) {
+        j["solver_iterations"] = last.solver_iterations;
+        j["solver_residual"] = last.solver_residual;
+      }
+    }
+    j["support"] = method.basis.support == kFullSupport ? nlohmann::json("full")
+                                                        : nlohmann::json(method.basis.support);
+    j["basis_nonzeros"] = r.basis_nonzeros;
     // Domains with a policy test (the arm): the share of its starts that reach a goal.
     j["success_rate"] = test != nullptr ? nlohmann::json(r.metrics.success_rate) : nlohmann::json();
     j["test_starts"] = r.metrics.test_starts;
@@ -222,6 +249,13 @@ void AddLspiCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command
+      ->add_option("--support", flags->support,
+                   "Compact support C of ogk and ggk: kernels are 0 beyond C sigma (along the "
+                   "graph for ggk) and features are sparse; default: full support")
+      ->check(CLI::Range(1e-6, 1e6));
+  command->add_flag("--quiet", flags->quiet,
+                    "No progress lines on stderr (printed once a run passes 2 s)");
+  command
       ->add_option("--center-strategy", flags->center_strategy,
                    "goals-uniform (default; uniform for ggk-copy), uniform, evenly-spaced, "
                    "goals-farthest")
@@ -232,7 +266,8 @@ void AddLspiCommand(CLI::App& app) {
       ->check(CLI::IsMember(EnumNames(kActionExtensionNames)));
   command
       ->add_option("--solver", flags->solver,
-                   "LSTD-Q solver: dense-qr, dense-lu, sparse-lu, sparse-qr")
+                   "LSTD-Q solver: auto (dense-qr for dense bases; sparse-lu, sparse-qr or "
+                   "bicgstab for sparse ones), dense-qr, dense-lu, sparse-lu, sparse-qr, bicgstab")
       ->capture_default_str()
       ->check(CLI::IsMember(EnumNames(kLinearSolverTypeNames)));
   command

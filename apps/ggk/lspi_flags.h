@@ -15,9 +15,12 @@ struct LspiFlags {
   std::string basis = "ggk";
   int kernels = 10;
   double sigma = 5.0;
+  // Compact support C of ogk/ggk (0: full support).
+  double support = 0.0;
+  bool quiet = false;
   std::string center_strategy;
   std::string extension;
-  std::string solver = "dense-qr";
+  std::string solver = "auto";
   double ridge = 0.0;
   std::string form = "fixed-point";
   int max_iterations = 20;

@@ -14,14 +14,25 @@ const GeodesicGaussianBasis::Options& Validated(const GeodesicGaussianBasis::Opt
 
 void GeodesicGaussianBasis::Options::Validate() const {
   CheckKernelWidth(sigma, "GeodesicGaussianBasis");
+  CheckKernelSupport(support, "GeodesicGaussianBasis");
   distances().Validate();
 }
 
 GeodesicGaussianBasis::GeodesicGaussianBasis(const Graph& graph, std::vector<StateId> centers,
                                              const Options& options)
-    : GaussianKernelBasis(BasisType::kGeodesicGaussian,
-                          GeodesicDistances(graph, centers, Validated(options).distances()),
-                          std::vector<double>(centers.size(), options.sigma), centers),
-      engine_(options.distances().ChooseEngine(graph)) {}
+    : GaussianKernelBasis(
+          BasisType::kGeodesicGaussian,
+          Validated(options).support == kFullSupport
+              ? GeodesicDistances(graph, centers, options.distances())
+              : Eigen::MatrixXd(),
+          options.support == kFullSupport
+              ? KernelNeighbourhoods()
+              : GeodesicDistancesWithin(
+                    graph, centers,
+                    std::vector<double>(centers.size(), options.support * options.sigma),
+                    options.distances()),
+          std::vector<double>(centers.size(), options.sigma), centers, options.support),
+      engine_(options.support == kFullSupport ? options.distances().ChooseEngine(graph)
+                                              : ShortestPathAlgorithm::kBinaryHeap) {}
 
 }  // namespace ggk

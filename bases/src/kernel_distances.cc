@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "ggk/core/error.h"
+#include "ggk/core/parallel_for.h"
 
 namespace ggk {
 namespace {
@@ -13,6 +14,26 @@ void CheckCenters(std::span<const StateId> centers, std::int64_t n, const char* 
     if (c < 0 || c >= n)
       throw InvalidArgument(fmt::format("{}: center {} is outside [0, {})", what, c, n));
   }
+}
+
+void CheckRadii(std::span<const StateId> centers, std::span<const double> radii, const char* what) {
+  if (radii.size() != centers.size()) {
+    throw InvalidArgument(
+        fmt::format("{}: {} radii for {} centers", what, radii.size(), centers.size()));
+  }
+  for (double r : radii) {
+    if (!(r >= 0.0)) throw InvalidArgument(fmt::format("{}: radius {} must be >= 0", what, r));
+  }
+}
+
+// The coordinates in move units (Domain::coordinate_unit), so that sigma means the same for OGK
+// and GGK.
+Eigen::MatrixXd ScaledCoordinates(const Domain& domain) {
+  Eigen::MatrixXd x(domain.num_states(), domain.coordinate_dimension());
+  const double unit = domain.coordinate_unit();
+  for (StateId s = 0; s < domain.num_states(); ++s)
+    x.row(s) = domain.Coordinates(s).transpose() / unit;
+  return x;
 }
 }  // namespace
 
@@ -54,10 +75,7 @@ Eigen::MatrixXd GeodesicDistances(const Graph& graph, std::span<const StateId> c
 Eigen::MatrixXd EuclideanDistances(const Domain& domain, std::span<const StateId> centers) {
   const int n = domain.num_states();
   CheckCenters(centers, n, "EuclideanDistances");
-  Eigen::MatrixXd x(n, domain.coordinate_dimension());
-  // In move units (Domain::coordinate_unit), so that sigma means the same for OGK and GGK.
-  const double unit = domain.coordinate_unit();
-  for (StateId s = 0; s < n; ++s) x.row(s) = domain.Coordinates(s).transpose() / unit;
+  const Eigen::MatrixXd x = ScaledCoordinates(domain);
   const auto p = static_cast<Eigen::Index>(centers.size());
   Eigen::MatrixXd distances(n, p);
   for (Eigen::Index j = 0; j < p; ++j) {
@@ -65,6 +83,58 @@ Eigen::MatrixXd EuclideanDistances(const Domain& domain, std::span<const StateId
     for (StateId s = 0; s < n; ++s) distances(s, j) = (x.row(s) - c).norm();
   }
   return distances;
+}
+
+std::int64_t KernelNeighbourhoods::size() const {
+  std::int64_t total = 0;
+  for (const auto& column : columns) total += static_cast<std::int64_t>(column.size());
+  return total;
+}
+
+KernelNeighbourhoods GeodesicDistancesWithin(const Graph& graph, std::span<const StateId> centers,
+                                             std::span<const double> radii,
+                                             const GeodesicDistanceOptions& options) {
+  options.Validate();
+  const auto n = static_cast<int>(graph.num_nodes());
+  CheckCenters(centers, n, "GeodesicDistancesWithin");
+  CheckRadii(centers, radii, "GeodesicDistancesWithin");
+  const bool symmetric = graph.is_symmetric();
+  const Graph reversed = symmetric ? Graph() : graph.Reversed();
+  const Graph& searched = symmetric ? graph : reversed;
+  KernelNeighbourhoods out;
+  out.num_states = n;
+  out.columns.resize(centers.size());
+  ParallelFor(
+      centers.size(), options.num_threads,
+      [&](std::size_t begin, std::size_t end) {
+        BoundedSearch search(searched);
+        for (std::size_t j = begin; j < end; ++j) {
+          const auto reached = search.Run(centers[j], radii[j]);
+          out.columns[j].assign(reached.begin(), reached.end());
+        }
+      },
+      1);
+  return out;
+}
+
+KernelNeighbourhoods EuclideanDistancesWithin(const Domain& domain,
+                                              std::span<const StateId> centers,
+                                              std::span<const double> radii) {
+  const int n = domain.num_states();
+  CheckCenters(centers, n, "EuclideanDistancesWithin");
+  CheckRadii(centers, radii, "EuclideanDistancesWithin");
+  const Eigen::MatrixXd x = ScaledCoordinates(domain);
+  KernelNeighbourhoods out;
+  out.num_states = n;
+  out.columns.resize(centers.size());
+  for (std::size_t j = 0; j < centers.size(); ++j) {
+    const Eigen::RowVectorXd c = x.row(centers[j]);
+    for (StateId s = 0; s < n; ++s) {
+      const double d = (x.row(s) - c).norm();
+      if (d <= radii[j]) out.columns[j].push_back({static_cast<NodeId>(s), d});
+    }
+  }
+  return out;
 }
 
 }  // namespace ggk

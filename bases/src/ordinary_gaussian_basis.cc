@@ -5,8 +5,14 @@
 namespace ggk {
 
 OrdinaryGaussianBasis::OrdinaryGaussianBasis(const Domain& domain, std::vector<StateId> centers,
-                                             double sigma)
-    : GaussianKernelBasis(BasisType::kOrdinaryGaussian, EuclideanDistances(domain, centers),
-                          std::vector<double>(centers.size(), sigma), centers) {}
+                                             double sigma, double support)
+    : GaussianKernelBasis(
+          BasisType::kOrdinaryGaussian,
+          support == kFullSupport ? EuclideanDistances(domain, centers) : Eigen::MatrixXd(),
+          support == kFullSupport
+              ? KernelNeighbourhoods()
+              : EuclideanDistancesWithin(domain, centers,
+                                         std::vector<double>(centers.size(), support * sigma)),
+          std::vector<double>(centers.size(), sigma), centers, support) {}
 
 }  // namespace ggk

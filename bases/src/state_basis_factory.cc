@@ -18,6 +18,17 @@ void BasisOptions::Validate() const {
       (!(sigma > 0.0) || !std::isfinite(sigma))) {
     throw InvalidArgument(fmt::format("basis: sigma = {} must be finite and > 0", sigma));
   }
+  if (!(support > 0.0)) {
+    throw InvalidArgument(fmt::format(
+        "basis: support C = {} must be > 0 (kernels cut beyond C sigma; infinity for none)",
+        support));
+  }
+  if (support != kFullSupport && type != BasisType::kOrdinaryGaussian &&
+      type != BasisType::kGeodesicGaussian) {
+    throw InvalidArgument(fmt::format(
+        "basis: a compact support (C = {}) applies to the ogk and ggk kernels, not to {}", support,
+        ToString(type)));
+  }
 }
 
 std::unique_ptr<StateBasis> CreateStateBasis(const BasisOptions& options, const Domain& domain,
@@ -30,10 +41,12 @@ std::unique_ptr<StateBasis> CreateStateBasis(const BasisOptions& options, const 
       centers.num_centers = options.num_features;
       std::vector<StateId> chosen = SelectCenters(centers, domain, graph, rng);
       if (options.type == BasisType::kOrdinaryGaussian) {
-        return std::make_unique<OrdinaryGaussianBasis>(domain, std::move(chosen), options.sigma);
+        return std::make_unique<OrdinaryGaussianBasis>(domain, std::move(chosen), options.sigma,
+                                                       options.support);
       }
       GeodesicGaussianBasis::Options ggk = options.ggk;
       ggk.sigma = options.sigma;
+      ggk.support = options.support;
       return std::make_unique<GeodesicGaussianBasis>(graph, std::move(chosen), ggk);
     }
     case BasisType::kLaplacianEigen: {

@@ -9,7 +9,9 @@ namespace ggk {
 TabularBasis::TabularBasis(int num_states) {
   if (num_states < 1)
     throw InvalidArgument(fmt::format("TabularBasis: num_states = {} must be >= 1", num_states));
-  values_ = Eigen::MatrixXd::Identity(num_states, num_states);
+  SparseBasisValues identity(num_states, num_states);
+  identity.setIdentity();
+  SetSparseValues(std::move(identity));
 }
 
 }  // namespace ggk

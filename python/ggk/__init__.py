@@ -96,7 +96,7 @@ def DiffusionWavelets(domain, graph, count=10):
 
 
 def lspi(domain, samples, basis="ggk", kernels=20, sigma=5.0, seed=1, *, centers="",
-         extension="", gamma=0.9, max_iterations=20, solver="dense-qr", ridge=0.0,
+         extension="", gamma=0.9, max_iterations=20, solver="auto", ridge=0.0,
          form="fixed-point", rank_tolerance=1e-10, history=False):
     """Least-squares policy iteration on `samples` of `domain`, scored against the exact
     solution: the run of `ggk lspi --samples FILE --basis B --kernels P --sigma S --seed SEED`
@@ -129,7 +129,7 @@ def tune(domain, samples, basis="ggk", kernels=20, sigma=5.0, seed=1, *, objecti
 
 
 def lspi_continuous(samples, basis="ggk", kernels=100, sigma=1000.0, seed=1, *,
-                    discretize="som", gamma=0.9, max_iterations=20, solver="dense-qr", ridge=0.0,
+                    discretize="som", gamma=0.9, max_iterations=20, solver="auto", ridge=0.0,
                     form="fixed-point", rank_tolerance=1e-10, threads=1, action_names=None,
                     state_names=None):
     """The continuous pipeline of paper section 6.2 on a ContinuousSampleSet: discretise the

@@ -43,7 +43,7 @@ void BindBases(py::module_& m) {
                 throw InvalidArgument(fmt::format(
                     "features: state {} is outside the basis's states [0, {})", s, b.num_states()));
               }
-              out.row(i) = b.values().row(s);
+              out.row(i) = b.Row(static_cast<StateId>(s)).transpose();
             }
             return out;
           },

@@ -48,10 +48,16 @@ ContinuousLspi::Result ContinuousLspi::Run(const Eigen::MatrixXd& features,
   }
   const int m = samples.num_actions();
   const double tie = options_.tie_tolerance;
-  BlockFeatures phi{features, samples.actions(), m};
+  BlockFeatures phi;
+  phi.blocks = features;
+  phi.actions = samples.actions();
+  phi.num_actions = m;
   const Eigen::VectorXd rewards = Eigen::Map<const Eigen::VectorXd>(samples.rewards().data(), t);
   // The next-state blocks never change; only the actions they sit in do.
-  BlockFeatures phi_next{next_features, std::vector<ActionId>(static_cast<std::size_t>(t)), m};
+  BlockFeatures phi_next;
+  phi_next.blocks = next_features;
+  phi_next.actions.assign(static_cast<std::size_t>(t), 0);
+  phi_next.num_actions = m;
   const auto mask_terminal = [&](std::vector<ActionId> policy) {
     for (Eigen::Index i = 0; i < t; ++i) {
       if (samples.terminal(static_cast<std::size_t>(i)))

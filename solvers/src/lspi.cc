@@ -66,7 +66,7 @@ Eigen::MatrixXd Lspi::QValues(const StateActionBasis& basis, const Eigen::Vector
   for (ActionId a = 0; a < m; ++a) {
     for (int j = 0; j < p; ++j) block_weights[j] = weights[basis.FeatureIndex(a, j)];
     for (StateId s = 0; s < n; ++s) {
-      q(s, a) = domain.IsAllowed(s, a) ? basis.Block(s, a).dot(block_weights)
+      q(s, a) = domain.IsAllowed(s, a) ? basis.BlockDot(s, a, block_weights)
                                        : -std::numeric_limits<double>::infinity();
     }
   }

@@ -43,6 +43,7 @@ Eigen::VectorXd RunLspiIterations(const Lspi::Options& options, const BlockFeatu
     for (std::size_t x = 0; x < improved.size(); ++x)
       iteration.policy_changes += improved[x] != (*policy)[x] ? 1 : 0;
     s.history.push_back(iteration);
+    if (options.progress) options.progress(s.history.back(), s.iterations, started.ElapsedMs());
     if (iteration.weight_change < options.weight_tolerance) {
       s.termination = Lspi::Termination::kConverged;
       *policy = std::move(improved);

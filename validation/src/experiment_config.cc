@@ -115,6 +115,23 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        },
        [](const MethodSweep& m) { return Json(ToString(m.method.basis.centers.strategy)); },
        IsKernel},
+      {{"support", "number or \"full\"", "> 0, at most 1e6, or \"full\"", "full", "ogk, ggk", "",
+        "compact support C: kernels are 0 beyond C sigma and the basis is sparse"},
+       [](const JsonField& f, MethodSweep& m) {
+         if (f.value().kind() == JsonValue::Kind::kString) {
+           if (f.String() != "full") f.Fail("must be a number > 0 or \"full\"");
+           m.method.basis.support = kFullSupport;
+           return;
+         }
+         const double support = f.Number(0.0, 1e6);
+         if (!(support > 0.0)) f.Fail("a compact support must be > 0");
+         m.method.basis.support = support;
+       },
+       [](const MethodSweep& m) {
+         return m.method.basis.support == kFullSupport ? Json("full")
+                                                       : Json(m.method.basis.support);
+       },
+       IsKernel},
       {{"center_states", "list of integers", "distinct state ids, 0 to states - 1",
         "required with explicit", "centers explicit", "",
         "the centers, in order; kernels defaults to their number and must equal it"},
@@ -150,7 +167,9 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        },
        [](const MethodSweep& m) { return Json(m.method.basis.dw.precision); },
        IsDw},
-      {{"solver", "string", Choices(kLinearSolverTypeNames), "dense-qr", "", "", "LSTD-Q back-end"},
+      {{"solver", "string", Choices(kLinearSolverTypeNames), "auto", "", "",
+        "LSTD-Q back-end (auto: dense-qr for dense bases, sparse-lu, sparse-qr or bicgstab for "
+        "sparse ones)"},
        [](const JsonField& f, MethodSweep& m) {
          m.method.lspi.lstd.solver = ReadEnum(f, &LinearSolverTypeFromString);
        },

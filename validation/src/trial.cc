@@ -17,6 +17,7 @@ TrialResult LearnAndScore(const MethodSpec& method, const StateActionBasis& feat
   result.lspi = Lspi(method.lspi).Run(features, samples, domain, gamma, &summary);
   result.lspi_ms = started.ElapsedMs();
   result.num_features = features.num_features();
+  result.basis_nonzeros = features.state_basis().num_nonzeros();
   result.lspi_iterations = summary.iterations;
   result.termination = summary.termination;
   result.history = summary.history;

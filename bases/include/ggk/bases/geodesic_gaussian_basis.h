@@ -13,12 +13,17 @@ namespace ggk {
 
 /// f_j(s) = exp(-SP(s, c_j)^2 / (2 sigma^2)), SP the shortest-path distance from s to c_j on the
 /// graph (node = state): a GaussianKernelBasis on GeodesicDistances with one width. Unreachable
-/// states give exactly 0. Complexity: p shortest-path queries plus O(n p).
+/// states give exactly 0. Complexity: p shortest-path queries plus O(n p); with a compact support,
+/// p searches within C sigma and O(kept entries).
 class GeodesicGaussianBasis final : public GaussianKernelBasis {
  public:
   struct Options {
     /// Kernel width sigma, in [kMinKernelWidth, kMaxKernelWidth].
     double sigma = 5.0;
+    /// Compact support C > 0: kernels are 0 beyond C sigma along the graph and each center's
+    /// search stops there (GeodesicDistancesWithin), so the basis is sparse and costs only the
+    /// centers' neighbourhoods. kFullSupport (default, the paper's kernels): never cut.
+    double support = kFullSupport;
     /// Engine of the distance queries. Default: BFS when every weight is 1, else the binary heap.
     bool automatic_engine = true;
     ShortestPathAlgorithm engine = ShortestPathAlgorithm::kBinaryHeap;

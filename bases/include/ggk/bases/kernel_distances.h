@@ -5,8 +5,10 @@
 
 #include <Eigen/Core>
 #include <span>
+#include <vector>
 
 #include "ggk/core/domain.h"
+#include "ggk/graph/bounded_search.h"
 #include "ggk/graph/graph.h"
 #include "ggk/graph/shortest_path_engine.h"
 
@@ -37,5 +39,32 @@ Eigen::MatrixXd GeodesicDistances(const Graph& graph, std::span<const StateId> c
 /// (paper Eqs. 12-13). Complexity O(n p d).
 /// \throws InvalidArgument for a center out of range.
 Eigen::MatrixXd EuclideanDistances(const Domain& domain, std::span<const StateId> centers);
+
+/// Distances cut at a radius per center, the layout of compact-support kernels: columns[j]
+/// lists every state s with D(s, c_j) <= radii[j] and D(s, c_j), in increasing distance for
+/// shortest paths and increasing state id for Euclidean distances. Memory and time follow the
+/// neighbourhoods, not n p.
+struct KernelNeighbourhoods {
+  int num_states = 0;
+  std::vector<std::vector<BoundedSearch::Reached>> columns;
+  /// Entries over all columns.
+  std::int64_t size() const;
+};
+
+/// GeodesicDistances cut at radii[j] for center j: one BoundedSearch per center (on the reversed
+/// graph when the graph is directed), so each center costs only its neighbourhood. The kept
+/// distances are bit-identical to GeodesicDistances'. Centers are spread over
+/// options.num_threads threads; the result does not depend on it.
+/// 	hrows InvalidArgument for a center out of range, sizes that disagree or a radius < 0.
+KernelNeighbourhoods GeodesicDistancesWithin(const Graph& graph, std::span<const StateId> centers,
+                                             std::span<const double> radii,
+                                             const GeodesicDistanceOptions& options);
+
+/// EuclideanDistances cut at radii[j] for center j (the same arithmetic, so the kept values are
+/// bit-identical). Complexity O(n p d) time, O(kept) memory.
+/// 	hrows InvalidArgument for a center out of range, sizes that disagree or a radius < 0.
+KernelNeighbourhoods EuclideanDistancesWithin(const Domain& domain,
+                                              std::span<const StateId> centers,
+                                              std::span<const double> radii);
 
 }  // namespace ggk

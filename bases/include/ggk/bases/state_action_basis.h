@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "ggk/bases/state_basis.h"
@@ -33,16 +34,27 @@ ActionExtension ActionExtensionFromString(std::string_view text);
 /// Eq. 17), copy for every other family (OGK, GLE, DW and tabular use Eq. 14 in the paper).
 ActionExtension DefaultExtension(BasisType type);
 
-/// Feature rows in block form: row i is zero except in the block of actions[i], which holds
-/// blocks.row(i) (p values). actions[i] == kNoAction marks a zero row (an absorbing sample's next
-/// state). This is the structure LSTD-Q exploits; ToSparse/ToDense give the t x (m p) matrix with
-/// the paper's layout, feature index a + j m (Eq. 14 with 0-based a and j).
+/// Feature rows in block form: row i is zero except in the block of actions[i], which holds the
+/// p values of row i of the blocks. actions[i] == kNoAction marks a zero row (an absorbing
+/// sample's next state). The blocks are dense (`blocks`, t x p) unless `sparse`, when they are
+/// row-major sparse (`sparse_blocks`, t x p) and `blocks` is empty: a sparse StateActionBasis
+/// assembles sparse rows. This is the structure LSTD-Q exploits; ToSparse/ToDense give the
+/// t x (m p) matrix with the paper's layout, feature index a + j m (Eq. 14 with 0-based a and j).
 struct BlockFeatures {
   Eigen::MatrixXd blocks;
+  SparseBasisValues sparse_blocks;
+  bool sparse = false;
   std::vector<ActionId> actions;
   int num_actions = 0;
 
-  int num_features() const { return num_actions * static_cast<int>(blocks.cols()); }
+  /// t.
+  Eigen::Index num_rows() const { return sparse ? sparse_blocks.rows() : blocks.rows(); }
+  /// p.
+  int num_state_features() const {
+    return static_cast<int>(sparse ? sparse_blocks.cols() : blocks.cols());
+  }
+  /// k = m p.
+  int num_features() const { return num_actions * num_state_features(); }
   Eigen::SparseMatrix<double, Eigen::RowMajor> ToSparse() const;
   Eigen::MatrixXd ToDense() const;
 };
@@ -58,7 +70,7 @@ class StateActionBasis {
                    ActionExtension extension, const EstimatedModel* model = nullptr);
 
   int num_actions() const { return num_actions_; }
-  int num_state_features() const { return static_cast<int>(rows_.cols()); }
+  int num_state_features() const { return num_state_features_; }
   /// k = m p.
   int num_features() const { return num_actions_ * num_state_features(); }
   ActionExtension extension() const { return extension_; }
@@ -66,8 +78,14 @@ class StateActionBasis {
   /// Index of feature (action a, state feature j): a + j m.
   int FeatureIndex(ActionId a, int j) const { return a + j * num_actions_; }
 
+  /// Whether the blocks are stored sparse (the state basis is sparse); Assemble then returns
+  /// sparse rows.
+  bool is_sparse() const { return basis_->is_sparse(); }
   /// The p values in the block of a of phi(s, a).
   Eigen::VectorXd Block(StateId s, ActionId a) const;
+  /// The block of a of phi(s, a) times the p weights of that block (Q-hat(s, a) when they are
+  /// the block's LSTD-Q weights), in either layout without forming the block.
+  double BlockDot(StateId s, ActionId a, const Eigen::VectorXd& block_weights) const;
   /// The full k-vector phi(s, a).
   Eigen::VectorXd Features(StateId s, ActionId a) const;
   /// Rows phi(states[i], actions[i]) in block form; kNoAction gives a zero row.
@@ -75,13 +93,19 @@ class StateActionBasis {
 
  private:
   const double* BlockData(StateId s, ActionId a) const;
+  // Sparse layout: the matrix and row that hold the block of (s, a).
+  std::pair<const SparseBasisValues*, Eigen::Index> SparseBlock(StateId s, ActionId a) const;
 
   std::shared_ptr<const StateBasis> basis_;
   int num_actions_;
+  int num_state_features_;
   ActionExtension extension_;
+  // Dense layout.
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_;  // n x p
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>
-      shifted_;                            // sampled pairs x p
+      shifted_;  // sampled pairs x p
+  // Sparse layout: the state basis' own sparse_values() are the copy blocks.
+  SparseBasisValues sparse_shifted_;       // sampled pairs x p
   std::vector<std::int32_t> shifted_row_;  // s * m + a -> row of shifted_, or -1
 };
 

@@ -3,7 +3,9 @@
 /// State bases: p functions on the n states of a discrete domain (paper sections 3-4).
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <array>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,26 +41,56 @@ inline constexpr std::array<EnumName<BasisType>, 5> kBasisTypeNames = {{
 std::string ToString(BasisType type);
 BasisType BasisTypeFromString(std::string_view text);
 
-/// A basis evaluated on every state: values()(s, j) = f_j(s), an n x p matrix computed once at
-/// construction and never recomputed (LSPI reuses it across iterations). Immutable; safe to share
-/// between threads.
+/// Row-major sparse values: row s holds the non-zero f_j(s).
+using SparseBasisValues = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
+/// A basis evaluated on every state: f_j(s) for all s and j, an n x p table computed once at
+/// construction and never recomputed (LSPI reuses it across iterations). Dense bases (OGK and
+/// GGK with full support, GLE, DW) store it as a dense matrix; sparse bases (tabular, OGK and
+/// GGK with a compact support) as a row-major sparse matrix, so that memory and every product
+/// downstream scale with the non-zeros, not with n p. Immutable; safe to share between threads.
 class StateBasis {
  public:
   virtual ~StateBasis() = default;
   virtual BasisType type() const = 0;
 
-  int num_states() const { return static_cast<int>(values_.rows()); }
+  /// n.
+  int num_states() const {
+    return static_cast<int>(sparse_ ? sparse_values_.rows() : values_.rows());
+  }
   /// p.
-  int num_features() const { return static_cast<int>(values_.cols()); }
-  /// n x p values.
-  const Eigen::MatrixXd& values() const { return values_; }
+  int num_features() const {
+    return static_cast<int>(sparse_ ? sparse_values_.cols() : values_.cols());
+  }
+  /// Whether the values are stored sparse (sparse_values()) rather than dense (values()).
+  bool is_sparse() const { return sparse_; }
+  /// The n x p values of a dense basis.
+  /// \pre !is_sparse() (checked): use Row, Value or DenseValues for either layout.
+  const Eigen::MatrixXd& values() const;
+  /// The n x p values of a sparse basis (row-major, compressed).
+  /// \pre is_sparse() (checked).
+  const SparseBasisValues& sparse_values() const;
+  /// f_j(s), in either layout.
+  double Value(StateId s, int j) const;
+  /// The p values f_.(s), in either layout.
+  Eigen::VectorXd Row(StateId s) const;
+  /// A dense n x p copy, in either layout (n p doubles: for small bases, tests and exports).
+  Eigen::MatrixXd DenseValues() const;
+  /// Stored entries: n p for a dense basis, the non-zeros for a sparse one.
+  std::int64_t num_nonzeros() const;
   /// Kernel centers (OGK, GGK), in feature order; empty for GLE and DW.
   const std::vector<StateId>& centers() const { return centers_; }
 
  protected:
   StateBasis() = default;
+  /// Dense bases fill values_; sparse ones call SetSparseValues once in their constructor.
   Eigen::MatrixXd values_;
+  void SetSparseValues(SparseBasisValues values);
   std::vector<StateId> centers_;
+
+ private:
+  bool sparse_ = false;
+  SparseBasisValues sparse_values_;
 };
 
 }  // namespace ggk

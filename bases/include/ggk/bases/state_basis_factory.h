@@ -21,6 +21,9 @@ struct BasisOptions {
   int num_features = 10;
   /// Kernel width of OGK and GGK, finite and > 0.
   double sigma = 5.0;
+  /// Compact support C of OGK and GGK (> 0): kernels are 0 beyond C sigma and the basis is
+  /// sparse. kFullSupport (default): never cut. Other families refuse a finite C.
+  double support = kFullSupport;
   /// Kernel centers (OGK, GGK); num_centers is taken from num_features.
   CenterOptions centers;
   /// GGK engine and threads (sigma above wins over ggk.sigma).

@@ -4,6 +4,7 @@
 /// "LSPI").
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,8 @@ namespace ggk {
 /// after max_iterations.
 class Lspi {
  public:
+  struct Iteration;
+
   struct Options {
     /// Cap on policy-evaluation steps, >= 1 (the reference default: 20).
     int max_iterations = 20;
@@ -30,6 +33,9 @@ class Lspi {
     /// Q-hat values within this of the best count as tied.
     double tie_tolerance = kDefaultTieTolerance;
     LstdQ::Options lstd;
+    /// Called after each iteration with it, its number (from 1) and the milliseconds since the
+    /// run started (the command line prints progress from it); empty: nothing is called.
+    std::function<void(const Iteration& iteration, int number, double elapsed_ms)> progress;
     void Validate() const;
   };
 

@@ -45,6 +45,8 @@ struct TrialResult {
   PolicyMetrics metrics;
   /// k = m p state-action features of the basis LSPI ran on.
   int num_features = 0;
+  /// Stored entries of the state basis (n p dense; the non-zeros of a sparse basis).
+  std::int64_t basis_nonzeros = 0;
   int lspi_iterations = 0;
   Lspi::Termination termination = Lspi::Termination::kMaxIterations;
   int rank = 0;
