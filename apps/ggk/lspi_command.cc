@@ -41,9 +41,11 @@ StateId TrajectoryStart(const Domain& domain, const std::string& from) {
   return s;
 }
 
-// Progress on stderr for runs past two seconds (off with --quiet): one line per LSPI iteration.
-void PrintLspiProgress(const Lspi::Iteration& iteration, int number, double elapsed_ms) {
-  if (elapsed_ms < 2000.0) return;
+// Progress on stderr once a run passes `after_ms` (off with --quiet): one line per LSPI
+// iteration.
+void PrintLspiProgress(const Lspi::Iteration& iteration, int number, double elapsed_ms,
+                       double after_ms) {
+  if (elapsed_ms < after_ms) return;
   std::cerr << fmt::format(
       "ggk lspi: iteration {}, ||dw|| = {:.3g}, {} policy changes, {} on {} features ({} "
       "non-zeros), {:.1f} s\n",
@@ -76,7 +78,12 @@ void Run(const LspiFlags& flags) {
                                      flags.extension, domain->num_states());
   method.lspi.max_iterations = flags.max_iterations;
   if (flags.support > 0.0) method.basis.support = flags.support;
-  if (!flags.quiet) method.lspi.progress = PrintLspiProgress;
+  if (!flags.quiet) {
+    method.lspi.progress = [after_ms = 1000.0 * flags.progress_after](
+                               const Lspi::Iteration& iteration, int number, double elapsed_ms) {
+      PrintLspiProgress(iteration, number, elapsed_ms, after_ms);
+    };
+  }
   method.lspi.lstd.solver = LinearSolverTypeFromString(flags.solver);
   method.lspi.lstd.ridge = flags.ridge;
   method.lspi.lstd.form = LstdFormFromString(flags.form);
@@ -253,8 +260,13 @@ void AddLspiCommand(CLI::App& app) {
                    "Compact support C of ogk and ggk: kernels are 0 beyond C sigma (along the "
                    "graph for ggk) and features are sparse; default: full support")
       ->check(CLI::Range(1e-6, 1e6));
-  command->add_flag("--quiet", flags->quiet,
-                    "No progress lines on stderr (printed once a run passes 2 s)");
+  command->add_flag("--quiet", flags->quiet, "No progress lines on stderr");
+  command
+      ->add_option("--progress-after", flags->progress_after,
+                   "Seconds after which LSPI prints one progress line per iteration on stderr "
+                   "(iteration, ||dw||, policy changes, solver, elapsed)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
   command
       ->add_option("--center-strategy", flags->center_strategy,
                    "goals-uniform (default; uniform for ggk-copy), uniform, evenly-spaced, "

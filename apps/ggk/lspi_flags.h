@@ -18,6 +18,7 @@ struct LspiFlags {
   // Compact support C of ogk/ggk (0: full support).
   double support = 0.0;
   bool quiet = false;
+  double progress_after = 2.0;
   std::string center_strategy;
   std::string extension;
   std::string solver = "auto";

@@ -38,6 +38,62 @@ TEST(GgkLspi, TabularFeaturesLearnTheOptimalPolicy) {
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 48);
 }
 
+// The sparse path from the command line: auto picks a sparse back-end for tabular and
+// compact-support features, reports it with A's non-zeros, gives the weights of the dense path
+// (--solver dense-qr), prints progress when asked, and refuses a support where it does not apply.
+TEST(GgkLspi, SparseFeaturesAreSolvedSparseAndReportedSo) {
+  testing::TemporaryFolder folder;
+  const std::string base = "lspi --domain maze:" + testing::MazePath("three_room") +
+                           " --walks 5 --length 100 --seed 4 --json --quiet";
+  const CommandResult tabular =
+      Ggk(base + " --basis tabular --weights-out " + folder.File("a.csv"));
+  ASSERT_EQ(tabular.status, 0) << tabular.err;
+  const nlohmann::json t = nlohmann::json::parse(tabular.out);
+  EXPECT_EQ(t["solver_requested"], "auto");
+  EXPECT_THAT(t["solver"].get<std::string>(), ::testing::StartsWith("sparse-"));
+  EXPECT_GT(t["unsampled_features"].get<int>(), 0);
+  EXPECT_GT(t["nnz"].get<std::int64_t>(), 0);
+  EXPECT_EQ(t["basis_nonzeros"], 92);
+  EXPECT_EQ(t["support"], "full");
+  const CommandResult dense =
+      Ggk(base + " --basis tabular --solver dense-qr --weights-out " + folder.File("b.csv"));
+  ASSERT_EQ(dense.status, 0) << dense.err;
+  EXPECT_EQ(nlohmann::json::parse(dense.out)["solver"], "dense-qr");
+  std::istringstream a(ReadAll(folder.File("a.csv")));
+  std::istringstream b(ReadAll(folder.File("b.csv")));
+  std::string la, lb;
+  int rows = 0;
+  std::getline(a, la);
+  std::getline(b, lb);
+  while (std::getline(a, la) && std::getline(b, lb)) {
+    const double wa = std::stod(la.substr(la.rfind(',') + 1));
+    const double wb = std::stod(lb.substr(lb.rfind(',') + 1));
+    EXPECT_NEAR(wa, wb, 1e-9) << la << " / " << lb;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4 * 92);
+
+  const CommandResult cut =
+      Ggk(base + " --basis ggk --kernels 20 --support 1.5 --progress-after 0");
+  ASSERT_EQ(cut.status, 0) << cut.err;
+  const nlohmann::json c = nlohmann::json::parse(cut.out);
+  EXPECT_EQ(c["support"], 1.5);
+  EXPECT_LT(c["basis_nonzeros"].get<int>(), 92 * 20);
+  EXPECT_THAT(c["solver"].get<std::string>(), ::testing::StartsWith("sparse-"));
+  EXPECT_EQ(cut.err, "") << "--quiet prints no progress";
+  const CommandResult loud = Ggk("lspi --domain maze:" + testing::MazePath("three_room") +
+                                 " --walks 5 --length 100 --basis tabular --progress-after 0");
+  ASSERT_EQ(loud.status, 0) << loud.err;
+  EXPECT_THAT(loud.err, HasSubstr("ggk lspi: iteration 1, ||dw|| = "));
+
+  const CommandResult gle = Ggk(base + " --basis gle --support 2");
+  EXPECT_EQ(gle.status, 2);
+  EXPECT_THAT(gle.err, HasSubstr("compact support (C = 2) applies to the ogk and ggk kernels"));
+  EXPECT_EQ(std::count(gle.err.begin(), gle.err.end(), '\n'), 1) << gle.err;
+  const CommandResult zero = Ggk(base + " --basis ggk --support 0");
+  EXPECT_EQ(zero.status, 2) << zero.err;
+}
+
 TEST(GgkLspi, GgkWithEnoughKernelsBeatsOgkOnTheTwoRoomMaze) {
   // The paper's Figure 4 in one number each: the same samples and centers, 40 kernels, sigma 5.
   const std::string base = "lspi --domain maze:" + testing::MazePath("two_room") +

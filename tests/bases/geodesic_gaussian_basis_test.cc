@@ -165,5 +165,66 @@ TEST(GaussianKernelBasis, ExtremeWidthsNeverGiveNaN) {
   }
 }
 
+// Compact support C: the sparse basis equals the full kernel bit for bit wherever the distance
+// (the full basis' own table, itself checked against the closed form above) is at most C sigma,
+// and is 0 beyond; the same for every thread count.
+TEST(CompactSupport, CutsTheFullKernelsAtCSigma) {
+  const GridWorld maze = GridWorld::FromFile(testing::MazePath("three_room"));
+  Rng rng(3);
+  RandomWalkSampler::Options protocol;
+  protocol.num_walks = 20;
+  protocol.walk_length = 200;
+  const SampleSet samples = RandomWalkSampler(protocol).Sample(maze, rng);
+  const Graph graph = BuildSampleGraph(samples, maze);
+  const std::vector<StateId> centers = {0, 17, 40, 90, maze.goals()[0]};
+  for (const double support : {0.5, 1.0, 2.5}) {
+    GeodesicGaussianBasis::Options options;
+    options.sigma = 3.0;
+    const GeodesicGaussianBasis full(graph, centers, options);
+    options.support = support;
+    const GeodesicGaussianBasis cut(graph, centers, options);
+    options.num_threads = 3;
+    const GeodesicGaussianBasis threaded(graph, centers, options);
+    ASSERT_TRUE(cut.is_sparse());
+    ASSERT_FALSE(full.is_sparse());
+    EXPECT_EQ(cut.support(), support);
+    std::int64_t kept = 0;
+    for (StateId s = 0; s < maze.num_states(); ++s) {
+      for (int j = 0; j < cut.num_features(); ++j) {
+        const bool inside = full.distances()(s, j) <= support * 3.0;
+        kept += inside ? 1 : 0;
+        ASSERT_EQ(cut.Value(s, j), inside ? full.values()(s, j) : 0.0) << support << " " << s;
+        ASSERT_EQ(threaded.Value(s, j), cut.Value(s, j));
+      }
+    }
+    EXPECT_EQ(cut.num_nonzeros(), kept);
+    EXPECT_LT(kept, static_cast<std::int64_t>(maze.num_states()) * cut.num_features());
+    EXPECT_EQ(cut.DenseValues().row(17), cut.Row(17).transpose());
+  }
+}
+
+TEST(CompactSupport, OrdinaryKernelsCutAtCSigmaToo) {
+  const GridWorld maze = GridWorld::FromFile(testing::MazePath("sutton"));
+  const std::vector<StateId> centers = {0, 10, 30};
+  const OrdinaryGaussianBasis full(maze, centers, 2.0);
+  const OrdinaryGaussianBasis cut(maze, centers, 2.0, 1.5);
+  ASSERT_TRUE(cut.is_sparse());
+  for (StateId s = 0; s < maze.num_states(); ++s) {
+    for (int j = 0; j < 3; ++j) {
+      const bool inside = full.distances()(s, j) <= 3.0;
+      ASSERT_EQ(cut.Value(s, j), inside ? full.values()(s, j) : 0.0);
+    }
+  }
+}
+
+TEST(CompactSupport, RefusesASupportThatIsNotPositive) {
+  const Graph path = Graph::Undirected(3, {{0, 1, 1.0}, {1, 2, 1.0}});
+  for (const double support : {0.0, -1.0, std::nan("")}) {
+    GeodesicGaussianBasis::Options options;
+    options.support = support;
+    EXPECT_THROW(GeodesicGaussianBasis(path, {0}, options), InvalidArgument);
+  }
+}
+
 }  // namespace
 }  // namespace ggk

@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include "ggk/bases/geodesic_gaussian_basis.h"
+#include "ggk/bases/tabular_basis.h"
 #include "ggk/core/error.h"
+#include "ggk/core/estimated_model.h"
 #include "ggk/core/random_walk_sampler.h"
 #include "ggk/graph/sample_graph.h"
+#include "testing/dense_copy_basis.h"
 #include "testing/test_support.h"
 
 namespace ggk {
@@ -88,6 +91,49 @@ TEST_F(Features, ShiftNeedsAModel) {
   const EstimatedModel wrong(samples_, maze_.num_states() + 1, 4);
   EXPECT_THROW(StateActionBasis(basis_, 4, ActionExtension::kShift, &wrong), InvalidArgument);
   EXPECT_THROW(ActionExtensionFromString("mirror"), InvalidArgument);
+}
+
+// A sparse state basis (compact-support GGK, tabular) gives, in both extensions, the same
+// blocks, dot products and assembled rows as a dense copy of its values.
+TEST_F(Features, SparseBasesGiveTheBlocksOfTheirDenseCopy) {
+  const EstimatedModel model(samples_, maze_.num_states(), 4);
+  GeodesicGaussianBasis::Options options;
+  options.sigma = 2.0;
+  options.support = 2.0;
+  std::vector<std::shared_ptr<const StateBasis>> bases = {
+      std::make_shared<GeodesicGaussianBasis>(BuildSampleGraph(samples_, maze_),
+                                              std::vector<StateId>{maze_.goals()[0], 3, 20, 33},
+                                              options),
+      std::make_shared<TabularBasis>(maze_.num_states())};
+  std::vector<StateId> states;
+  std::vector<ActionId> actions;
+  for (const Sample& x : samples_) {
+    states.push_back(x.s);
+    actions.push_back(x.absorbing ? kNoAction : x.a);
+  }
+  for (const auto& sparse : bases) {
+    ASSERT_TRUE(sparse->is_sparse());
+    const auto dense = std::make_shared<testing::DenseCopyBasis>(*sparse);
+    for (const ActionExtension extension : {ActionExtension::kCopy, ActionExtension::kShift}) {
+      const StateActionBasis a(sparse, 4, extension, &model);
+      const StateActionBasis b(dense, 4, extension, &model);
+      ASSERT_TRUE(a.is_sparse());
+      ASSERT_FALSE(b.is_sparse());
+      const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(a.num_state_features(), -1.0, 2.0);
+      for (StateId s = 0; s < maze_.num_states(); ++s) {
+        for (ActionId x = 0; x < 4; ++x) {
+          ASSERT_EQ(a.Block(s, x), b.Block(s, x));
+          ASSERT_NEAR(a.BlockDot(s, x, w), b.BlockDot(s, x, w), 1e-14);
+          ASSERT_EQ(a.Features(s, x), b.Features(s, x));
+        }
+      }
+      const BlockFeatures fa = a.Assemble(states, actions);
+      const BlockFeatures fb = b.Assemble(states, actions);
+      ASSERT_TRUE(fa.sparse);
+      EXPECT_EQ(fa.ToDense(), fb.ToDense());
+      EXPECT_EQ(fa.num_features(), fb.num_features());
+    }
+  }
 }
 
 }  // namespace

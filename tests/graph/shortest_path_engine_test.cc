@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "ggk/core/error.h"
+#include "ggk/graph/bounded_search.h"
 #include "ggk/graph/grid_graph.h"
 #include "testing/graph_oracles.h"
 
@@ -233,6 +234,62 @@ TEST(ShortestPathEngine, RejectsInvalidOptionsAndSources) {
   } catch (const InvalidArgument& e) {
     EXPECT_THAT(e.what(), HasSubstr("source 5 (position 1) is outside [0, 2)"));
   }
+}
+
+// BoundedSearch returns exactly the nodes within the radius, each once, with Floyd-Warshall's
+// distance, in non-decreasing order; one object serves every query (workspace reset).
+TEST(BoundedSearch, ReturnsExactlyTheNodesWithinTheRadius) {
+  Rng rng(77);
+  for (int trial = 0; trial < 300; ++trial) {
+    testing::RandomGraphSpec spec;
+    spec.num_nodes = 1 + static_cast<NodeId>(rng.UniformInt(50));
+    spec.num_arcs = rng.UniformInt(4 * spec.num_nodes + 1);
+    spec.directed = rng.UniformInt(2) == 0;
+    spec.max_weight = static_cast<int>(rng.UniformInt(20));
+    const std::vector<Arc> arcs = testing::RandomArcs(spec, rng);
+    const Graph graph = spec.directed ? Graph::Directed(spec.num_nodes, arcs)
+                                      : Graph::Undirected(spec.num_nodes, arcs);
+    const NodeId n = spec.num_nodes;
+    const std::vector<double> oracle = testing::FloydWarshall(n, arcs, spec.directed);
+    BoundedSearch search(graph);
+    for (NodeId s = 0; s < n; ++s) {
+      const double radius = rng.UniformInt(4) == 0 ? std::numeric_limits<double>::infinity()
+                                                   : static_cast<double>(rng.UniformInt(40));
+      const auto reached = search.Run(s, radius);
+      std::vector<int> seen(n, 0);
+      double previous = 0.0;
+      for (const auto& [v, d] : reached) {
+        ASSERT_LT(v, n);
+        ++seen[v];
+        ASSERT_EQ(d, oracle[static_cast<std::size_t>(s) * n + v]) << "trial " << trial;
+        ASSERT_GE(d, previous);
+        previous = d;
+      }
+      for (NodeId v = 0; v < n; ++v) {
+        const double d = oracle[static_cast<std::size_t>(s) * n + v];
+        const int expected = std::isfinite(d) && d <= radius ? 1 : 0;
+        ASSERT_EQ(seen[v], expected) << "trial " << trial << " " << s << "->" << v;
+      }
+    }
+  }
+}
+
+TEST(BoundedSearch, SettlesOnlyTheNeighbourhoodAndRefusesBadArguments) {
+  std::vector<Arc> edges;
+  for (NodeId y = 0; y < 100; ++y) {
+    for (NodeId x = 0; x < 100; ++x) {
+      if (x + 1 < 100) edges.push_back({y * 100 + x, y * 100 + x + 1, 1.0});
+      if (y + 1 < 100) edges.push_back({y * 100 + x, (y + 1) * 100 + x, 1.0});
+    }
+  }
+  const Graph grid = Graph::Undirected(10000, edges);
+  BoundedSearch search(grid);
+  const auto reached = search.Run(5050, 3.0);
+  EXPECT_EQ(reached.size(), 25U);  // the L1 ball of radius 3 on a grid: 2 r^2 + 2 r + 1
+  EXPECT_EQ(search.stats().settled, 25U);
+  EXPECT_THROW(search.Run(10000, 1.0), InvalidArgument);
+  EXPECT_THROW(search.Run(0, -1.0), InvalidArgument);
+  EXPECT_THROW(search.Run(0, std::nan("")), InvalidArgument);
 }
 
 }  // namespace

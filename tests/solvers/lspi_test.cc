@@ -3,11 +3,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "ggk/bases/geodesic_gaussian_basis.h"
 #include "ggk/bases/tabular_basis.h"
 #include "ggk/core/error.h"
+#include "ggk/core/estimated_model.h"
 #include "ggk/core/random_walk_sampler.h"
+#include "ggk/graph/sample_graph.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/policy_metrics.h"
+#include "testing/dense_copy_basis.h"
 #include "testing/test_support.h"
 
 namespace ggk {
@@ -37,6 +41,54 @@ TEST(Lspi, TabularFeaturesReachAnOptimalPolicy) {
   // History: one record per iteration, the last below the tolerance.
   ASSERT_EQ(static_cast<int>(summary.history.size()), summary.iterations);
   EXPECT_LT(summary.history.back().weight_change, options.weight_tolerance);
+}
+
+// The sparse path end to end: LSPI on a sparse basis (tabular with pairs never sampled, and
+// compact-support GGK with the shift extension) gives the weights, policy and iteration count of
+// LSPI on a dense copy of the same basis with the dense minimum-norm solver, to 1e-9.
+TEST(Lspi, SparseBasesGiveTheWeightsOfTheDensePath) {
+  const GridWorld maze = GridWorld::FromFile(testing::MazePath("sutton"));
+  Rng rng(8);
+  RandomWalkSampler::Options protocol;
+  protocol.num_walks = 6;
+  protocol.walk_length = 60;
+  const SampleSet samples = RandomWalkSampler(protocol).Sample(maze, rng);
+  const EstimatedModel model(samples, maze.num_states(), 4);
+  GeodesicGaussianBasis::Options ggk;
+  ggk.sigma = 2.0;
+  ggk.support = 3.0;
+  const std::vector<std::pair<std::shared_ptr<const StateBasis>, ActionExtension>> cases = {
+      {std::make_shared<TabularBasis>(maze.num_states()), ActionExtension::kCopy},
+      {std::make_shared<GeodesicGaussianBasis>(BuildSampleGraph(samples, maze),
+                                               std::vector<StateId>{maze.goals()[0], 5, 14, 30, 40},
+                                               ggk),
+       ActionExtension::kShift}};
+  for (const auto& [sparse, extension] : cases) {
+    const auto dense = std::make_shared<testing::DenseCopyBasis>(*sparse);
+    for (LstdForm form : {LstdForm::kFixedPoint, LstdForm::kBellmanResidual}) {
+      Lspi::Options reference_options;
+      reference_options.lstd.solver = LinearSolverType::kDenseQr;
+      reference_options.lstd.form = form;
+      Lspi::Summary reference_summary;
+      const Lspi::Result reference = Lspi(reference_options)
+                                         .Run(StateActionBasis(dense, 4, extension, &model),
+                                              samples, maze, 0.9, &reference_summary);
+      for (LinearSolverType solver :
+           {LinearSolverType::kAuto, LinearSolverType::kSparseLu, LinearSolverType::kSparseQr}) {
+        Lspi::Options options = reference_options;
+        options.lstd.solver = solver;
+        Lspi::Summary summary;
+        const Lspi::Result result = Lspi(options).Run(
+            StateActionBasis(sparse, 4, extension, &model), samples, maze, 0.9, &summary);
+        const std::string what =
+            ToString(sparse->type()) + " " + ToString(form) + " " + ToString(solver);
+        EXPECT_EQ(summary.iterations, reference_summary.iterations) << what;
+        EXPECT_LT((result.weights - reference.weights).cwiseAbs().maxCoeff(), 1e-9) << what;
+        EXPECT_EQ(result.policy, reference.policy) << what;
+        EXPECT_NE(summary.history.back().lstd.solver, LinearSolverType::kDenseQr) << what;
+      }
+    }
+  }
 }
 
 TEST(Lspi, StopsAtTheIterationCapAndSaysSo) {

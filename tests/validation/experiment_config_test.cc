@@ -126,6 +126,14 @@ TEST_F(ExperimentConfigTest, KeysThatDoNotApplyAreRefused) {
               HasSubstr("applies only to centers explicit"));
   EXPECT_THAT(Error(Config("{\"name\": \"G\", \"tune\": \"mspbe\", \"tune_starts\": [0.1]}")),
               HasSubstr("start 0.1 is outside"));
+  EXPECT_THAT(Error(Config("{\"name\": \"L\", \"basis\": \"gle\", \"support\": 3}")),
+              HasSubstr("field 'methods[0].support': applies only to ogk, ggk"));
+  EXPECT_THAT(Error(Config("{\"name\": \"G\", \"support\": 0}")),
+              HasSubstr("a compact support must be > 0"));
+  EXPECT_THAT(Error(Config("{\"name\": \"G\", \"support\": \"half\"}")),
+              HasSubstr("must be a number > 0 or \"full\""));
+  EXPECT_THAT(Error(Config("{\"name\": \"G\", \"support\": 3, \"tune\": \"cv-td\"}")),
+              HasSubstr("a compact support cannot be tuned yet"));
 }
 
 TEST_F(ExperimentConfigTest, ExplicitCentersAreGivenByCenterStates) {
@@ -196,7 +204,8 @@ TEST_F(ExperimentConfigTest, CanonicalJsonRoundTrips) {
       "3.5], \"tune_screen\": false, \"tune_min_sigma\": 0.5, \"tune_max_sigma\": 20, \"sigma\": "
       "[0.1, 1e-3], \"kernels\": [3, 9]}, {\"name\": \"D\", \"basis\": \"dw\", \"levels\": 4, "
       "\"precision\": 1e-6}, {\"name\": \"L\", \"basis\": \"gle\", \"normalized\": true}, "
-      "{\"name\": \"E\", \"centers\": \"explicit\", \"center_states\": [3, 1]}",
+      "{\"name\": \"E\", \"centers\": \"explicit\", \"center_states\": [3, 1], "
+      "\"support\": 2.5}",
       ", \"description\": \"all \\\"keys\\\"\", \"goals\": [\"continuing\", \"absorbing\"], "
       "\"gamma\": 0.95, \"walks\": 3, \"length\": 7, \"trials\": 9, \"quick_trials\": 2, "
       "\"seed\": 18446744073709551615, \"save_states\": true");
@@ -209,6 +218,8 @@ TEST_F(ExperimentConfigTest, CanonicalJsonRoundTrips) {
   EXPECT_EQ(back.seed, 18446744073709551615ull);
   EXPECT_EQ(back.description, "all \"keys\"");
   EXPECT_EQ(back.methods[3].method.basis.centers.centers, (std::vector<StateId>{3, 1}));
+  EXPECT_EQ(back.methods[3].method.basis.support, 2.5);
+  EXPECT_EQ(back.methods[0].method.basis.support, kFullSupport);
 }
 
 TEST_F(ExperimentConfigTest, DocsShowTheSchemaTables) {

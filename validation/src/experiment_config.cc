@@ -477,6 +477,14 @@ MethodSweep ReadMethod(const JsonField& f, std::uint64_t seed, bool continuous) 
   f.Required("name");
   ReadObject<MethodSweep>(f, MethodKeys(), m, nullptr);
   if (continuous) CheckContinuousMethod(f, m);
+  if (f.value().Find("support") != nullptr && continuous && m.method.basis.support != kFullSupport)
+    f.Required("support").Fail("must be \"full\" on continuous domains");
+  if (f.value().Find("support") != nullptr && m.method.tune &&
+      m.method.basis.support != kFullSupport) {
+    f.Required("support").Fail(
+        "a compact support cannot be tuned yet (the width tuner evaluates full kernels); remove "
+        "it or tune");
+  }
   // A default that depends on another key.
   if (f.value().Find("extension") == nullptr && !continuous)
     m.method.extension = DefaultExtension(m.method.basis.type);

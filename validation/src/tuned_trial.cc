@@ -31,6 +31,11 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
                                std::uint64_t trial, int max_rounds,
                                const std::vector<double>& scan) {
   const BasisType type = method.basis.type;
+  if (method.basis.support != kFullSupport) {
+    throw InvalidArgument(fmt::format(
+        "width tuning evaluates full kernels: a compact support (C = {}) cannot be tuned yet",
+        method.basis.support));
+  }
   if (type != BasisType::kGeodesicGaussian && type != BasisType::kOrdinaryGaussian) {
     throw InvalidArgument(fmt::format("width tuning needs ggk or ogk, not {}", ToString(type)));
   }
