@@ -71,6 +71,31 @@ class ProjectedShiftInvert {
   const Eigen::MatrixXd& v_;
 };
 
+// Sylvester's law of inertia: the number of eigenvalues of the symmetric `matrix` below x equals
+// the number of negative pivots of an LDL^T factorisation of matrix - x I. -1 when the
+// factorisation (without pivoting, so possibly unstable on an indefinite matrix) fails or meets
+// a pivot too small to trust.
+int EigenvaluesBelow(const Eigen::SparseMatrix<double>& matrix, double x) {
+  Eigen::SparseMatrix<double> shifted = matrix;
+  for (Eigen::Index i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= x;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor(shifted);
+  if (factor.info() != Eigen::Success) return -1;
+  const Eigen::VectorXd d = factor.vectorD();
+  double scale = 0.0;
+  for (Eigen::Index k = 0; k < matrix.outerSize(); ++k) {
+    double column = 0.0;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(matrix, k); it; ++it)
+      column += std::abs(it.value());
+    scale = std::max(scale, column);
+  }
+  int negative = 0;
+  for (Eigen::Index i = 0; i < d.size(); ++i) {
+    if (!std::isfinite(d[i]) || std::abs(d[i]) < 1e-13 * std::max(1.0, scale)) return -1;
+    negative += d[i] < 0.0 ? 1 : 0;
+  }
+  return negative;
+}
+
 }  // namespace
 
 bool SpectraSmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int count,
@@ -106,6 +131,14 @@ bool SpectraSmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int
     std::vector<double> sorted(found_values.data(), found_values.data() + found_values.size());
     std::sort(sorted.begin(), sorted.end());
     const double pth = sorted[std::min<std::size_t>(count, sorted.size()) - 1];
+    // The inertia check first: when L has exactly as many eigenvalues below the p-th value (less
+    // the tolerance of the deflation test below) as were found there, nothing was missed, at the
+    // cost of one factorisation instead of a Lanczos run on the complement.
+    const double below = pth - 1e-9 * std::max(1.0, std::abs(pth));
+    const int inertia = EigenvaluesBelow(laplacian, below);
+    const auto found_below =
+        std::count_if(sorted.begin(), sorted.end(), [&](double v) { return v < below; });
+    if (inertia >= 0 && inertia == found_below) break;
     const int complement = n - static_cast<int>(found.cols());
     if (complement < 3)
       break;  // nothing left worth a Lanczos run: the dense check catches the rest
