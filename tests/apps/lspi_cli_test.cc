@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -92,6 +93,46 @@ TEST(GgkLspi, SparseFeaturesAreSolvedSparseAndReportedSo) {
   EXPECT_EQ(std::count(gle.err.begin(), gle.err.end(), '\n'), 1) << gle.err;
   const CommandResult zero = Ggk(base + " --basis ggk --support 0");
   EXPECT_EQ(zero.status, 2) << zero.err;
+}
+
+// scripts/scale-study --quick end to end, and its plot: every study has rows, every run
+// completed, and sparse tabular LSPI gives dense-qr's weights.
+TEST(ScaleStudy, QuickRunWritesTheTableAndThePlot) {
+  testing::TemporaryFolder folder;
+  const CommandResult run = Shell(testing::SourcePath("scripts/scale-study") + " --quick --out " +
+                                  folder.File("scale") + " --ggk " + GGK_BINARY);
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::istringstream table(ReadAll(folder.File("scale/scale.csv")));
+  std::string line;
+  std::getline(table, line);
+  EXPECT_THAT(line, ::testing::StartsWith("study,maze,states,gamma,basis,kernels,sigma,support"));
+  std::map<std::string, int> studies;
+  int tabular_checked = 0;
+  while (std::getline(table, line)) {
+    ++studies[line.substr(0, line.find(','))];
+    EXPECT_THAT(line, ::testing::EndsWith(",ok")) << line;
+    if (line.rfind("tabular,", 0) == 0) {
+      // max_weight_difference is the second-to-last field after flags: parse from the end.
+      const std::size_t status = line.rfind(',');
+      const std::size_t flags = line.rfind(',', status - 1);
+      const std::size_t difference = line.rfind(',', flags - 1);
+      EXPECT_LT(std::stod(line.substr(difference + 1, flags - difference - 1)), 1e-9) << line;
+      ++tabular_checked;
+    }
+  }
+  EXPECT_EQ(studies["states"], 2);
+  EXPECT_EQ(studies["kernels"], 2);
+  EXPECT_EQ(studies["support"], 8);
+  EXPECT_EQ(tabular_checked, 2);
+  const CommandResult plot =
+      Shell(testing::SourcePath("scripts/plot") + " scale " + folder.File("scale/scale.csv") +
+            " --out " + folder.File("scale.png"));
+  ASSERT_EQ(plot.status, 0) << plot.err;
+  EXPECT_TRUE(std::filesystem::exists(folder.File("scale.png")));
+  const CommandResult bad = Shell(testing::SourcePath("scripts/plot") + " scale " +
+                                  testing::MazePath("sutton") + " --out " + folder.File("x.png"));
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_THAT(bad.err, HasSubstr("not scripts/scale-study's table"));
 }
 
 TEST(GgkLspi, GgkWithEnoughKernelsBeatsOgkOnTheTwoRoomMaze) {
