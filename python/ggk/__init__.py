@@ -97,7 +97,7 @@ def DiffusionWavelets(domain, graph, count=10):
 
 def lspi(domain, samples, basis="ggk", kernels=20, sigma=5.0, seed=1, *, centers="",
          extension="", gamma=0.9, max_iterations=20, solver="auto", ridge=0.0,
-         form="fixed-point", rank_tolerance=1e-10, history=False):
+         form="fixed-point", rank_tolerance=1e-10, history=False, support=None):
     """Least-squares policy iteration on `samples` of `domain`, scored against the exact
     solution: the run of `ggk lspi --samples FILE --basis B --kernels P --sigma S --seed SEED`
     with the same defaults, so the numbers are equal.
@@ -105,11 +105,15 @@ def lspi(domain, samples, basis="ggk", kernels=20, sigma=5.0, seed=1, *, centers
     basis: 'ggk', 'ggk-copy' (GGK': uniform centers, copy), 'ogk', 'gle', 'dw', 'tabular'.
     centers / extension: '' takes the family's default ('goals-uniform'; shift for GGK, copy for
     the others). history=True adds per-iteration records with each iteration's MSE and fraction
-    of optimal states. Returns an LspiResult (weights, q, policy, iterations, termination, mse,
-    fraction_optimal, condition_estimate, flags, warnings, times)."""
+    of optimal states. support=C (ogk, ggk) cuts the kernels beyond C sigma, so the features are
+    sparse (`ggk lspi --support C`); solver='auto' then picks a sparse back-end, named in
+    .solver with .nnz. Returns an LspiResult (weights, q, policy, iterations, termination, mse,
+    fraction_optimal, condition_estimate, solver, nnz, flags, warnings, times)."""
+    if support is not None and not (isinstance(support, (int, float)) and support > 0):
+        raise ValueError(f"support = {support!r} must be a number > 0 (None: full kernels)")
     return _ggk._lspi(domain, samples, basis, int(kernels), float(sigma), int(seed), centers,
                       extension, float(gamma), int(max_iterations), solver, float(ridge), form,
-                      float(rank_tolerance), bool(history))
+                      float(rank_tolerance), bool(history), 0.0 if support is None else float(support))
 
 
 def tune(domain, samples, basis="ggk", kernels=20, sigma=5.0, seed=1, *, objective="policy-value",

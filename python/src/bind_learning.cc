@@ -34,6 +34,12 @@ struct LspiRun {
   int rank = 0;
   bool fallback_used = false;
   double condition_estimate = NAN;
+  // The back-end of the last iteration (auto resolved), A's non-zeros, the features never sampled
+  // and the basis' stored entries, as in `ggk lspi --json`.
+  std::string solver;
+  std::int64_t nnz = 0;
+  int unsampled_features = 0;
+  std::int64_t basis_nonzeros = 0;
   double max_abs_weight = 0.0;
   std::vector<std::string> flags;
   std::vector<std::string> warnings;
@@ -63,6 +69,12 @@ LspiRun Describe(const TrialResult& r, const std::string& name) {
   out.rank = r.rank;
   out.fallback_used = r.fallback_used;
   out.condition_estimate = r.condition;
+  if (!r.history.empty()) {
+    out.solver = ToString(r.history.back().lstd.solver);
+    out.nnz = r.history.back().lstd.nnz;
+    out.unsampled_features = r.history.back().lstd.unsampled_features;
+  }
+  out.basis_nonzeros = r.basis_nonzeros;
   out.max_abs_weight = r.max_abs_weight;
   out.flags = r.flags;
   out.warnings = r.warnings;
@@ -160,6 +172,13 @@ void BindLearning(py::module_& m) {
                     "Whether a solve fell back to the minimum-norm solution.")
       .def_readonly("condition_estimate", &LspiRun::condition_estimate,
                     "LSTD-Q's condition estimate in the last iteration (nan when not computed).")
+      .def_readonly("solver", &LspiRun::solver,
+                    "The LSTD-Q back-end that ran in the last iteration (solver='auto' resolved).")
+      .def_readonly("nnz", &LspiRun::nnz, "Stored non-zeros of LSTD-Q's A in the last iteration.")
+      .def_readonly("unsampled_features", &LspiRun::unsampled_features,
+                    "Features never sampled (empty rows of A) in the last iteration.")
+      .def_readonly("basis_nonzeros", &LspiRun::basis_nonzeros,
+                    "Stored entries of the state basis (n p dense; the non-zeros if sparse).")
       .def_readonly("max_abs_weight", &LspiRun::max_abs_weight, "The largest |weight|.")
       .def_readonly("flags", &LspiRun::flags,
                     "Diagnostic flags (ill-conditioned, rank-deficient, q-out-of-range, ...).")
@@ -192,10 +211,11 @@ void BindLearning(py::module_& m) {
       [](const Domain& domain, const SampleSet& samples, const std::string& basis, int kernels,
          double sigma, std::uint64_t seed, const std::string& centers, const std::string& extension,
          double gamma, int max_iterations, const std::string& solver, double ridge,
-         const std::string& form, double rank_tolerance, bool history) {
+         const std::string& form, double rank_tolerance, bool history, double support) {
         CheckGamma(gamma);
         MethodSpec method =
             MethodForBasis(basis, kernels, sigma, centers, extension, domain.num_states());
+        if (support > 0.0) method.basis.support = support;
         SetLspiOptions(&method, max_iterations, solver, ridge, form, rank_tolerance);
         method.score_iterations = history;
         TrialResult r;
@@ -211,7 +231,7 @@ void BindLearning(py::module_& m) {
       py::arg("domain"), py::arg("samples"), py::arg("basis"), py::arg("kernels"), py::arg("sigma"),
       py::arg("seed"), py::arg("centers"), py::arg("extension"), py::arg("gamma"),
       py::arg("max_iterations"), py::arg("solver"), py::arg("ridge"), py::arg("form"),
-      py::arg("rank_tolerance"), py::arg("history"));
+      py::arg("rank_tolerance"), py::arg("history"), py::arg("support"));
 
   m.def(
       "_time_lspi_in_cpp",

@@ -30,7 +30,8 @@ def test_lspi_equals_the_command_line(setup, maze_path, tmp_path, basis, kernels
                              "--json", "--weights-out", weights))
     for key in ("mse", "fraction_optimal", "fraction_locally_optimal", "iterations",
                 "termination", "rank", "fallback_used", "max_abs_weight", "flags", "warnings",
-                "fraction_optimal_ceiling"):
+                "fraction_optimal_ceiling", "solver", "nnz", "unsampled_features",
+                "basis_nonzeros"):
         assert getattr(mine, key) == cli[key], key
     # JSON writes a non-finite condition estimate (not computed, or a singular A) as null.
     if cli["condition_estimate"] is None:
@@ -116,3 +117,22 @@ def test_the_arm_loads_and_learns_as_on_the_command_line(source):
     assert 0.0 <= mine.success_rate <= 1.0 and mine.test_starts > 0
     maze = ggk.load_maze(str(source / "data" / "mazes" / "sutton.txt"))
     assert np.isnan(ggk.lspi(maze, ggk.sample(maze, 2, 50, 1), kernels=4).success_rate)
+
+
+def test_compact_support_equals_the_command_line(setup, maze_path, tmp_path):
+    maze, samples, path = setup
+    mine = ggk.lspi(maze, samples, basis="ggk", kernels=20, sigma=3.0, seed=2, support=2.0)
+    weights = tmp_path / "w.csv"
+    cli = json.loads(run_ggk("lspi", "--domain", "maze:" + maze_path, "--samples", path,
+                             "--basis", "ggk", "--kernels", 20, "--sigma", 3.0, "--seed", 2,
+                             "--support", 2.0, "--json", "--quiet", "--weights-out", weights))
+    assert cli["support"] == 2.0
+    assert mine.solver == cli["solver"] and mine.solver.startswith("sparse-")
+    assert mine.basis_nonzeros == cli["basis_nonzeros"] < maze.num_states * 20
+    with open(weights) as f:
+        cli_weights = [float(row["weight"]) for row in csv.DictReader(f)]
+    np.testing.assert_array_equal(mine.weights, cli_weights)
+    with pytest.raises(ValueError, match="support"):
+        ggk.lspi(maze, samples, basis="ggk", support=0)
+    with pytest.raises(ValueError, match="compact support"):
+        ggk.lspi(maze, samples, basis="gle", kernels=5, support=2.0)
