@@ -19,6 +19,7 @@
 #include "ggk/core/random_walk_sampler.h"
 #include "ggk/graph/sample_graph.h"
 #include "ggk/solvers/lspi.h"
+#include "testing/dense_copy_basis.h"
 
 namespace {
 
@@ -53,18 +54,6 @@ const Problem& ProblemOf(int states) {
   return it->second;
 }
 
-// A dense copy of a basis: the dense path's input with the same values.
-class DenseCopy final : public ggk::StateBasis {
- public:
-  explicit DenseCopy(const ggk::StateBasis& basis) : type_(basis.type()) {
-    values_ = basis.DenseValues();
-  }
-  ggk::BasisType type() const override { return type_; }
-
- private:
-  ggk::BasisType type_;
-};
-
 std::shared_ptr<const ggk::StateBasis> Basis(const Problem& problem, bool tabular, int kernels) {
   if (tabular) return std::make_shared<ggk::TabularBasis>(problem.maze->num_states());
   std::vector<ggk::StateId> centers;
@@ -81,11 +70,10 @@ void Run(benchmark::State& state, bool tabular, bool dense) {
   const Problem& problem = ProblemOf(static_cast<int>(state.range(0)));
   const int kernels = tabular ? 0 : static_cast<int>(state.range(1));
   std::shared_ptr<const ggk::StateBasis> basis = Basis(problem, tabular, kernels);
-  if (dense) basis = std::make_shared<DenseCopy>(*basis);
-  const ggk::StateActionBasis features(basis, 4,
-                                       tabular ? ggk::ActionExtension::kCopy
-                                               : ggk::ActionExtension::kShift,
-                                       problem.model.get());
+  if (dense) basis = std::make_shared<ggk::testing::DenseCopyBasis>(*basis);
+  const ggk::StateActionBasis features(
+      basis, 4, tabular ? ggk::ActionExtension::kCopy : ggk::ActionExtension::kShift,
+      problem.model.get());
   ggk::Lspi::Options options;
   options.lstd.solver = dense ? ggk::LinearSolverType::kDenseQr : ggk::LinearSolverType::kAuto;
   ggk::Lspi::Summary summary;

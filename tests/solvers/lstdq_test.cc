@@ -137,6 +137,15 @@ TEST(LstdQ, TabularFeaturesGiveTheExactQOfThePolicy) {
   }
 }
 
+// Oracle: pinv(A) b from a full SVD, singular values below 1e-10 treated as 0.
+Eigen::VectorXd PseudoInverseSolution(const Eigen::MatrixXd& a, const Eigen::VectorXd& b) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::VectorXd inverse = svd.singularValues();
+  for (Eigen::Index i = 0; i < inverse.size(); ++i)
+    inverse[i] = inverse[i] > 1e-10 ? 1.0 / inverse[i] : 0.0;
+  return svd.matrixV() * inverse.asDiagonal() * svd.matrixU().transpose() * b;
+}
+
 TEST(LstdQ, RankDeficientSystemsGiveTheMinimumNormSolutionOnEveryBackEnd) {
   // A singular 6 x 6 system of rank 4 with b in its range: every back-end returns pinv(A) b.
   Rng rng(9);
@@ -147,12 +156,7 @@ TEST(LstdQ, RankDeficientSystemsGiveTheMinimumNormSolutionOnEveryBackEnd) {
   }
   const Eigen::MatrixXd a = u * v.transpose();
   const Eigen::VectorXd b = a * Eigen::VectorXd::Ones(6);
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::VectorXd inverse = svd.singularValues();
-  for (Eigen::Index i = 0; i < inverse.size(); ++i)
-    inverse[i] = inverse[i] > 1e-10 ? 1.0 / inverse[i] : 0.0;
-  const Eigen::VectorXd expected =
-      svd.matrixV() * inverse.asDiagonal() * svd.matrixU().transpose() * b;
+  const Eigen::VectorXd expected = PseudoInverseSolution(a, b);
   for (LinearSolverType solver : {LinearSolverType::kDenseQr, LinearSolverType::kDenseLu,
                                   LinearSolverType::kSparseLu, LinearSolverType::kSparseQr}) {
     LstdQ::Options options;
@@ -293,12 +297,7 @@ TEST(SparseLstdQ, EmptyRowsGiveThePseudoInverseSolution) {
   a.setFromTriplets(entries.begin(), entries.end());
   const Eigen::MatrixXd dense(a);
   Eigen::VectorXd b = dense * Eigen::VectorXd::LinSpaced(k, -1.0, 1.0);
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(dense, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::VectorXd inverse = svd.singularValues();
-  for (Eigen::Index i = 0; i < inverse.size(); ++i)
-    inverse[i] = inverse[i] > 1e-10 ? 1.0 / inverse[i] : 0.0;
-  const Eigen::VectorXd expected =
-      svd.matrixV() * inverse.asDiagonal() * svd.matrixU().transpose() * b;
+  const Eigen::VectorXd expected = PseudoInverseSolution(dense, b);
   for (LinearSolverType solver : {LinearSolverType::kAuto, LinearSolverType::kSparseQr,
                                   LinearSolverType::kSparseLu, LinearSolverType::kDenseQr}) {
     LstdQ::Options options;
