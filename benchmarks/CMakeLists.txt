@@ -15,6 +15,7 @@ if(GGK_BUILD_TESTS)
   ggk_benchmark_smoke(width_tuner_benchmark ".")
   ggk_benchmark_smoke(shortest_path_benchmark "/grid30_")
   ggk_benchmark_smoke(knn_benchmark "/2000/2")
+  ggk_benchmark_smoke(lspi_benchmark "^BM_Lspi_[A-Za-z0-9_]+/(300|3000/100)$")
 endif()
 # The shortest-path benchmark on a user's file (--graph), and refusing a bad one.
 if(GGK_BUILD_TESTS)

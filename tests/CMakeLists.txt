@@ -8,11 +8,14 @@ target_compile_definitions(ggk_testing INTERFACE
 target_link_libraries(ggk_testing INTERFACE ggk::ggk GTest::gtest_main GTest::gmock fmt::fmt
   ggk_build_flags)
 
-# ggk_add_test(<module> <name>): tests/<module>/<name>_test.cc as its own executable.
+# ggk_add_test(<module> <name> [libraries...]): tests/<module>/<name>_test.cc joins the module's
+# test program <module>_tests, created at the end of this file: one link per module instead of one
+# per file (each link pulls in ggk, Ceres and SuiteSparse, so per-file programs made linking most
+# of the build's time). ctest still lists every test as <module>.<Suite>.<Name>.
 function(ggk_add_test module name)
-  add_executable(${module}_${name}_test ${module}/${name}_test.cc)
-  target_link_libraries(${module}_${name}_test PRIVATE ggk_testing ${ARGN})
-  gtest_discover_tests(${module}_${name}_test TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60)
+  set_property(GLOBAL APPEND PROPERTY GGK_TEST_MODULES ${module})
+  set_property(GLOBAL APPEND PROPERTY GGK_TEST_SOURCES_${module} ${module}/${name}_test.cc)
+  set_property(GLOBAL APPEND PROPERTY GGK_TEST_LIBRARIES_${module} ${ARGN})
 endfunction()
 
 ggk_add_test(core random)
@@ -62,35 +65,41 @@ ggk_add_test(solvers estimated_policy_value)
 ggk_add_test(solvers width_search)
 ggk_add_test(solvers policy_iteration)
 ggk_add_test(apps cli nlohmann_json::nlohmann_json)
-add_dependencies(apps_cli_test ggk_cli)
 
 # Examples shown in the docs are built and run here.
 add_subdirectory(${PROJECT_SOURCE_DIR}/docs/examples ${PROJECT_BINARY_DIR}/docs/examples)
 ggk_add_test(apps sp_cli nlohmann_json::nlohmann_json)
-add_dependencies(apps_sp_cli_test ggk_cli)
 ggk_add_test(apps basis_cli nlohmann_json::nlohmann_json)
 ggk_add_test(apps arm_cli nlohmann_json::nlohmann_json)
 ggk_add_test(apps continuous_cli nlohmann_json::nlohmann_json)
 ggk_add_test(apps compare_cli nlohmann_json::nlohmann_json)
-add_dependencies(apps_compare_cli_test ggk_cli)
 ggk_add_test(apps verdicts_cli nlohmann_json::nlohmann_json)
-add_dependencies(apps_verdicts_cli_test ggk_cli)
-add_dependencies(apps_continuous_cli_test ggk_cli)
-add_dependencies(apps_basis_cli_test ggk_cli)
 ggk_add_test(apps lspi_cli nlohmann_json::nlohmann_json)
-add_dependencies(apps_lspi_cli_test ggk_cli)
 ggk_add_test(apps maze_cli)
-add_dependencies(apps_maze_cli_test ggk_cli)
 ggk_add_test(apps tuning_benchmark_cli)
-add_dependencies(apps_tuning_benchmark_cli_test ggk_cli)
 ggk_add_test(apps hardening_cli)
-add_dependencies(apps_hardening_cli_test ggk_cli)
-target_compile_definitions(apps_hardening_cli_test PRIVATE GGK_HAVE_MPI=$<BOOL:${GGK_MPI}>)
 # ggk experiment under mpirun (built with MPI only; the sanitizer build has none).
 if(GGK_MPI)
   ggk_add_test(apps mpi_cli)
-  add_dependencies(apps_mpi_cli_test ggk_cli)
-  target_compile_definitions(apps_mpi_cli_test PRIVATE GGK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
+
+get_property(_ggk_test_modules GLOBAL PROPERTY GGK_TEST_MODULES)
+list(REMOVE_DUPLICATES _ggk_test_modules)
+foreach(module IN LISTS _ggk_test_modules)
+  get_property(_sources GLOBAL PROPERTY GGK_TEST_SOURCES_${module})
+  get_property(_libraries GLOBAL PROPERTY GGK_TEST_LIBRARIES_${module})
+  if(_libraries)
+    list(REMOVE_DUPLICATES _libraries)
+  endif()
+  add_executable(${module}_tests ${_sources})
+  target_link_libraries(${module}_tests PRIVATE ggk_testing ${_libraries})
+  gtest_discover_tests(${module}_tests TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 120)
+endforeach()
+# The command-line tests run the ggk binary of this build.
+add_dependencies(apps_tests ggk_cli)
+target_compile_definitions(apps_tests PRIVATE GGK_HAVE_MPI=$<BOOL:${GGK_MPI}>)
+if(GGK_MPI)
+  target_compile_definitions(apps_tests PRIVATE GGK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 
 # find_package(ggk) from an install prefix works for a downstream project (labelled slow: it

@@ -410,10 +410,15 @@ Eigen::VectorXd LstdQ::SolveSparseSystem(const Eigen::SparseMatrix<double>& a_in
   s.nnz = static_cast<std::int64_t>(a.nonZeros());
   const std::vector<Eigen::Index> rows = NonEmptyRows(a);
   s.unsampled_features = k - static_cast<int>(rows.size());
+  // Features never sampled whose column is empty too do not touch A w: their minimum-norm weight
+  // is 0, and when every unsampled feature is such, the other rows and columns form a square
+  // system whose solution is the minimum-norm one.
+  const bool separable =
+      s.unsampled_features > 0 && NonEmptyRows(SparseMatrix(a.transpose())) == rows;
   if (type == LinearSolverType::kAuto) {
-    type = k > options_.iterative_features ? LinearSolverType::kIterative
-           : s.unsampled_features > 0      ? LinearSolverType::kSparseQr
-                                           : LinearSolverType::kSparseLu;
+    type = k > options_.iterative_features          ? LinearSolverType::kIterative
+           : s.unsampled_features > 0 && !separable ? LinearSolverType::kSparseQr
+                                                    : LinearSolverType::kSparseLu;
   }
   s.solver = type;
   const double tolerance = options_.rank_tolerance;
@@ -458,29 +463,51 @@ Eigen::VectorXd LstdQ::SolveSparseSystem(const Eigen::SparseMatrix<double>& a_in
           : std::string();
   switch (type) {
     case LinearSolverType::kSparseLu: {
-      if (s.unsampled_features > 0) {
+      if (s.unsampled_features > 0 && !separable) {
         minimum_norm(unsampled);
         break;
       }
+      // The square system: A itself, or its rows and columns of the sampled features.
+      const SparseMatrix square =
+          separable ? SelectRows(SparseMatrix(SelectRows(a, rows).transpose()), rows).transpose()
+                    : a;
+      Eigen::VectorXd rhs(static_cast<Eigen::Index>(rows.size()));
+      for (std::size_t i = 0; i < rows.size(); ++i) rhs[static_cast<Eigen::Index>(i)] = b[rows[i]];
       Eigen::UmfPackLU<SparseMatrix> lu;
-      lu.compute(a);
+      lu.compute(square);
       if (lu.info() != Eigen::Success) {
         minimum_norm("UMFPACK factorisation failed (singular)");
         break;
       }
-      w = lu.solve(b);
-      // The 1-norm condition estimate needs A^T's factors too (UMFPACK solves with A only).
-      const SparseMatrix at = a.transpose();
-      Eigen::UmfPackLU<SparseMatrix> lu_t;
-      lu_t.compute(at);
-      double rcond = 0.0;
-      if (lu_t.info() == Eigen::Success) {
-        rcond = Eigen::internal::rcond_estimate_helper(OneNorm(a), UmfPackPair(lu, lu_t));
+      const Eigen::VectorXd x = lu.solve(rhs);
+      // The 1-norm condition estimate needs A^T's factors too (UMFPACK solves with A only), which
+      // doubles the cost: only up to kMaxConditionNonZeros, as the dense path stops at 4,000.
+      double rcond = -1.0;
+      s.condition_estimate = -1.0;
+      if (square.nonZeros() <= kMaxConditionNonZeros) {
+        const SparseMatrix at = square.transpose();
+        Eigen::UmfPackLU<SparseMatrix> lu_t;
+        lu_t.compute(at);
+        rcond = 0.0;
+        if (lu_t.info() == Eigen::Success) {
+          rcond = Eigen::internal::rcond_estimate_helper(OneNorm(square), UmfPackPair(lu, lu_t));
+        }
+        s.condition_estimate = rcond > 0.0 ? 1.0 / rcond : std::numeric_limits<double>::infinity();
       }
-      s.condition_estimate = rcond > 0.0 ? 1.0 / rcond : std::numeric_limits<double>::infinity();
-      if (!w.allFinite() || !(rcond >= tolerance)) {
+      if (!x.allFinite() || (rcond >= 0.0 && !(rcond >= tolerance))) {
         minimum_norm(
             fmt::format("UMFPACK reciprocal condition {:.2g} below the rank tolerance", rcond));
+        break;
+      }
+      w = Eigen::VectorXd::Zero(k);
+      for (std::size_t i = 0; i < rows.size(); ++i) w[rows[i]] = x[static_cast<Eigen::Index>(i)];
+      if (separable) {
+        s.rank = static_cast<int>(rows.size());
+        s.fallback_used = true;
+        s.fallback_reason = fmt::format(
+            "{} (their columns too): rank {} < {}: their minimum-norm weights are 0, UMFPACK "
+            "solves the other {}",
+            unsampled, s.rank, k, rows.size());
       }
       break;
     }

@@ -309,6 +309,47 @@ TEST(SparseLstdQ, EmptyRowsGiveThePseudoInverseSolution) {
   }
 }
 
+// When the features never sampled have empty columns too, they do not touch A w: their
+// minimum-norm weights are 0 and the rest is a square system, which auto gives to UMFPACK.
+TEST(SparseLstdQ, IsolatedFeaturesLeaveASquareSystem) {
+  Rng rng(13);
+  const int k = 24;
+  std::vector<Eigen::Triplet<double>> entries;
+  const auto isolated = [](int r) { return r % 5 == 2; };
+  for (int r = 0; r < k; ++r) {
+    if (isolated(r)) continue;
+    entries.emplace_back(r, r, 3.0 + rng.UniformDouble());
+    for (int e = 0; e < 3; ++e) {
+      const int c = static_cast<int>(rng.UniformInt(k));
+      if (!isolated(c)) entries.emplace_back(r, c, rng.UniformDouble() - 0.5);
+    }
+  }
+  Eigen::SparseMatrix<double> a(k, k);
+  a.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::VectorXd b = Eigen::MatrixXd(a) * Eigen::VectorXd::LinSpaced(k, 1.0, 2.0);
+  const Eigen::VectorXd expected = PseudoInverseSolution(Eigen::MatrixXd(a), b);
+  for (LinearSolverType solver :
+       {LinearSolverType::kAuto, LinearSolverType::kSparseLu, LinearSolverType::kSparseQr}) {
+    LstdQ::Options options;
+    options.solver = solver;
+    LstdQ::Summary summary;
+    const Eigen::VectorXd w = LstdQ(options).SolveSparseSystem(a, b, &summary);
+    EXPECT_LT((w - expected).norm(), 1e-10) << ToString(solver);
+    EXPECT_EQ(summary.unsampled_features, 5) << ToString(solver);
+    EXPECT_EQ(summary.rank, k - 5) << ToString(solver);
+    EXPECT_TRUE(summary.fallback_used) << ToString(solver);
+    if (solver != LinearSolverType::kSparseQr) {
+      EXPECT_EQ(summary.solver, LinearSolverType::kSparseLu);
+      EXPECT_THAT(summary.fallback_reason, ::testing::HasSubstr("minimum-norm weights are 0"));
+    }
+    for (int r = 0; r < k; ++r) {
+      if (isolated(r)) {
+        EXPECT_EQ(w[r], 0.0) << ToString(solver);
+      }
+    }
+  }
+}
+
 TEST(SparseLstdQ, AutoPicksByLayoutCoverageAndSize) {
   const int k = 50;
   Eigen::SparseMatrix<double> a(k, k);

@@ -52,6 +52,8 @@ LinearSolverType LinearSolverTypeFromString(std::string_view text);
 inline constexpr int kMaxDenseFeatures = 16384;
 /// Largest k of the dense minimum-norm fallback of the sparse back-ends (a dense COD of A).
 inline constexpr int kMaxDenseFallbackFeatures = 4000;
+/// Largest nnz(A) for which kSparseLu estimates the condition number (it factors A^T as well).
+inline constexpr std::int64_t kMaxConditionNonZeros = 1'000'000;
 
 /// kFixedPoint (default, the paper's choice): A = Phi^T (Phi - gamma Phi'), b = Phi^T r.
 /// kBellmanResidual: A = (Phi - gamma Phi')^T (Phi - gamma Phi'), b = (Phi - gamma Phi')^T r.
@@ -139,7 +141,8 @@ class LstdQ {
     int solver_iterations = 0;
     double solver_residual = 0.0;
     /// Estimate of the condition number of A: the 1-norm estimate of a dense LU (k <= 4000);
-    /// for kSparseLu the same estimate from UMFPACK's factors of A and A^T;
+    /// for kSparseLu the same estimate from UMFPACK's factors of A and A^T (nnz(A) up to
+    /// kMaxConditionNonZeros);
     /// +infinity when A has empty rows; -1 when not estimated (larger dense systems, kSparseQr,
     /// kIterative).
     double condition_estimate = 0.0;
