@@ -107,6 +107,11 @@ SparseMatrix SelectRows(const SparseMatrix& a, const std::vector<Eigen::Index>& 
   return out;
 }
 
+// The principal submatrix A(rows, rows).
+SparseMatrix Principal(const SparseMatrix& a, const std::vector<Eigen::Index>& rows) {
+  return SparseMatrix(SelectRows(SparseMatrix(SelectRows(a, rows).transpose()), rows).transpose());
+}
+
 // The minimum 2-norm solution of the under- or exactly-determined a x = b
 // (SuiteSparseQR_min2norm: a QR of a^T), with SPQR's rank estimate. `tolerance` is SPQR's
 // absolute column-norm threshold.
@@ -468,9 +473,7 @@ Eigen::VectorXd LstdQ::SolveSparseSystem(const Eigen::SparseMatrix<double>& a_in
         break;
       }
       // The square system: A itself, or its rows and columns of the sampled features.
-      const SparseMatrix square =
-          separable ? SelectRows(SparseMatrix(SelectRows(a, rows).transpose()), rows).transpose()
-                    : a;
+      const SparseMatrix square = separable ? Principal(a, rows) : a;
       Eigen::VectorXd rhs(static_cast<Eigen::Index>(rows.size()));
       for (std::size_t i = 0; i < rows.size(); ++i) rhs[static_cast<Eigen::Index>(i)] = b[rows[i]];
       Eigen::UmfPackLU<SparseMatrix> lu;
