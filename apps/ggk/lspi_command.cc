@@ -77,6 +77,11 @@ void Run(const LspiFlags& flags) {
   MethodSpec method = MethodForBasis(flags.basis, flags.kernels, flags.sigma, flags.center_strategy,
                                      flags.extension, domain->num_states());
   method.lspi.max_iterations = flags.max_iterations;
+  // CLI11's range check lets NaN through (every comparison with it is false).
+  if (std::isnan(flags.support) || std::isnan(flags.progress_after)) {
+    throw InvalidArgument(fmt::format("--{} = nan must be a number",
+                                      std::isnan(flags.support) ? "support" : "progress-after"));
+  }
   if (flags.support > 0.0) method.basis.support = flags.support;
   if (!flags.quiet) {
     method.lspi.progress = [after_ms = 1000.0 * flags.progress_after](

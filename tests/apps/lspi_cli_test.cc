@@ -93,6 +93,11 @@ TEST(GgkLspi, SparseFeaturesAreSolvedSparseAndReportedSo) {
   EXPECT_EQ(std::count(gle.err.begin(), gle.err.end(), '\n'), 1) << gle.err;
   const CommandResult zero = Ggk(base + " --basis ggk --support 0");
   EXPECT_EQ(zero.status, 2) << zero.err;
+  for (const char* bad : {" --support nan", " --progress-after nan"}) {
+    const CommandResult nan = Ggk(base + " --basis ggk" + bad);
+    EXPECT_EQ(nan.status, 2) << bad;
+    EXPECT_THAT(nan.err, HasSubstr("= nan must be a number")) << bad;
+  }
 }
 
 // scripts/scale-study --quick end to end, and its plot: every study has rows, every run
