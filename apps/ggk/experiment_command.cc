@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -92,15 +93,20 @@ void ReportTuningBenchmark(const std::vector<TuningBenchmarkRow>& rows, const fs
   const std::vector<TuningBenchmarkSummary> summary = SummarizeTuningBenchmark(rows);
   std::cout << fmt::format(
       "\nwidth-selection benchmark: share of the best grid width's fraction of optimal states\n"
-      "  {:<8} {:<10} {:>4} {:>7} {:>10} {:>12} {:>10} {:<20} {:>9} {:>10} {:>13}\n",
-      "half", "method", "p", "layouts", "mean share", "median share", "min share", "(layout)",
-      "below 80%", "LSPI runs", "tuned optimal");
+      "  {:<8} {:<10} {:>4} {:>7} {:>10} {:>17} {:<12} {:>12} {:>10} {:<20} {:>9} {:>10} "
+      "{:>13}\n",
+      "half", "method", "p", "layouts", "mean share", "95% interval", "mean >= 95%", "median share",
+      "min share", "(layout)", "below 80%", "LSPI runs", "tuned optimal");
   for (const TuningBenchmarkSummary& s : summary) {
     std::cout << fmt::format(
-        "  {:<8} {:<10} {:>4} {:>7} {:>9.1f}% {:>11.1f}% {:>9.1f}% {:<20} {:>9} {:>10.1f} "
-        "{:>13.3f}\n",
-        s.split, s.method, s.kernels, s.layouts, 100.0 * s.mean_share, 100.0 * s.median_share,
-        100.0 * s.min_share, s.worst_layout, s.below_80, s.mean_lspi_runs, s.mean_tuned_optimal);
+        "  {:<8} {:<10} {:>4} {:>7} {:>9.1f}% {:>17} {:<12} {:>11.1f}% {:>9.1f}% {:<20} {:>9} "
+        "{:>10.1f} {:>13.3f}\n",
+        s.split, s.method, s.kernels, s.layouts, 100.0 * s.mean_share,
+        std::isnan(s.share_low)
+            ? std::string("-")
+            : fmt::format("[{:.1f}, {:.1f}]%", 100.0 * s.share_low, 100.0 * s.share_high),
+        s.mean_verdict, 100.0 * s.median_share, 100.0 * s.min_share, s.worst_layout, s.below_80,
+        s.mean_lspi_runs, s.mean_tuned_optimal);
   }
   WriteFileAtomically((folder / ("benchmark" + suffix + ".csv")).string(),
                       [&](std::ostream& o) { o << TuningBenchmarkCsv(rows); });

@@ -28,6 +28,7 @@ struct TuneFlags {
   bool per_kernel = false;
   double shrinkage = 0.0;
   std::string objective = "policy-value";
+  std::string refine_objective = "cv-td";
   int folds = 5;
   std::vector<double> starts = WidthTuner::Options().starts;
   bool all_starts = false;
@@ -50,6 +51,7 @@ void Run(const TuneFlags& flags) {
   WidthTuner::Options tuning;
   tuning.objective = WidthObjectiveFromString(flags.objective);
   tuning.per_kernel = flags.per_kernel;
+  tuning.refine_objective = WidthObjectiveFromString(flags.refine_objective);
   tuning.shrinkage = flags.shrinkage;
   tuning.folds = flags.folds;
   tuning.starts = flags.starts;
@@ -84,7 +86,16 @@ void Run(const TuneFlags& flags) {
                         {"gamma", gamma}};
     flags.domain.Record(j);
     flags.sampling.Record(j);
-    if (flags.per_kernel) j["sigmas"] = r.sigmas;
+    if (flags.per_kernel) {  // one width per kernel, also when the refinement was not kept
+      j["sigmas"] = r.sigmas.size() == 1
+                        ? std::vector<double>(static_cast<std::size_t>(flags.kernels), r.sigmas[0])
+                        : r.sigmas;
+    }
+    if (flags.per_kernel && tuning.objective == WidthObjective::kPolicyValue) {
+      j["refine_objective"] = flags.refine_objective;
+      j["refined"] = r.refined;
+      j["refined_score"] = r.refined_score;
+    }
     if (!r.scan.empty()) j["scan"] = r.scan;
     std::cout << j.dump() << '\n';
     return;
@@ -131,7 +142,14 @@ void AddTuneCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_flag("--per-kernel", flags->per_kernel,
-                    "Tune one width per kernel instead of one global width");
+                    "Tune one width per kernel instead of one global width (with policy-value: a "
+                    "Ceres refinement of the searched width, kept when its policy scores at least "
+                    "as well)");
+  command
+      ->add_option("--refine-objective", flags->refine_objective,
+                   "With policy-value and --per-kernel: the Ceres objective of the refinement")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"cv-td", "mspbe", "oracle-mse"}));
   command
       ->add_option("--shrinkage", flags->shrinkage,
                    "With --per-kernel: penalty pulling the log-widths toward their mean")

@@ -50,6 +50,10 @@ struct LspiRun {
   double objective_before = NAN, objective_after = NAN;
   int rounds = 0, evaluations = 0;
   double tune_ms = 0.0;
+  // policy-value with per_kernel only.
+  bool refined = false;
+  double refined_score = NAN;
+  std::vector<double> refined_sigmas;
 };
 
 LspiRun Describe(const TrialResult& r, const std::string& name) {
@@ -199,6 +203,14 @@ void BindLearning(py::module_& m) {
       .def_readonly("rounds", &LspiRun::rounds, "ggk.tune: tuning rounds.")
       .def_readonly("evaluations", &LspiRun::evaluations, "ggk.tune: objective evaluations.")
       .def_readonly("tune_ms", &LspiRun::tune_ms, "ggk.tune: tuning time.")
+      .def_readonly(
+          "refined", &LspiRun::refined,
+          "ggk.tune, policy-value with per_kernel: whether the Ceres refinement was kept.")
+      .def_readonly("refined_score", &LspiRun::refined_score,
+                    "ggk.tune, policy-value with per_kernel: the refined widths' score (NaN "
+                    "otherwise).")
+      .def_readonly("refined_sigmas", &LspiRun::refined_sigmas,
+                    "ggk.tune, policy-value with per_kernel: the refined widths, kept or not.")
       .def("__repr__", [](const LspiRun& r) {
         return fmt::format(
             "<ggk.LspiResult {}: {} iterations ({}), mse {:.4g}, fraction optimal {:.3f}{}>",
@@ -263,7 +275,8 @@ void BindLearning(py::module_& m) {
       [](const Domain& domain, const SampleSet& samples, const std::string& basis, int kernels,
          double sigma, std::uint64_t seed, const std::string& objective, int rounds,
          bool per_kernel, double shrinkage, int folds, const std::vector<double>& starts,
-         bool all_starts, double min_sigma, double max_sigma, double gamma) {
+         bool all_starts, double min_sigma, double max_sigma, double gamma,
+         const std::string& refine_objective) {
         CheckGamma(gamma);
         if (basis != "ggk" && basis != "ogk")
           throw InvalidArgument(
@@ -273,6 +286,7 @@ void BindLearning(py::module_& m) {
         WidthTuner::Options tuning;
         tuning.objective = WidthObjectiveFromString(objective);
         tuning.per_kernel = per_kernel;
+        tuning.refine_objective = WidthObjectiveFromString(refine_objective);
         tuning.shrinkage = shrinkage;
         tuning.folds = folds;
         tuning.starts = starts;
@@ -295,12 +309,15 @@ void BindLearning(py::module_& m) {
         out.rounds = r.rounds;
         out.evaluations = r.evaluations;
         out.tune_ms = r.tune_ms;
+        out.refined = r.refined;
+        out.refined_score = r.refined_score;
+        out.refined_sigmas = r.refined_sigmas;
         return out;
       },
       py::arg("domain"), py::arg("samples"), py::arg("basis"), py::arg("kernels"), py::arg("sigma"),
       py::arg("seed"), py::arg("objective"), py::arg("rounds"), py::arg("per_kernel"),
       py::arg("shrinkage"), py::arg("folds"), py::arg("starts"), py::arg("all_starts"),
-      py::arg("min_sigma"), py::arg("max_sigma"), py::arg("gamma"));
+      py::arg("min_sigma"), py::arg("max_sigma"), py::arg("gamma"), py::arg("refine_objective"));
 
   m.def(
       "run_experiment",

@@ -69,6 +69,22 @@ def test_tune_equals_ggk_tune(setup, maze_path):
     assert mine.evaluations == cli["evaluations"]
 
 
+def test_per_kernel_refinement_equals_ggk_tune(setup, maze_path):
+    maze, samples, path = setup
+    mine = ggk.tune(maze, samples, kernels=10, seed=1, per_kernel=True, refine_objective="mspbe")
+    cli = json.loads(run_ggk("tune", "--domain", "maze:" + maze_path, "--samples", path,
+                             "--kernels", 10, "--seed", 1, "--per-kernel",
+                             "--refine-objective", "mspbe", "--json"))
+    assert len(mine.refined_sigmas) == 10
+    assert mine.refined == cli["refined"]
+    assert mine.refined_score == cli["refined_score"]
+    assert mine.fraction_optimal == cli["fraction_optimal"]
+    if mine.refined:
+        assert list(mine.sigmas) == cli["sigmas"] == list(mine.refined_sigmas)
+    with pytest.raises(ValueError, match="policy-value"):
+        ggk.tune(maze, samples, kernels=10, per_kernel=True, refine_objective="policy-value")
+
+
 def test_run_experiment_writes_the_command_lines_tables(tmp_path):
     config = tmp_path / "tiny.json"
     config.write_text(json.dumps({

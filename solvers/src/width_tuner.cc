@@ -106,6 +106,11 @@ void WidthTuner::Options::Validate() const {
   if (max_iterations < 1)
     throw InvalidArgument(
         fmt::format("WidthTuner: max_iterations = {} must be >= 1", max_iterations));
+  if (refine_objective == WidthObjective::kPolicyValue) {
+    throw InvalidArgument(
+        "WidthTuner: the per-kernel refinement needs a differentiable objective (cv-td, mspbe or "
+        "oracle-mse), not policy-value");
+  }
   for (const auto& [name, value] : {std::pair{"function_tolerance", function_tolerance},
                                     std::pair{"parameter_tolerance", parameter_tolerance}}) {
     if (!(value > 0.0 && value < 1.0))

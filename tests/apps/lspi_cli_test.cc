@@ -243,9 +243,28 @@ TEST(GgkTune, ReportsTheTunedWidthsAndTheirPolicy) {
     EXPECT_GE(j["sigma"].get<double>(), 0.25);
     EXPECT_LE(j["sigma"].get<double>(), 30.0);
   }
-  const testing::CommandResult refused = testing::Ggk(base + " --per-kernel");
+  // policy-value with --per-kernel: the searched width, then a Ceres refinement per kernel,
+  // reported with its score and whether it was kept (kept: the widths are the refined ones).
+  for (const char* refine : {"", " --refine-objective mspbe"}) {
+    const testing::CommandResult per_kernel = testing::Ggk(base + " --per-kernel" + refine);
+    ASSERT_EQ(per_kernel.status, 0) << per_kernel.err;
+    const nlohmann::json j = nlohmann::json::parse(per_kernel.out);
+    EXPECT_EQ(j["refine_objective"], *refine ? "mspbe" : "cv-td");
+    ASSERT_EQ(j["sigmas"].size(), 10u);
+    EXPECT_EQ(j["evaluations"].get<std::size_t>(), j["scan"].size() + 1);
+    double best = -1.0;
+    for (const auto& tried : j["scan"]) best = std::max(best, tried[1].get<double>());
+    const double refined = j["refined_score"].get<double>();
+    EXPECT_EQ(j["refined"].get<bool>(), refined >= best);
+    EXPECT_EQ(j["objective_after"].get<double>(), j["refined"].get<bool>() ? refined : best);
+    if (!j["refined"].get<bool>()) {
+      for (const auto& w : j["sigmas"]) EXPECT_EQ(w.get<double>(), j["sigma"].get<double>());
+    }
+  }
+  const testing::CommandResult refused =
+      testing::Ggk(base + " --per-kernel --refine-objective policy-value");
   EXPECT_EQ(refused.status, 2);
-  EXPECT_THAT(refused.err, ::testing::HasSubstr("per-kernel widths need cv-td or mspbe"));
+  EXPECT_THAT(refused.err, ::testing::HasSubstr("--refine-objective"));
   const testing::CommandResult text =
       testing::Ggk("tune --domain maze:" + testing::MazePath("sutton") +
                    " --kernels 10 --walks 10 --length 200 --objective mspbe");

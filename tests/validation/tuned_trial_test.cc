@@ -8,10 +8,15 @@
 
 #include <algorithm>
 
+#include "ggk/bases/center_selection.h"
+#include "ggk/bases/gaussian_kernel_basis.h"
+#include "ggk/bases/kernel_distances.h"
 #include "ggk/core/error.h"
+#include "ggk/core/estimated_model.h"
 #include "ggk/core/grid_world.h"
 #include "ggk/core/merged_transitions.h"
 #include "ggk/core/random_walk_sampler.h"
+#include "ggk/graph/sample_graph.h"
 #include "ggk/solvers/estimated_policy_value.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/solvers/width_search.h"
@@ -116,20 +121,114 @@ TEST(PolicyValueTuning, WithAnExactModelKeepsTheTrulyBestWidthItTried) {
   }
 }
 
-TEST(PolicyValueTuning, IsDeterministicAndRefusesPerKernelWidths) {
+TEST(PolicyValueTuning, IsDeterministic) {
   const TuningCase s = Make("sutton", 5, 20);
-  const TunedTrialResult a =
-      RunTunedTrial(s.method, PolicyValue(), s.maze, s.samples, s.exact, 0.9, 1, 2);
-  const TunedTrialResult b =
-      RunTunedTrial(s.method, PolicyValue(), s.maze, s.samples, s.exact, 0.9, 1, 2);
-  EXPECT_EQ(a.sigmas, b.sigmas);
-  EXPECT_EQ(a.scan, b.scan);
-  WidthTuner::Options per_kernel = PolicyValue();
-  per_kernel.per_kernel = true;
-  EXPECT_THROW(RunTunedTrial(s.method, per_kernel, s.maze, s.samples, s.exact, 0.9, 1, 2),
-               InvalidArgument);
-  // WidthTuner itself (Ceres) does not take it.
+  for (const bool per_kernel : {false, true}) {
+    WidthTuner::Options tuning = PolicyValue();
+    tuning.per_kernel = per_kernel;
+    const TunedTrialResult a =
+        RunTunedTrial(s.method, tuning, s.maze, s.samples, s.exact, 0.9, 1, 2);
+    const TunedTrialResult b =
+        RunTunedTrial(s.method, tuning, s.maze, s.samples, s.exact, 0.9, 1, 2);
+    EXPECT_EQ(a.sigmas, b.sigmas);
+    EXPECT_EQ(a.scan, b.scan);
+    EXPECT_EQ(a.refined_sigmas, b.refined_sigmas);
+    EXPECT_EQ(a.trial.lspi.weights, b.trial.lspi.weights);
+  }
+  // WidthTuner itself (Ceres) does not take policy-value, nor refines by it.
   EXPECT_THROW(WidthTuner{PolicyValue()}, InvalidArgument);
+  WidthTuner::Options refine_by_itself = PolicyValue();
+  refine_by_itself.per_kernel = true;
+  refine_by_itself.refine_objective = WidthObjective::kPolicyValue;
+  EXPECT_THROW(RunTunedTrial(s.method, refine_by_itself, s.maze, s.samples, s.exact, 0.9, 1, 2),
+               InvalidArgument);
+}
+
+// LSPI with one width per kernel, rebuilt here from the public pieces the trial runner uses.
+TrialResult LearnWithWidths(const MethodSpec& method, const GridWorld& maze,
+                            const SampleSet& samples, const ExactSolution& exact,
+                            const std::vector<double>& widths, std::uint64_t seed,
+                            std::uint64_t trial) {
+  SampleGraphOptions graph_options;
+  graph_options.weights = method.weights;
+  const Graph graph = BuildSampleGraph(samples, maze, graph_options);
+  Rng rng = Rng::ForStream(seed, trial, StreamPurpose::kCenters);
+  CenterOptions centers = method.basis.centers;
+  centers.num_centers = method.basis.num_features;
+  const std::vector<StateId> chosen = SelectCenters(centers, maze, graph, rng);
+  const Eigen::MatrixXd distances = GeodesicDistances(graph, chosen, method.basis.ggk.distances());
+  const EstimatedModel model(samples, maze.num_states(), maze.num_actions());
+  auto basis = std::make_shared<GaussianKernelBasis>(BasisType::kGeodesicGaussian, distances,
+                                                     widths, chosen);
+  const StateActionBasis features(basis, maze.num_actions(), method.extension, &model);
+  return LearnAndScore(method, features, maze, samples, exact, 0.9);
+}
+
+// policy-value with per-kernel widths: Ceres refines the searched width, and the refinement is
+// kept exactly when its greedy policy's estimated value is at least the searched width's. With
+// every (s, a) sampled the estimate is the true value (a dense solve), so keeping it never makes
+// the policy worse.
+TEST(PolicyValueTuning, PerKernelRefinementIsKeptOnlyWhenItsPolicyScoresAtLeastAsWell) {
+  struct Case {
+    std::string name;
+    bool full_coverage;
+    int kernels;
+  };
+  int kept = 0;
+  for (const Case& c : {Case{"sutton", false, 10}, Case{"three_room", false, 20},
+                        Case{"sutton", true, 10}, Case{"three_room", true, 10}}) {
+    SCOPED_TRACE(c.name + (c.full_coverage ? " full coverage" : " walks"));
+    TuningCase s = Make(c.name, 3, c.kernels);
+    if (c.full_coverage) s.samples = testing::FullCoverage(s.maze, 2);
+    WidthTuner::Options tuning = PolicyValue();
+    tuning.per_kernel = true;
+    const TunedTrialResult r =
+        RunTunedTrial(s.method, tuning, s.maze, s.samples, s.exact, 0.9, 7, 0);
+    WidthTuner::Options global = PolicyValue();
+    const TunedTrialResult g =
+        RunTunedTrial(s.method, global, s.maze, s.samples, s.exact, 0.9, 7, 0);
+    // The search is the global one; then one more LSPI run.
+    EXPECT_EQ(r.scan, g.scan);
+    EXPECT_EQ(r.evaluations, g.evaluations + 1);
+    ASSERT_EQ(r.refined_sigmas.size(), static_cast<std::size_t>(c.kernels));
+    for (const double w : r.refined_sigmas) {
+      EXPECT_GE(w, tuning.min_sigma);
+      EXPECT_LE(w, tuning.max_sigma);
+    }
+    // The refined score is the estimated value of LSPI's greedy policy at the refined widths.
+    const TrialResult refined =
+        LearnWithWidths(s.method, s.maze, s.samples, s.exact, r.refined_sigmas, 7, 0);
+    const MergedTransitions merged = MergedTransitions::Of(s.samples);
+    EXPECT_EQ(EstimatedPolicyValue::Of(merged, s.maze.num_states(), refined.lspi.policy, 0.9).mean,
+              r.refined_score);
+    EXPECT_EQ(r.refined, r.refined_score >= g.objective_after);
+    if (r.refined) {
+      ++kept;
+      EXPECT_EQ(r.sigmas, r.refined_sigmas);
+      EXPECT_EQ(r.objective_after, r.refined_score);
+      EXPECT_EQ(r.trial.lspi.weights, refined.lspi.weights);
+    } else {
+      EXPECT_EQ(r.sigmas, g.sigmas);
+      EXPECT_EQ(r.objective_after, g.objective_after);
+      EXPECT_EQ(r.trial.lspi.weights, g.trial.lspi.weights);
+    }
+    if (c.full_coverage) {
+      const auto true_mean = [&](const std::vector<ActionId>& policy) {
+        const Eigen::VectorXd v = testing::TruePolicyValue(s.maze, policy, 0.9);
+        double sum = 0.0;
+        int states = 0;
+        for (StateId x = 0; x < s.maze.num_states(); ++x) {
+          if (s.maze.IsGoal(x)) continue;
+          sum += v[x];
+          ++states;
+        }
+        return sum / states;
+      };
+      EXPECT_NEAR(r.refined_score, true_mean(refined.lspi.policy), 1e-8);
+      EXPECT_GE(true_mean(r.trial.lspi.policy), true_mean(g.trial.lspi.policy) - 1e-8);
+    }
+  }
+  RecordProperty("refinements_kept", kept);
 }
 
 }  // namespace

@@ -62,6 +62,14 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
           : EuclideanDistances(domain, chosen);
   const EstimatedModel model(samples, n, domain.num_actions());
   const double basis_ms = basis_started.ElapsedMs();
+  WidthTuner::Problem problem;
+  problem.distances = &distances;
+  problem.extension = method.extension;
+  problem.model = &model;
+  problem.samples = &samples;
+  problem.domain = &domain;
+  problem.exact = &exact;
+  problem.gamma = gamma;
   const auto learn = [&](const std::vector<double>& sigmas) {
     std::vector<double> widths = sigmas.size() == 1 ? std::vector<double>(p, sigmas[0]) : sigmas;
     auto basis = std::make_shared<GaussianKernelBasis>(type, distances, widths, chosen);
@@ -73,10 +81,6 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
     // Policy-aware: each width's greedy LSPI policy scored on the model the samples estimate; a
     // search over log sigma, since the score jumps where the policy changes.
     tuning.Validate();
-    if (tuning.per_kernel) {
-      throw InvalidArgument(
-          "policy-value tunes one global width; per-kernel widths need cv-td or mspbe");
-    }
     if (!scan.empty()) {
       throw InvalidArgument(
           "a scan shows a Ceres objective's landscape; policy-value lists every width it tried "
@@ -112,22 +116,39 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
       }
     }
     GGK_CHECK(kept);  // the search returns one of the widths it evaluated
+    if (tuning.per_kernel) {
+      // The differentiable part by Ceres: one width per kernel from the searched width, for its
+      // greedy policy; the policy it yields must score at least as well to be kept.
+      WidthTuner::Options refine = tuning;
+      refine.objective = tuning.refine_objective;
+      const WidthTuner tuner(refine);
+      WidthTuner::Summary summary;
+      const std::vector<double> from = {found.sigma};
+      const std::vector<double> widths = tuner.Tune(problem, out.trial.lspi.policy, &summary, from);
+      out.refined_sigmas = widths;
+      TrialResult run = learn(widths);
+      out.refined_score = EstimatedPolicyValue::Of(merged, n, run.lspi.policy, gamma).mean;
+      out.evaluations += 1;
+      out.ceres_report +=
+          fmt::format("; per-kernel refinement by {} ({}): score {:.6g} {}",
+                      ToString(refine.objective), summary.ceres_report, out.refined_score,
+                      out.refined_score >= found.score ? "kept" : "not kept");
+      if (out.refined_score >= found.score) {
+        out.refined = true;
+        out.sigmas = widths;
+        out.objective_after = out.refined_score;
+        out.trial = std::move(run);
+      }
+      out.tune_ms = t0.ElapsedMs();
+    }
     out.trial.graph_ms = graph_ms;
     out.trial.basis_ms = basis_ms;
-    out.trial.tuned_sigma = found.sigma;
+    out.trial.tuned_sigma = out.median_sigma();
     out.trial.tune_ms = out.tune_ms;
     out.trial.total_ms = started.ElapsedMs();
     return out;
   }
 
-  WidthTuner::Problem problem;
-  problem.distances = &distances;
-  problem.extension = method.extension;
-  problem.model = &model;
-  problem.samples = &samples;
-  problem.domain = &domain;
-  problem.exact = &exact;
-  problem.gamma = gamma;
   WidthTuner::Options options = tuning;
   TunedTrialResult out;
   out.sigmas = {method.basis.sigma};

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <tuple>
 
@@ -42,13 +44,29 @@ std::vector<TuningBenchmarkSummary> SummarizeTuningBenchmark(
       s.mean_lspi_runs += r->comparison.tune_in_lspi_runs / static_cast<double>(g.size());
       s.mean_tuned_optimal += r->comparison.tuned.mean / static_cast<double>(g.size());
       s.mean_best_optimal += r->comparison.best.mean / static_cast<double>(g.size());
-      if (share < 0.8) ++s.below_80;
+      if (share < kTuningFloorShare) ++s.below_80;
       if (share < s.min_share) {
         s.min_share = share;
         s.worst_layout = r->layout;
       }
     }
     s.median_share = Percentile(shares, 0.5);
+    if (shares.size() >= 2) {
+      const double df = static_cast<double>(shares.size() - 1);
+      const double half = StudentTQuantile(0.975, df) * SampleStdDev(shares) /
+                          std::sqrt(static_cast<double>(shares.size()));
+      s.share_low = s.mean_share - half;
+      s.share_high = s.mean_share + half;
+    } else {
+      s.share_low = s.share_high = std::numeric_limits<double>::quiet_NaN();
+    }
+    if (s.share_low >= kTuningMeanShareTarget) {
+      s.mean_verdict = "met";
+    } else if (s.share_high < kTuningMeanShareTarget) {
+      s.mean_verdict = "missed";
+    } else {
+      s.mean_verdict = "inconclusive";
+    }
     out.push_back(s);
   }
   return out;
@@ -69,12 +87,13 @@ std::string TuningBenchmarkCsv(const std::vector<TuningBenchmarkRow>& rows) {
 
 std::string TuningBenchmarkSummaryCsv(const std::vector<TuningBenchmarkSummary>& summary) {
   std::string text =
-      "split,method,kernels,layouts,mean_share,median_share,min_share,worst_layout,below_80,"
-      "mean_lspi_runs,mean_tuned_optimal,mean_best_optimal\n";
+      "split,method,kernels,layouts,mean_share,share_low,share_high,mean_verdict,median_share,"
+      "min_share,worst_layout,below_80,mean_lspi_runs,mean_tuned_optimal,mean_best_optimal\n";
   for (const TuningBenchmarkSummary& s : summary) {
-    text += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", s.split, s.method, s.kernels,
-                        s.layouts, s.mean_share, s.median_share, s.min_share, s.worst_layout,
-                        s.below_80, s.mean_lspi_runs, s.mean_tuned_optimal, s.mean_best_optimal);
+    text += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.split, s.method,
+                        s.kernels, s.layouts, s.mean_share, s.share_low, s.share_high,
+                        s.mean_verdict, s.median_share, s.min_share, s.worst_layout, s.below_80,
+                        s.mean_lspi_runs, s.mean_tuned_optimal, s.mean_best_optimal);
   }
   return text;
 }

@@ -63,8 +63,12 @@ class WidthTuner {
  public:
   struct Options {
     WidthObjective objective = WidthObjective::kCvTd;
-    /// One global width (false) or one per kernel (true).
+    /// One global width (false) or one per kernel (true). With kPolicyValue (RunTunedTrial),
+    /// per-kernel widths are a Ceres refinement of the searched global width by
+    /// `refine_objective`, kept only when its greedy policy scores at least as well.
     bool per_kernel = false;
+    /// The differentiable objective of that refinement: kCvTd, kMspbe or kOracleMse (studies).
+    WidthObjective refine_objective = WidthObjective::kCvTd;
     /// Per kernel only, >= 0: adds shrinkage * mean(r^2) * sum_j (log sigma_j - mean log
     /// sigma)^2 to the objective, pulling the widths toward a common one (mean(r^2) over the
     /// samples makes it independent of the reward scale). 0: no penalty.

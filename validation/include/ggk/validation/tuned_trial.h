@@ -3,6 +3,7 @@
 /// LSPI with tuned kernel widths: tune for the current policy, run LSPI, retune for the new
 /// policy, until the widths settle (docs/tuning.md).
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +27,13 @@ struct TunedTrialResult {
   /// (sigma, objective) at the requested scan widths, one global width each, for the policy the
   /// last round tuned for: the landscape the tuner saw.
   std::vector<std::pair<double, double>> scan;
+  /// policy-value with per_kernel: the estimated value of the Ceres-refined per-kernel widths'
+  /// greedy policy (NaN otherwise), and whether the refinement was kept (that value at least the
+  /// searched global width's score; otherwise `sigmas` is the global width).
+  double refined_score = std::numeric_limits<double>::quiet_NaN();
+  bool refined = false;
+  /// The refinement's per-kernel widths, kept or not (empty without a refinement).
+  std::vector<double> refined_sigmas;
   /// LSPI with the final widths, scored against the exact solution.
   TrialResult trial;
 
@@ -41,7 +49,10 @@ struct TunedTrialResult {
 /// With the policy-value objective there are no rounds: MaximizeOverLogWidth over
 /// [tuning.min_sigma, tuning.max_sigma] runs LSPI at each width it tries, scores the greedy
 /// policy by EstimatedPolicyValue, and keeps the best run; `scan` then lists every width tried
-/// with its score, and `evaluations` counts the LSPI runs.
+/// with its score, and `evaluations` counts the LSPI runs. With tuning.per_kernel as well,
+/// WidthTuner (tuning.refine_objective) then fits one width per kernel from the searched width for
+/// its greedy policy, LSPI runs once more at those widths, and the refined run replaces the
+/// searched one only when its greedy policy's estimated value is at least as large.
 /// \throws InvalidArgument for a family other than GGK and OGK.
 TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Options& tuning,
                                const Domain& domain, const SampleSet& samples,

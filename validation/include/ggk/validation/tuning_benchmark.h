@@ -20,6 +20,12 @@ struct TuningBenchmarkRow {
   TuningComparison comparison;
 };
 
+/// The targets of the benchmark (issue 15, docs/tuning.md): a mean share of at least 95% of the
+/// hindsight-best grid width, no layout below 80%, at most 20 LSPI runs per trial.
+inline constexpr double kTuningMeanShareTarget = 0.95;
+inline constexpr double kTuningFloorShare = 0.8;
+inline constexpr double kTuningMaxLspiRuns = 20.0;
+
 /// The distribution over layouts of one half, tuned method and p.
 struct TuningBenchmarkSummary {
   std::string split;
@@ -28,10 +34,17 @@ struct TuningBenchmarkSummary {
   int layouts = 0;
   /// Shares of the hindsight-best grid width's fraction of optimal states.
   double mean_share = 0.0;
+  /// 95% Student t interval of the mean share, the layouts as the units (df = layouts - 1); NaN
+  /// with fewer than two layouts.
+  double share_low = 0.0;
+  double share_high = 0.0;
+  /// The mean-share target decided by that interval: "met" when share_low >= 95%, "missed" when
+  /// share_high < 95%, "inconclusive" otherwise (and with fewer than two layouts).
+  std::string mean_verdict;
   double median_share = 0.0;
   double min_share = 0.0;
   std::string worst_layout;
-  /// Layouts below 80% of the best grid width.
+  /// Layouts below kTuningFloorShare of the best grid width.
   int below_80 = 0;
   /// Mean tuning cost in LSPI runs.
   double mean_lspi_runs = 0.0;
@@ -52,8 +65,9 @@ std::vector<TuningBenchmarkSummary> SummarizeTuningBenchmark(
 /// benchmark.csv: layout,split,method,kernels,best_sigma,best_optimal,tuned_sigma,tuned_optimal,
 /// share,tune_in_lspi_runs.
 std::string TuningBenchmarkCsv(const std::vector<TuningBenchmarkRow>& rows);
-/// benchmark-summary.csv: split,method,kernels,layouts,mean_share,median_share,min_share,
-/// worst_layout,below_80,mean_lspi_runs,mean_tuned_optimal,mean_best_optimal.
+/// benchmark-summary.csv: split,method,kernels,layouts,mean_share,share_low,share_high,
+/// mean_verdict,median_share,min_share,worst_layout,below_80,mean_lspi_runs,mean_tuned_optimal,
+/// mean_best_optimal.
 std::string TuningBenchmarkSummaryCsv(const std::vector<TuningBenchmarkSummary>& summary);
 
 }  // namespace ggk
