@@ -2,16 +2,19 @@
 // Private: bidirectional Dijkstra and bidirectional ALT for point-to-point queries; one-to-all
 // queries run plain Dijkstra (a second search front gains nothing there).
 
+#include <cstdint>
 #include <vector>
 
 #include "dijkstra_queries.h"
 
 namespace ggk::internal {
 
-/// Searches forward from s on the graph and backward from t on the reversed graph, always
-/// advancing the side whose queue holds the smaller key, and keeps mu, the shortest s-t path seen
+/// Searches forward from s on the graph and backward from t on the reversed graph, advancing the
+/// side that has settled fewer nodes (ties: forward), and keeps mu, the shortest s-t path seen
 /// where the two fronts touch (an arc u -> w relaxed by one side into a node the other has
-/// labelled). It stops when the two smallest keys add up to at least mu (Pohl 1971).
+/// labelled). It stops when the two smallest keys add up to at least mu (Pohl 1971); the stopping
+/// rule holds whichever side advances. Balancing the settled counts settles 5-10% fewer nodes
+/// than advancing the smaller key on weighted grids (docs/graph.md).
 ///
 /// With landmarks (bidirectional ALT; Goldberg and Harrelson 2005) keys carry the average
 /// potential p(v) = (pi_t(v) - pi_s(v)) / 2 forward and -p(v) backward, pi_t(v) and pi_s(v) the
@@ -46,13 +49,16 @@ class BidirectionalQuery final : public ShortestPathQuery {
     t_ = t;
     mu_ = kInf;
     meet_side_ = -1;
+    std::int64_t settled[2] = {0, 0};
     Label(0, s, 0.0, kNoNode, 0.0);
     Label(1, t, 0.0, kNoNode, 0.0);
     while (!sides_[0].heap.empty() && !sides_[1].heap.empty()) {
       const double top0 = sides_[0].heap.TopKey();
       const double top1 = sides_[1].heap.TopKey();
       if (top0 + top1 >= mu_) break;
-      Advance(top0 <= top1 ? 0 : 1);
+      const int side = settled[0] <= settled[1] ? 0 : 1;
+      ++settled[side];
+      Advance(side);
     }
     const double result = mu_ < kInf ? Resum() : kInf;
     for (Side& side : sides_) {

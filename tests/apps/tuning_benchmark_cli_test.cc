@@ -1,6 +1,7 @@
 // ggk reproduce tuning on a small data folder: every layout's config runs, and the benchmark
 // tables carry each layout's tuning.csv shares and their summary per half.
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -39,7 +40,10 @@ std::string Config(const std::string& name, const std::string& layout) {
          "\"methods\": ["
          "{\"name\": \"GGK\", \"basis\": \"ggk\", \"sigma\": [1, 5, 20], \"kernels\": [10]},"
          "{\"name\": \"GGK-pv\", \"basis\": \"ggk\", \"sigma\": [5], \"kernels\": [10], "
-         "\"tune\": \"policy-value\", \"tune_min_sigma\": 1, \"tune_max_sigma\": 20}]}";
+         "\"tune\": \"policy-value\", \"tune_min_sigma\": 1, \"tune_max_sigma\": 20},"
+         "{\"name\": \"GGK-pvpk\", \"basis\": \"ggk\", \"sigma\": [5], \"kernels\": [10], "
+         "\"tune\": \"policy-value\", \"tune_per_kernel\": true, \"tune_min_sigma\": 1, "
+         "\"tune_max_sigma\": 20}]}";
 }
 
 TEST(GgkReproduceTuning, SummarisesEveryLayoutsTuningTable) {
@@ -59,19 +63,41 @@ TEST(GgkReproduceTuning, SummarisesEveryLayoutsTuningTable) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("width-selection benchmark"));
   const auto rows = Csv(ReadAll(folder.File("out/tuning/benchmark-quick.csv")));
-  ASSERT_EQ(rows.size(), 3u);  // header, one tuned method at one p per layout
+  ASSERT_EQ(rows.size(), 5u);  // header, two tuned methods at one p per layout
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const std::string layout = rows[i][0];
     // The share is the layout's own tuning.csv share.
     const auto own = Csv(ReadAll(folder.File("out/tuning/" + layout + "-quick/tuning.csv")));
-    ASSERT_EQ(own.size(), 2u);
-    EXPECT_EQ(std::stod(rows[i][8]), std::stod(own[1][10])) << layout;
+    ASSERT_EQ(own.size(), 3u);
+    const std::size_t row = rows[i][2] == own[1][1] ? 1 : 2;
+    EXPECT_EQ(rows[i][2], own[row][1]) << layout;
+    EXPECT_EQ(std::stod(rows[i][8]), std::stod(own[row][10])) << layout;
     EXPECT_EQ(rows[i][1], layout.find("design") != std::string::npos ? "design" : "heldout");
   }
   const auto summary = Csv(ReadAll(folder.File("out/tuning/benchmark-summary-quick.csv")));
-  ASSERT_EQ(summary.size(), 3u);
+  ASSERT_EQ(summary.size(), 5u);
   EXPECT_EQ(summary[1][0], "design");
-  EXPECT_EQ(summary[2][0], "heldout");
+  EXPECT_EQ(summary[3][0], "heldout");
+  // scripts/tuning-table: the paired difference of the two tuned methods, per half, equals the
+  // difference of their tuned fractions in benchmark-quick.csv (one layout per half here).
+  const CommandResult table =
+      testing::Shell(testing::SourcePath("scripts/tuning-table") + " " + folder.File("out") +
+                     " --quick --paired GGK-pvpk,GGK-pv");
+  ASSERT_EQ(table.status, 0) << table.err;
+  for (const std::string split : {"design", "heldout"}) {
+    double pvpk = 0.0, pv = 0.0;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      if (rows[i][1] != split) continue;
+      (rows[i][2] == "GGK-pvpk" ? pvpk : pv) = std::stod(rows[i][7]);
+    }
+    EXPECT_THAT(table.out, HasSubstr(fmt::format("| {} | 10 | 1 | {:+.3f} (no interval) |", split,
+                                                 pvpk - pv)));
+  }
+  const CommandResult unknown =
+      testing::Shell(testing::SourcePath("scripts/tuning-table") + " " + folder.File("out") +
+                     " --quick --paired GGK-x,GGK-pv");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_THAT(unknown.err, HasSubstr("--paired GGK-x,GGK-pv"));
 }
 
 TEST(GgkReproduceTuning, NamesAMissingBenchmark) {
