@@ -10,6 +10,7 @@ ggk_add_module(bases
     src/laplacian_eigen_basis.cc
     src/ordinary_gaussian_basis.cc
     src/spectra_eigensolver.cc
+    src/thick_restart_lanczos.cc
     src/state_action_basis.cc
     src/state_basis.cc
     src/state_basis_factory.cc

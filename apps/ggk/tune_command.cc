@@ -31,6 +31,7 @@ struct TuneFlags {
   std::string refine_objective = "cv-td";
   int folds = 5;
   std::vector<double> starts = WidthTuner::Options().starts;
+  const CLI::Option* starts_option = nullptr;
   bool all_starts = false;
   double min_sigma = WidthTuner::Options().min_sigma;
   double max_sigma = WidthTuner::Options().max_sigma;
@@ -50,6 +51,12 @@ void Run(const TuneFlags& flags) {
   method.extension = DefaultExtension(method.basis.type);
   WidthTuner::Options tuning;
   tuning.objective = WidthObjectiveFromString(flags.objective);
+  if (tuning.objective == WidthObjective::kPolicyValue && flags.starts_option != nullptr &&
+      flags.starts_option->count() > 0) {
+    throw InvalidArgument(
+        "--starts: policy-value has no starts (it searches [--min-sigma, --max-sigma]); starts "
+        "belong to cv-td, mspbe and oracle-mse");
+  }
   tuning.per_kernel = flags.per_kernel;
   tuning.refine_objective = WidthObjectiveFromString(flags.refine_objective);
   tuning.shrinkage = flags.shrinkage;
@@ -165,11 +172,12 @@ void AddTuneCommand(CLI::App& app) {
   command->add_option("--folds", flags->folds, "Folds of cv-td and mspbe")
       ->capture_default_str()
       ->check(CLI::Range(2, 100));
-  command
-      ->add_option("--starts", flags->starts,
-                   "Starting widths, comma-separated; the one of smallest objective is run")
-      ->delimiter(',')
-      ->capture_default_str();
+  flags->starts_option =
+      command
+          ->add_option("--starts", flags->starts,
+                       "Starting widths, comma-separated; the one of smallest objective is run")
+          ->delimiter(',')
+          ->capture_default_str();
   command->add_option("--min-sigma", flags->min_sigma, "Lower bound on the widths")
       ->capture_default_str();
   command->add_option("--max-sigma", flags->max_sigma, "Upper bound on the widths")

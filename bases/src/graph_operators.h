@@ -17,12 +17,13 @@ Eigen::SparseMatrix<double> Laplacian(const Graph& graph, bool normalized);
 /// T = D^-1/2 W D^-1/2 (rows and columns of isolated nodes are zero).
 Eigen::SparseMatrix<double> NormalizedAdjacency(const Graph& graph);
 
-/// The smallest eigenpairs of a sparse symmetric positive semi-definite L by Spectra's
-/// shift-invert Lanczos around `shift` (< 0). Returns false with a message when Spectra fails.
-/// Kept in its own translation unit: one Spectra instantiation costs about 11 s of compile time.
-bool SpectraSmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int count,
-                               double shift, double tolerance, int max_iterations,
-                               Eigen::VectorXd* values, Eigen::MatrixXd* vectors,
-                               std::string* message);
+/// The smallest eigenpairs of a sparse symmetric positive semi-definite L by shift-invert
+/// Lanczos around `shift` (< 0), with deflation passes until no eigenvalue below the count-th is
+/// missing. Returns false with a message when a pass fails. Bit for bit the same for any
+/// `num_threads` (0: all). Kept in its own translation unit: one Spectra instantiation costs
+/// about 11 s of compile time.
+bool SmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int count, double shift,
+                        double tolerance, int max_iterations, int num_threads,
+                        Eigen::VectorXd* values, Eigen::MatrixXd* vectors, std::string* message);
 
 }  // namespace ggk::internal

@@ -26,6 +26,10 @@ void LaplacianEigenBasis::Options::Validate() const {
                     "shift breaks the factorisation)",
                     shift));
   }
+  if (num_threads < 0) {
+    throw InvalidArgument(
+        fmt::format("LaplacianEigenBasis: num_threads = {} must be >= 0", num_threads));
+  }
   if (!(tolerance > 0.0) || !(residual_tolerance > 0.0) || max_iterations < 1) {
     throw InvalidArgument(
         fmt::format("LaplacianEigenBasis: tolerance = {}, residual_tolerance = {} must be > 0 and "
@@ -45,7 +49,7 @@ LaplacianEigenBasis::LaplacianEigenBasis(const Graph& graph, const Options& opti
 
   Eigen::VectorXd values;
   Eigen::MatrixXd vectors;
-  // Spectra needs nev < ncv <= n; small or nearly full requests go to the dense solver.
+  // Lanczos needs nev < ncv <= n; small or nearly full requests go to the dense solver.
   const bool dense = n < options.dense_threshold || p + 2 > n;
   if (dense) {
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver{Eigen::MatrixXd(laplacian)};
@@ -56,11 +60,12 @@ LaplacianEigenBasis::LaplacianEigenBasis(const Graph& graph, const Options& opti
     solver_ = "dense";
   } else {
     std::string message;
-    if (!internal::SpectraSmallestEigenpairs(laplacian, p, options.shift, options.tolerance,
-                                             options.max_iterations, &values, &vectors, &message)) {
+    if (!internal::SmallestEigenpairs(laplacian, p, options.shift, options.tolerance,
+                                      options.max_iterations, options.num_threads, &values,
+                                      &vectors, &message)) {
       throw NumericalError("LaplacianEigenBasis: " + message);
     }
-    solver_ = "spectra";
+    solver_ = "lanczos";
   }
   // Sort ascending, fix signs, check every pair.
   std::vector<int> order(p);

@@ -1,13 +1,16 @@
-// The Spectra instantiations of ggk (see graph_operators.h), kept in one translation unit.
+// The smallest Laplacian eigenpairs (see graph_operators.h); the Spectra instantiations of ggk
+// are kept in this one translation unit.
 //
 // Single-vector Lanczos finds, in exact arithmetic, one vector per distinct eigenvalue; grids have
 // many repeated eigenvalues, so a plain run can return lambda_{p+1} in place of a second copy of
-// lambda_p (seen on the three-room maze). The first pass is Spectra's SymEigsShiftSolver in
-// shift-invert mode; then deflation passes run Lanczos on the shift-inverted operator projected
-// onto the orthogonal complement of the vectors found so far. When the complement's smallest
-// eigenvalue is not below the current p-th value, nothing below it was missed.
+// lambda_p (seen on the three-room maze). The first pass is ggk's thick-restart Lanczos
+// (thick_restart_lanczos.h) on the shift-inverted operator: the same method as Spectra's
+// SymEigsShiftSolver, with its reorthogonalisation on all cores (docs/performance.md).
+// Sylvester's inertia then counts the eigenvalues below the p-th value; only when one is missing,
+// deflation passes run Spectra's Lanczos on the shift-inverted operator projected onto the
+// orthogonal complement of the vectors found so far. When the complement's smallest eigenvalue is
+// not below the current p-th value, nothing below it was missed.
 
-#include <Spectra/SymEigsShiftSolver.h>
 #include <Spectra/SymEigsSolver.h>
 #include <fmt/format.h>
 
@@ -16,11 +19,12 @@
 #include <numeric>
 
 #include "graph_operators.h"
+#include "thick_restart_lanczos.h"
 
 namespace ggk::internal {
 namespace {
 
-// Shift-invert operator for SymEigsShiftSolver: y = (L - sigma I)^-1 x by a sparse LDLT
+// Shift-invert operator of the first pass: y = (L - sigma I)^-1 x by a sparse LDLT
 // factorisation. L - sigma I is symmetric positive definite for sigma < 0, so LDLT (without
 // pivoting) is stable, and on maze Laplacians it is several times faster than the SparseLU of
 // Spectra's SparseSymShiftSolve.
@@ -98,33 +102,36 @@ int EigenvaluesBelow(const Eigen::SparseMatrix<double>& matrix, double x) {
 
 }  // namespace
 
-bool SpectraSmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int count,
-                               double shift, double tolerance, int max_iterations,
-                               Eigen::VectorXd* values, Eigen::MatrixXd* vectors,
-                               std::string* message) {
+bool SmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int count, double shift,
+                        double tolerance, int max_iterations, int num_threads,
+                        Eigen::VectorXd* values, Eigen::MatrixXd* vectors, std::string* message) {
   const auto n = static_cast<int>(laplacian.rows());
   const int extra = std::max(5, count / 4);
-  // Pass 1: shift-invert Lanczos for a few more pairs than asked.
+  // Pass 1: thick-restart Lanczos on (L - shift I)^-1 for a few more pairs than asked.
   const int first = std::min(count + extra, n - 2);
   LdltShiftSolve op(laplacian);
-  const int ncv = std::min(n, std::max(2 * first + 1, first + 20));
-  Spectra::SymEigsShiftSolver<LdltShiftSolve> eigs(op, first, ncv,
-                                                   shift);  // factorises L - shift I
+  op.set_shift(shift);
   if (!op.ok()) {
     *message = "the sparse LDLT factorisation of L - shift I failed";
     return false;
   }
-  eigs.init();
-  eigs.compute(Spectra::SortRule::LargestMagn, max_iterations, tolerance,
-               Spectra::SortRule::SmallestAlge);
-  if (eigs.info() != Spectra::CompInfo::Successful) {
+  ThickRestartLanczos::Options lanczos;
+  lanczos.nev = first;
+  lanczos.ncv = std::min(n, std::max(2 * first + 1, first + 20));
+  lanczos.tolerance = tolerance;
+  lanczos.max_restarts = max_iterations;
+  lanczos.num_threads = num_threads;
+  const ThickRestartLanczos::Result first_pass = ThickRestartLanczos(lanczos).Compute(
+      [&](const double* x, double* y) { op.perform_op(x, y); }, n);
+  if (!first_pass.converged) {
     *message = fmt::format(
-        "Spectra shift-invert Lanczos did not converge ({} pairs, ncv {}, shift {}, {} restarts)",
-        first, ncv, shift, max_iterations);
+        "shift-invert Lanczos did not converge ({} pairs, {} vectors, shift {}, {} restarts)",
+        first, lanczos.ncv, shift, max_iterations);
     return false;
   }
-  Eigen::VectorXd found_values = eigs.eigenvalues();
-  Eigen::MatrixXd found = eigs.eigenvectors();
+  // mu = 1 / (lambda - shift).
+  Eigen::VectorXd found_values = (shift + first_pass.values.array().inverse()).matrix();
+  Eigen::MatrixXd found = first_pass.vectors;
 
   const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& factor = op.factor();
   for (int pass = 0; pass < 20; ++pass) {

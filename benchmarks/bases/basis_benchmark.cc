@@ -92,6 +92,18 @@ void BM_Basis_DW(benchmark::State& state) {
   for (auto _ : state)
     benchmark::DoNotOptimize(ggk::DiffusionWaveletBasis(maze.graph, options).values().data());
   Label(state, maze);
+  // Why a sparse tree does not pay at precision 1e-10: the share of entries above the precision
+  // in the first level's Q and in the second level's operator (docs/performance.md).
+  options.keep_levels = true;
+  const ggk::DiffusionWaveletBasis kept(maze.graph, options);
+  const auto density = [&](const Eigen::MatrixXd& m) {
+    return m.size() == 0 ? 0.0
+                         : static_cast<double>((m.array().abs() > options.precision).count()) /
+                               static_cast<double>(m.size());
+  };
+  state.counters["q1_density"] = density(kept.levels().front().q);
+  if (kept.levels().size() > 1)
+    state.counters["m2_density"] = density(kept.levels()[1].operator_matrix);
 }
 
 }  // namespace

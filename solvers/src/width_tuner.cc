@@ -82,11 +82,14 @@ void WidthTuner::Options::Validate() const {
     throw InvalidArgument(
         fmt::format("WidthTuner: need 0 < min_sigma ({}) < max_sigma ({})", min_sigma, max_sigma));
   }
-  if (starts.empty()) throw InvalidArgument("WidthTuner: starts must hold at least one width");
-  for (double s : starts) {
-    if (!(s >= min_sigma && s <= max_sigma)) {
-      throw InvalidArgument(
-          fmt::format("WidthTuner: start {} is outside [{}, {}]", s, min_sigma, max_sigma));
+  // policy-value searches the bounds and refines from the width it found: it has no starts.
+  if (objective != WidthObjective::kPolicyValue) {
+    if (starts.empty()) throw InvalidArgument("WidthTuner: starts must hold at least one width");
+    for (double s : starts) {
+      if (!(s >= min_sigma && s <= max_sigma)) {
+        throw InvalidArgument(
+            fmt::format("WidthTuner: start {} is outside [{}, {}]", s, min_sigma, max_sigma));
+      }
     }
   }
   if (folds < 2) throw InvalidArgument(fmt::format("WidthTuner: folds = {} must be >= 2", folds));

@@ -261,6 +261,14 @@ TEST(GgkTune, ReportsTheTunedWidthsAndTheirPolicy) {
       for (const auto& w : j["sigmas"]) EXPECT_EQ(w.get<double>(), j["sigma"].get<double>());
     }
   }
+  // Bounds that exclude the Ceres objectives' default starts: policy-value has no starts.
+  for (const char* flags : {" --min-sigma 4", " --min-sigma 4 --per-kernel"}) {
+    const testing::CommandResult bounded = testing::Ggk(base + flags);
+    ASSERT_EQ(bounded.status, 0) << flags << ": " << bounded.err;
+    const nlohmann::json j = nlohmann::json::parse(bounded.out);
+    EXPECT_GE(j["sigma"].get<double>(), 4.0) << flags;
+    for (const auto& tried : j["scan"]) EXPECT_GE(tried[0].get<double>(), 4.0) << flags;
+  }
   const testing::CommandResult refused =
       testing::Ggk(base + " --per-kernel --refine-objective policy-value");
   EXPECT_EQ(refused.status, 2);
@@ -271,8 +279,8 @@ TEST(GgkTune, ReportsTheTunedWidthsAndTheirPolicy) {
   ASSERT_EQ(text.status, 0) << text.err;
   EXPECT_THAT(text.out, ::testing::HasSubstr("tuned one width by mspbe"));
   EXPECT_THAT(text.out, ::testing::HasSubstr("objective evaluations"));
-  const testing::CommandResult bounded =
-      testing::Ggk(base + " --min-sigma 2 --max-sigma 9 --starts 3,8 --all-starts");
+  const testing::CommandResult bounded = testing::Ggk(
+      base + " --objective cv-td --min-sigma 2 --max-sigma 9 --starts 3,8 --all-starts");
   ASSERT_EQ(bounded.status, 0) << bounded.err;
   const double sigma = nlohmann::json::parse(bounded.out)["sigma"].get<double>();
   EXPECT_GE(sigma, 2.0);
@@ -286,9 +294,13 @@ TEST(GgkTune, ReportsTheTunedWidthsAndTheirPolicy) {
   EXPECT_DOUBLE_EQ(scan[1][0].get<double>(), 4.0);
   EXPECT_DOUBLE_EQ(scan[2][0].get<double>(), 8.0);
   for (const auto& point : scan) EXPECT_GT(point[1].get<double>(), 0.0);
-  const testing::CommandResult outside = testing::Ggk(base + " --min-sigma 2 --starts 1");
+  const testing::CommandResult outside =
+      testing::Ggk(base + " --objective cv-td --min-sigma 2 --starts 1");
   EXPECT_EQ(outside.status, 2);
   EXPECT_THAT(outside.err, ::testing::HasSubstr("start 1 is outside [2, 30]"));
+  const testing::CommandResult no_starts = testing::Ggk(base + " --starts 3");
+  EXPECT_EQ(no_starts.status, 2);
+  EXPECT_THAT(no_starts.err, ::testing::HasSubstr("policy-value has no starts"));
   EXPECT_EQ(testing::Ggk(base + " --basis gle").status, 2);
   EXPECT_EQ(testing::Ggk(base + " --objective msbe").status, 2);
   EXPECT_EQ(testing::Ggk(base + " --folds 1").status, 2);

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "ggk/core/error.h"
 #include "ggk/core/random_maze.h"
@@ -36,7 +39,7 @@ Eigen::MatrixXd DenseLaplacian(const Graph& graph, bool normalized) {
 struct Case {
   const char* name;
   bool normalized;
-  int dense_threshold;  // 0 forces Spectra
+  int dense_threshold;  // 0 forces the iterative solver
 };
 
 class LaplacianOnMazes : public ::testing::TestWithParam<Case> {};
@@ -55,7 +58,7 @@ TEST_P(LaplacianOnMazes, MatchesTheDenseSolverUpToEigenspaces) {
     options.normalized = c.normalized;
     options.dense_threshold = c.dense_threshold;
     const LaplacianEigenBasis basis(graph, options);
-    EXPECT_EQ(basis.solver(), c.dense_threshold == 0 ? "spectra" : "dense");
+    EXPECT_EQ(basis.solver(), c.dense_threshold == 0 ? "lanczos" : "dense");
     const Eigen::MatrixXd l = DenseLaplacian(graph, c.normalized);
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> oracle(l);
     const Eigen::MatrixXd& v = basis.values();
@@ -90,9 +93,9 @@ TEST_P(LaplacianOnMazes, MatchesTheDenseSolverUpToEigenspaces) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, LaplacianOnMazes,
-                         ::testing::Values(Case{"dense", false, 1 << 30}, Case{"spectra", false, 0},
+                         ::testing::Values(Case{"dense", false, 1 << 30}, Case{"lanczos", false, 0},
                                            Case{"dense_normalized", true, 1 << 30},
-                                           Case{"spectra_normalized", true, 0}),
+                                           Case{"lanczos_normalized", true, 0}),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST(LaplacianEigenBasis, HasOneZeroEigenvaluePerComponent) {
@@ -108,6 +111,50 @@ TEST(LaplacianEigenBasis, HasOneZeroEigenvaluePerComponent) {
   double isolated = 0.0;
   for (int j = 0; j < 3; ++j) isolated += basis.values()(6, j) * basis.values()(6, j);
   EXPECT_NEAR(isolated, 1.0, 1e-10);  // e_6 lies in the span of the three null vectors
+}
+
+// The a x b grid graph P_a x P_b has the Laplacian eigenvalues (2 - 2 cos(pi i / a)) +
+// (2 - 2 cos(pi j / b)), i < a, j < b, in closed form. On a square grid most of them are double,
+// the case single-vector Lanczos can miss; and 3,600 states span several of the eigensolver's row
+// blocks, so its threads share the reorthogonalisation. Every thread count gives the same bits.
+TEST(LaplacianEigenBasis, IterativeSolverGivesTheGridsClosedFormSpectrumForAnyThreadCount) {
+  const int side = 60;
+  std::vector<Arc> arcs;
+  for (int y = 0; y < side; ++y) {
+    for (int x = 0; x < side; ++x) {
+      const auto v = static_cast<NodeId>(y * side + x);
+      if (x + 1 < side) arcs.push_back({v, v + 1, 1.0});
+      if (y + 1 < side) arcs.push_back({v, static_cast<NodeId>(v + side), 1.0});
+    }
+  }
+  const Graph graph = Graph::Undirected(side * side, arcs);
+  std::vector<double> closed_form;
+  for (int i = 0; i < side; ++i) {
+    for (int j = 0; j < side; ++j) {
+      closed_form.push_back(4.0 - 2.0 * std::cos(M_PI * i / side) -
+                            2.0 * std::cos(M_PI * j / side));
+    }
+  }
+  std::sort(closed_form.begin(), closed_form.end());
+  const int p = 40;
+  Eigen::MatrixXd first;
+  for (const int threads : {1, 2, 3}) {
+    SCOPED_TRACE(threads);
+    LaplacianEigenBasis::Options options;
+    options.num_features = p;
+    options.dense_threshold = 0;
+    options.num_threads = threads;
+    const LaplacianEigenBasis basis(graph, options);
+    EXPECT_EQ(basis.solver(), "lanczos");
+    for (int k = 0; k < p; ++k) EXPECT_NEAR(basis.eigenvalues()[k], closed_form[k], 1e-9) << k;
+    const Eigen::MatrixXd& v = basis.values();
+    EXPECT_LT((v.transpose() * v - Eigen::MatrixXd::Identity(p, p)).cwiseAbs().maxCoeff(), 1e-10);
+    if (threads == 1) {
+      first = v;
+    } else {
+      EXPECT_EQ(v, first);
+    }
+  }
 }
 
 TEST(LaplacianEigenBasis, RejectsBadOptions) {

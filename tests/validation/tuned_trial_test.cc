@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "ggk/bases/center_selection.h"
 #include "ggk/bases/gaussian_kernel_basis.h"
@@ -119,6 +121,34 @@ TEST(PolicyValueTuning, WithAnExactModelKeepsTheTrulyBestWidthItTried) {
       EXPECT_NEAR(score, true_mean(run.lspi.policy), 1e-8) << "sigma " << sigma;
     }
   }
+}
+
+// A layout whose best width is known in closed form: a corridor with the goal at its end and one
+// kernel, on the goal. With every (s, a) sampled and the shift extension, Q-hat(s, a) =
+// w K(d(s') ), so for w > 0 the greedy policy steps toward the goal whatever sigma is: every width
+// is best, with the closed-form score mean_{d = 1..N-1} gamma^(d - 1) (reward 1 on entering the
+// goal), and the search keeps the middle of the plateau, the grid's geometric middle
+// sqrt(min_sigma max_sigma). The widths stay within [4, 30], where on 16 cells the two moves'
+// kernel values differ by more than 1e-3 everywhere: far above GreedyAction's tie tolerance, which
+// narrower kernels fall under far from the goal (their policies then take the lowest action).
+TEST(PolicyValueTuning, OnACorridorEveryWidthIsBestAndTheSearchKeepsTheMiddle) {
+  const int length = 16;
+  const GridWorld corridor =
+      GridWorld::FromString(std::string(length - 1, '.') + "G\n", "corridor");
+  const SampleSet samples = testing::FullCoverage(corridor, 1);
+  const ExactSolution exact = SolveExactly(corridor.TrueMdp(0.9), ExactSolverOptions());
+  const MethodSpec method = MethodForBasis("ggk", 1, 5.0, "", "", corridor.num_states());
+  WidthTuner::Options tuning = PolicyValue();
+  tuning.min_sigma = 4.0;
+  const TunedTrialResult r = RunTunedTrial(method, tuning, corridor, samples, exact, 0.9, 1, 0);
+  double closed_form = 0.0;
+  for (int d = 1; d < length; ++d) closed_form += std::pow(0.9, d - 1) / (length - 1);
+  const WidthSearchOptions search;
+  ASSERT_EQ(r.scan.size(), static_cast<std::size_t>(search.grid));
+  for (const auto& [sigma, score] : r.scan) EXPECT_NEAR(score, closed_form, 1e-12) << sigma;
+  ASSERT_EQ(r.sigmas.size(), 1u);
+  EXPECT_NEAR(r.sigmas[0], std::sqrt(4.0 * 30.0), 1e-12);
+  EXPECT_EQ(r.trial.metrics.fraction_optimal, 1.0);
 }
 
 TEST(PolicyValueTuning, IsDeterministic) {

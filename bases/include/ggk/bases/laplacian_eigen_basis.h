@@ -19,12 +19,13 @@ namespace ggk {
 /// sparse sampling spends the first eigenvectors on isolated states.
 ///
 /// Solver: below dense_threshold states (default 200, near the measured crossover) the dense
-/// SelfAdjointEigenSolver; otherwise Spectra's
-/// SymEigsShiftSolver in shift-invert mode around a small negative shift (L is singular, so a
-/// zero shift breaks the factorisation; the shifted matrix is factorised by sparse LDLT), followed
-/// by deflation passes (Lanczos on the shift-inverted operator projected off the vectors found)
-/// until no eigenvalue below the p-th is missing: single-vector Lanczos alone can drop copies of
-/// the repeated eigenvalues that grids have. Every returned pair is checked: ||L v - lambda v||
+/// SelfAdjointEigenSolver; otherwise ("lanczos") thick-restart Lanczos in shift-invert mode
+/// around a small negative shift (L is singular, so a zero shift breaks the factorisation; the
+/// shifted matrix is factorised by sparse LDLT), its reorthogonalisation on num_threads threads,
+/// then Sylvester's inertia and, when it shows a missed eigenvalue, deflation passes (Spectra's
+/// Lanczos on the shift-inverted operator projected off the vectors found) until no eigenvalue
+/// below the p-th is missing: single-vector Lanczos alone can drop copies of the repeated
+/// eigenvalues that grids have. Every returned pair is checked: ||L v - lambda v||
 /// must be below residual_tolerance * max(1, ||L||_1) or NumericalError is thrown.
 class LaplacianEigenBasis final : public StateBasis {
  public:
@@ -33,14 +34,17 @@ class LaplacianEigenBasis final : public StateBasis {
     int num_features = 20;
     /// Use I - D^-1/2 W D^-1/2 instead of D - W.
     bool normalized = false;
-    /// States below which the dense solver is used; 0 forces Spectra.
+    /// States below which the dense solver is used; 0 forces Lanczos.
     int dense_threshold = 200;
-    /// Spectra: shift of the shift-invert transformation, < 0.
+    /// Lanczos: shift of the shift-invert transformation, < 0.
     double shift = -1e-3;
-    /// Spectra: convergence tolerance of the Ritz values.
+    /// Lanczos: convergence tolerance of the Ritz values (relative, as ARPACK's and Spectra's).
     double tolerance = 1e-12;
-    /// Spectra: restarts allowed.
+    /// Lanczos: restarts allowed.
     int max_iterations = 2000;
+    /// Lanczos: threads of the reorthogonalisation, >= 0 (0: all); the basis is bit for bit the
+    /// same for any count.
+    int num_threads = 0;
     /// Accepted residual, relative to max(1, ||L||_1).
     double residual_tolerance = 1e-9;
     void Validate() const;
@@ -55,7 +59,7 @@ class LaplacianEigenBasis final : public StateBasis {
   const std::vector<double>& eigenvalues() const { return eigenvalues_; }
   /// ||L v_j - lambda_j v_j||_2 of each returned pair.
   const std::vector<double>& residuals() const { return residuals_; }
-  /// "dense" or "spectra".
+  /// "dense" or "lanczos".
   const std::string& solver() const { return solver_; }
 
  private:
