@@ -20,10 +20,12 @@ Eigen::SparseMatrix<double> NormalizedAdjacency(const Graph& graph);
 /// The smallest eigenpairs of a sparse symmetric positive semi-definite L by shift-invert
 /// Lanczos around `shift` (< 0), with deflation passes until no eigenvalue below the count-th is
 /// missing. Returns false with a message when a pass fails. Bit for bit the same for any
-/// `num_threads` (0: all). Kept in its own translation unit: one Spectra instantiation costs
+/// `num_threads` (0: all). `spectra_first_pass`: the first pass by Spectra's SymEigsShiftSolver
+/// instead, for comparisons. Kept in its own translation unit: one Spectra instantiation costs
 /// about 11 s of compile time.
 bool SmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int count, double shift,
                         double tolerance, int max_iterations, int num_threads,
-                        Eigen::VectorXd* values, Eigen::MatrixXd* vectors, std::string* message);
+                        bool spectra_first_pass, Eigen::VectorXd* values, Eigen::MatrixXd* vectors,
+                        std::string* message);
 
 }  // namespace ggk::internal

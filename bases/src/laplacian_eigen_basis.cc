@@ -61,11 +61,11 @@ LaplacianEigenBasis::LaplacianEigenBasis(const Graph& graph, const Options& opti
   } else {
     std::string message;
     if (!internal::SmallestEigenpairs(laplacian, p, options.shift, options.tolerance,
-                                      options.max_iterations, options.num_threads, &values,
-                                      &vectors, &message)) {
+                                      options.max_iterations, options.num_threads,
+                                      options.spectra_first_pass, &values, &vectors, &message)) {
       throw NumericalError("LaplacianEigenBasis: " + message);
     }
-    solver_ = "lanczos";
+    solver_ = options.spectra_first_pass ? "spectra" : "lanczos";
   }
   // Sort ascending, fix signs, check every pair.
   std::vector<int> order(p);

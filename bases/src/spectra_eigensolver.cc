@@ -11,6 +11,7 @@
 // orthogonal complement of the vectors found so far. When the complement's smallest eigenvalue is
 // not below the current p-th value, nothing below it was missed.
 
+#include <Spectra/SymEigsShiftSolver.h>
 #include <Spectra/SymEigsSolver.h>
 #include <fmt/format.h>
 
@@ -104,7 +105,8 @@ int EigenvaluesBelow(const Eigen::SparseMatrix<double>& matrix, double x) {
 
 bool SmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int count, double shift,
                         double tolerance, int max_iterations, int num_threads,
-                        Eigen::VectorXd* values, Eigen::MatrixXd* vectors, std::string* message) {
+                        bool spectra_first_pass, Eigen::VectorXd* values, Eigen::MatrixXd* vectors,
+                        std::string* message) {
   const auto n = static_cast<int>(laplacian.rows());
   const int extra = std::max(5, count / 4);
   // Pass 1: thick-restart Lanczos on (L - shift I)^-1 for a few more pairs than asked.
@@ -115,23 +117,43 @@ bool SmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int count,
     *message = "the sparse LDLT factorisation of L - shift I failed";
     return false;
   }
-  ThickRestartLanczos::Options lanczos;
-  lanczos.nev = first;
-  lanczos.ncv = std::min(n, std::max(2 * first + 1, first + 20));
-  lanczos.tolerance = tolerance;
-  lanczos.max_restarts = max_iterations;
-  lanczos.num_threads = num_threads;
-  const ThickRestartLanczos::Result first_pass = ThickRestartLanczos(lanczos).Compute(
-      [&](const double* x, double* y) { op.perform_op(x, y); }, n);
-  if (!first_pass.converged) {
-    *message = fmt::format(
-        "shift-invert Lanczos did not converge ({} pairs, {} vectors, shift {}, {} restarts)",
-        first, lanczos.ncv, shift, max_iterations);
-    return false;
+  const int ncv = std::min(n, std::max(2 * first + 1, first + 20));
+  Eigen::VectorXd found_values;
+  Eigen::MatrixXd found;
+  if (spectra_first_pass) {
+    // The same method in Spectra, for comparisons: it reorthogonalises on one core.
+    Spectra::SymEigsShiftSolver<LdltShiftSolve> eigs(op, first, ncv, shift);  // refactorises
+    eigs.init();
+    eigs.compute(Spectra::SortRule::LargestMagn, max_iterations, tolerance,
+                 Spectra::SortRule::SmallestAlge);
+    if (eigs.info() != Spectra::CompInfo::Successful) {
+      *message = fmt::format(
+          "Spectra shift-invert Lanczos did not converge ({} pairs, ncv {}, shift {}, {} "
+          "restarts)",
+          first, ncv, shift, max_iterations);
+      return false;
+    }
+    found_values = eigs.eigenvalues();
+    found = eigs.eigenvectors();
+  } else {
+    ThickRestartLanczos::Options lanczos;
+    lanczos.nev = first;
+    lanczos.ncv = ncv;
+    lanczos.tolerance = tolerance;
+    lanczos.max_restarts = max_iterations;
+    lanczos.num_threads = num_threads;
+    const ThickRestartLanczos::Result first_pass = ThickRestartLanczos(lanczos).Compute(
+        [&](const double* x, double* y) { op.perform_op(x, y); }, n);
+    if (!first_pass.converged) {
+      *message = fmt::format(
+          "shift-invert Lanczos did not converge ({} pairs, {} vectors, shift {}, {} restarts)",
+          first, ncv, shift, max_iterations);
+      return false;
+    }
+    // mu = 1 / (lambda - shift).
+    found_values = (shift + first_pass.values.array().inverse()).matrix();
+    found = first_pass.vectors;
   }
-  // mu = 1 / (lambda - shift).
-  Eigen::VectorXd found_values = (shift + first_pass.values.array().inverse()).matrix();
-  Eigen::MatrixXd found = first_pass.vectors;
 
   const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& factor = op.factor();
   for (int pass = 0; pass < 20; ++pass) {

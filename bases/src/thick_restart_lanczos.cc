@@ -13,6 +13,8 @@ namespace {
 // Rows per block: a block of a 100-column basis (1.6 MB) stays in a core's L2 cache between the
 // two uses of the fused pass below.
 constexpr Eigen::Index kBlockRows = 2048;
+// Blocks per thread at least: below 16,384 rows a sweep is too short to pay for starting threads.
+constexpr std::size_t kBlocksPerThread = 8;
 
 // A portable uniform in [-0.5, 0.5) from (seed, i) (splitmix64), so the start vector is the same
 // on every platform.
@@ -41,7 +43,7 @@ class Blocks {
             body(static_cast<Eigen::Index>(b), first, std::min(kBlockRows, n_ - first));
           }
         },
-        1);
+        kBlocksPerThread);
   }
   Eigen::Index count() const { return count_; }
 

@@ -73,16 +73,21 @@ void BM_Basis_OGK(benchmark::State& state) {
   Label(state, maze);
 }
 
-void RunGle(benchmark::State& state, bool dense) {
+void RunGle(benchmark::State& state, bool dense, bool spectra = false) {
   const Maze& maze = MazeOf(static_cast<int>(state.range(0)));
   ggk::LaplacianEigenBasis::Options options;
   options.num_features = static_cast<int>(state.range(1));
   options.dense_threshold = dense ? 1 << 30 : 0;
+  options.spectra_first_pass = spectra;
+  if (state.range(2) > 0) options.num_threads = static_cast<int>(state.range(2));
   for (auto _ : state)
     benchmark::DoNotOptimize(ggk::LaplacianEigenBasis(maze.graph, options).values().data());
   Label(state, maze);
 }
-void BM_Basis_GLE_Spectra(benchmark::State& state) { RunGle(state, false); }
+// Third argument: threads (0: all). Lanczos is ggk's thick-restart first pass, Spectra its
+// SymEigsShiftSolver on the same factorisation, for the same-process ratio.
+void BM_Basis_GLE_Lanczos(benchmark::State& state) { RunGle(state, false); }
+void BM_Basis_GLE_Spectra(benchmark::State& state) { RunGle(state, false, true); }
 void BM_Basis_GLE_Dense(benchmark::State& state) { RunGle(state, true); }
 
 void BM_Basis_DW(benchmark::State& state) {
@@ -114,11 +119,15 @@ BENCHMARK(BM_Basis_GGK)
 BENCHMARK(BM_Basis_OGK)
     ->ArgsProduct({{1000, 10000, 100000}, {10, 40, 100}})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Basis_GLE_Lanczos)
+    ->ArgsProduct({{300, 1000, 3000, 10000, 100000}, {40}, {0}})
+    ->Args({100000, 40, 1})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Basis_GLE_Spectra)
-    ->ArgsProduct({{300, 1000, 3000, 10000, 100000}, {40}})
+    ->ArgsProduct({{300, 1000, 3000, 10000, 100000}, {40}, {0}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Basis_GLE_Dense)
-    ->ArgsProduct({{300, 1000, 3000}, {40}})
+    ->ArgsProduct({{300, 1000, 3000}, {40}, {0}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Basis_DW)->Args({300})->Args({1000})->Args({2000})->Unit(benchmark::kMillisecond);
 

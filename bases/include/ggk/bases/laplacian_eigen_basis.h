@@ -45,6 +45,10 @@ class LaplacianEigenBasis final : public StateBasis {
     /// Lanczos: threads of the reorthogonalisation, >= 0 (0: all); the basis is bit for bit the
     /// same for any count.
     int num_threads = 0;
+    /// Run the first pass with Spectra's SymEigsShiftSolver (reorthogonalising on one core)
+    /// instead of ggk's thick-restart Lanczos: for comparisons (basis_benchmark). The pairs agree
+    /// to the tolerance, not bit for bit.
+    bool spectra_first_pass = false;
     /// Accepted residual, relative to max(1, ||L||_1).
     double residual_tolerance = 1e-9;
     void Validate() const;
@@ -59,7 +63,7 @@ class LaplacianEigenBasis final : public StateBasis {
   const std::vector<double>& eigenvalues() const { return eigenvalues_; }
   /// ||L v_j - lambda_j v_j||_2 of each returned pair.
   const std::vector<double>& residuals() const { return residuals_; }
-  /// "dense" or "lanczos".
+  /// "dense", "lanczos" or "spectra" (spectra_first_pass).
   const std::string& solver() const { return solver_; }
 
  private:
