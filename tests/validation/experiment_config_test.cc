@@ -205,7 +205,8 @@ TEST_F(ExperimentConfigTest, CanonicalJsonRoundTrips) {
       "[0.1, 1e-3], \"kernels\": [3, 9]}, {\"name\": \"D\", \"basis\": \"dw\", \"levels\": 4, "
       "\"precision\": 1e-6}, {\"name\": \"L\", \"basis\": \"gle\", \"normalized\": true}, "
       "{\"name\": \"E\", \"centers\": \"explicit\", \"center_states\": [3, 1], "
-      "\"support\": 2.5}",
+      "\"support\": 2.5}, {\"name\": \"R\", \"tune\": \"policy-value\", \"tune_per_kernel\": "
+      "true, \"tune_refine_objective\": \"mspbe\"}",
       ", \"description\": \"all \\\"keys\\\"\", \"goals\": [\"continuing\", \"absorbing\"], "
       "\"gamma\": 0.95, \"walks\": 3, \"length\": 7, \"trials\": 9, \"quick_trials\": 2, "
       "\"seed\": 18446744073709551615, \"save_states\": true");
@@ -220,6 +221,14 @@ TEST_F(ExperimentConfigTest, CanonicalJsonRoundTrips) {
   EXPECT_EQ(back.methods[3].method.basis.centers.centers, (std::vector<StateId>{3, 1}));
   EXPECT_EQ(back.methods[3].method.basis.support, 2.5);
   EXPECT_EQ(back.methods[0].method.basis.support, kFullSupport);
+  EXPECT_EQ(back.methods[4].method.tuning.refine_objective, WidthObjective::kMspbe);
+  EXPECT_NE(c.CanonicalJson().find("\"tune_refine_objective\": \"mspbe\""), std::string::npos);
+  // Written only where it acts: not for the mspbe-tuned method T.
+  EXPECT_EQ(c.CanonicalJson().find("tune_refine_objective"),
+            c.CanonicalJson().rfind("tune_refine_objective"));
+  EXPECT_THAT(Error(Config("{\"name\": \"R\", \"tune\": \"policy-value\", \"tune_per_kernel\": "
+                           "true, \"tune_refine_objective\": \"policy-value\"}")),
+              HasSubstr("field 'methods[0].tune_refine_objective': must be a differentiable"));
 }
 
 TEST_F(ExperimentConfigTest, DocsShowTheSchemaTables) {

@@ -215,6 +215,19 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        [](const JsonField& f, MethodSweep& m) { m.method.tuning.per_kernel = f.Boolean(); },
        [](const MethodSweep& m) { return Json(m.method.tuning.per_kernel); },
        IsTuned},
+      {{"tune_refine_objective", "string", "cv-td, mspbe, oracle-mse", "cv-td",
+        "policy-value with tune_per_kernel", "",
+        "the Ceres objective that refines the searched width per kernel (docs/tuning.md)"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.tuning.refine_objective = ReadEnum(f, &WidthObjectiveFromString);
+         if (m.method.tuning.refine_objective == WidthObjective::kPolicyValue)
+           f.Fail("must be a differentiable objective: cv-td, mspbe or oracle-mse");
+       },
+       [](const MethodSweep& m) { return Json(ToString(m.method.tuning.refine_objective)); },
+       [](const MethodSweep& m) {
+         return IsTuned(m) && m.method.tuning.objective == WidthObjective::kPolicyValue &&
+                m.method.tuning.per_kernel;
+       }},
       {{"tune_shrinkage", "number", "0 to 1e6", "0", "tuned", "",
         "penalty pulling per-kernel log-widths toward their mean"},
        [](const JsonField& f, MethodSweep& m) { m.method.tuning.shrinkage = f.Number(0.0, 1e6); },
