@@ -127,6 +127,7 @@ def tune(domain, samples, basis="ggk", kernels=20, sigma=5.0, seed=1, *, objecti
     for the current policy by Levenberg-Marquardt, LSPI again). 'policy-value' with per_kernel
     refines the searched width per kernel by Ceres on `refine_objective` and keeps the refinement
     when its greedy policy scores at least as well (.refined, .refined_score, .refined_sigmas).
+    `starts` and `all_starts` belong to the Ceres objectives; policy-value has no starts.
     Returns an LspiResult whose .sigmas holds the tuned widths, with the final run's metrics,
     .evaluations and .tune_ms."""
     return _ggk._tune(domain, samples, basis, int(kernels), float(sigma), int(seed), objective,

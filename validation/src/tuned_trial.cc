@@ -121,8 +121,8 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
       // greedy policy; the policy it yields must score at least as well to be kept.
       WidthTuner::Options refine = tuning;
       refine.objective = tuning.refine_objective;
-      refine.starts = {
-          found.sigma};  // the warm start below; the defaults may lie outside the bounds
+      // The warm start below is the only start; the Ceres defaults may lie outside the bounds.
+      refine.starts = {found.sigma};
       const WidthTuner tuner(refine);
       WidthTuner::Summary summary;
       const std::vector<double> from = {found.sigma};
