@@ -20,11 +20,11 @@ struct TuningBenchmarkRow {
   TuningComparison comparison;
 };
 
-/// The targets of the benchmark (issue 15, docs/tuning.md): a mean share of at least 95% of the
-/// hindsight-best grid width, no layout below 80%, at most 20 LSPI runs per trial.
+/// The share targets of the benchmark (issue 15, docs/tuning.md): a mean share of at least 95% of
+/// the hindsight-best grid width, and no layout below 80%. (The cost target, at most 20 LSPI runs
+/// per trial, is judged by scripts/tuning-table from mean_lspi_runs.)
 inline constexpr double kTuningMeanShareTarget = 0.95;
 inline constexpr double kTuningFloorShare = 0.8;
-inline constexpr double kTuningMaxLspiRuns = 20.0;
 
 /// The distribution over layouts of one half, tuned method and p.
 struct TuningBenchmarkSummary {
