@@ -182,34 +182,41 @@ void ManyToAll64(benchmark::State& state, LazyInstance* lazy, ShortestPathAlgori
   state.counters["nodes"] = n;
 }
 
-// Boost.Graph on the same CSR arcs: compressed_sparse_row_graph with a weight property.
+// Boost.Graph on the same CSR arcs: compressed_sparse_row_graph with a weight property, the
+// weights and distances as doubles (ggk's type), or as 32-bit integers on integer-weight graphs
+// (the type a Boost user reading a DIMACS file would choose; BM_OneToAll_boost_dijkstra_int).
+template <typename W>
 struct BoostArc {
-  double weight;
+  W weight;
 };
-using BoostGraph =
-    boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, BoostArc>;
+template <typename W>
+using BoostGraphOf =
+    boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, BoostArc<W>>;
+using BoostGraph = BoostGraphOf<double>;
 
-BoostGraph ToBoost(const Graph& graph) {
+template <typename W>
+BoostGraphOf<W> ToBoost(const Graph& graph) {
   std::vector<std::pair<NodeId, NodeId>> ends;
-  std::vector<BoostArc> props;
+  std::vector<BoostArc<W>> props;
   for (const ggk::Arc& a : graph.arcs()) {
     ends.emplace_back(a.tail, a.head);
-    props.push_back({a.weight});
+    props.push_back({static_cast<W>(a.weight)});
   }
-  return BoostGraph(boost::edges_are_sorted, ends.begin(), ends.end(), props.begin(),
-                    graph.num_nodes());
+  return BoostGraphOf<W>(boost::edges_are_sorted, ends.begin(), ends.end(), props.begin(),
+                         graph.num_nodes());
 }
 
+template <typename W>
 void BoostDijkstra(benchmark::State& state, LazyInstance* lazy) {
   const Instance* instance = &lazy->Get();
-  const BoostGraph g = ToBoost(instance->graph);
+  const BoostGraphOf<W> g = ToBoost<W>(instance->graph);
   const std::size_t n = instance->graph.num_nodes();
-  std::vector<double> dist(n);
-  std::vector<BoostGraph::vertex_descriptor> pred(n);
+  std::vector<W> dist(n);
+  std::vector<typename BoostGraphOf<W>::vertex_descriptor> pred(n);
   std::size_t i = 0;
   for (auto _ : state) {
     boost::dijkstra_shortest_paths(g, instance->sources[i++ % instance->sources.size()],
-                                   boost::weight_map(boost::get(&BoostArc::weight, g))
+                                   boost::weight_map(boost::get(&BoostArc<W>::weight, g))
                                        .distance_map(boost::make_iterator_property_map(
                                            dist.begin(), boost::get(boost::vertex_index, g)))
                                        .predecessor_map(boost::make_iterator_property_map(
@@ -221,7 +228,7 @@ void BoostDijkstra(benchmark::State& state, LazyInstance* lazy) {
 
 void BoostBfs(benchmark::State& state, LazyInstance* lazy) {
   const Instance* instance = &lazy->Get();
-  const BoostGraph g = ToBoost(instance->graph);
+  const BoostGraph g = ToBoost<double>(instance->graph);
   const std::size_t n = instance->graph.num_nodes();
   std::vector<std::uint32_t> dist(n);
   std::size_t i = 0;
@@ -360,9 +367,14 @@ int main(int argc, char** argv) {
             ->Unit(benchmark::kMillisecond);
       }
     }
-    benchmark::RegisterBenchmark(("BM_OneToAll_boost_dijkstra/" + in->name).c_str(), BoostDijkstra,
-                                 in)
+    benchmark::RegisterBenchmark(("BM_OneToAll_boost_dijkstra/" + in->name).c_str(),
+                                 BoostDijkstra<double>, in)
         ->Unit(benchmark::kMillisecond);
+    if (in->integer) {
+      benchmark::RegisterBenchmark(("BM_OneToAll_boost_dijkstra_int/" + in->name).c_str(),
+                                   BoostDijkstra<std::uint32_t>, in)
+          ->Unit(benchmark::kMillisecond);
+    }
     if (unit) {
       for (ShortestPathAlgorithm e :
            {ShortestPathAlgorithm::kBfs, ShortestPathAlgorithm::kMultiBfs}) {
