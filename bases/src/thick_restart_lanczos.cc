@@ -15,6 +15,10 @@ namespace {
 constexpr Eigen::Index kBlockRows = 2048;
 // Blocks per thread at least: below 16,384 rows a sweep is too short to pay for starting threads.
 constexpr std::size_t kBlocksPerThread = 8;
+// A vector w counts as orthogonal to the basis when every |v_i^T w| <= kOrthogonality ||w||:
+// about 50 n eps at n = 1e5, below what a second Gram-Schmidt pass would change in the Ritz
+// values at the convergence tolerance (1e-12 relative).
+constexpr double kOrthogonality = 1e-12;
 
 // A portable uniform in [-0.5, 0.5) from (seed, i) (splitmix64), so the start vector is the same
 // on every platform.
@@ -53,23 +57,33 @@ class Blocks {
   int threads_;
 };
 
-// Orthogonalises w against the first `k` columns of v by classical Gram-Schmidt twice; returns
-// the coefficients (v^T w before the first pass, summed over both passes) and sets *norm to the
-// norm of the result. Three sweeps over v: the second subtracts the first pass and forms the
-// second pass's dot products block by block, while the block is in cache.
+// Orthogonalises w against the first `k` columns of v by classical Gram-Schmidt, with a second
+// pass when the first leaves w measurably non-orthogonal ("twice is enough"); returns the
+// coefficients (summed over the passes) and sets *norm to the norm of the result. The second
+// sweep subtracts the first pass and, block by block while the block is in cache, forms the
+// dot products v^T w and the norm of what is left. When every |v_i^T w| is at most
+// kOrthogonality times that norm, w is orthogonal to working precision and the third sweep (the
+// second subtraction) is skipped; *second_pass says whether it ran.
 Eigen::VectorXd Orthogonalise(const Eigen::MatrixXd& v, Eigen::Index k, Eigen::VectorXd& w,
-                              const Blocks& blocks, double* norm) {
+                              const Blocks& blocks, double* norm, bool* second_pass) {
   Eigen::MatrixXd partial(k, blocks.count());
   blocks.ForEach([&](Eigen::Index b, Eigen::Index first, Eigen::Index rows) {
     partial.col(b).noalias() = v.block(first, 0, rows, k).transpose() * w.segment(first, rows);
   });
   const Eigen::VectorXd h1 = partial.rowwise().sum();
+  Eigen::VectorXd squares(blocks.count());
   blocks.ForEach([&](Eigen::Index b, Eigen::Index first, Eigen::Index rows) {
     w.segment(first, rows).noalias() -= v.block(first, 0, rows, k) * h1;
     partial.col(b).noalias() = v.block(first, 0, rows, k).transpose() * w.segment(first, rows);
+    squares[b] = w.segment(first, rows).squaredNorm();
   });
   const Eigen::VectorXd h2 = partial.rowwise().sum();
-  Eigen::VectorXd squares(blocks.count());
+  const double first_norm = std::sqrt(squares.sum());
+  *second_pass = !(h2.cwiseAbs().maxCoeff() <= kOrthogonality * first_norm);
+  if (!*second_pass) {
+    *norm = first_norm;
+    return h1;
+  }
   blocks.ForEach([&](Eigen::Index b, Eigen::Index first, Eigen::Index rows) {
     w.segment(first, rows).noalias() -= v.block(first, 0, rows, k) * h2;
     squares[b] = w.segment(first, rows).squaredNorm();
@@ -113,7 +127,9 @@ ThickRestartLanczos::Result ThickRestartLanczos::Compute(
       op(v.col(j).data(), w.data());
       ++result.operations;
       double norm = 0.0;
-      const Eigen::VectorXd h = Orthogonalise(v, j + 1, w, blocks, &norm);
+      bool second = false;
+      const Eigen::VectorXd h = Orthogonalise(v, j + 1, w, blocks, &norm, &second);
+      result.second_passes += second;
       t.col(j).head(j + 1) = h;
       beta = norm;
       if (j + 1 == m) break;
@@ -123,7 +139,7 @@ ThickRestartLanczos::Result ThickRestartLanczos::Compute(
           w[i] = StartEntry(options_.seed + 1 + static_cast<std::uint64_t>(j),
                             static_cast<std::uint64_t>(i));
         double fresh = 0.0;
-        Orthogonalise(v, j + 1, w, blocks, &fresh);
+        Orthogonalise(v, j + 1, w, blocks, &fresh, &second);
         v.col(j + 1) = w / fresh;
         t(j + 1, j) = 0.0;
         continue;

@@ -10,12 +10,14 @@ namespace ggk::internal {
 
 /// The `nev` largest eigenpairs of the symmetric n x n operator `op` (y = op(x), x and y of
 /// length n) by thick-restart Lanczos (Wu and Simon 2000): a Krylov basis of `ncv` vectors,
-/// orthogonalised in full against every earlier vector by classical Gram-Schmidt twice, then
+/// orthogonalised in full against every earlier vector by classical Gram-Schmidt (a second pass
+/// whenever the first leaves a coefficient above 1e-12 of the remaining norm), then
 /// Rayleigh-Ritz; a restart keeps the best Ritz vectors and continues from the residual.
 ///
-/// Speed: the reorthogonalisation dominates (about 3 n j flops per step j, memory bound), so it
-/// runs on fixed blocks of rows in parallel; each block's partial dot products are summed in
-/// block order, so the result is bit for bit independent of the thread count.
+/// Speed: the reorthogonalisation dominates (two or three sweeps over the n x j basis at step j,
+/// memory bound), so it runs on fixed blocks of rows in parallel; each block's partial dot
+/// products are summed in block order, so the result is bit for bit independent of the thread
+/// count.
 class ThickRestartLanczos {
  public:
   struct Options {
@@ -39,6 +41,8 @@ class ThickRestartLanczos {
     bool converged = false;
     int operations = 0;
     int restarts = 0;
+    /// Steps whose orthogonalisation needed the second Gram-Schmidt pass.
+    int second_passes = 0;
   };
 
   explicit ThickRestartLanczos(const Options& options) : options_(options) {}
