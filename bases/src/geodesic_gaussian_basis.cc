@@ -32,7 +32,7 @@ GeodesicGaussianBasis::GeodesicGaussianBasis(const Graph& graph, std::vector<Sta
                     std::vector<double>(centers.size(), options.support * options.sigma),
                     options.distances()),
           std::vector<double>(centers.size(), options.sigma), centers, options.support),
-      engine_(options.support == kFullSupport ? options.distances().ChooseEngine(graph)
+      engine_(options.support == kFullSupport ? options.distances().ChooseEngine(graph, centers)
                                               : ShortestPathAlgorithm::kBinaryHeap) {}
 
 }  // namespace ggk

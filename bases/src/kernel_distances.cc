@@ -44,10 +44,21 @@ void GeodesicDistanceOptions::Validate() const {
   }
 }
 
-ShortestPathAlgorithm GeodesicDistanceOptions::ChooseEngine(const Graph& graph) const {
+ShortestPathAlgorithm GeodesicDistanceOptions::ChooseEngine(
+    const Graph& graph, std::span<const StateId> centers) const {
   if (!automatic_engine) return engine;
-  return graph.has_unit_weights() ? ShortestPathAlgorithm::kBfs
-                                  : ShortestPathAlgorithm::kBinaryHeap;
+  if (!graph.has_unit_weights()) return ShortestPathAlgorithm::kBinaryHeap;
+  if (std::ssize(centers) < kMultiBfsMinCenters || !graph.is_symmetric())
+    return ShortestPathAlgorithm::kBfs;
+  CheckCenters(centers, graph.num_nodes(), "GeodesicDistances");
+  // On unit weights a node beyond the eccentricity bound exists iff one lies at exactly the
+  // bound + 1.
+  BoundedSearch probe(graph);
+  const double beyond = kMultiBfsMaxEccentricity + 1.0;
+  for (const BoundedSearch::Reached& r : probe.Run(static_cast<NodeId>(centers[0]), beyond)) {
+    if (r.distance == beyond) return ShortestPathAlgorithm::kBfs;
+  }
+  return ShortestPathAlgorithm::kMultiBfs;
 }
 
 Eigen::MatrixXd GeodesicDistances(const Graph& graph, std::span<const StateId> centers,
@@ -56,7 +67,7 @@ Eigen::MatrixXd GeodesicDistances(const Graph& graph, std::span<const StateId> c
   const auto n = static_cast<int>(graph.num_nodes());
   CheckCenters(centers, n, "GeodesicDistances");
   ShortestPathEngine::Options engine_options;
-  engine_options.algorithm = options.ChooseEngine(graph);
+  engine_options.algorithm = options.ChooseEngine(graph, centers);
   engine_options.num_threads = options.num_threads;
   const bool symmetric = graph.is_symmetric();
   const Graph reversed = symmetric ? Graph() : graph.Reversed();

@@ -93,22 +93,57 @@ class MultiBfsEngine final : public ShortestPathEngine {
   }
 
  private:
+  // Levels are kept node-major while the batch runs (the 64 levels of a node in one 128-byte
+  // run), so a level's writes touch one or two cache lines per node instead of one line per
+  // source in 64 rows of the table; the table is filled at the end, a block of nodes at a time.
+  // kUnset marks a pair not reached yet; levels count from `base`, and on graphs of diameter
+  // above kUnset - 1 the buffer is flushed into the table and restarted.
+  using Level = std::uint16_t;
+  static constexpr Level kUnset = 0xFFFF;
+  static constexpr NodeId kFlushBlock = 64;
+
   struct Workspace {
-    explicit Workspace(NodeId n) : seen(n, 0), frontier(n, 0), next(n, 0) {}
+    explicit Workspace(NodeId n)
+        : seen(n, 0),
+          frontier(n, 0),
+          next(n, 0),
+          levels(64 * static_cast<std::size_t>(n), kUnset) {}
     std::vector<std::uint64_t> seen, frontier, next;
+    std::vector<Level> levels;  // levels[64 v + i]: source i's level at node v, minus base
     std::vector<NodeId> active, reached, touched;
   };
+
+  // Rows first_row .. first_row + count - 1 of the table from the buffer, which is left unset.
+  // The first flush of a batch writes every entry (+infinity where unset); a later one, after
+  // the diameter outgrew the buffer, only the entries set since.
+  static void Flush(Workspace& w, double base, bool first_flush, std::size_t first_row,
+                    std::size_t count, NodeId n, DistanceTable& table) {
+    for (NodeId v0 = 0; v0 < n; v0 += kFlushBlock) {
+      const NodeId v1 = std::min<NodeId>(n, v0 + kFlushBlock);
+      for (std::size_t i = 0; i < count; ++i) {
+        double* row = table.MutableRow(first_row + i).data();
+        for (NodeId v = v0; v < v1; ++v) {
+          Level& l = w.levels[64 * static_cast<std::size_t>(v) + i];
+          if (l != kUnset) {
+            row[v] = base + static_cast<double>(l);
+            l = kUnset;
+          } else if (first_flush) {
+            row[v] = internal::kInf;
+          }
+        }
+      }
+    }
+  }
 
   void Batch(std::span<const NodeId> sources, std::size_t first_row, DistanceTable& table,
              Workspace& w, QueryStats& stats) const {
     const Graph& g = *graph_;
+    const NodeId n = g.num_nodes();
     const auto& offsets = g.offsets();
     const NodeId* heads = g.heads().data();
     for (std::size_t i = 0; i < sources.size(); ++i) {
-      auto row = table.MutableRow(first_row + i);
-      std::fill(row.begin(), row.end(), internal::kInf);
-      row[sources[i]] = 0.0;
       const NodeId s = sources[i];
+      w.levels[64 * static_cast<std::size_t>(s) + i] = 0;
       if (w.seen[s] == 0) {
         w.active.push_back(s);
         w.touched.push_back(s);
@@ -119,7 +154,16 @@ class MultiBfsEngine final : public ShortestPathEngine {
     stats.queries += sources.size();
     stats.pushes += sources.size();
     stats.settled += sources.size();
+    std::uint64_t labelled = 0;  // (source, node) pairs reached after the sources
+    double base = 0.0;           // the level that buffer entry 0 stands for
+    bool flushed = false;
     for (double level = 1.0; !w.active.empty(); level += 1.0) {
+      if (level - base >= static_cast<double>(kUnset)) {
+        Flush(w, base, !flushed, first_row, sources.size(), n, table);
+        flushed = true;
+        base = level;
+      }
+      const auto stored = static_cast<Level>(level - base);
       for (NodeId u : w.active) {
         const std::uint64_t f = w.frontier[u];
         stats.relaxed += offsets[u + 1] - offsets[u];
@@ -140,15 +184,17 @@ class MultiBfsEngine final : public ShortestPathEngine {
         w.seen[v] |= bits;
         w.frontier[v] = bits;
         w.active.push_back(v);
-        const int count = std::popcount(bits);
-        stats.settled += static_cast<std::uint64_t>(count);
-        stats.pushes += static_cast<std::uint64_t>(count);
+        Level* levels = w.levels.data() + 64 * static_cast<std::size_t>(v);
         for (; bits != 0; bits &= bits - 1) {
-          table.MutableRow(first_row + static_cast<std::size_t>(std::countr_zero(bits)))[v] = level;
+          levels[std::countr_zero(bits)] = stored;
+          ++labelled;
         }
       }
       w.reached.clear();
     }
+    stats.settled += labelled;
+    stats.pushes += labelled;
+    Flush(w, base, !flushed, first_row, sources.size(), n, table);
     for (NodeId v : w.touched) w.seen[v] = 0;
     w.touched.clear();
   }

@@ -11,6 +11,7 @@
 #include "ggk/core/random_walk_sampler.h"
 #include "ggk/graph/grid_graph.h"
 #include "ggk/graph/sample_graph.h"
+#include "testing/graph_oracles.h"
 #include "testing/test_support.h"
 
 namespace ggk {
@@ -86,6 +87,49 @@ TEST(GeodesicGaussianBasis, EveryEngineGivesTheSameValues) {
     EXPECT_EQ(GeodesicGaussianBasis(graph, {0, 40, 91}, options).values(), reference.values())
         << ToString(engine);
   }
+}
+
+// The automatic engine takes multi-source BFS only on symmetric unit-weight graphs, for at least
+// kMultiBfsMinCenters centers, when the first center's eccentricity is at most
+// kMultiBfsMaxEccentricity; the distances are Floyd-Warshall's whichever engine runs.
+TEST(GeodesicDistances, AutomaticEngineTakesMultiBfsOnlyWhereTheWavesOverlap) {
+  using Options = GeodesicDistanceOptions;
+  const Options automatic;
+  Rng rng(4);
+  testing::RandomGraphSpec spec;
+  spec.num_nodes = 300;
+  spec.num_arcs = 1500;
+  spec.unit = true;
+  const std::vector<Arc> arcs = testing::RandomArcs(spec, rng);
+  const Graph small_world = Graph::Undirected(300, arcs);
+  std::vector<StateId> centers;
+  for (int j = 0; j < Options::kMultiBfsMinCenters; ++j) centers.push_back(7 * j);
+  EXPECT_EQ(automatic.ChooseEngine(small_world, centers), ShortestPathAlgorithm::kMultiBfs);
+  const Eigen::MatrixXd d = GeodesicDistances(small_world, centers, automatic);
+  const std::vector<double> oracle = testing::FloydWarshall(300, arcs, /*directed=*/false);
+  std::int64_t wrong = 0;
+  for (std::size_t j = 0; j < centers.size(); ++j) {
+    for (int s = 0; s < 300; ++s)
+      wrong += d(s, static_cast<Eigen::Index>(j)) == oracle[s * 300 + centers[j]] ? 0 : 1;
+  }
+  EXPECT_EQ(wrong, 0);
+  const std::vector<StateId> fewer(centers.begin(), centers.end() - 1);
+  EXPECT_EQ(automatic.ChooseEngine(small_world, fewer), ShortestPathAlgorithm::kBfs);
+  EXPECT_EQ(automatic.ChooseEngine(Graph::Directed(300, arcs), centers),
+            ShortestPathAlgorithm::kBfs);
+  // A path from node 0: eccentricity n - 1, so the bound decides between n = 25 and n = 26.
+  const auto path = [](int n) {
+    std::vector<Arc> steps;
+    for (int v = 0; v + 1 < n; ++v) steps.push_back({NodeId(v), NodeId(v + 1), 1.0});
+    return Graph::Undirected(static_cast<NodeId>(n), std::move(steps));
+  };
+  const std::vector<StateId> at_zero(Options::kMultiBfsMinCenters, 0);
+  EXPECT_EQ(automatic.ChooseEngine(path(Options::kMultiBfsMaxEccentricity + 1), at_zero),
+            ShortestPathAlgorithm::kMultiBfs);
+  EXPECT_EQ(automatic.ChooseEngine(path(Options::kMultiBfsMaxEccentricity + 2), at_zero),
+            ShortestPathAlgorithm::kBfs);
+  const Graph weighted = Graph::Undirected(3, {{0, 1, 2.0}, {1, 2, 1.0}});
+  EXPECT_EQ(automatic.ChooseEngine(weighted, at_zero), ShortestPathAlgorithm::kBinaryHeap);
 }
 
 TEST(GeodesicGaussianBasis, RejectsBadArguments) {

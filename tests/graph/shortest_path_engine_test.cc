@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "ggk/core/error.h"
 #include "ggk/graph/bounded_search.h"
@@ -171,6 +173,28 @@ TEST(MultiBfsEngine, BatchesOf64EqualSingleBreadthFirstSearches) {
   EXPECT_THAT([&] { Engine(ShortestPathAlgorithm::kMultiBfs, weighted); },
               ::testing::ThrowsMessage<InvalidArgument>(
                   HasSubstr("engine multi-bfs needs unit weights, but arc 0 -> 1")));
+}
+
+// Levels are buffered in 16 bits from a base that moves when the diameter outgrows them: on a
+// directed path of 140,000 nodes (levels up to 139,999, two moves of the base) every distance
+// equals its closed form j - i, and nodes before a source stay unreachable.
+TEST(MultiBfsEngine, DistancesBeyondTheLevelBufferEqualTheClosedForm) {
+  constexpr NodeId n = 140000;
+  std::vector<Arc> arcs;
+  for (NodeId v = 0; v + 1 < n; ++v) arcs.push_back({v, v + 1, 1.0});
+  const Graph path = Graph::Directed(n, std::move(arcs));
+  const std::vector<NodeId> sources = {0, 1, 65534, 65535, 70000, n - 1};
+  const DistanceTable table = Engine(ShortestPathAlgorithm::kMultiBfs, path)->ManyToAll(sources);
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    const auto row = table.Row(i);
+    std::int64_t wrong = 0;
+    for (NodeId v = 0; v < n; ++v) {
+      const double expected =
+          v < sources[i] ? std::numeric_limits<double>::infinity() : double(v - sources[i]);
+      wrong += row[v] == expected ? 0 : 1;
+    }
+    EXPECT_EQ(wrong, 0) << "source " << sources[i];
+  }
 }
 
 TEST(RadixEngine, RefusesWeightsItCannotKeepExact) {

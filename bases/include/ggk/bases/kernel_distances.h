@@ -16,15 +16,26 @@ namespace ggk {
 
 /// How GeodesicDistances chooses and runs its shortest-path engine.
 struct GeodesicDistanceOptions {
-  /// Default: BFS when every weight is 1, else the binary heap (ChooseEngine).
+  /// The automatic choice needs at least this many centers for multi-source BFS.
+  static constexpr int kMultiBfsMinCenters = 32;
+  /// ... and at most this eccentricity of the first center.
+  static constexpr int kMultiBfsMaxEccentricity = 24;
+
+  /// Default: on unit weights multi-source BFS where it is faster (ChooseEngine), else BFS; on
+  /// other weights the binary heap.
   bool automatic_engine = true;
   ShortestPathAlgorithm engine = ShortestPathAlgorithm::kBinaryHeap;
   /// Threads of the many-to-all query (0 = all hardware threads); results do not depend on it.
   int num_threads = 1;
   /// \throws InvalidArgument when num_threads < 0.
   void Validate() const;
-  /// The engine these options run on `graph`.
-  ShortestPathAlgorithm ChooseEngine(const Graph& graph) const;
+  /// The engine these options run on `graph` for `centers`. Automatic: on a graph whose weights
+  /// are all 1, kMultiBfs when the graph is symmetric, there are at least kMultiBfsMinCenters
+  /// centers and a search from the first center ends within kMultiBfsMaxEccentricity levels
+  /// (the waves of the batch then overlap; measured 1.4-2.8x faster than single searches at 64
+  /// centers, and 0.24-0.96x on graphs of larger eccentricity, docs/graph.md), else kBfs; on
+  /// other weights kBinaryHeap. The probe search costs at most one BFS.
+  ShortestPathAlgorithm ChooseEngine(const Graph& graph, std::span<const StateId> centers) const;
 };
 
 /// SP(s, c_j): the shortest-path distance from each node s to each center c_j (paper Eq. 16),
