@@ -145,6 +145,47 @@ TEST_F(GgkSp, PlotEnginesDrawsComparisonsAcrossGraphSizes) {
   EXPECT_THAT(refused.err, HasSubstr("not the JSON of ggk sp --json"));
 }
 
+// scripts/sp-bidirectional-ratio: each seed's ratio is ALT's mean settled count over
+// bidirectional ALT's in `ggk sp --seed S` (recomputed here for both seeds), and the interval is
+// the mean's 95% t interval (df = 1: t = 12.706).
+TEST_F(GgkSp, BidirectionalRatioScriptGivesTheSeedsMeanAndInterval) {
+  const std::string grid = folder_.File("grid.gr");
+  ASSERT_EQ(Ggk("graph --random-grid 30x30 --grid-weights random --out " + grid).status, 0);
+  std::vector<double> ratios;
+  for (int seed : {1, 2}) {
+    const CommandResult run =
+        Ggk("sp --graph " + grid + " --compare alt,bidirectional-alt --random-pairs 40 --seed " +
+            std::to_string(seed) + " --json");
+    ASSERT_EQ(run.status, 0) << run.err;
+    const nlohmann::json rows = nlohmann::json::parse(run.out);
+    ratios.push_back(rows[0]["mean_settled"].get<double>() / rows[1]["mean_settled"].get<double>());
+  }
+  const std::string script = testing::SourcePath("scripts/sp-bidirectional-ratio");
+  const CommandResult table = Shell(
+      script + " " + grid + " --seeds 2 --pairs 40 --target 1.2 --ggk " + std::string(GGK_BINARY));
+  ASSERT_EQ(table.status, 0) << table.err;
+  const double mean = (ratios[0] + ratios[1]) / 2.0;
+  // The script's arithmetic (scripts/ggk_stats.py mean_ci), step by step.
+  const double sd =
+      std::sqrt((ratios[0] - mean) * (ratios[0] - mean) + (ratios[1] - mean) * (ratios[1] - mean));
+  const double half = 12.706 * sd / std::sqrt(2.0);
+  const std::string verdict = mean - half >= 1.2  ? "met"
+                              : mean + half < 1.2 ? "missed"
+                                                  : "inconclusive";
+  EXPECT_THAT(table.out, HasSubstr(fmt::format("| grid.gr | 2 | {:.3f} | {:.3f} to {:.3f} |", mean,
+                                               mean - half, mean + half)));
+  EXPECT_THAT(table.out, HasSubstr("| " + verdict + " |"));
+  for (const std::string& bad : {std::string("--seeds 1"), std::string("--pairs x"),
+                                 std::string("--frobnicate"), std::string("--target -1")}) {
+    const CommandResult refused = Shell(script + " " + grid + " " + bad);
+    EXPECT_EQ(refused.status, 2) << bad;
+    EXPECT_THAT(refused.err, HasSubstr("scripts/sp-bidirectional-ratio: ")) << bad;
+  }
+  const CommandResult missing = Shell(script + " " + folder_.File("none.gr"));
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_THAT(missing.err, HasSubstr("does not exist"));
+}
+
 TEST_F(GgkSp, PathsAreShortestRoutesOfTheGraph) {
   const Graph graph = ReadGraphFile(folder_.File("g.gr"));
   const auto query = ShortestPathEngine::Create(graph, {})->CreateQuery();

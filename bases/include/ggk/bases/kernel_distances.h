@@ -66,14 +66,14 @@ struct KernelNeighbourhoods {
 /// graph when the graph is directed), so each center costs only its neighbourhood. The kept
 /// distances are bit-identical to GeodesicDistances'. Centers are spread over
 /// options.num_threads threads; the result does not depend on it.
-/// 	hrows InvalidArgument for a center out of range, sizes that disagree or a radius < 0.
+/// \throws InvalidArgument for a center out of range, sizes that disagree or a radius < 0.
 KernelNeighbourhoods GeodesicDistancesWithin(const Graph& graph, std::span<const StateId> centers,
                                              std::span<const double> radii,
                                              const GeodesicDistanceOptions& options);
 
 /// EuclideanDistances cut at radii[j] for center j (the same arithmetic, so the kept values are
 /// bit-identical). Complexity O(n p d) time, O(kept) memory.
-/// 	hrows InvalidArgument for a center out of range, sizes that disagree or a radius < 0.
+/// \throws InvalidArgument for a center out of range, sizes that disagree or a radius < 0.
 KernelNeighbourhoods EuclideanDistancesWithin(const Domain& domain,
                                               std::span<const StateId> centers,
                                               std::span<const double> radii);
