@@ -25,6 +25,7 @@ struct TuneFlags {
   std::string basis = "ggk";
   int kernels = 10;
   double sigma = 5.0;
+  double support = 0.0;  // 0: full kernels
   bool per_kernel = false;
   double shrinkage = 0.0;
   std::string objective = "policy-value";
@@ -48,6 +49,8 @@ void Run(const TuneFlags& flags) {
   method.basis.type = BasisTypeFromString(flags.basis);
   method.basis.num_features = flags.kernels;
   method.basis.sigma = flags.sigma;
+  if (std::isnan(flags.support)) throw InvalidArgument("--support nan is not a number");
+  if (flags.support > 0.0) method.basis.support = flags.support;
   method.extension = DefaultExtension(method.basis.type);
   WidthTuner::Options tuning;
   tuning.objective = WidthObjectiveFromString(flags.objective);
@@ -77,20 +80,22 @@ void Run(const TuneFlags& flags) {
                                            flags.sampling.seed, 0, flags.rounds, scan);
   const double sigma = r.median_sigma();
   if (flags.json) {
-    nlohmann::json j = {{"sigma", sigma},
-                        {"objective", flags.objective},
-                        {"objective_before", r.objective_before},
-                        {"objective_after", r.objective_after},
-                        {"fraction_optimal", r.trial.metrics.fraction_optimal},
-                        {"mse", r.trial.metrics.mse},
-                        {"rounds", r.rounds},
-                        {"evaluations", r.evaluations},
-                        {"tune_ms", r.tune_ms},
-                        {"lspi_ms", r.trial.lspi_ms},
-                        {"basis", flags.basis},
-                        {"kernels", flags.kernels},
-                        {"start_sigma", flags.sigma},
-                        {"gamma", gamma}};
+    nlohmann::json j = {
+        {"sigma", sigma},
+        {"objective", flags.objective},
+        {"objective_before", r.objective_before},
+        {"objective_after", r.objective_after},
+        {"fraction_optimal", r.trial.metrics.fraction_optimal},
+        {"mse", r.trial.metrics.mse},
+        {"rounds", r.rounds},
+        {"evaluations", r.evaluations},
+        {"tune_ms", r.tune_ms},
+        {"lspi_ms", r.trial.lspi_ms},
+        {"basis", flags.basis},
+        {"kernels", flags.kernels},
+        {"start_sigma", flags.sigma},
+        {"support", flags.support > 0.0 ? nlohmann::json(flags.support) : nlohmann::json("full")},
+        {"gamma", gamma}};
     flags.domain.Record(j);
     flags.sampling.Record(j);
     if (flags.per_kernel) {  // one width per kernel, also when the refinement was not kept
@@ -148,6 +153,11 @@ void AddTuneCommand(CLI::App& app) {
   command->add_option("--sigma", flags->sigma, "Starting width of the first LSPI run")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--support", flags->support,
+                   "Compact support C: kernels are 0 beyond C sigma and features are sparse "
+                   "(policy-value with one width only); default: full support")
+      ->check(CLI::Range(1e-6, 1e6));
   command->add_flag("--per-kernel", flags->per_kernel,
                     "Tune one width per kernel instead of one global width (with policy-value: a "
                     "Ceres refinement of the searched width, kept when its policy scores at least "

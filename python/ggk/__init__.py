@@ -118,7 +118,8 @@ def lspi(domain, samples, basis="ggk", kernels=20, sigma=5.0, seed=1, *, centers
 
 def tune(domain, samples, basis="ggk", kernels=20, sigma=5.0, seed=1, *, objective="policy-value",
          rounds=3, per_kernel=False, shrinkage=0.0, folds=5, starts=(1.0, 4.0, 12.0),
-         all_starts=False, min_sigma=0.25, max_sigma=30.0, gamma=0.9, refine_objective="cv-td"):
+         all_starts=False, min_sigma=0.25, max_sigma=30.0, gamma=0.9, refine_objective="cv-td",
+         support=None):
     """Width selection (`ggk tune`). The default objective, 'policy-value', searches log sigma
     over [min_sigma, max_sigma], running LSPI at each width tried and scoring its greedy policy by
     its value on the model the samples estimate (docs/tuning.md); .evaluations counts the LSPI
@@ -128,12 +129,17 @@ def tune(domain, samples, basis="ggk", kernels=20, sigma=5.0, seed=1, *, objecti
     refines the searched width per kernel by Ceres on `refine_objective` and keeps the refinement
     when its greedy policy scores at least as well (.refined, .refined_score, .refined_sigmas).
     `starts` and `all_starts` belong to the Ceres objectives; policy-value has no starts.
+    support=C tunes kernels cut beyond C sigma (as in lspi(support=C)); only policy-value with
+    one width takes it, since the Ceres objectives differentiate full kernels.
     Returns an LspiResult whose .sigmas holds the tuned widths, with the final run's metrics,
     .evaluations and .tune_ms."""
+    if support is not None and not (isinstance(support, (int, float)) and support > 0):
+        raise ValueError(f"support = {support!r} must be a number > 0 (None: full kernels)")
     return _ggk._tune(domain, samples, basis, int(kernels), float(sigma), int(seed), objective,
                       int(rounds), bool(per_kernel), float(shrinkage), int(folds),
                       [float(s) for s in starts], bool(all_starts), float(min_sigma),
-                      float(max_sigma), float(gamma), str(refine_objective))
+                      float(max_sigma), float(gamma), str(refine_objective),
+                      0.0 if support is None else float(support))
 
 
 def lspi_continuous(samples, basis="ggk", kernels=100, sigma=1000.0, seed=1, *,

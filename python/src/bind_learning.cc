@@ -276,12 +276,13 @@ void BindLearning(py::module_& m) {
          double sigma, std::uint64_t seed, const std::string& objective, int rounds,
          bool per_kernel, double shrinkage, int folds, const std::vector<double>& starts,
          bool all_starts, double min_sigma, double max_sigma, double gamma,
-         const std::string& refine_objective) {
+         const std::string& refine_objective, double support) {
         CheckGamma(gamma);
         if (basis != "ggk" && basis != "ogk")
           throw InvalidArgument(
               fmt::format("tune: basis '{}' has no width (use ggk or ogk)", basis));
         MethodSpec method = MethodForBasis(basis, kernels, sigma, "", "", domain.num_states());
+        if (support > 0.0) method.basis.support = support;
         method.basis.Validate();
         WidthTuner::Options tuning;
         tuning.objective = WidthObjectiveFromString(objective);
@@ -317,7 +318,8 @@ void BindLearning(py::module_& m) {
       py::arg("domain"), py::arg("samples"), py::arg("basis"), py::arg("kernels"), py::arg("sigma"),
       py::arg("seed"), py::arg("objective"), py::arg("rounds"), py::arg("per_kernel"),
       py::arg("shrinkage"), py::arg("folds"), py::arg("starts"), py::arg("all_starts"),
-      py::arg("min_sigma"), py::arg("max_sigma"), py::arg("gamma"), py::arg("refine_objective"));
+      py::arg("min_sigma"), py::arg("max_sigma"), py::arg("gamma"), py::arg("refine_objective"),
+      py::arg("support"));
 
   m.def(
       "run_experiment",

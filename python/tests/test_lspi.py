@@ -69,6 +69,23 @@ def test_tune_equals_ggk_tune(setup, maze_path):
     assert mine.evaluations == cli["evaluations"]
 
 
+def test_tune_with_compact_support_equals_ggk_tune(setup, maze_path):
+    maze, samples, path = setup
+    mine = ggk.tune(maze, samples, kernels=10, seed=1, support=2)
+    cli = json.loads(run_ggk("tune", "--domain", "maze:" + maze_path, "--samples", path,
+                             "--kernels", 10, "--seed", 1, "--support", 2, "--json"))
+    assert cli["support"] == 2
+    assert mine.sigmas[0] == cli["sigma"]
+    assert mine.fraction_optimal == cli["fraction_optimal"]
+    # The kept run is lspi(support=2) at the tuned width.
+    at = ggk.lspi(maze, samples, kernels=10, sigma=mine.sigmas[0], seed=1, support=2)
+    np.testing.assert_array_equal(at.weights, mine.weights)
+    with pytest.raises(ValueError, match="policy-value with one width only"):
+        ggk.tune(maze, samples, kernels=10, support=2, objective="cv-td")
+    with pytest.raises(ValueError, match="must be a number > 0"):
+        ggk.tune(maze, samples, kernels=10, support=-1)
+
+
 def test_per_kernel_refinement_equals_ggk_tune(setup, maze_path):
     maze, samples, path = setup
     mine = ggk.tune(maze, samples, kernels=10, seed=1, per_kernel=True, refine_objective="mspbe")

@@ -269,6 +269,26 @@ TEST(GgkTune, ReportsTheTunedWidthsAndTheirPolicy) {
     EXPECT_GE(j["sigma"].get<double>(), 4.0) << flags;
     for (const auto& tried : j["scan"]) EXPECT_GE(tried[0].get<double>(), 4.0) << flags;
   }
+  // A compact support: policy-value searches the cut kernels, and the width it keeps gives, in
+  // ggk lspi with the same support, samples and seed, the same policy's scores.
+  const testing::CommandResult cut = testing::Ggk(base + " --support 2");
+  ASSERT_EQ(cut.status, 0) << cut.err;
+  const nlohmann::json tuned_cut = nlohmann::json::parse(cut.out);
+  EXPECT_EQ(tuned_cut["support"].get<double>(), 2.0);
+  const testing::CommandResult again =
+      testing::Ggk("lspi --domain maze:" + testing::MazePath("sutton") +
+                   " --basis ggk --kernels 10 --walks 10 --length 200 --json --support 2 --sigma " +
+                   tuned_cut["sigma"].dump());
+  ASSERT_EQ(again.status, 0) << again.err;
+  const nlohmann::json direct = nlohmann::json::parse(again.out);
+  EXPECT_EQ(direct["fraction_optimal"], tuned_cut["fraction_optimal"]);
+  EXPECT_EQ(direct["mse"], tuned_cut["mse"]);
+  for (const char* flags : {" --support 2 --objective mspbe", " --support 2 --per-kernel"}) {
+    const testing::CommandResult no = testing::Ggk(base + flags);
+    EXPECT_EQ(no.status, 2) << flags;
+    EXPECT_THAT(no.err, ::testing::HasSubstr("a compact support (C = 2) is tuned by policy-value"))
+        << flags;
+  }
   const testing::CommandResult refused =
       testing::Ggk(base + " --per-kernel --refine-objective policy-value");
   EXPECT_EQ(refused.status, 2);

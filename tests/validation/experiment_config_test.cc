@@ -133,7 +133,11 @@ TEST_F(ExperimentConfigTest, KeysThatDoNotApplyAreRefused) {
   EXPECT_THAT(Error(Config("{\"name\": \"G\", \"support\": \"half\"}")),
               HasSubstr("must be a number > 0 or \"full\""));
   EXPECT_THAT(Error(Config("{\"name\": \"G\", \"support\": 3, \"tune\": \"cv-td\"}")),
-              HasSubstr("a compact support cannot be tuned yet"));
+              HasSubstr("field 'methods[0].support': a compact support is tuned only by \"tune\": "
+                        "\"policy-value\" without tune_per_kernel"));
+  EXPECT_THAT(Error(Config("{\"name\": \"G\", \"support\": 3, \"tune\": \"policy-value\", "
+                           "\"tune_per_kernel\": true}")),
+              HasSubstr("a compact support is tuned only by"));
 }
 
 TEST_F(ExperimentConfigTest, ExplicitCentersAreGivenByCenterStates) {
@@ -206,7 +210,8 @@ TEST_F(ExperimentConfigTest, CanonicalJsonRoundTrips) {
       "\"precision\": 1e-6}, {\"name\": \"L\", \"basis\": \"gle\", \"normalized\": true}, "
       "{\"name\": \"E\", \"centers\": \"explicit\", \"center_states\": [3, 1], "
       "\"support\": 2.5}, {\"name\": \"R\", \"tune\": \"policy-value\", \"tune_per_kernel\": "
-      "true, \"tune_refine_objective\": \"mspbe\"}",
+      "true, \"tune_refine_objective\": \"mspbe\"}, {\"name\": \"C\", \"tune\": \"policy-value\", "
+      "\"support\": 3}",
       ", \"description\": \"all \\\"keys\\\"\", \"goals\": [\"continuing\", \"absorbing\"], "
       "\"gamma\": 0.95, \"walks\": 3, \"length\": 7, \"trials\": 9, \"quick_trials\": 2, "
       "\"seed\": 18446744073709551615, \"save_states\": true");
@@ -222,6 +227,9 @@ TEST_F(ExperimentConfigTest, CanonicalJsonRoundTrips) {
   EXPECT_EQ(back.methods[3].method.basis.support, 2.5);
   EXPECT_EQ(back.methods[0].method.basis.support, kFullSupport);
   EXPECT_EQ(back.methods[4].method.tuning.refine_objective, WidthObjective::kMspbe);
+  EXPECT_EQ(back.methods[5].method.basis.support, 3.0);
+  EXPECT_TRUE(back.methods[5].method.tune);
+  EXPECT_EQ(back.methods[5].method.tuning.objective, WidthObjective::kPolicyValue);
   EXPECT_NE(c.CanonicalJson().find("\"tune_refine_objective\": \"mspbe\""), std::string::npos);
   // Written only where it acts: not for the mspbe-tuned method T.
   EXPECT_EQ(c.CanonicalJson().find("tune_refine_objective"),

@@ -4,6 +4,7 @@
 
 #include "ggk/validation/tuned_trial.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -85,6 +86,48 @@ TEST(PolicyValueTuning, KeepsLspiAtTheBestWidthItScored) {
                 r.scan[i].second);
     }
   }
+}
+
+// With a compact support the search runs LSPI on the cut kernels: its kept run equals RunTrial
+// with the same support at the chosen width (bounded searches, an independent path to the same
+// features), every score is that width's cut-kernel policy value, and the cut features are
+// sparse. Ceres objectives and the per-kernel refinement, which differentiate full kernels, are
+// refused by name.
+TEST(PolicyValueTuning, TunesCompactSupportOnTheCutKernels) {
+  TuningCase s = Make("three_room", 3, 12);
+  s.method.basis.support = 2.0;
+  const TunedTrialResult r =
+      RunTunedTrial(s.method, PolicyValue(), s.maze, s.samples, s.exact, 0.9, 7, 0);
+  ASSERT_EQ(r.sigmas.size(), 1u);
+  MethodSpec at = s.method;
+  at.basis.sigma = r.sigmas[0];
+  const TrialResult direct = RunTrial(at, s.maze, s.samples, s.exact, 0.9, 7, 0);
+  EXPECT_EQ(direct.lspi.weights, r.trial.lspi.weights);
+  EXPECT_EQ(direct.metrics.fraction_optimal, r.trial.metrics.fraction_optimal);
+  const MergedTransitions merged = MergedTransitions::Of(s.samples);
+  bool differs_from_full = false;
+  for (std::size_t i = 0; i < r.scan.size(); i += 4) {
+    MethodSpec m = s.method;
+    m.basis.sigma = r.scan[i].first;
+    const TrialResult run = RunTrial(m, s.maze, s.samples, s.exact, 0.9, 7, 0);
+    EXPECT_EQ(EstimatedPolicyValue::Of(merged, s.maze.num_states(), run.lspi.policy, 0.9).mean,
+              r.scan[i].second);
+    m.basis.support = kFullSupport;
+    const TrialResult full = RunTrial(m, s.maze, s.samples, s.exact, 0.9, 7, 0);
+    differs_from_full = differs_from_full || full.lspi.weights != run.lspi.weights;
+  }
+  EXPECT_TRUE(differs_from_full);  // the cut is really applied
+  WidthTuner::Options ceres = PolicyValue();
+  ceres.objective = WidthObjective::kCvTd;
+  EXPECT_THAT([&] { RunTunedTrial(s.method, ceres, s.maze, s.samples, s.exact, 0.9, 7, 0); },
+              ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr(
+                  "a compact support (C = 2) is tuned by policy-value with one width only: cv-td "
+                  "differentiates full kernels")));
+  WidthTuner::Options per_kernel = PolicyValue();
+  per_kernel.per_kernel = true;
+  EXPECT_THAT([&] { RunTunedTrial(s.method, per_kernel, s.maze, s.samples, s.exact, 0.9, 7, 0); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  ::testing::HasSubstr("the per-kernel refinement (cv-td) differentiates")));
 }
 
 // When every (s, a) is sampled, the estimated model is the true one, so the width the search

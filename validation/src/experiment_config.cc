@@ -493,10 +493,11 @@ MethodSweep ReadMethod(const JsonField& f, std::uint64_t seed, bool continuous) 
   if (f.value().Find("support") != nullptr && continuous && m.method.basis.support != kFullSupport)
     f.Required("support").Fail("must be \"full\" on continuous domains");
   if (f.value().Find("support") != nullptr && m.method.tune &&
-      m.method.basis.support != kFullSupport) {
+      m.method.basis.support != kFullSupport &&
+      (m.method.tuning.objective != WidthObjective::kPolicyValue || m.method.tuning.per_kernel)) {
     f.Required("support").Fail(
-        "a compact support cannot be tuned yet (the width tuner evaluates full kernels); remove "
-        "it or tune");
+        "a compact support is tuned only by \"tune\": \"policy-value\" without "
+        "tune_per_kernel (the other objectives differentiate full kernels)");
   }
   // A default that depends on another key.
   if (f.value().Find("extension") == nullptr && !continuous)

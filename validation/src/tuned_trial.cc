@@ -31,10 +31,16 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
                                std::uint64_t trial, int max_rounds,
                                const std::vector<double>& scan) {
   const BasisType type = method.basis.type;
-  if (method.basis.support != kFullSupport) {
-    throw InvalidArgument(fmt::format(
-        "width tuning evaluates full kernels: a compact support (C = {}) cannot be tuned yet",
-        method.basis.support));
+  const double support = method.basis.support;
+  if (support != kFullSupport &&
+      (tuning.objective != WidthObjective::kPolicyValue || tuning.per_kernel)) {
+    throw InvalidArgument(
+        fmt::format("a compact support (C = {}) is tuned by policy-value with one width only: {} "
+                    "differentiates full kernels",
+                    support,
+                    tuning.objective != WidthObjective::kPolicyValue
+                        ? ToString(tuning.objective)
+                        : "the per-kernel refinement (" + ToString(tuning.refine_objective) + ")"));
   }
   if (type != BasisType::kGeodesicGaussian && type != BasisType::kOrdinaryGaussian) {
     throw InvalidArgument(fmt::format("width tuning needs ggk or ogk, not {}", ToString(type)));
@@ -72,7 +78,25 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
   problem.gamma = gamma;
   const auto learn = [&](const std::vector<double>& sigmas) {
     std::vector<double> widths = sigmas.size() == 1 ? std::vector<double>(p, sigmas[0]) : sigmas;
-    auto basis = std::make_shared<GaussianKernelBasis>(type, distances, widths, chosen);
+    std::shared_ptr<GaussianKernelBasis> basis;
+    if (support == kFullSupport) {
+      basis = std::make_shared<GaussianKernelBasis>(type, distances, widths, chosen);
+    } else {
+      // The cut kernels of `ggk lspi --support C` at these widths: the basis cuts at C sigma_j
+      // itself, from every reachable state's distance in the full table (the values a bounded
+      // search returns, bit for bit).
+      KernelNeighbourhoods within;
+      within.num_states = n;
+      within.columns.resize(static_cast<std::size_t>(p));
+      for (int j = 0; j < p; ++j) {
+        for (int s = 0; s < n; ++s) {
+          if (std::isfinite(distances(s, j)))
+            within.columns[static_cast<std::size_t>(j)].push_back(
+                {static_cast<NodeId>(s), distances(s, j)});
+        }
+      }
+      basis = std::make_shared<GaussianKernelBasis>(type, within, widths, chosen, support);
+    }
     const StateActionBasis features(basis, domain.num_actions(), method.extension, &model);
     return LearnAndScore(method, features, domain, samples, exact, gamma);
   };
