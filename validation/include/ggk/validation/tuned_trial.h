@@ -53,7 +53,10 @@ struct TunedTrialResult {
 /// WidthTuner (tuning.refine_objective) then fits one width per kernel from the searched width for
 /// its greedy policy, LSPI runs once more at those widths, and the refined run replaces the
 /// searched one only when its greedy policy's estimated value is at least as large.
-/// \throws InvalidArgument for a family other than GGK and OGK.
+/// A compact support (method.basis.support) is tuned only by policy-value with one width: each
+/// run then uses the kernels cut beyond C sigma, as RunTrial builds them.
+/// \throws InvalidArgument for a family other than GGK and OGK, or a compact support with
+///   another objective or with tuning.per_kernel.
 TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Options& tuning,
                                const Domain& domain, const SampleSet& samples,
                                const ExactSolution& exact, double gamma, std::uint64_t seed,
