@@ -57,6 +57,15 @@ WidthTuner::Options PolicyValue() {
   return tuning;
 }
 
+// The kept run is LSPI at the chosen width, as RunTrial gives it (the same method, seed 7).
+void ExpectKeptRunIsRunTrialAtTheWidth(const TuningCase& s, const TunedTrialResult& r) {
+  MethodSpec at = s.method;
+  at.basis.sigma = r.sigmas[0];
+  const TrialResult direct = RunTrial(at, s.maze, s.samples, s.exact, 0.9, 7, 0);
+  EXPECT_EQ(direct.lspi.weights, r.trial.lspi.weights);
+  EXPECT_EQ(direct.metrics.fraction_optimal, r.trial.metrics.fraction_optimal);
+}
+
 TEST(PolicyValueTuning, KeepsLspiAtTheBestWidthItScored) {
   for (const std::string name : {"sutton", "three_room"}) {
     SCOPED_TRACE(name);
@@ -70,12 +79,7 @@ TEST(PolicyValueTuning, KeepsLspiAtTheBestWidthItScored) {
     double best = r.scan.front().second;
     for (const auto& [sigma, score] : r.scan) best = std::max(best, score);
     EXPECT_EQ(r.objective_after, best);
-    // The kept run is LSPI at the chosen width, as RunTrial gives it.
-    MethodSpec at = s.method;
-    at.basis.sigma = r.sigmas[0];
-    const TrialResult direct = RunTrial(at, s.maze, s.samples, s.exact, 0.9, 7, 0);
-    EXPECT_EQ(direct.lspi.weights, r.trial.lspi.weights);
-    EXPECT_EQ(direct.metrics.fraction_optimal, r.trial.metrics.fraction_optimal);
+    ExpectKeptRunIsRunTrialAtTheWidth(s, r);
     // Every score is the estimated value of that width's greedy policy, recomputed here.
     const MergedTransitions merged = MergedTransitions::Of(s.samples);
     for (std::size_t i = 0; i < r.scan.size(); i += 3) {
@@ -99,11 +103,8 @@ TEST(PolicyValueTuning, TunesCompactSupportOnTheCutKernels) {
   const TunedTrialResult r =
       RunTunedTrial(s.method, PolicyValue(), s.maze, s.samples, s.exact, 0.9, 7, 0);
   ASSERT_EQ(r.sigmas.size(), 1u);
-  MethodSpec at = s.method;
-  at.basis.sigma = r.sigmas[0];
-  const TrialResult direct = RunTrial(at, s.maze, s.samples, s.exact, 0.9, 7, 0);
-  EXPECT_EQ(direct.lspi.weights, r.trial.lspi.weights);
-  EXPECT_EQ(direct.metrics.fraction_optimal, r.trial.metrics.fraction_optimal);
+  ExpectKeptRunIsRunTrialAtTheWidth(s, r);
+  EXPECT_LT(r.trial.basis_nonzeros, std::int64_t{12} * s.maze.num_states());
   const MergedTransitions merged = MergedTransitions::Of(s.samples);
   bool differs_from_full = false;
   for (std::size_t i = 0; i < r.scan.size(); i += 4) {
