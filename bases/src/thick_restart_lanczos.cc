@@ -63,9 +63,9 @@ class Blocks {
 // sweep subtracts the first pass and, block by block while the block is in cache, forms the
 // dot products v^T w and the norm of what is left. When every |v_i^T w| is at most
 // kOrthogonality times that norm, w is orthogonal to working precision and the third sweep (the
-// second subtraction) is skipped; *second_pass says whether it ran.
+// second subtraction) is skipped.
 Eigen::VectorXd Orthogonalise(const Eigen::MatrixXd& v, Eigen::Index k, Eigen::VectorXd& w,
-                              const Blocks& blocks, double* norm, bool* second_pass) {
+                              const Blocks& blocks, double* norm) {
   Eigen::MatrixXd partial(k, blocks.count());
   blocks.ForEach([&](Eigen::Index b, Eigen::Index first, Eigen::Index rows) {
     partial.col(b).noalias() = v.block(first, 0, rows, k).transpose() * w.segment(first, rows);
@@ -79,8 +79,7 @@ Eigen::VectorXd Orthogonalise(const Eigen::MatrixXd& v, Eigen::Index k, Eigen::V
   });
   const Eigen::VectorXd h2 = partial.rowwise().sum();
   const double first_norm = std::sqrt(squares.sum());
-  *second_pass = !(h2.cwiseAbs().maxCoeff() <= kOrthogonality * first_norm);
-  if (!*second_pass) {
+  if (h2.cwiseAbs().maxCoeff() <= kOrthogonality * first_norm) {
     *norm = first_norm;
     return h1;
   }
@@ -127,9 +126,7 @@ ThickRestartLanczos::Result ThickRestartLanczos::Compute(
       op(v.col(j).data(), w.data());
       ++result.operations;
       double norm = 0.0;
-      bool second = false;
-      const Eigen::VectorXd h = Orthogonalise(v, j + 1, w, blocks, &norm, &second);
-      result.second_passes += second;
+      const Eigen::VectorXd h = Orthogonalise(v, j + 1, w, blocks, &norm);
       t.col(j).head(j + 1) = h;
       beta = norm;
       if (j + 1 == m) break;
@@ -139,7 +136,7 @@ ThickRestartLanczos::Result ThickRestartLanczos::Compute(
           w[i] = StartEntry(options_.seed + 1 + static_cast<std::uint64_t>(j),
                             static_cast<std::uint64_t>(i));
         double fresh = 0.0;
-        Orthogonalise(v, j + 1, w, blocks, &fresh, &second);
+        Orthogonalise(v, j + 1, w, blocks, &fresh);
         v.col(j + 1) = w / fresh;
         t(j + 1, j) = 0.0;
         continue;

@@ -41,8 +41,6 @@ class ThickRestartLanczos {
     bool converged = false;
     int operations = 0;
     int restarts = 0;
-    /// Steps whose orthogonalisation needed the second Gram-Schmidt pass.
-    int second_passes = 0;
   };
 
   explicit ThickRestartLanczos(const Options& options) : options_(options) {}

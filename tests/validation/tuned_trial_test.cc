@@ -57,11 +57,17 @@ WidthTuner::Options PolicyValue() {
   return tuning;
 }
 
+// LSPI with s.method at width sigma and support C, as RunTrial gives it (seed 7).
+TrialResult RunAt(const TuningCase& s, double sigma, double support) {
+  MethodSpec m = s.method;
+  m.basis.sigma = sigma;
+  m.basis.support = support;
+  return RunTrial(m, s.maze, s.samples, s.exact, 0.9, 7, 0);
+}
+
 // The kept run is LSPI at the chosen width, as RunTrial gives it (the same method, seed 7).
 void ExpectKeptRunIsRunTrialAtTheWidth(const TuningCase& s, const TunedTrialResult& r) {
-  MethodSpec at = s.method;
-  at.basis.sigma = r.sigmas[0];
-  const TrialResult direct = RunTrial(at, s.maze, s.samples, s.exact, 0.9, 7, 0);
+  const TrialResult direct = RunAt(s, r.sigmas[0], s.method.basis.support);
   EXPECT_EQ(direct.lspi.weights, r.trial.lspi.weights);
   EXPECT_EQ(direct.metrics.fraction_optimal, r.trial.metrics.fraction_optimal);
 }
@@ -83,9 +89,7 @@ TEST(PolicyValueTuning, KeepsLspiAtTheBestWidthItScored) {
     // Every score is the estimated value of that width's greedy policy, recomputed here.
     const MergedTransitions merged = MergedTransitions::Of(s.samples);
     for (std::size_t i = 0; i < r.scan.size(); i += 3) {
-      MethodSpec m = s.method;
-      m.basis.sigma = r.scan[i].first;
-      const TrialResult run = RunTrial(m, s.maze, s.samples, s.exact, 0.9, 7, 0);
+      const TrialResult run = RunAt(s, r.scan[i].first, s.method.basis.support);
       EXPECT_EQ(EstimatedPolicyValue::Of(merged, s.maze.num_states(), run.lspi.policy, 0.9).mean,
                 r.scan[i].second);
     }
@@ -108,13 +112,10 @@ TEST(PolicyValueTuning, TunesCompactSupportOnTheCutKernels) {
   const MergedTransitions merged = MergedTransitions::Of(s.samples);
   bool differs_from_full = false;
   for (std::size_t i = 0; i < r.scan.size(); i += 4) {
-    MethodSpec m = s.method;
-    m.basis.sigma = r.scan[i].first;
-    const TrialResult run = RunTrial(m, s.maze, s.samples, s.exact, 0.9, 7, 0);
+    const TrialResult run = RunAt(s, r.scan[i].first, s.method.basis.support);
     EXPECT_EQ(EstimatedPolicyValue::Of(merged, s.maze.num_states(), run.lspi.policy, 0.9).mean,
               r.scan[i].second);
-    m.basis.support = kFullSupport;
-    const TrialResult full = RunTrial(m, s.maze, s.samples, s.exact, 0.9, 7, 0);
+    const TrialResult full = RunAt(s, r.scan[i].first, kFullSupport);
     differs_from_full = differs_from_full || full.lspi.weights != run.lspi.weights;
   }
   EXPECT_TRUE(differs_from_full);  // the cut is really applied

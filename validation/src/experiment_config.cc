@@ -16,6 +16,7 @@
 #include "ggk/core/error.h"
 #include "ggk/core/json_value.h"
 #include "ggk/graph/discretization.h"
+#include "ggk/validation/tuned_trial.h"
 
 namespace ggk {
 namespace {
@@ -493,8 +494,7 @@ MethodSweep ReadMethod(const JsonField& f, std::uint64_t seed, bool continuous) 
   if (f.value().Find("support") != nullptr && continuous && m.method.basis.support != kFullSupport)
     f.Required("support").Fail("must be \"full\" on continuous domains");
   if (f.value().Find("support") != nullptr && m.method.tune &&
-      m.method.basis.support != kFullSupport &&
-      (m.method.tuning.objective != WidthObjective::kPolicyValue || m.method.tuning.per_kernel)) {
+      m.method.basis.support != kFullSupport && !TunesCompactSupport(m.method.tuning)) {
     f.Required("support").Fail(
         "a compact support is tuned only by \"tune\": \"policy-value\" without "
         "tune_per_kernel (the other objectives differentiate full kernels)");

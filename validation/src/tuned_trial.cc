@@ -25,6 +25,10 @@ double TunedTrialResult::median_sigma() const {
   return sorted[sorted.size() / 2];
 }
 
+bool TunesCompactSupport(const WidthTuner::Options& tuning) {
+  return tuning.objective == WidthObjective::kPolicyValue && !tuning.per_kernel;
+}
+
 TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Options& tuning,
                                const Domain& domain, const SampleSet& samples,
                                const ExactSolution& exact, double gamma, std::uint64_t seed,
@@ -32,8 +36,7 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
                                const std::vector<double>& scan) {
   const BasisType type = method.basis.type;
   const double support = method.basis.support;
-  if (support != kFullSupport &&
-      (tuning.objective != WidthObjective::kPolicyValue || tuning.per_kernel)) {
+  if (support != kFullSupport && !TunesCompactSupport(tuning)) {
     throw InvalidArgument(
         fmt::format("a compact support (C = {}) is tuned by policy-value with one width only: {} "
                     "differentiates full kernels",
@@ -76,27 +79,27 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
   problem.domain = &domain;
   problem.exact = &exact;
   problem.gamma = gamma;
+  // With a compact support, the cut kernels of `ggk lspi --support C`: the basis cuts at
+  // C sigma_j itself, so every width takes the same list of every reachable state's distance in
+  // the full table (the values a bounded search returns, bit for bit).
+  KernelNeighbourhoods within;
+  if (support != kFullSupport) {
+    within.num_states = n;
+    within.columns.resize(static_cast<std::size_t>(p));
+    for (int j = 0; j < p; ++j) {
+      for (int s = 0; s < n; ++s) {
+        if (std::isfinite(distances(s, j)))
+          within.columns[static_cast<std::size_t>(j)].push_back(
+              {static_cast<NodeId>(s), distances(s, j)});
+      }
+    }
+  }
   const auto learn = [&](const std::vector<double>& sigmas) {
     std::vector<double> widths = sigmas.size() == 1 ? std::vector<double>(p, sigmas[0]) : sigmas;
-    std::shared_ptr<GaussianKernelBasis> basis;
-    if (support == kFullSupport) {
-      basis = std::make_shared<GaussianKernelBasis>(type, distances, widths, chosen);
-    } else {
-      // The cut kernels of `ggk lspi --support C` at these widths: the basis cuts at C sigma_j
-      // itself, from every reachable state's distance in the full table (the values a bounded
-      // search returns, bit for bit).
-      KernelNeighbourhoods within;
-      within.num_states = n;
-      within.columns.resize(static_cast<std::size_t>(p));
-      for (int j = 0; j < p; ++j) {
-        for (int s = 0; s < n; ++s) {
-          if (std::isfinite(distances(s, j)))
-            within.columns[static_cast<std::size_t>(j)].push_back(
-                {static_cast<NodeId>(s), distances(s, j)});
-        }
-      }
-      basis = std::make_shared<GaussianKernelBasis>(type, within, widths, chosen, support);
-    }
+    const auto basis =
+        support == kFullSupport
+            ? std::make_shared<GaussianKernelBasis>(type, distances, widths, chosen)
+            : std::make_shared<GaussianKernelBasis>(type, within, widths, chosen, support);
     const StateActionBasis features(basis, domain.num_actions(), method.extension, &model);
     return LearnAndScore(method, features, domain, samples, exact, gamma);
   };

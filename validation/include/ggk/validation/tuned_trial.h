@@ -57,6 +57,10 @@ struct TunedTrialResult {
 /// run then uses the kernels cut beyond C sigma, as RunTrial builds them.
 /// \throws InvalidArgument for a family other than GGK and OGK, or a compact support with
 ///   another objective or with tuning.per_kernel.
+/// Whether `tuning` can tune a compact support: policy-value with one width (the other objectives
+/// and the per-kernel refinement differentiate full kernels).
+bool TunesCompactSupport(const WidthTuner::Options& tuning);
+
 TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Options& tuning,
                                const Domain& domain, const SampleSet& samples,
                                const ExactSolution& exact, double gamma, std::uint64_t seed,
