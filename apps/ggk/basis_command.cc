@@ -43,6 +43,7 @@ struct BasisFlags {
   int levels = 10;
   double precision = 1e-10;
   std::string dw_order = "global-first";
+  std::string dw_construction = "qr-tree";
   std::string out;
   bool json = false;
 };
@@ -74,6 +75,7 @@ void Run(const BasisFlags& flags) {
   options.dw.levels = flags.levels;
   options.dw.precision = flags.precision;
   options.dw.order = DiffusionWaveletOrderFromString(flags.dw_order);
+  options.dw.construction = DiffusionWaveletConstructionFromString(flags.dw_construction);
   Rng rng = Rng::ForStream(flags.seed, 0, StreamPurpose::kCenters);
   const std::unique_ptr<StateBasis> basis = CreateStateBasis(options, *domain, graph, rng);
   const double time_ms = started.ElapsedMs();
@@ -122,10 +124,16 @@ void Run(const BasisFlags& flags) {
                          *std::max_element(gle->residuals().begin(), gle->residuals().end()));
   }
   if (const auto* dw = dynamic_cast<const DiffusionWaveletBasis*>(basis.get())) {
+    j["construction"] = flags.dw_construction;
+    j["dw_solver"] = dw->solver();
+    j["first_level"] = dw->first_level();
     j["level_sizes"] = dw->level_sizes();
     j["dictionary_size"] = dw->dictionary_size();
-    detail = fmt::format("level sizes {}, dictionary {} functions",
-                         fmt::join(dw->level_sizes(), " "), dw->dictionary_size());
+    detail = fmt::format(
+        "{} construction ({}), level sizes {} from level {}, dictionary {} "
+        "functions",
+        flags.dw_construction, dw->solver(), fmt::join(dw->level_sizes(), " "), dw->first_level(),
+        dw->dictionary_size());
   }
   if (!basis->centers().empty()) {
     detail = fmt::format("sigma {}, centers {} ({})", flags.sigma, fmt::join(basis->centers(), ","),
@@ -195,6 +203,12 @@ void AddBasisCommand(CLI::App& app) {
   command->add_option("--dw-order", flags->dw_order, "DW: global-first or local-first")
       ->capture_default_str()
       ->check(CLI::IsMember(EnumNames(kDiffusionWaveletOrderNames)));
+  command
+      ->add_option("--dw-construction", flags->dw_construction,
+                   "DW: qr-tree (the authors' tree, dense) or spectral (sparse eigenspaces, "
+                   "coarse levels only; global-first)")
+      ->capture_default_str()
+      ->check(CLI::IsMember(EnumNames(kDiffusionWaveletConstructionNames)));
   command->add_option("--out", flags->out, "CSV: state,x,y (theta1,theta2 for the arm),f0..f{P-1}");
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->callback([flags] { Run(*flags); });

@@ -17,6 +17,12 @@ Eigen::SparseMatrix<double> Laplacian(const Graph& graph, bool normalized);
 /// T = D^-1/2 W D^-1/2 (rows and columns of isolated nodes are zero).
 Eigen::SparseMatrix<double> NormalizedAdjacency(const Graph& graph);
 
+/// Sylvester's law of inertia: the number of eigenvalues of the symmetric `matrix` below x, the
+/// number of negative pivots of a sparse LDL^T factorisation of matrix - x I. -1 when the
+/// factorisation (without pivoting, so possibly unstable on an indefinite matrix) fails or meets
+/// a pivot too small to trust.
+int EigenvaluesBelow(const Eigen::SparseMatrix<double>& matrix, double x);
+
 /// The smallest eigenpairs of a sparse symmetric positive semi-definite L by shift-invert
 /// Lanczos around `shift` (< 0), with deflation passes until no eigenvalue below the count-th is
 /// missing. Returns false with a message when a pass fails. Bit for bit the same for any

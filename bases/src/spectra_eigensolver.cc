@@ -76,31 +76,6 @@ class ProjectedShiftInvert {
   const Eigen::MatrixXd& v_;
 };
 
-// Sylvester's law of inertia: the number of eigenvalues of the symmetric `matrix` below x equals
-// the number of negative pivots of an LDL^T factorisation of matrix - x I. -1 when the
-// factorisation (without pivoting, so possibly unstable on an indefinite matrix) fails or meets
-// a pivot too small to trust.
-int EigenvaluesBelow(const Eigen::SparseMatrix<double>& matrix, double x) {
-  Eigen::SparseMatrix<double> shifted = matrix;
-  for (Eigen::Index i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) -= x;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor(shifted);
-  if (factor.info() != Eigen::Success) return -1;
-  const Eigen::VectorXd d = factor.vectorD();
-  double scale = 0.0;
-  for (Eigen::Index k = 0; k < matrix.outerSize(); ++k) {
-    double column = 0.0;
-    for (Eigen::SparseMatrix<double>::InnerIterator it(matrix, k); it; ++it)
-      column += std::abs(it.value());
-    scale = std::max(scale, column);
-  }
-  int negative = 0;
-  for (Eigen::Index i = 0; i < d.size(); ++i) {
-    if (!std::isfinite(d[i]) || std::abs(d[i]) < 1e-13 * std::max(1.0, scale)) return -1;
-    negative += d[i] < 0.0 ? 1 : 0;
-  }
-  return negative;
-}
-
 }  // namespace
 
 bool SmallestEigenpairs(const Eigen::SparseMatrix<double>& laplacian, int count, double shift,

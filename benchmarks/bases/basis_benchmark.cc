@@ -111,6 +111,27 @@ void BM_Basis_DW(benchmark::State& state) {
     state.counters["m2_density"] = density(kept.levels()[1].operator_matrix);
 }
 
+// The spectral construction (sparse inertia counts and shift-invert Lanczos on I - T^2 above
+// 1,000 states), same p and precision; counters: the finest level built and the size of the
+// built levels' dictionary.
+void BM_Basis_DW_Spectral(benchmark::State& state) {
+  const Maze& maze = MazeOf(static_cast<int>(state.range(0)));
+  ggk::DiffusionWaveletBasis::Options options;
+  options.num_features = 40;
+  options.construction = ggk::DiffusionWaveletConstruction::kSpectral;
+  int first_level = 0;
+  int dictionary = 0;
+  for (auto _ : state) {
+    const ggk::DiffusionWaveletBasis basis(maze.graph, options);
+    benchmark::DoNotOptimize(basis.values().data());
+    first_level = basis.first_level();
+    dictionary = basis.dictionary_size();
+  }
+  Label(state, maze);
+  state.counters["first_level"] = first_level;
+  state.counters["dictionary"] = dictionary;
+}
+
 }  // namespace
 
 BENCHMARK(BM_Basis_GGK)
@@ -130,5 +151,12 @@ BENCHMARK(BM_Basis_GLE_Dense)
     ->ArgsProduct({{300, 1000, 3000}, {40}, {0}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Basis_DW)->Args({300})->Args({1000})->Args({2000})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Basis_DW_Spectral)
+    ->Args({300})
+    ->Args({1000})
+    ->Args({2000})
+    ->Args({10000})
+    ->Args({100000})
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

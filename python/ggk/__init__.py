@@ -89,10 +89,13 @@ def LaplacianEigen(domain, graph, count=10):
     return _basis("gle", domain, graph, count, 5.0, "goals-uniform", 1, None, 1)
 
 
-def DiffusionWavelets(domain, graph, count=10):
-    """`count` diffusion wavelets of Coifman and Maggioni, the most global first. Returns a
-    StateBasis."""
-    return _basis("dw", domain, graph, count, 5.0, "goals-uniform", 1, None, 1)
+def DiffusionWavelets(domain, graph, count=10, construction="qr-tree"):
+    """`count` diffusion wavelets of Coifman and Maggioni, the most global first (10 levels,
+    precision 1e-10). construction: 'qr-tree' (the authors' multiscale QR tree, dense) or
+    'spectral' (ggk's sparse construction of the same spaces from eigenvectors of I - T^2, coarse
+    levels only; not the paper's algorithm). Returns a StateBasis."""
+    return _ggk._make_basis("dw", domain, graph, int(count), 5.0, "goals-uniform", 1, [], 1,
+                            construction)
 
 
 def lspi(domain, samples, basis="ggk", kernels=20, sigma=5.0, seed=1, *, centers="",

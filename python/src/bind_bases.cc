@@ -53,7 +53,8 @@ void BindBases(py::module_& m) {
       "_make_basis",
       [](const std::string& family, const Domain& domain, const Graph& graph, int count,
          double sigma, const std::string& centers, std::uint64_t seed,
-         const std::vector<StateId>& center_states, int threads) {
+         const std::vector<StateId>& center_states, int threads,
+         const std::string& dw_construction) {
         BasisOptions options;
         options.type = BasisTypeFromString(family);
         options.num_features = count;
@@ -61,6 +62,7 @@ void BindBases(py::module_& m) {
         options.centers.strategy = CenterStrategyFromString(centers);
         options.centers.centers = center_states;
         options.ggk.num_threads = threads;
+        options.dw.construction = DiffusionWaveletConstructionFromString(dw_construction);
         options.Validate();
         if (static_cast<int>(graph.num_nodes()) != domain.num_states()) {
           throw InvalidArgument(fmt::format("the graph has {} nodes, the domain {} states",
@@ -72,7 +74,8 @@ void BindBases(py::module_& m) {
         return std::shared_ptr<StateBasis>(CreateStateBasis(options, domain, graph, rng));
       },
       py::arg("family"), py::arg("domain"), py::arg("graph"), py::arg("count"), py::arg("sigma"),
-      py::arg("centers"), py::arg("seed"), py::arg("center_states"), py::arg("threads"));
+      py::arg("centers"), py::arg("seed"), py::arg("center_states"), py::arg("threads"),
+      py::arg("dw_construction") = "qr-tree");
 }
 
 }  // namespace ggk::python

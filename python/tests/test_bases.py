@@ -61,6 +61,26 @@ def test_diffusion_wavelets_and_views(problem):
     np.testing.assert_array_equal(values, expected)  # the view kept the basis alive
 
 
+def test_spectral_diffusion_wavelets_span_the_eigenspaces_of_t(problem):
+    maze, graph = problem
+    w = graph.to_scipy().toarray()
+    w = np.maximum(w != 0, (w != 0).T).astype(float)  # the symmetrised 0/1 adjacency
+    d = w.sum(axis=1)
+    t = w / np.sqrt(np.outer(d, d))
+    lam, vectors = np.linalg.eigh(t)
+    # V_10: the eigenvectors with |lambda|^512 >= 1e-10, the coarsest scaling functions.
+    top = vectors[:, np.abs(lam) ** 512 >= 1e-10]
+    count = top.shape[1]
+    basis = ggk.DiffusionWavelets(maze, graph, count=count, construction="spectral")
+    f = basis.values
+    np.testing.assert_allclose(f.T @ f, np.eye(count), atol=1e-10)
+    # The same space: each basis lies in the other's span.
+    np.testing.assert_allclose(top @ (top.T @ f), f, atol=1e-9)
+    np.testing.assert_allclose(f @ (f.T @ top), top, atol=1e-9)
+    with pytest.raises(ValueError, match="diffusion wavelet construction"):
+        ggk.DiffusionWavelets(maze, graph, count=3, construction="wavelet")
+
+
 def test_basis_errors(problem):
     maze, graph = problem
     with pytest.raises(ValueError, match="sigma"):

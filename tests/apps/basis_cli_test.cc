@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "ggk/bases/diffusion_wavelet_basis.h"
 #include "ggk/bases/state_basis_factory.h"
 #include "ggk/graph/sample_graph.h"
 #include "testing/cli_runner.h"
@@ -78,6 +79,44 @@ TEST_F(GgkBasis, CsvEqualsTheLibraryForEveryFamily) {
         EXPECT_EQ(fields[3 + k], basis->values()(s, k)) << family << " " << s << " " << k;
     }
   }
+}
+
+TEST_F(GgkBasis, SpectralWaveletsEqualTheLibraryAndReportTheirLevels) {
+  const GridWorld maze = GridWorld::FromFile(maze_path_);
+  const Graph graph = BuildSampleGraph(SampleSet::ReadCsv(samples_, &maze), maze);
+  const std::string csv = folder_.File("dw.csv");
+  const CommandResult run =
+      Ggk("basis" + maze_flag_ + " --samples " + samples_ +
+          " --basis dw --dw-construction spectral --kernels 6 --out " + csv + " --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  DiffusionWaveletBasis::Options options;
+  options.num_features = 6;
+  options.construction = DiffusionWaveletConstruction::kSpectral;
+  const DiffusionWaveletBasis basis(graph, options);
+  EXPECT_EQ(j["construction"], "spectral");
+  EXPECT_EQ(j["dw_solver"], basis.solver());
+  EXPECT_EQ(j["first_level"], basis.first_level());
+  EXPECT_EQ(j["level_sizes"].get<std::vector<int>>(), basis.level_sizes());
+  std::istringstream in(ReadAll(csv));
+  std::string line;
+  std::getline(in, line);
+  for (StateId s = 0; std::getline(in, line); ++s) {
+    std::stringstream row(line);
+    std::vector<double> fields;
+    for (std::string field; std::getline(row, field, ',');) fields.push_back(std::stod(field));
+    ASSERT_EQ(fields.size(), 9u);
+    for (int k = 0; k < 6; ++k) EXPECT_EQ(fields[3 + k], basis.values()(s, k)) << s << " " << k;
+  }
+  const CommandResult local =
+      Ggk("basis" + maze_flag_ + " --samples " + samples_ +
+          " --basis dw --dw-construction spectral --dw-order local-first --kernels 6");
+  EXPECT_EQ(local.status, 2);
+  EXPECT_THAT(local.err, HasSubstr("local-first needs the qr-tree construction"));
+  const CommandResult unknown =
+      Ggk("basis" + maze_flag_ + " --samples " + samples_ + " --basis dw --dw-construction svd");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_THAT(unknown.err, HasSubstr("svd"));
 }
 
 TEST_F(GgkBasis, PlotDrawsTheBasisOverTheMaze) {

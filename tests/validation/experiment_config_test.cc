@@ -122,6 +122,10 @@ TEST_F(ExperimentConfigTest, KeysThatDoNotApplyAreRefused) {
               HasSubstr("field 'methods[0].tune': applies only to ogk, ggk"));
   EXPECT_THAT(Error(Config("{\"name\": \"G\", \"levels\": 3}")),
               HasSubstr("field 'methods[0].levels': applies only to dw"));
+  EXPECT_THAT(Error(Config("{\"name\": \"G\", \"construction\": \"spectral\"}")),
+              HasSubstr("field 'methods[0].construction': applies only to dw"));
+  EXPECT_THAT(Error(Config("{\"name\": \"D\", \"basis\": \"dw\", \"construction\": \"svd\"}")),
+              HasSubstr("svd"));
   EXPECT_THAT(Error(Config("{\"name\": \"G\", \"center_states\": [1]}")),
               HasSubstr("applies only to centers explicit"));
   EXPECT_THAT(Error(Config("{\"name\": \"G\", \"tune\": \"mspbe\", \"tune_starts\": [0.1]}")),
@@ -207,7 +211,8 @@ TEST_F(ExperimentConfigTest, CanonicalJsonRoundTrips) {
       "true, \"tune_shrinkage\": 0.3, \"tune_rounds\": 2, \"tune_folds\": 4, \"tune_starts\": [2, "
       "3.5], \"tune_screen\": false, \"tune_min_sigma\": 0.5, \"tune_max_sigma\": 20, \"sigma\": "
       "[0.1, 1e-3], \"kernels\": [3, 9]}, {\"name\": \"D\", \"basis\": \"dw\", \"levels\": 4, "
-      "\"precision\": 1e-6}, {\"name\": \"L\", \"basis\": \"gle\", \"normalized\": true}, "
+      "\"precision\": 1e-6, \"construction\": \"spectral\"}, {\"name\": \"L\", \"basis\": \"gle\", "
+      "\"normalized\": true}, "
       "{\"name\": \"E\", \"centers\": \"explicit\", \"center_states\": [3, 1], "
       "\"support\": 2.5}, {\"name\": \"R\", \"tune\": \"policy-value\", \"tune_per_kernel\": "
       "true, \"tune_refine_objective\": \"mspbe\"}, {\"name\": \"C\", \"tune\": \"policy-value\", "
@@ -228,6 +233,8 @@ TEST_F(ExperimentConfigTest, CanonicalJsonRoundTrips) {
   EXPECT_EQ(back.methods[0].method.basis.support, kFullSupport);
   EXPECT_EQ(back.methods[4].method.tuning.refine_objective, WidthObjective::kMspbe);
   EXPECT_EQ(back.methods[5].method.basis.support, 3.0);
+  EXPECT_EQ(back.methods[1].method.basis.dw.construction, DiffusionWaveletConstruction::kSpectral);
+  EXPECT_EQ(back.methods[0].method.basis.dw.construction, DiffusionWaveletConstruction::kQrTree);
   EXPECT_TRUE(back.methods[5].method.tune);
   EXPECT_EQ(back.methods[5].method.tuning.objective, WidthObjective::kPolicyValue);
   EXPECT_NE(c.CanonicalJson().find("\"tune_refine_objective\": \"mspbe\""), std::string::npos);

@@ -168,6 +168,14 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        },
        [](const MethodSweep& m) { return Json(m.method.basis.dw.precision); },
        IsDw},
+      {{"construction", "string", Choices(kDiffusionWaveletConstructionNames), "qr-tree", "dw", "",
+        "diffusion-wavelet construction: the authors' QR tree, or spectral (ggk's sparse "
+        "eigenspace construction of the coarse levels, not the paper's algorithm)"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.basis.dw.construction = ReadEnum(f, &DiffusionWaveletConstructionFromString);
+       },
+       [](const MethodSweep& m) { return Json(ToString(m.method.basis.dw.construction)); },
+       IsDw},
       {{"solver", "string", Choices(kLinearSolverTypeNames), "auto", "", "",
         "LSTD-Q back-end (auto: dense-qr for dense bases, sparse-lu, sparse-qr or bicgstab for "
         "sparse ones)"},
