@@ -282,7 +282,7 @@ void DiffusionWaveletBasis::BuildSpectral(const Graph& graph, const Options& opt
   Eigen::SparseMatrix<double> identity(n, n);
   identity.setIdentity();
   const Eigen::SparseMatrix<double> l2 = (identity - t * t).pruned();
-  const bool dense = n <= options.dense_threshold;
+  bool dense = n <= options.dense_threshold;
 
   // |lambda| (descending) and the eigenvectors U of T found so far: all of them on the dense
   // path, the leading ones of I - T^2 (mu = 1 - lambda^2 ascending) on the sparse path.
@@ -309,8 +309,7 @@ void DiffusionWaveletBasis::BuildSpectral(const Graph& graph, const Options& opt
   };
   if (dense) dense_spectrum();
   // K_j = #{|lambda|^(t_j) >= precision}: counted in the spectrum on the dense path; on the
-  // sparse one by Sylvester's inertia, of I - T^2 below 1 - precision^(2 / t_j) for j >= 2 and of
-  // T at -precision and +precision for j = 1.
+  // sparse one by Sylvester's inertia of I - T^2 below 1 - precision^(2 / t_j), j >= 2.
   std::map<int, int> counts{{0, static_cast<int>(n)}};
   const auto inertia = [&](const Eigen::SparseMatrix<double>& matrix, double x, int level) {
     // An eigenvalue at x makes the pivots unreliable: move x by 1e-9 of it either way.
@@ -327,12 +326,16 @@ void DiffusionWaveletBasis::BuildSpectral(const Graph& graph, const Options& opt
     if (auto it = counts.find(level); it != counts.end()) return it->second;
     const double log_precision = std::log(options.precision);
     int kept = 0;
+    if (!dense && level == 1) {
+      // Level 1's criterion |lambda| >= precision is lost in mu = 1 - lambda^2, and an LDL^T
+      // of the indefinite T -+ precision I without pivoting is not to be trusted: the whole
+      // spectrum (the selection then needs nearly all of it anyway).
+      dense_spectrum();
+      dense = true;
+    }
     if (dense) {
       kept = static_cast<int>(
           (DiffusionTime(level) * magnitude.array().log() >= log_precision).count());
-    } else if (level == 1) {
-      kept = static_cast<int>(n) -
-             (inertia(t, options.precision, 1) - inertia(t, -options.precision, 1));
     } else {
       kept = inertia(l2, -std::expm1(2.0 * log_precision / DiffusionTime(level)), level);
     }
@@ -364,8 +367,7 @@ void DiffusionWaveletBasis::BuildSpectral(const Graph& graph, const Options& opt
   const int needed_level = take_wavelets.empty() ? top : first - 1;
   const int needed = count(needed_level);
   if (!dense) {
-    // Level 1's criterion |lambda| >= precision is lost in mu = 1 - lambda^2: the whole spectrum.
-    if (needed_level <= 1 || 3 * static_cast<Eigen::Index>(needed) > n) {
+    if (needed_level == 0 || 3 * static_cast<Eigen::Index>(needed) > n) {
       dense_spectrum();
     } else {
       const double theta =

@@ -207,6 +207,20 @@ TEST(DiffusionWaveletBasis, SpectralLanczosPathGivesTheDensePathsFunctions) {
   }
 }
 
+TEST_F(TwoRoomWavelets, SpectralLevelOneComesFromTheWholeSpectrum) {
+  // |lambda| >= 1e-10 cannot be read from mu = 1 - lambda^2: a one-level tree, even with Lanczos
+  // asked for, counts K_1 on the dense spectrum.
+  const Graph graph = BuildGridGraph(GridWorld::FromFile(testing::MazePath("two_room")));
+  DiffusionWaveletBasis::Options options = SpectralOptions(40, 0);
+  options.levels = 1;
+  const DiffusionWaveletBasis spectral(graph, options);
+  EXPECT_EQ(spectral.solver(), "dense");
+  EXPECT_EQ(spectral.first_level(), 1);
+  EXPECT_EQ(spectral.level_sizes(), std::vector<int>{DenseSpectrum(graph).Size(1, 1e-10)});
+  EXPECT_EQ(spectral.level_sizes(), std::vector<int>{basis_->level_sizes().front()});
+  EXPECT_LT(OrthonormalityError(spectral.values()), 1e-9);
+}
+
 TEST(DiffusionWaveletBasis, SpectralConstructionRefusesLocalFirst) {
   const Graph graph = Graph::Undirected(4, {{0, 1, 1}, {1, 2, 1}, {2, 3, 1}});
   DiffusionWaveletBasis::Options options = SpectralOptions(2, 1000);
