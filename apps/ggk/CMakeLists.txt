@@ -11,6 +11,7 @@ add_executable(ggk_cli
   maze_command.cc
   mpi_session.cc
   policy_command.cc
+  progress_lines.cc
   sample_command.cc
   solve_command.cc
   sp_command.cc

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -18,6 +19,7 @@
 #include "ggk/core/error.h"
 #include "ggk/core/stopwatch.h"
 #include "ggk/graph/sample_graph.h"
+#include "progress_lines.h"
 
 namespace ggk::cli {
 namespace {
@@ -46,6 +48,8 @@ struct BasisFlags {
   std::string dw_construction = "qr-tree";
   std::string out;
   bool json = false;
+  bool quiet = false;
+  double progress_after = 2.0;
 };
 
 void Run(const BasisFlags& flags) {
@@ -76,6 +80,9 @@ void Run(const BasisFlags& flags) {
   options.dw.precision = flags.precision;
   options.dw.order = DiffusionWaveletOrderFromString(flags.dw_order);
   options.dw.construction = DiffusionWaveletConstructionFromString(flags.dw_construction);
+  if (std::isnan(flags.progress_after))
+    throw InvalidArgument("--progress-after = nan must be a number");
+  if (!flags.quiet) options.dw.progress = DiffusionWaveletProgress(1000.0 * flags.progress_after);
   Rng rng = Rng::ForStream(flags.seed, 0, StreamPurpose::kCenters);
   const std::unique_ptr<StateBasis> basis = CreateStateBasis(options, *domain, graph, rng);
   const double time_ms = started.ElapsedMs();
@@ -211,6 +218,12 @@ void AddBasisCommand(CLI::App& app) {
       ->check(CLI::IsMember(EnumNames(kDiffusionWaveletConstructionNames)));
   command->add_option("--out", flags->out, "CSV: state,x,y (theta1,theta2 for the arm),f0..f{P-1}");
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
+  command->add_flag("--quiet", flags->quiet, "No progress lines on stderr");
+  command
+      ->add_option("--progress-after", flags->progress_after,
+                   "Seconds after which DW prints one progress line per level on stderr")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
   command->callback([flags] { Run(*flags); });
 }
 

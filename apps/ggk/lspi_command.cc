@@ -19,6 +19,7 @@
 #include "ggk/validation/state_table.h"
 #include "ggk/validation/trial.h"
 #include "lspi_flags.h"
+#include "progress_lines.h"
 
 namespace ggk::cli {
 namespace {
@@ -39,18 +40,6 @@ StateId TrajectoryStart(const Domain& domain, const std::string& from) {
         Printable(from), domain.num_states()));
   }
   return s;
-}
-
-// Progress on stderr once a run passes `after_ms` (off with --quiet): one line per LSPI
-// iteration.
-void PrintLspiProgress(const Lspi::Iteration& iteration, int number, double elapsed_ms,
-                       double after_ms) {
-  if (elapsed_ms < after_ms) return;
-  std::cerr << fmt::format(
-      "ggk lspi: iteration {}, ||dw|| = {:.3g}, {} policy changes, {} on {} features ({} "
-      "non-zeros), {:.1f} s\n",
-      number, iteration.weight_change, iteration.policy_changes, ToString(iteration.lstd.solver),
-      iteration.lstd.num_features, iteration.lstd.nnz, elapsed_ms / 1000.0);
 }
 
 void Run(const LspiFlags& flags) {
@@ -88,6 +77,7 @@ void Run(const LspiFlags& flags) {
                                const Lspi::Iteration& iteration, int number, double elapsed_ms) {
       PrintLspiProgress(iteration, number, elapsed_ms, after_ms);
     };
+    method.basis.dw.progress = DiffusionWaveletProgress(1000.0 * flags.progress_after);
   }
   method.lspi.lstd.solver = LinearSolverTypeFromString(flags.solver);
   method.lspi.lstd.ridge = flags.ridge;
@@ -268,7 +258,8 @@ void AddLspiCommand(CLI::App& app) {
   command->add_flag("--quiet", flags->quiet, "No progress lines on stderr");
   command
       ->add_option("--progress-after", flags->progress_after,
-                   "Seconds after which LSPI prints one progress line per iteration on stderr "
+                   "Seconds after which LSPI prints one progress line per iteration on stderr, and "
+                   "a DW basis one per level "
                    "(iteration, ||dw||, policy changes, solver, elapsed)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e6));

@@ -12,6 +12,7 @@
 
 #include "ggk/core/error.h"
 #include "ggk/core/memory_budget.h"
+#include "ggk/core/stopwatch.h"
 #include "graph_operators.h"
 
 namespace ggk {
@@ -222,6 +223,7 @@ DiffusionWaveletBasis::DiffusionWaveletBasis(const Graph& graph, const Options& 
 
 void DiffusionWaveletBasis::BuildQrTree(const Graph& graph, const Options& options) {
   const auto n = static_cast<Eigen::Index>(graph.num_nodes());
+  const Stopwatch started;
   // M, ExtPhi, Q, R, the next M and a level's functions: about six dense n x n matrices.
   CheckMemory(fmt::format("the diffusion-wavelet QR tree of {} states", n),
               6ULL * static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(n) * 8ULL);
@@ -258,6 +260,8 @@ void DiffusionWaveletBasis::BuildQrTree(const Graph& graph, const Options& optio
     }
     ext_phi = level.scaling;
     m = std::move(next);
+    if (options.progress)
+      options.progress(j, level.num_scaling, static_cast<int>(previous), started.ElapsedMs());
     levels_.push_back(std::move(level));
   }
   if (levels_.empty()) {
@@ -277,6 +281,7 @@ void DiffusionWaveletBasis::BuildSpectral(const Graph& graph, const Options& opt
         "takes the order global-first (local-first needs the qr-tree construction)");
   }
   const auto n = static_cast<Eigen::Index>(graph.num_nodes());
+  const Stopwatch started;
   const int p = options.num_features;
   const Eigen::SparseMatrix<double> t = internal::NormalizedAdjacency(graph);
   Eigen::SparseMatrix<double> identity(n, n);
@@ -418,6 +423,7 @@ void DiffusionWaveletBasis::BuildSpectral(const Graph& graph, const Options& opt
       }
       level.wavelets = band * w;
     }
+    if (options.progress) options.progress(j, count(j), count(j - 1), started.ElapsedMs());
     levels_.push_back(std::move(level));
   }
 }

@@ -108,6 +108,18 @@ TEST_F(GgkBasis, SpectralWaveletsEqualTheLibraryAndReportTheirLevels) {
     ASSERT_EQ(fields.size(), 9u);
     for (int k = 0; k < 6; ++k) EXPECT_EQ(fields[3 + k], basis.values()(s, k)) << s << " " << k;
   }
+  // Progress: one line per built level once past --progress-after, none with --quiet.
+  const std::string tree =
+      "basis" + maze_flag_ + " --samples " + samples_ + " --basis dw --kernels 6";
+  const CommandResult loud = Ggk(tree + " --progress-after 0");
+  ASSERT_EQ(loud.status, 0) << loud.err;
+  const auto lines = std::count(loud.err.begin(), loud.err.end(), '\n');
+  EXPECT_EQ(lines,
+            static_cast<long>(
+                nlohmann::json::parse(Ggk(tree + " --json --quiet").out)["level_sizes"].size()));
+  EXPECT_THAT(loud.err, HasSubstr("ggk: diffusion wavelets level 1: "));
+  EXPECT_EQ(Ggk(tree + " --progress-after 0 --quiet").err, "");
+  EXPECT_EQ(Ggk(tree).err, "");  // the tree on 47 states takes far less than 2 s
   const CommandResult local =
       Ggk("basis" + maze_flag_ + " --samples " + samples_ +
           " --basis dw --dw-construction spectral --dw-order local-first --kernels 6");

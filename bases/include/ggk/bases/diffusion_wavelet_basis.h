@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -69,15 +70,19 @@ class DiffusionWaveletBasis final : public StateBasis {
     double precision = 1e-10;
     DiffusionWaveletOrder order = DiffusionWaveletOrder::kGlobalFirst;
     DiffusionWaveletConstruction construction = DiffusionWaveletConstruction::kQrTree;
-    /// Spectral construction: the eigenpairs of I - T^2 by a dense eigensolver up to this many
-    /// states (and whenever the selection needs more than a third of the spectrum), by
-    /// shift-invert Lanczos above it. Only kGlobalFirst: the fine levels need the whole spectrum.
-    int dense_threshold = 1000;
+    /// Spectral construction: the eigenpairs of T by a dense eigensolver up to this many states
+    /// (and whenever the selection needs level 1 or more than a third of the spectrum); above
+    /// it those of I - T^2 block by block, each block of at most this many states dense, larger
+    /// ones by shift-invert Lanczos. Only kGlobalFirst: the fine levels need the whole spectrum.
+    int dense_threshold = 200;
     /// Spectral construction: Lanczos reorthogonalisation threads (0: all); the result is the
     /// same for any count.
     int num_threads = 0;
     /// QR tree: keep each level's operator M_j and Q_j (for tests and studies; O(J n^2) memory).
     bool keep_levels = false;
+    /// Called after each level is built with the level j, K_j, K_{j-1} and the milliseconds since
+    /// the construction started (the command line prints progress from it); empty: not called.
+    std::function<void(int level, int kept, int previous, double elapsed_ms)> progress;
     void Validate() const;
   };
 
