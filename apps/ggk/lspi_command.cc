@@ -72,6 +72,7 @@ void Run(const LspiFlags& flags) {
                                       std::isnan(flags.support) ? "support" : "progress-after"));
   }
   if (flags.support > 0.0) method.basis.support = flags.support;
+  method.basis.dw.construction = DiffusionWaveletConstructionFromString(flags.dw_construction);
   if (!flags.quiet) {
     method.lspi.progress = [after_ms = 1000.0 * flags.progress_after](
                                const Lspi::Iteration& iteration, int number, double elapsed_ms) {
@@ -155,6 +156,8 @@ void Run(const LspiFlags& flags) {
     j["support"] = method.basis.support == kFullSupport ? nlohmann::json("full")
                                                         : nlohmann::json(method.basis.support);
     j["basis_nonzeros"] = r.basis_nonzeros;
+    if (method.basis.type == BasisType::kDiffusionWavelet)
+      j["dw_construction"] = ToString(method.basis.dw.construction);
     // Domains with a policy test (the arm): the share of its starts that reach a goal.
     j["success_rate"] = test != nullptr ? nlohmann::json(r.metrics.success_rate) : nlohmann::json();
     j["test_starts"] = r.metrics.test_starts;
@@ -250,6 +253,12 @@ void AddLspiCommand(CLI::App& app) {
   command->add_option("--sigma", flags->sigma, "Gaussian width")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--dw-construction", flags->dw_construction,
+                   "DW: qr-tree (the authors' tree, dense) or spectral (sparse eigenspaces, coarse "
+                   "levels only)")
+      ->capture_default_str()
+      ->check(CLI::IsMember(EnumNames(kDiffusionWaveletConstructionNames)));
   command
       ->add_option("--support", flags->support,
                    "Compact support C of ogk and ggk: kernels are 0 beyond C sigma (along the "

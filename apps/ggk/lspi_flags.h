@@ -17,6 +17,7 @@ struct LspiFlags {
   double sigma = 5.0;
   // Compact support C of ogk/ggk (0: full support).
   double support = 0.0;
+  std::string dw_construction = "qr-tree";
   bool quiet = false;
   double progress_after = 2.0;
   std::string center_strategy;

@@ -39,6 +39,28 @@ TEST(GgkLspi, TabularFeaturesLearnTheOptimalPolicy) {
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 48);
 }
 
+// With p = n both diffusion-wavelet constructions span every function of the states, so LSTD-Q
+// solves the tabular problem in another basis: the same iterations and the exact solution.
+TEST(GgkLspi, BothWaveletConstructionsWithEveryFunctionSolveTheTabularProblem) {
+  const std::string base = "lspi --domain maze:" + testing::MazePath("sutton") +
+                           " --walks 40 --length 300 --seed 21 --max-iterations 60 --json --basis ";
+  const CommandResult tabular = Ggk(base + "tabular");
+  ASSERT_EQ(tabular.status, 0) << tabular.err;
+  const nlohmann::json t = nlohmann::json::parse(tabular.out);
+  for (const std::string construction : {"qr-tree", "spectral"}) {
+    const CommandResult run = Ggk(base + "dw --kernels 47 --dw-construction " + construction);
+    ASSERT_EQ(run.status, 0) << run.err;
+    const nlohmann::json j = nlohmann::json::parse(run.out);
+    EXPECT_EQ(j["dw_construction"], construction);
+    EXPECT_EQ(j["fraction_optimal"], 1.0) << construction;
+    EXPECT_LT(j["mse"].get<double>(), 1e-18) << construction;
+    EXPECT_EQ(j["iterations"], t["iterations"]) << construction;
+  }
+  const CommandResult bad = Ggk(base + "dw --dw-construction svd");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_THAT(bad.err, HasSubstr("svd"));
+}
+
 // The sparse path from the command line: auto picks a sparse back-end for tabular and
 // compact-support features, reports it with A's non-zeros, gives the weights of the dense path
 // (--solver dense-qr), prints progress when asked, and refuses a support where it does not apply.
