@@ -210,12 +210,7 @@ void AddBasisCommand(CLI::App& app) {
   command->add_option("--dw-order", flags->dw_order, "DW: global-first or local-first")
       ->capture_default_str()
       ->check(CLI::IsMember(EnumNames(kDiffusionWaveletOrderNames)));
-  command
-      ->add_option("--dw-construction", flags->dw_construction,
-                   "DW: qr-tree (the authors' tree, dense) or spectral (sparse eigenspaces, "
-                   "coarse levels only; global-first)")
-      ->capture_default_str()
-      ->check(CLI::IsMember(EnumNames(kDiffusionWaveletConstructionNames)));
+  AddDwConstructionOption(command, flags->dw_construction);
   command->add_option("--out", flags->out, "CSV: state,x,y (theta1,theta2 for the arm),f0..f{P-1}");
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->add_flag("--quiet", flags->quiet, "No progress lines on stderr");

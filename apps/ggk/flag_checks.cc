@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "ggk/bases/diffusion_wavelet_basis.h"
 #include "ggk/core/error.h"
 
 namespace ggk::cli {
@@ -87,6 +88,15 @@ CLI::Option* AddGammaOption(CLI::App* command, double& gamma) {
   return command->add_option("--gamma", gamma, "Discount factor, 0 <= gamma < 1")
       ->capture_default_str()
       ->check(HalfOpen(0.0, 1.0));
+}
+
+CLI::Option* AddDwConstructionOption(CLI::App* command, std::string& construction) {
+  return command
+      ->add_option("--dw-construction", construction,
+                   "DW: qr-tree (the authors' tree, dense) or spectral (ggk's sparse construction "
+                   "of the same spaces, coarse levels only, global-first; docs/notation.md)")
+      ->capture_default_str()
+      ->check(CLI::IsMember(EnumNames(kDiffusionWaveletConstructionNames)));
 }
 
 }  // namespace ggk::cli

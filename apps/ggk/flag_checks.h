@@ -27,4 +27,7 @@ std::pair<int, int> ParseWidthByHeight(const std::string& flag, const std::strin
 /// Adds `--gamma` (0 <= gamma < 1, default 0.9 shown).
 CLI::Option* AddGammaOption(CLI::App* command, double& gamma);
 
+/// Adds `--dw-construction` (qr-tree or spectral, default shown).
+CLI::Option* AddDwConstructionOption(CLI::App* command, std::string& construction);
+
 }  // namespace ggk::cli

@@ -253,12 +253,7 @@ void AddLspiCommand(CLI::App& app) {
   command->add_option("--sigma", flags->sigma, "Gaussian width")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  command
-      ->add_option("--dw-construction", flags->dw_construction,
-                   "DW: qr-tree (the authors' tree, dense) or spectral (sparse eigenspaces, coarse "
-                   "levels only)")
-      ->capture_default_str()
-      ->check(CLI::IsMember(EnumNames(kDiffusionWaveletConstructionNames)));
+  AddDwConstructionOption(command, flags->dw_construction);
   command
       ->add_option("--support", flags->support,
                    "Compact support C of ogk and ggk: kernels are 0 beyond C sigma (along the "
