@@ -225,7 +225,7 @@ void DiffusionWaveletBasis::BuildQrTree(const Graph& graph, const Options& optio
   const auto n = static_cast<Eigen::Index>(graph.num_nodes());
   const Stopwatch started;
   // M, ExtPhi, Q, R, the next M and a level's functions: about six dense n x n matrices.
-  CheckMemory(fmt::format("the diffusion-wavelet QR tree of {} states", n),
+  CheckMemory(fmt::format("the diffusion-wavelet QR tree of the {}-state graph", n),
               6ULL * static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(n) * 8ULL);
   Eigen::MatrixXd m = Eigen::MatrixXd(internal::NormalizedAdjacency(graph));
   Eigen::MatrixXd ext_phi = Eigen::MatrixXd::Identity(n, n);

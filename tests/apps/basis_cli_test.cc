@@ -120,6 +120,14 @@ TEST_F(GgkBasis, SpectralWaveletsEqualTheLibraryAndReportTheirLevels) {
   EXPECT_THAT(loud.err, HasSubstr("ggk: diffusion wavelets level 1: "));
   EXPECT_EQ(Ggk(tree + " --progress-after 0 --quiet").err, "");
   EXPECT_EQ(Ggk(tree).err, "");  // the tree on 47 states takes far less than 2 s
+  // Both constructions check their dense matrices against the memory budget before allocating.
+  for (const std::string construction : {"qr-tree", "spectral"}) {
+    const CommandResult small = Shell("GGK_MEMORY_LIMIT=60K " + std::string(GGK_BINARY) + " " +
+                                      tree + " --dw-construction " + construction);
+    EXPECT_EQ(small.status, 2) << construction;
+    EXPECT_THAT(small.err, HasSubstr("47-state")) << construction;
+    EXPECT_THAT(small.err, HasSubstr("more than the 61440 bytes ggk may use")) << construction;
+  }
   const CommandResult local =
       Ggk("basis" + maze_flag_ + " --samples " + samples_ +
           " --basis dw --dw-construction spectral --dw-order local-first --kernels 6");
