@@ -34,6 +34,7 @@ option(GGK_PYTHON "Build the Python package ggk (pybind11)" ${_ggk_python_defaul
 option(GGK_MPI "Build ggk experiment with MPI (Open MPI)" ${_ggk_python_default})
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
+include(cmake/GgkBuildTools.cmake)
 include(cmake/GgkDependencies.cmake)
 include(cmake/GgkTargets.cmake)
 

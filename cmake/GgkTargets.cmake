@@ -7,6 +7,14 @@ target_compile_options(ggk_build_flags INTERFACE -Wall -Wextra -Wpedantic -Wshad
 # path of the build machine ends up in a binary (tests/install/run.sh checks).
 target_compile_options(ggk_build_flags INTERFACE
   -ffile-prefix-map=${PROJECT_SOURCE_DIR}/= -ffile-prefix-map=${PROJECT_BINARY_DIR}/=)
+# ccache (cmake/GgkBuildTools.cmake) hands the compiler the paths under the checkout relative to
+# the build folder (../core/src/x.cc from build/); this map gives them the same names as the
+# absolute map above, so a cached object and a fresh one say core/src/x.cc alike.
+file(RELATIVE_PATH _ggk_source_from_build ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+if(_ggk_source_from_build MATCHES "^(\\.\\./)*\\.\\.$")
+  target_compile_options(ggk_build_flags INTERFACE -ffile-prefix-map=${_ggk_source_from_build}/=)
+endif()
+target_link_options(ggk_build_flags INTERFACE ${GGK_LINK_OPTIONS})
 if(GGK_FUZZ)
   # Coverage for libFuzzer in every ggk library; the harnesses link -fsanitize=fuzzer. Line
   # tables only: a finding's stack trace keeps file:line, and the build is a quarter faster.

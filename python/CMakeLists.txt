@@ -37,7 +37,7 @@ install(FILES ${_ggk_python_files} DESTINATION ${GGK_PYTHON_INSTALL_DIR}/ggk)
 if(GGK_BUILD_TESTS)
   add_test(NAME python_tests
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(python_tests PROPERTIES
+  set_tests_properties(python_tests PROPERTIES LABELS python
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GGK_SOURCE=${PROJECT_SOURCE_DIR};GGK_BINARY=$<TARGET_FILE:ggk_cli>;MPLBACKEND=Agg"
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
@@ -50,5 +50,5 @@ if(GGK_BUILD_TESTS)
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/benchmarks/python/shortest_paths_vs_scipy.py
             --side 60 --repetitions 2)
   set_tests_properties(python_benchmark_smoke_overhead python_benchmark_smoke_shortest_paths
-    PROPERTIES LABELS smoke ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+    PROPERTIES LABELS "smoke;python" ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()

@@ -1,13 +1,16 @@
 // Example: bring your own continuous-state simulator. A walker on a 2-D plane with a wall down the
 // middle (4 <= x <= 6, open only for y >= 8) learns to reach the goal region x > 9 from random
 // walks: SOM units, the unit graph, continuous GGK (Eq. 21) or OGK, LSPI, then the learned model
-// acts. Five seeds each for GGK and OGK; the first GGK model is saved when a path is given. Built
-// and run by ctest (docs_example_continuous_pipeline), so it cannot drift from the library.
+// acts. Five seeds each for GGK and OGK (--seeds N for fewer or more); the first GGK model is saved
+// when a path is given. Built and run by ctest (docs_example_continuous_pipeline, with two seeds
+// to keep the sanitizer run short), so it cannot drift from the library.
 //
-//   build/docs/examples/continuous_pipeline [MODEL_OUT.json]
+//   build/docs/examples/continuous_pipeline [--seeds N] [MODEL_OUT.json]
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <memory>
 
 #include "ggk/core/continuous_domain.h"
@@ -109,14 +112,34 @@ int Run(const WalledPlane& domain, ggk::BasisType basis, std::uint64_t seed,
 }
 
 int main(int argc, char** argv) {
+  int seeds = 5;
+  const char* model_out = nullptr;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--seeds") == 0) {
+      char* end = nullptr;
+      const long n = i + 1 < argc ? std::strtol(argv[++i], &end, 10) : 0;
+      if (end == nullptr || *end != '\0' || n < 1 || n > 1000) {
+        std::fprintf(stderr,
+                     "continuous_pipeline: --seeds must be a whole number from 1 to 1000\n");
+        return 2;
+      }
+      seeds = static_cast<int>(n);
+    } else {
+      model_out = argv[i];
+    }
+  }
   try {
     const WalledPlane domain;
     for (ggk::BasisType basis :
          {ggk::BasisType::kGeodesicGaussian, ggk::BasisType::kOrdinaryGaussian}) {
       int reached = 0;
-      for (std::uint64_t seed = 1; seed <= 5; ++seed)
-        reached += Run(domain, basis, seed, seed == 1 && argc > 1 ? argv[1] : nullptr) > 0 ? 1 : 0;
-      std::printf("%s: %d of 5 seeds reach the goal\n\n", ggk::ToString(basis).c_str(), reached);
+      for (int seed = 1; seed <= seeds; ++seed)
+        reached += Run(domain, basis, static_cast<std::uint64_t>(seed),
+                       seed == 1 ? model_out : nullptr) > 0
+                       ? 1
+                       : 0;
+      std::printf("%s: %d of %d seeds reach the goal\n\n", ggk::ToString(basis).c_str(), reached,
+                  seeds);
     }
     return 0;
   } catch (const ggk::Error& e) {

@@ -122,7 +122,7 @@ TEST_F(GgkBasis, SpectralWaveletsEqualTheLibraryAndReportTheirLevels) {
   EXPECT_EQ(Ggk(tree).err, "");  // the tree on 47 states takes far less than 2 s
   // Both constructions check their dense matrices against the memory budget before allocating.
   for (const std::string construction : {"qr-tree", "spectral"}) {
-    const CommandResult small = Shell("GGK_MEMORY_LIMIT=60K " + std::string(GGK_BINARY) + " " +
+    const CommandResult small = Shell("GGK_MEMORY_LIMIT=60K " + ggk::testing::GgkBinary() + " " +
                                       tree + " --dw-construction " + construction);
     EXPECT_EQ(small.status, 2) << construction;
     EXPECT_THAT(small.err, HasSubstr("47-state")) << construction;

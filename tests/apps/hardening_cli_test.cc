@@ -170,7 +170,7 @@ TEST(GgkHardening, GraphHeadersCannotAskForGigabytes) {
   // Within the plausibility rule, the memory budget still applies.
   const std::string budget = folder.Write("budget.gr", "p sp 1000000 1\na 1 2 1\n");
   const CommandResult limited =
-      testing::Shell("GGK_MEMORY_LIMIT=1M " + std::string(GGK_BINARY) + " sp --graph " + budget);
+      testing::Shell("GGK_MEMORY_LIMIT=1M " + ggk::testing::GgkBinary() + " sp --graph " + budget);
   EXPECT_EQ(limited.status, 2);
   EXPECT_THAT(limited.err, HasSubstr("more than the 1048576 bytes ggk may use"));
 }
@@ -190,7 +190,7 @@ TEST(GgkHardening, NaiveEngineNeedsForceOnLargeGraphs) {
 TEST(GgkHardening, RanksWithoutMpiAreRefused) {
   testing::TemporaryFolder folder;
   const CommandResult run = testing::Shell(
-      "env OMPI_COMM_WORLD_SIZE=2 " + std::string(GGK_BINARY) + " experiment " +
+      "env OMPI_COMM_WORLD_SIZE=2 " + ggk::testing::GgkBinary() + " experiment " +
       testing::SourcePath("data/experiments/fig1-4.json") + " --quick --out " + folder.File("x"));
   EXPECT_EQ(run.status, 2);
   EXPECT_THAT(run.err, HasSubstr("built without MPI"));

@@ -127,7 +127,7 @@ TEST(GgkLspi, SparseFeaturesAreSolvedSparseAndReportedSo) {
 TEST(ScaleStudy, QuickRunWritesTheTableAndThePlot) {
   testing::TemporaryFolder folder;
   const CommandResult run = Shell(testing::SourcePath("scripts/scale-study") + " --quick --out " +
-                                  folder.File("scale") + " --ggk " + GGK_BINARY);
+                                  folder.File("scale") + " --ggk " + ggk::testing::GgkBinary());
   ASSERT_EQ(run.status, 0) << run.err;
   std::istringstream table(ReadAll(folder.File("scale/scale.csv")));
   std::string line;

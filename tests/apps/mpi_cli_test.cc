@@ -31,7 +31,7 @@ using testing::WithoutTimings;
 std::string Config(const TemporaryFolder& folder, int trials, int length = 150) {
   return folder.Write(
       "mpi.json",
-      "{\"name\": \"mpi\", \"domain\": \"maze:" + std::string(GGK_SOURCE_DIR) +
+      "{\"name\": \"mpi\", \"domain\": \"maze:" + ggk::testing::SourceDir() +
           "/data/mazes/sutton.txt\", \"walks\": 20, \"length\": " + std::to_string(length) +
           ", \"trials\": " + std::to_string(trials) +
           ", \"seed\": 5, \"policy_errors\": true, \"methods\": ["
@@ -46,8 +46,8 @@ std::string Config(const TemporaryFolder& folder, int trials, int length = 150) 
 CommandResult Mpirun(int ranks, const std::string& arguments, const std::string& env = "") {
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-  return Shell(std::string(GGK_MPIEXEC) + " --oversubscribe -np " + std::to_string(ranks) + " " +
-               env + " " + GGK_BINARY + " " + arguments);
+  return Shell(ggk::testing::MpiExec() + " --oversubscribe -np " + std::to_string(ranks) + " " +
+               env + " " + ggk::testing::GgkBinary() + " " + arguments);
 }
 
 // summary.csv without the columns that hold times (NAME_ms_mean).
@@ -188,7 +188,7 @@ TEST(Mpi, AConfigErrorIsPrintedOnceNotOncePerRank) {
 TEST(Mpi, SrunWithoutAnMpiPluginIsRefused) {
   TemporaryFolder folder;
   const CommandResult r =
-      Shell("env SLURM_STEP_NUM_TASKS=4 " + std::string(GGK_BINARY) + " experiment " +
+      Shell("env SLURM_STEP_NUM_TASKS=4 " + ggk::testing::GgkBinary() + " experiment " +
             Config(folder, 2) + " --out " + folder.File("srun"));
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.err, HasSubstr("srun --mpi=pmix"));
@@ -204,18 +204,19 @@ TEST(Mpi, TheSlurmExamplesRun) {
   const CommandResult alone = Ggk("experiment " + config + " --out " + folder.File("alone"));
   ASSERT_EQ(alone.status, 0) << alone.err;
   std::filesystem::create_directories(folder.File("bin"));
-  const std::string srun = folder.Write(
-      "bin/srun",
-      "#!/bin/sh\n[ \"$1\" = --mpi=pmix ] || { echo \"srun stand-in: no --mpi=pmix\" "
-      ">&2; exit 2; }\nshift\nexec " +
-          std::string(GGK_MPIEXEC) + " --oversubscribe -np \"$SLURM_NTASKS\" \"$@\"\n");
+  const std::string srun =
+      folder.Write("bin/srun",
+                   "#!/bin/sh\n[ \"$1\" = --mpi=pmix ] || { echo \"srun stand-in: no --mpi=pmix\" "
+                   ">&2; exit 2; }\nshift\nexec " +
+                       ggk::testing::MpiExec() + " --oversubscribe -np \"$SLURM_NTASKS\" \"$@\"\n");
   std::filesystem::permissions(srun, std::filesystem::perms::owner_all);
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-  const CommandResult job = Shell("env PATH=" + folder.File("bin") + ":$PATH GGK=" + GGK_BINARY +
-                                  " SLURM_NTASKS=2 SLURM_CPUS_PER_TASK=1 bash " +
-                                  testing::SourcePath("docs/examples/slurm/experiment.sbatch") +
-                                  " " + config + " " + folder.File("job"));
+  const CommandResult job =
+      Shell("env PATH=" + folder.File("bin") + ":$PATH GGK=" + ggk::testing::GgkBinary() +
+            " SLURM_NTASKS=2 SLURM_CPUS_PER_TASK=1 bash " +
+            testing::SourcePath("docs/examples/slurm/experiment.sbatch") + " " + config + " " +
+            folder.File("job"));
   ASSERT_EQ(job.status, 0) << job.err;
   ExpectSameTables(Read(folder.File("alone")), Read(folder.File("job")));
 
@@ -223,7 +224,7 @@ TEST(Mpi, TheSlurmExamplesRun) {
   std::filesystem::copy_file(config, folder.File("data/experiments/a.json"));
   std::filesystem::copy_file(config, folder.File("data/experiments/b.json"));
   const CommandResult task =
-      Shell("env GGK=" + std::string(GGK_BINARY) + " DATA=" + folder.File("data") +
+      Shell("env GGK=" + ggk::testing::GgkBinary() + " DATA=" + folder.File("data") +
             " OUT=" + folder.File("sweep") + " SLURM_ARRAY_TASK_ID=1 SLURM_CPUS_PER_TASK=2 bash " +
             testing::SourcePath("docs/examples/slurm/sweep.sbatch"));
   ASSERT_EQ(task.status, 0) << task.err;
@@ -234,12 +235,11 @@ TEST(Mpi, TheSlurmExamplesRun) {
 
 TEST(Mpi, ReproduceRunsUnderMpirunToo) {
   TemporaryFolder folder;
-  const CommandResult alone = Ggk("reproduce fig1-4 --quick --data " + std::string(GGK_SOURCE_DIR) +
+  const CommandResult alone = Ggk("reproduce fig1-4 --quick --data " + ggk::testing::SourceDir() +
                                   "/data --out " + folder.File("alone"));
   ASSERT_EQ(alone.status, 0) << alone.err;
-  const CommandResult r =
-      Mpirun(2, "reproduce fig1-4 --quick --data " + std::string(GGK_SOURCE_DIR) + "/data --out " +
-                    folder.File("mpi"));
+  const CommandResult r = Mpirun(2, "reproduce fig1-4 --quick --data " + ggk::testing::SourceDir() +
+                                        "/data --out " + folder.File("mpi"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(WithoutTimings(ReadAll(folder.File("alone/fig1-4-quick/trials.csv"))),
             WithoutTimings(ReadAll(folder.File("mpi/fig1-4-quick/trials.csv"))));

@@ -161,8 +161,9 @@ TEST_F(GgkSp, BidirectionalRatioScriptGivesTheSeedsMeanAndInterval) {
     ratios.push_back(rows[0]["mean_settled"].get<double>() / rows[1]["mean_settled"].get<double>());
   }
   const std::string script = testing::SourcePath("scripts/sp-bidirectional-ratio");
-  const CommandResult table = Shell(
-      script + " " + grid + " --seeds 2 --pairs 40 --target 1.2 --ggk " + std::string(GGK_BINARY));
+  const CommandResult table =
+      Shell(script + " " + grid + " --seeds 2 --pairs 40 --target 1.2 --ggk " +
+            ggk::testing::GgkBinary());
   ASSERT_EQ(table.status, 0) << table.err;
   const double mean = (ratios[0] + ratios[1]) / 2.0;
   // The script's arithmetic (scripts/ggk_stats.py mean_ci), step by step.

@@ -45,27 +45,31 @@ class Verdicts : public ::testing::Test {
         Ggk("experiment " + config + " --jobs 2 --out " + folder_.File("results/" + name));
     ASSERT_EQ(run.status, 0) << run.err;
   }
+  // The figure 1-4 experiment: the four families on the two-room maze, with policy errors.
+  void RunFig14() {
+    Run("fig1-4", "two_room",
+        "{\"name\": \"GGK\", \"basis\": \"ggk\", \"sigma\": 5, \"kernels\": 8},"
+        "{\"name\": \"OGK\", \"basis\": \"ogk\", \"extension\": \"copy\", \"sigma\": 5, "
+        "\"kernels\": 8},"
+        "{\"name\": \"GLE\", \"basis\": \"gle\", \"kernels\": 8},"
+        "{\"name\": \"DW\", \"basis\": \"dw\", \"kernels\": 8}",
+        ", \"policy_errors\": true");
+  }
   testing::TemporaryFolder folder_;
 };
 
 TEST_F(Verdicts, TablesFollowTheTrialsAndReplaceTheReportsBlocks) {
-  Run("fig1-4", "two_room",
-      "{\"name\": \"GGK\", \"basis\": \"ggk\", \"sigma\": 5, \"kernels\": 8},"
-      "{\"name\": \"OGK\", \"basis\": \"ogk\", \"extension\": \"copy\", \"sigma\": 5, \"kernels\": "
-      "8},"
-      "{\"name\": \"GLE\", \"basis\": \"gle\", \"kernels\": 8},"
-      "{\"name\": \"DW\", \"basis\": \"dw\", \"kernels\": 8}",
-      ", \"policy_errors\": true");
+  ASSERT_NO_FATAL_FAILURE(RunFig14());
   std::string sweep;
   for (const char* family : {"GGK", "OGK"}) {
     sweep += std::string(sweep.empty() ? "" : ",") + "{\"name\": \"" + family +
              "\", \"basis\": \"" + (family[0] == 'G' ? "ggk" : "ogk") +
              "\", \"sigma\": [1, 5, 9], \"kernels\": [4, 8]}";
   }
-  Run("fig8-9-sutton", "sutton",
-      sweep +
-          ",{\"name\": \"GLE\", \"basis\": \"gle\", \"kernels\": [4, 8]},"
-          "{\"name\": \"DW\", \"basis\": \"dw\", \"kernels\": [4, 8]}");
+  ASSERT_NO_FATAL_FAILURE(Run("fig8-9-sutton", "sutton",
+                              sweep +
+                                  ",{\"name\": \"GLE\", \"basis\": \"gle\", \"kernels\": [4, 8]},"
+                                  "{\"name\": \"DW\", \"basis\": \"dw\", \"kernels\": [4, 8]}"));
   const std::string report =
       folder_.Write("report.md",
                     "# report\n<!-- verdicts:fig3-4 -->\nstale\n<!-- /verdicts:fig3-4 -->\nmiddle\n"
@@ -75,7 +79,7 @@ TEST_F(Verdicts, TablesFollowTheTrialsAndReplaceTheReportsBlocks) {
                     "<!-- verdicts:fig10-times -->\n<!-- /verdicts:fig10-times -->\nend\n");
   const CommandResult run =
       Shell(testing::SourcePath("scripts/verdicts") + " " + folder_.File("results") + " --ggk " +
-            GGK_BINARY + " --out " + folder_.File("v.md") + " --into " + report);
+            ggk::testing::GgkBinary() + " --out " + folder_.File("v.md") + " --into " + report);
   ASSERT_EQ(run.status, 0) << run.err;
   const std::string text = ReadAll(report);
   EXPECT_THAT(text, ::testing::Not(HasSubstr("stale")));
@@ -131,6 +135,12 @@ TEST_F(Verdicts, TablesFollowTheTrialsAndReplaceTheReportsBlocks) {
   std::ostringstream expected;
   expected << "minus elsewhere, per trial: " << (mean >= 0 ? "+" : "") << Fixed(mean, 3);
   EXPECT_THAT(text, HasSubstr(expected.str()));
+}
+
+// Split from the test above (which would take over 30 s under the sanitizers): the same figure
+// 1-4 results drawn as a frequency map, and the requests scripts/plot and scripts/verdicts refuse.
+TEST_F(Verdicts, ErrorMapDrawsAndBadRequestsAreRefused) {
+  ASSERT_NO_FATAL_FAILURE(RunFig14());
   // The frequency map draws; bad requests exit 2 with the reason.
   const std::string errors = folder_.File("results/fig1-4/policy_errors.csv");
   const std::string plot = testing::SourcePath("scripts/plot") + " errors " + errors + " --maze " +
@@ -149,7 +159,7 @@ TEST_F(Verdicts, TablesFollowTheTrialsAndReplaceTheReportsBlocks) {
   const std::string bare = folder_.Write("bare.md", "# no blocks\n");
   const CommandResult no_block =
       Shell(testing::SourcePath("scripts/verdicts") + " " + folder_.File("results") + " --ggk " +
-            GGK_BINARY + " --out " + folder_.File("v2.md") + " --into " + bare);
+            ggk::testing::GgkBinary() + " --out " + folder_.File("v2.md") + " --into " + bare);
   EXPECT_EQ(no_block.status, 2);
   EXPECT_THAT(no_block.err, HasSubstr("no block <!-- verdicts:fig3-4 -->"));
   EXPECT_EQ(ReadAll(bare), "# no blocks\n");

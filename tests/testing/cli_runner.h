@@ -38,7 +38,7 @@ inline CommandResult Shell(const std::string& command_line) {
 
 /// Runs the ggk binary of this build with `arguments`.
 inline CommandResult Ggk(const std::string& arguments) {
-  return Shell(std::string(GGK_BINARY) + " " + arguments);
+  return Shell(ggk::testing::GgkBinary() + " " + arguments);
 }
 
 }  // namespace ggk::testing

@@ -15,12 +15,13 @@
 #include "ggk/core/grid_world.h"
 #include "ggk/core/mdp.h"
 #include "ggk/core/random.h"
+#include "testing/build_paths.h"
 
 namespace ggk::testing {
 
 /// Absolute path of a file in the source tree, e.g. SourcePath("data/mazes/sutton.txt").
 inline std::string SourcePath(const std::string& relative) {
-  return std::string(GGK_SOURCE_DIR) + "/" + relative;
+  return ggk::testing::SourceDir() + "/" + relative;
 }
 
 inline std::string MazePath(const std::string& name) {
