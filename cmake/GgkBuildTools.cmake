@@ -8,11 +8,14 @@
 #     fresh clone) hits the objects of the first; ccache rewrites the absolute paths under the root
 #     into paths relative to the build folder, so the compiler sees the same command in both;
 #   - compiler_check by content: a reinstalled compiler of the same bytes still hits;
-#   - sloppiness for precompiled headers (pch_defines, time_macros, include file times), which
-#     ccache needs to cache units that use them;
 #   - max_size 5 GB (release, sanitizer and fuzz builds of ggk take about 1.5 GB).
 # The cache itself is ccache's default folder (~/.cache/ccache), shared by every checkout of the
 # same user; CCACHE_DIR moves it.
+#
+# No precompiled headers: measured file by file (docs/performance.md, "Build") they saved about
+# 1 s of a 3-5 s test file and slowed files that did not need their headers (GCC performs the
+# instantiations of the header's inline code again in every unit), and the .gch that GCC writes
+# differs between two checkouts, so every unit using it missed the cache in CI's clone.
 #
 # GGK_LINKER (default auto): mold where it is installed, lld otherwise, the compiler's default
 # linker when neither links a test program. ggk_build_flags carries the choice, so it applies to
@@ -29,7 +32,6 @@ if(GGK_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
       CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
       CCACHE_NOHASHDIR=true
       CCACHE_COMPILERCHECK=content
-      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
       CCACHE_MAXSIZE=5G
       ${GGK_CCACHE_PROGRAM})
     set(CMAKE_CXX_COMPILER_LAUNCHER ${_ggk_ccache_launcher})
@@ -74,15 +76,3 @@ if(NOT GGK_LINKER STREQUAL auto AND NOT GGK_LINKER STREQUAL default
     "-fuse-ld=${GGK_LINKER} (install the Debian package ${GGK_LINKER}, or use auto)")
 endif()
 message(STATUS "ggk: linking with ${GGK_LINKER_USED}")
-
-# GGK_PCH (default ON): precompiled headers where they pay, measured file by file
-# (docs/performance.md, "Build"): GoogleTest, GoogleMock, Eigen/Core and fmt for the test programs
-# (one header shared by every <module>_tests, tests/CMakeLists.txt; about 1 s of 3-5 s per test
-# file), CLI11 for the command line's files that include it. GCC performs the templates a header's
-# inline code instantiates again in every unit that uses the precompiled header, so a larger
-# header (nlohmann/json, Eigen/Dense, <filesystem>) made units slower, a file that does not include
-# CLI11 took 4 s longer with it, and pybind11's header saved less than its own build (7 units
-# of the Python module). OFF also checks that every file includes what it uses.
-option(GGK_PCH "Precompiled headers for the test programs and the command line" ON)
-set(GGK_PCH_TEST_HEADERS <algorithm> <cmath> <string> <vector> <gtest/gtest.h> <gmock/gmock.h>
-  <Eigen/Core> <fmt/format.h>)

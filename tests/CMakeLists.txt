@@ -30,24 +30,15 @@ const std::string& MpiExec() {
 
 }  // namespace ggk::testing
 ")
+add_library(ggk_test_paths STATIC ${CMAKE_CURRENT_BINARY_DIR}/build_paths.cc)
+target_include_directories(ggk_test_paths PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ggk_test_paths PRIVATE ggk_build_flags)
 
 add_library(ggk_testing INTERFACE)
 target_include_directories(ggk_testing INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ggk_testing INTERFACE ggk::ggk GTest::gtest_main GTest::gmock fmt::fmt
-  ggk_build_flags)
+target_link_libraries(ggk_testing INTERFACE ggk::ggk ggk_test_paths GTest::gtest_main GTest::gmock
+  fmt::fmt ggk_build_flags)
 target_compile_definitions(ggk_testing INTERFACE GGK_HAVE_MPI=$<BOOL:${GGK_MPI}>)
-
-# The paths' unit, which also owns the test programs' precompiled header: every <module>_tests
-# reuses it (same flags through ggk_testing), so the heavy third-party headers are parsed once per
-# build instead of once per test file (docs/performance.md, "Build").
-# Position-independent code is off for it and the programs alike (the compiler's default, PIE on
-# Debian): a precompiled header is only valid for units compiled with the same -fPIC/-fPIE.
-add_library(ggk_test_support OBJECT ${CMAKE_CURRENT_BINARY_DIR}/build_paths.cc)
-target_link_libraries(ggk_test_support PRIVATE ggk_testing)
-set_target_properties(ggk_test_support PROPERTIES POSITION_INDEPENDENT_CODE OFF)
-if(GGK_PCH)
-  target_precompile_headers(ggk_test_support PRIVATE ${GGK_PCH_TEST_HEADERS})
-endif()
 
 # ggk_add_test(<module> <name> [libraries...]): tests/<module>/<name>_test.cc joins the module's
 # test program <module>_tests, created at the end of this file: one link per module instead of one
@@ -132,12 +123,8 @@ foreach(module IN LISTS _ggk_test_modules)
   if(_libraries)
     list(REMOVE_DUPLICATES _libraries)
   endif()
-  add_executable(${module}_tests ${_sources} $<TARGET_OBJECTS:ggk_test_support>)
+  add_executable(${module}_tests ${_sources})
   target_link_libraries(${module}_tests PRIVATE ggk_testing ${_libraries})
-  set_target_properties(${module}_tests PROPERTIES POSITION_INDEPENDENT_CODE OFF)
-  if(GGK_PCH)
-    target_precompile_headers(${module}_tests REUSE_FROM ggk_test_support)
-  endif()
   gtest_discover_tests(${module}_tests TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 120
     PROPERTIES LABELS ${module})
 endforeach()

@@ -19,12 +19,6 @@ add_executable(ggk_cli
 set_target_properties(ggk_cli PROPERTIES OUTPUT_NAME ggk RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(ggk_cli PRIVATE ggk::ggk CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   ggk_build_flags)
-if(GGK_PCH)
-  # CLI11 only, and only for the files that include it (cmake/GgkBuildTools.cmake says why).
-  target_precompile_headers(ggk_cli PRIVATE <CLI/CLI.hpp>)
-  set_source_files_properties(mpi_session.cc mpi_trial_queue.cc progress_lines.cc
-    PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
-endif()
 # Under mpirun the experiment runner spreads trials over ranks (mpi_trial_queue.cc); MPI stays a
 # dependency of the command line only, not of the libraries or the Python package.
 if(GGK_MPI)
