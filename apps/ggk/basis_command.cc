@@ -80,8 +80,6 @@ void Run(const BasisFlags& flags) {
   options.dw.precision = flags.precision;
   options.dw.order = DiffusionWaveletOrderFromString(flags.dw_order);
   options.dw.construction = DiffusionWaveletConstructionFromString(flags.dw_construction);
-  if (std::isnan(flags.progress_after))
-    throw InvalidArgument("--progress-after = nan must be a number");
   if (!flags.quiet) options.dw.progress = DiffusionWaveletProgress(1000.0 * flags.progress_after);
   Rng rng = Rng::ForStream(flags.seed, 0, StreamPurpose::kCenters);
   const std::unique_ptr<StateBasis> basis = CreateStateBasis(options, *domain, graph, rng);
@@ -178,10 +176,10 @@ void AddBasisCommand(CLI::App& app) {
       ->add_option("--kernels", flags->kernels,
                    "Number of functions p (kernels, eigenvectors or wavelets)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(AtLeast(1));
   command->add_option("--sigma", flags->sigma, "Gaussian width (ogk, ggk)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command
       ->add_option("--center-strategy", flags->center_strategy,
                    "goals-uniform, uniform, evenly-spaced, goals-farthest or explicit")
@@ -203,10 +201,10 @@ void AddBasisCommand(CLI::App& app) {
                     "GLE: normalized Laplacian I - D^-1/2 W D^-1/2");
   command->add_option("--levels", flags->levels, "DW: levels")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(AtLeast(1));
   command->add_option("--precision", flags->precision, "DW: Gram-Schmidt precision")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command->add_option("--dw-order", flags->dw_order, "DW: global-first or local-first")
       ->capture_default_str()
       ->check(CLI::IsMember(EnumNames(kDiffusionWaveletOrderNames)));
@@ -218,7 +216,7 @@ void AddBasisCommand(CLI::App& app) {
       ->add_option("--progress-after", flags->progress_after,
                    "Seconds after which DW prints one progress line per level on stderr")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(Between(0.0, 1e6));
   command->callback([flags] { Run(*flags); });
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "command.h"
+#include "flag_checks.h"
 #include "ggk/core/error.h"
 #include "ggk/validation/method_comparison.h"
 
@@ -127,7 +128,7 @@ void AddCompareCommand(CLI::App& app) {
       ->check(CLI::IsMember({"greater", "less"}));
   command->add_option("--confidence", flags->confidence, "Interval level, in (0, 1)")
       ->capture_default_str()
-      ->check(CLI::Range(0.5, 0.999999));
+      ->check(Between(0.5, 0.999999));
   command->add_flag("--pool", flags->pool,
                     "One paired test of each trial's mean over the shared numbers of kernels "
                     "(kernels 0 in the output) instead of one test per p");

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "command.h"
+#include "flag_checks.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
 #include "ggk/validation/experiment.h"
@@ -328,7 +329,7 @@ void AddRankTimeout(CLI::App& command, ExperimentFlags& flags) {
                   "Under mpirun: seconds of silence after which a rank is taken for dead "
                   "(docs/distributed.md)")
       ->capture_default_str()
-      ->check(CLI::Range(0.1, 86400.0));
+      ->check(Between(0.1, 86400.0));
 }
 
 }  // namespace
@@ -346,7 +347,7 @@ void AddExperimentCommands(CLI::App& app) {
   experiment
       ->add_option("--jobs", flags->jobs, "Trials run in parallel; results do not depend on it")
       ->capture_default_str()
-      ->check(CLI::Range(1, ExperimentOptions::kMaxJobs));
+      ->check(Between(1, ExperimentOptions::kMaxJobs));
   experiment->add_flag("--quick", flags->quick, "Run the config's quick_trials instead of trials");
   AddRankTimeout(*experiment, *flags);
   experiment->callback([flags] {
@@ -378,7 +379,7 @@ void AddExperimentCommands(CLI::App& app) {
                         "beside ggk, ../share/ggk/data)");
   reproduce->add_option("--jobs", rflags->jobs, "Trials run in parallel")
       ->capture_default_str()
-      ->check(CLI::Range(1, ExperimentOptions::kMaxJobs));
+      ->check(Between(1, ExperimentOptions::kMaxJobs));
   reproduce->add_flag("--quick", rflags->quick,
                       "Fewer trials (each config's quick_trials), same figures");
   AddRankTimeout(*reproduce, *rflags);

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "ggk/bases/diffusion_wavelet_basis.h"
@@ -64,6 +65,38 @@ CLI::Validator HalfOpen(double min, double max) {
         return "";
       },
       fmt::format("NUMBER in [{}, {})", min, max));
+}
+
+// The validators below share one shape: a finite number, then one comparison whose rule is the
+// message.
+namespace {
+CLI::Validator NumberWhere(std::function<bool(double)> accept, std::string rule,
+                           std::string description) {
+  return CLI::Validator(
+      [accept = std::move(accept), rule](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!ParseNumber(text, value))
+          return fmt::format("must be a finite number, not '{}'", Printable(text, 40));
+        if (!accept(value)) return fmt::format("{}, not {}", rule, Printable(text, 40));
+        return "";
+      },
+      std::move(description));
+}
+}  // namespace
+
+CLI::Validator AtLeast(double min) {
+  return NumberWhere([min](double x) { return x >= min; }, fmt::format("must be at least {}", min),
+                     fmt::format("NUMBER >= {}", min));
+}
+
+CLI::Validator Positive() {
+  return NumberWhere([](double x) { return x > 0.0; }, "must be greater than 0", "NUMBER > 0");
+}
+
+CLI::Validator Between(double min, double max) {
+  return NumberWhere([min, max](double x) { return x >= min && x <= max; },
+                     fmt::format("must be from {} to {}", min, max),
+                     fmt::format("NUMBER in [{}, {}]", min, max));
 }
 
 CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description) {

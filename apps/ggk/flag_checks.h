@@ -16,6 +16,16 @@ CLI::Validator IntegerIn(std::int64_t min, std::int64_t max);
 /// A finite number x with min <= x < max.
 CLI::Validator HalfOpen(double min, double max);
 
+/// A finite number x >= min; refusals read "must be at least MIN, not X" (never the type's
+/// limits, which CLI11's PositiveNumber printed with 309 digits).
+CLI::Validator AtLeast(double min);
+
+/// A finite number x > 0: "must be greater than 0, not X".
+CLI::Validator Positive();
+
+/// A finite number with min <= x <= max: "must be from MIN to MAX, not X".
+CLI::Validator Between(double min, double max);
+
 /// Adds `--seed` (a decimal integer 0 .. 2^64-1, exactly; -1, 2^64 and 1e23 are refused).
 CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description);
 

@@ -117,7 +117,7 @@ void AddGraphCommand(CLI::App& app) {
   command
       ->add_option("--wall-probability", flags->wall_probability, "Random grid: wall probability")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 0.9));
+      ->check(Between(0.0, 0.9));
   command
       ->add_option("--grid-weights", flags->grid_weights,
                    "Random grid: unit or random (integers 1..100)")
@@ -125,7 +125,7 @@ void AddGraphCommand(CLI::App& app) {
       ->check(CLI::IsMember({"unit", "random"}));
   command
       ->add_option("--knn", flags->knn, "Instead: a k-nearest-neighbour graph of N random points")
-      ->check(CLI::PositiveNumber);
+      ->check(AtLeast(1));
   command->add_option("--dimension", flags->dimension, "kNN: dimension of the points")
       ->capture_default_str();
   command->add_option("--k", flags->k, "kNN: neighbours per point")->capture_default_str();

@@ -66,11 +66,6 @@ void Run(const LspiFlags& flags) {
   MethodSpec method = MethodForBasis(flags.basis, flags.kernels, flags.sigma, flags.center_strategy,
                                      flags.extension, domain->num_states());
   method.lspi.max_iterations = flags.max_iterations;
-  // CLI11's range check lets NaN through (every comparison with it is false).
-  if (std::isnan(flags.support) || std::isnan(flags.progress_after)) {
-    throw InvalidArgument(fmt::format("--{} = nan must be a number",
-                                      std::isnan(flags.support) ? "support" : "progress-after"));
-  }
   if (flags.support > 0.0) method.basis.support = flags.support;
   method.basis.dw.construction = DiffusionWaveletConstructionFromString(flags.dw_construction);
   if (!flags.quiet) {
@@ -249,16 +244,16 @@ void AddLspiCommand(CLI::App& app) {
       ->check(CLI::IsMember({"ggk", "ggk-copy", "ogk", "gle", "dw", "tabular"}));
   command->add_option("--kernels", flags->kernels, "Number of state functions p (k = 4 p features)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(AtLeast(1));
   command->add_option("--sigma", flags->sigma, "Gaussian width")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   AddDwConstructionOption(command, flags->dw_construction);
   command
       ->add_option("--support", flags->support,
                    "Compact support C of ogk and ggk: kernels are 0 beyond C sigma (along the "
                    "graph for ggk) and features are sparse; default: full support")
-      ->check(CLI::Range(1e-6, 1e6));
+      ->check(Between(1e-6, 1e6));
   command->add_flag("--quiet", flags->quiet, "No progress lines on stderr");
   command
       ->add_option("--progress-after", flags->progress_after,
@@ -266,7 +261,7 @@ void AddLspiCommand(CLI::App& app) {
                    "a DW basis one per level "
                    "(iteration, ||dw||, policy changes, solver, elapsed)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(Between(0.0, 1e6));
   command
       ->add_option("--center-strategy", flags->center_strategy,
                    "goals-uniform (default; uniform for ggk-copy), uniform, evenly-spaced, "
@@ -287,7 +282,7 @@ void AddLspiCommand(CLI::App& app) {
                    "Relative pivot under which LSTD-Q's A counts as rank deficient (the "
                    "minimum-norm solution is then used); numpy's lstsq uses about 1e-14")
       ->capture_default_str()
-      ->check(CLI::Range(1e-300, 0.5));
+      ->check(Between(1e-300, 0.5));
   command->add_option("--weights-out", flags->weights_out,
                       "Finite domains: CSV feature,action,kernel,weight of the final weights");
   command->add_option("--ridge", flags->ridge, "Ridge lambda >= 0")
@@ -298,7 +293,7 @@ void AddLspiCommand(CLI::App& app) {
       ->check(CLI::IsMember(EnumNames(kLstdFormNames)));
   command->add_option("--max-iterations", flags->max_iterations, "LSPI iteration cap")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(AtLeast(1));
   command->add_option("--out", flags->out,
                       "CSV per state: state,x,y (theta1,theta2 for the "
                       "arm),is_goal,v_star,v_hat,policy,optimal_policy,action_optimal,error "

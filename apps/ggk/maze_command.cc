@@ -84,7 +84,7 @@ void AddMazeCommand(CLI::App& app) {
       ->add_option("--wall-probability", flags->wall_probability,
                    "With --random: probability that a cell is a wall")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 0.9));
+      ->check(Between(0.0, 0.9));
   AddSeedOption(command, flags->seed, "Seed; one seed gives one maze on every platform");
   command->add_option("--out", flags->out, "Maze file to write (default: standard output)");
   command->callback([flags] { Run(*flags); });

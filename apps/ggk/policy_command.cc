@@ -10,6 +10,7 @@
 #include "command.h"
 #include "flag_checks.h"
 #include "ggk/core/atomic_file.h"
+#include "ggk/core/continuous_sample_set.h"
 #include "ggk/core/csv_reader.h"
 #include "ggk/core/error.h"
 #include "ggk/core/stopwatch.h"
@@ -52,7 +53,10 @@ ContinuousKernelBasis::PointMatrix ReadStates(const std::string& path, int d) {
           path, reader.line(), 1,
           fmt::format("row has {} fields, expected {} ({})", reader.num_fields(), d, header));
     }
-    for (int k = 0; k < d; ++k) values.push_back(reader.Double(k, names[k]));
+    for (int k = 0; k < d; ++k) {
+      values.push_back(reader.Double(k, names[k], ContinuousSampleSet::kMaxCoordinate,
+                                     ContinuousSampleSet::kCoordinateRule));
+    }
   }
   if (values.empty()) throw ParseError(path, 2, 1, "the file holds no states, only the header");
   return Eigen::Map<const ContinuousKernelBasis::PointMatrix>(

@@ -180,10 +180,10 @@ void AddSolveCommand(CLI::App& app) {
       ->add_option("--tolerance", flags->tolerance,
                    "Value iteration stops when a sweep changes no value by more than this")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command->add_option("--max-iterations", flags->max_iterations, "Cap on sweeps or improvements")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(AtLeast(1));
   command->add_option("--out", flags->out,
                       "CSV file: state,x,y (theta1,theta2 for the "
                       "arm),is_goal,distance_to_goal,v_star,policy,q_<action>...");

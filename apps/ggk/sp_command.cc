@@ -405,25 +405,25 @@ void AddSpCommand(CLI::App& app) {
       ->add_option("--repetitions", flags->repetitions,
                    "Measured rounds of the whole query batch (statistics over every query)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 100000));
+      ->check(Between(1, 100000));
   command->add_option("--warmup", flags->warmup, "Unmeasured rounds before the measured ones")
       ->capture_default_str()
-      ->check(CLI::Range(0, 100000));
+      ->check(Between(0, 100000));
   command->add_option("--sources", flags->sources, "One-to-all sources, 0-based, comma separated")
       ->delimiter(',');
   command
       ->add_option("--num-sources", flags->num_sources,
                    "K one-to-all sources k*n/K for k = 0..K-1 (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(AtLeast(1));
   command->add_option("--pairs", flags->pairs,
                       "File of 's t' pairs (0-based) for point-to-point queries");
   command
       ->add_option("--random-pairs", flags->random_pairs, "N uniformly random point-to-point pairs")
-      ->check(CLI::PositiveNumber);
+      ->check(AtLeast(1));
   AddSeedOption(command, flags->seed, "Seed of random pairs and landmark selection");
   command->add_option("--landmarks", flags->landmarks, "ALT: number of landmarks, 1..64")
       ->capture_default_str()
-      ->check(CLI::Range(1, 64));
+      ->check(Between(1, 64));
   command
       ->add_option("--landmark-strategy", flags->landmark_strategy,
                    "ALT: random, farthest or avoid")

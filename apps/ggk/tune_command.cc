@@ -49,7 +49,6 @@ void Run(const TuneFlags& flags) {
   method.basis.type = BasisTypeFromString(flags.basis);
   method.basis.num_features = flags.kernels;
   method.basis.sigma = flags.sigma;
-  if (std::isnan(flags.support)) throw InvalidArgument("--support nan is not a number");
   if (flags.support > 0.0) method.basis.support = flags.support;
   method.extension = DefaultExtension(method.basis.type);
   WidthTuner::Options tuning;
@@ -149,15 +148,15 @@ void AddTuneCommand(CLI::App& app) {
       ->check(CLI::IsMember({"ggk", "ogk"}));
   command->add_option("--kernels", flags->kernels, "Number of kernels p")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(AtLeast(1));
   command->add_option("--sigma", flags->sigma, "Starting width of the first LSPI run")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command
       ->add_option("--support", flags->support,
                    "Compact support C: kernels are 0 beyond C sigma and features are sparse "
                    "(policy-value with one width only); default: full support")
-      ->check(CLI::Range(1e-6, 1e6));
+      ->check(Between(1e-6, 1e6));
   command->add_flag("--per-kernel", flags->per_kernel,
                     "Tune one width per kernel instead of one global width (with policy-value: a "
                     "Ceres refinement of the searched width, kept when its policy scores at least "
@@ -181,7 +180,7 @@ void AddTuneCommand(CLI::App& app) {
       ->check(CLI::IsMember(EnumNames(kWidthObjectiveNames)));
   command->add_option("--folds", flags->folds, "Folds of cv-td and mspbe")
       ->capture_default_str()
-      ->check(CLI::Range(2, 100));
+      ->check(Between(2, 100));
   flags->starts_option =
       command
           ->add_option("--starts", flags->starts,
@@ -196,7 +195,7 @@ void AddTuneCommand(CLI::App& app) {
                     "Run Levenberg-Marquardt from every start and keep the best end");
   command->add_option("--rounds", flags->rounds, "Rounds of tune-then-LSPI")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(AtLeast(1));
   command
       ->add_option("--scan", flags->scan,
                    "Also print the objective at this many log-spaced widths over the bounds, for "

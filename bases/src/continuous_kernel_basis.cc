@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "ggk/bases/gaussian_kernel_basis.h"
+#include "ggk/core/continuous_sample_set.h"
 #include "ggk/core/error.h"
 #include "ggk/core/parallel_for.h"
 
@@ -92,6 +93,13 @@ Eigen::MatrixXd ContinuousKernelBasis::Distances(const PointMatrix& states, int 
         fmt::format("ContinuousKernelBasis: states have {} components, the "
                     "units {}",
                     states.cols(), dimension()));
+  }
+  // Beyond the bound, squared distances overflow and the nearest unit is not defined (NaN fails
+  // the comparison too).
+  if (!(states.array().abs() <= ContinuousSampleSet::kMaxCoordinate).all()) {
+    throw InvalidArgument(
+        fmt::format("ContinuousKernelBasis: a state component is not finite or outside {}",
+                    ContinuousSampleSet::kCoordinateRule));
   }
   const auto t = static_cast<std::size_t>(states.rows());
   const int p = num_features();

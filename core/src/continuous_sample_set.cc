@@ -37,6 +37,11 @@ void ContinuousSampleSet::Add(const Eigen::Ref<const Eigen::VectorXd>& s, Action
     throw InvalidArgument(fmt::format("sample {}: r = {} is not finite", i, r));
   if (!s.allFinite() || !s_next.allFinite())
     throw InvalidArgument(fmt::format("sample {}: a state component is not finite", i));
+  if (s.cwiseAbs().maxCoeff() > kMaxCoordinate || s_next.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+    throw InvalidArgument(fmt::format(
+        "sample {}: a state component is {:g}, outside {}", i,
+        std::max(s.cwiseAbs().maxCoeff(), s_next.cwiseAbs().maxCoeff()), kCoordinateRule));
+  }
   states_.insert(states_.end(), s.data(), s.data() + dimension_);
   next_states_.insert(next_states_.end(), s_next.data(), s_next.data() + dimension_);
   actions_.push_back(a);
@@ -109,8 +114,8 @@ ContinuousSampleSet ContinuousSampleSet::ReadCsv(const std::string& path, int mi
                                    fields, Header(d)));
     }
     for (int k = 0; k < d; ++k) {
-      s[k] = reader.Double(k, s_names[k]);
-      t[k] = reader.Double(d + 2 + k, t_names[k]);
+      s[k] = reader.Double(k, s_names[k], kMaxCoordinate, kCoordinateRule);
+      t[k] = reader.Double(d + 2 + k, t_names[k], kMaxCoordinate, kCoordinateRule);
     }
     const std::int64_t a = reader.Int(d, "a");
     if (a < 0 || a >= kMaxActions) {

@@ -62,4 +62,13 @@ double CsvReader::Double(int i, std::string_view name) const {
   return value;
 }
 
+double CsvReader::Double(int i, std::string_view name, double max_magnitude,
+                         std::string_view rule) const {
+  const double value = Double(i, name);
+  if (std::abs(value) > max_magnitude) {
+    Fail(i, fmt::format("field '{}' = '{}' is outside {}", name, fields_[i], rule));
+  }
+  return value;
+}
+
 }  // namespace ggk

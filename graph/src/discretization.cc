@@ -9,6 +9,7 @@
 #include <limits>
 #include <numeric>
 
+#include "ggk/core/continuous_sample_set.h"
 #include "ggk/core/error.h"
 #include "ggk/core/random.h"
 
@@ -301,6 +302,11 @@ Discretization Discretize(const PointMatrix& data, const DiscretizationOptions& 
         fmt::format("discretisation needs at least 2 distinct samples, not {}", data.rows()));
   }
   if (!data.allFinite()) throw InvalidArgument("discretisation: a sample is not finite");
+  if (!(data.array().abs() <= ContinuousSampleSet::kMaxCoordinate).all()) {
+    throw InvalidArgument(fmt::format("discretisation: a sample component is {:g}, outside {}",
+                                      data.cwiseAbs().maxCoeff(),
+                                      ContinuousSampleSet::kCoordinateRule));
+  }
   const Eigen::VectorXd w = weights != nullptr ? *weights : Eigen::VectorXd::Ones(data.rows());
   if (w.size() != data.rows() || !(w.minCoeff() > 0.0) || !w.allFinite()) {
     throw InvalidArgument("discretisation: weights must be one positive finite number per sample");

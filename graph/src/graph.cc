@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "ggk/core/error.h"
 
@@ -27,6 +28,17 @@ Graph Graph::Directed(NodeId num_nodes, std::vector<Arc> arcs, const std::string
     }
   }
   std::erase_if(arcs, [](const Arc& a) { return a.tail == a.head; });
+  // A shortest path has at most n - 1 arcs, so no path length overflows when the largest weight
+  // times n - 1 is finite (issue 31: a sum of two weights of 1e308 read as "unreachable").
+  double largest = 0.0;
+  for (const Arc& arc : arcs) largest = std::max(largest, arc.weight);
+  const double hops = num_nodes > 1 ? static_cast<double>(num_nodes - 1) : 1.0;
+  if (largest > std::numeric_limits<double>::max() / hops) {
+    throw InvalidArgument(fmt::format(
+        "{}: weights up to {:g} over {} nodes could overflow a path length (the largest weight "
+        "x (nodes - 1) must stay within {:g}); scale the weights down",
+        source, largest, num_nodes, std::numeric_limits<double>::max()));
+  }
   std::sort(arcs.begin(), arcs.end(), [](const Arc& a, const Arc& b) {
     if (a.tail != b.tail) return a.tail < b.tail;
     if (a.head != b.head) return a.head < b.head;

@@ -118,6 +118,14 @@ def test_bad_environments_and_arrays_raise():
     model = ggk.lspi_continuous(ggk.collect(Corridor(), 20, 10, 1), kernels=4, sigma=1.0).model
     with pytest.raises(ValueError, match="t x 2"):
         model.q(np.zeros((2, 3)))
+    # Finite but huge (issue 31): refused by the coordinate bound wherever states enter.
+    with pytest.raises(ValueError, match=r"\|x\| <= 1e100"):
+        model.q(np.array([[0.5, 1e200]]))
+    with pytest.raises(ValueError, match=r"\|x\| <= 1e100"):
+        ggk.discretize(np.array([[0.0, 0.0], [1.0, 1e308], [2.0, 1.0]]), "kmeans:2")
+    with pytest.raises(ValueError, match=r"\|x\| <= 1e100"):
+        ggk.ContinuousSampleSet(s=np.array([[0.0, 1e101]]), a=[0], r=[0.0],
+                                s_next=np.zeros((1, 2)), terminal=[False])
 
 
 def test_the_quickstart_example_runs(source, tmp_path):

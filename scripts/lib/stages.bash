@@ -60,8 +60,14 @@ ggk_stage_table() {
   [ -s "$file" ] || return 0
   awk -F'\t' '
     BEGIN { printf "%-22s %9s  %-8s %s\n", "stage", "seconds", "status", "compiler cache" }
-    { printf "%-22s %9.1f  %-8s %s\n", $1, $2, $4, $3; total += $2 }
-    END { printf "%-22s %9.1f  (%.1f min)\n", "total", total, total / 60 }' "$file"
+    {
+      printf "%-22s %9.1f  %-8s %s\n", $1, $2, $4, $3; total += $2
+      if (split($3, parts, /[\/ ]/) >= 2 && parts[2] > 0) { hits += parts[1]; calls += parts[2] }
+    }
+    END {
+      cache = calls > 0 ? sprintf("%d/%d hits (%.1f%%)", hits, calls, 100 * hits / calls) : "-"
+      printf "%-22s %9.1f  %-8s %s\n", "total", total, sprintf("%.1f min", total / 60), cache
+    }' "$file"
 }
 
 # ctest prints "  12/404 Test  #12: core.Random.Seeded ......   Passed    0.01 sec".

@@ -148,5 +148,48 @@ TEST(GgkContinuous, BadInputIsOneLineAndExitTwo) {
         "st.csv:3:1: field 's0' = 'x' is not a number");
 }
 
+// Issue 31, items 1 and 3: one coordinate of 1e308 crashed every SOM setting (SIGSEGV) and hit an
+// internal check with k-means; a state 1e200 from every unit got the previous row's Q-hat. Both
+// files are refused at the field, for every discretisation.
+TEST(GgkContinuous, FiniteButHugeCoordinatesAreRefusedAtTheField) {
+  testing::TemporaryFolder folder;
+  const std::string huge =
+      folder.Write("huge.csv",
+                   "s0,s1,a,r,t0,t1,terminal\n0.5,0.5,0,1,0.25,0.5,0\n0.25,1e308,1,0,0.5,0.5,0\n"
+                   "0.75,0.5,0,0,0.5,0.5,0\n");
+  for (const char* discretize : {"som:1x2", "som:2x1", "kmeans:2", "kmeans:4"}) {
+    const CommandResult r = Ggk("lspi --continuous-samples " + huge + " --discretize " +
+                                discretize + " --kernels 1 --sigma 1");
+    EXPECT_EQ(r.status, 2) << discretize << "\n" << r.err;
+    EXPECT_THAT(r.err, HasSubstr("huge.csv:3:6: field 's1' = '1e308' is outside |x| <= 1e100"));
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  const std::string samples =
+      folder.Write("k.csv", "s0,a,r,t0,terminal\n0.5,0,1,0.25,0\n0.25,1,0,0.5,0\n0.75,0,0,0.5,0\n");
+  for (const char* basis : {"ggk", "ogk"}) {
+    const std::string model = folder.File(std::string(basis) + ".json");
+    ASSERT_EQ(Ggk("lspi --continuous-samples " + samples + " --discretize kmeans:2 --kernels 2 " +
+                  "--sigma 1 --basis " + basis + " --model-out " + model)
+                  .status,
+              0);
+    const CommandResult far = Ggk("policy --model " + model + " --states " +
+                                  folder.Write("far.csv", "s0\n0.5\n1e200\n0.75\n"));
+    EXPECT_EQ(far.status, 2) << basis;
+    EXPECT_THAT(far.err, HasSubstr("far.csv:3:1: field 's0' = '1e200' is outside |x| <= 1e100"));
+    // Inside the bound, a far state's Q-hat is 0 for every action, whatever row precedes it.
+    const std::string out = folder.File("q.csv");
+    ASSERT_EQ(Ggk("policy --model " + model + " --states " +
+                  folder.Write("edge.csv", "s0\n0.5\n1e99\n") + " --out " + out)
+                  .status,
+              0);
+    std::istringstream rows(ReadAll(out));
+    std::string line;
+    std::getline(rows, line);  // header
+    std::getline(rows, line);  // row 0
+    std::getline(rows, line);  // row 1: the far state
+    EXPECT_THAT(line, ::testing::MatchesRegex("1,[^,]+,-?0,-?0")) << basis << ": " << line;
+  }
+}
+
 }  // namespace
 }  // namespace ggk

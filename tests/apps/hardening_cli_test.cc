@@ -57,6 +57,38 @@ TEST(GgkHardening, SeedsAreExactIntegers) {
   EXPECT_EQ(max.status, 0) << max.err;
 }
 
+// Issue 31, item 11: CLI11's PositiveNumber and Range printed "Value 0 not in range 0.000000 to
+// 179769..." (the type's 309-digit limit) and lost the --help hint at the cut. Every range now
+// reads as a rule, with the value, on one line that keeps the hint.
+TEST(GgkHardening, RangesReadAsRulesWithoutTheTypesLimits) {
+  testing::TemporaryFolder folder;
+  const std::string out = " --out " + folder.File("s.csv");
+  const struct {
+    std::string args, rule, command;
+  } cases[] = {
+      {"sample " + Maze() + " --walks 0 --length 5" + out, "--walks: must be at least 1, not 0",
+       "sample"},
+      {"sample " + Maze() + " --walks 2 --length -3" + out, "--length: must be at least 1, not -3",
+       "sample"},
+      {"lspi " + Maze() + " --sigma 0", "--sigma: must be greater than 0, not 0", "lspi"},
+      {"lspi " + Maze() + " --kernels 0", "--kernels: must be at least 1, not 0", "lspi"},
+      {"solve " + Maze() + " --tolerance -1", "--tolerance: must be greater than 0, not -1",
+       "solve"},
+      {"sp --graph g.gr --landmarks 65", "--landmarks: must be from 1 to 64, not 65", "sp"},
+      {"compare x --confidence 0.3", "--confidence: must be from 0.5 to 0.999999, not 0.3",
+       "compare"},
+      {"lspi " + Maze() + " --sigma nan", "--sigma: must be a finite number, not 'nan'", "lspi"},
+  };
+  for (const auto& c : cases) {
+    const CommandResult run = Ggk(c.args);
+    EXPECT_EQ(run.status, 2) << c.args << "\n" << run.err;
+    EXPECT_THAT(run.err, HasSubstr(c.rule)) << c.args;
+    EXPECT_THAT(run.err, HasSubstr("run 'ggk " + c.command + " --help'")) << c.args;
+    EXPECT_THAT(run.err, Not(HasSubstr("179769"))) << c.args;
+    ExpectOneLine(run);
+  }
+}
+
 TEST(GgkHardening, GammaOneSaysTheRangeIsOpen) {
   const CommandResult run = Ggk("solve " + Maze() + " --gamma 1");
   EXPECT_EQ(run.status, 2);
@@ -173,6 +205,22 @@ TEST(GgkHardening, GraphHeadersCannotAskForGigabytes) {
       testing::Shell("GGK_MEMORY_LIMIT=1M " + ggk::testing::GgkBinary() + " sp --graph " + budget);
   EXPECT_EQ(limited.status, 2);
   EXPECT_THAT(limited.err, HasSubstr("more than the 1048576 bytes ggk may use"));
+}
+
+// Issue 31, item 2: node 2 was reported at inf (unreachable) with predecessor 1, for every engine.
+TEST(GgkHardening, WeightsThatCouldOverflowAPathAreRefusedByFile) {
+  testing::TemporaryFolder folder;
+  const std::string graph = folder.Write("huge.gr", "p sp 3 2\na 1 2 1e308\na 2 3 1e308\n");
+  for (const std::string queries :
+       {"--engine binary --sources 0", "--engine radix --sources 0",
+        "--engine fibonacci --sources 0", "--engine bidirectional --random-pairs 1"}) {
+    const CommandResult run =
+        Ggk("sp --graph " + graph + " " + queries + " --paths " + folder.File("p.csv"));
+    EXPECT_EQ(run.status, 2) << queries << "\n" << run.out << run.err;
+    EXPECT_THAT(run.err, HasSubstr("huge.gr: weights up to 1e+308 over 3 nodes could overflow"));
+    ExpectOneLine(run);
+    EXPECT_FALSE(std::filesystem::exists(folder.File("p.csv")));
+  }
 }
 
 TEST(GgkHardening, NaiveEngineNeedsForceOnLargeGraphs) {

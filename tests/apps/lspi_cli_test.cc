@@ -118,7 +118,7 @@ TEST(GgkLspi, SparseFeaturesAreSolvedSparseAndReportedSo) {
   for (const char* bad : {" --support nan", " --progress-after nan"}) {
     const CommandResult nan = Ggk(base + " --basis ggk" + bad);
     EXPECT_EQ(nan.status, 2) << bad;
-    EXPECT_THAT(nan.err, HasSubstr("= nan must be a number")) << bad;
+    EXPECT_THAT(nan.err, HasSubstr(": must be a finite number, not 'nan'")) << bad;
   }
 }
 

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
+#include "ggk/core/continuous_sample_set.h"
 #include "ggk/core/error.h"
 #include "ggk/core/random.h"
 #include "ggk/graph/discretization.h"
@@ -108,6 +110,39 @@ TEST(ContinuousKernelBasis, RejectsBadParts) {
       InvalidArgument);
   const ContinuousKernelBasis basis = ContinuousKernelBasis::Ordinary(s.units, {1}, 1.0);
   EXPECT_THROW(basis.Features(PointMatrix::Zero(2, 4)), InvalidArgument);
+}
+
+// Issue 31, items 1 and 3: beyond the coordinate bound squared distances overflow, and the nearest
+// unit of a state 1e200 away was the previous row's, so its Q-hat depended on row order. Such
+// states are refused; a state just inside the bound, far from every unit, has every feature 0
+// (the value of exp(-D^2 / 2 sigma^2) at its exact distance) whatever rows surround it.
+TEST(ContinuousKernelBasis, FarStatesAreZeroWithinTheBoundAndRefusedBeyondIt) {
+  const UnitSetup s = MakeSetup(8);
+  const std::vector<int> centers = {0, 7, 19};
+  for (const ContinuousKernelBasis& basis :
+       {ContinuousKernelBasis::Geodesic(s.graph, s.units, centers, 2.0),
+        ContinuousKernelBasis::Ordinary(s.units, centers, 2.0)}) {
+    PointMatrix rows(3, 3);
+    rows.row(0) = s.units.row(3);
+    rows.row(1).setConstant(0.5 * ContinuousSampleSet::kMaxCoordinate);
+    rows.row(2) = s.units.row(11);
+    const Eigen::MatrixXd together = basis.Features(rows);
+    EXPECT_TRUE(together.allFinite());
+    EXPECT_EQ(together.row(1).cwiseAbs().maxCoeff(), 0.0);
+    for (int i : {0, 2}) {
+      const PointMatrix alone = rows.row(i);
+      EXPECT_EQ(basis.Features(alone), together.row(i)) << "row " << i;
+    }
+    const Eigen::MatrixXd d = basis.Distances(rows.middleRows(1, 1));
+    EXPECT_TRUE(d.allFinite());
+    EXPECT_GT(d.minCoeff(), 0.4 * ContinuousSampleSet::kMaxCoordinate);
+    for (double bad : {2.0 * ContinuousSampleSet::kMaxCoordinate, -1e200, 1e308,
+                       std::numeric_limits<double>::quiet_NaN()}) {
+      PointMatrix far = rows;
+      far(1, 2) = bad;
+      EXPECT_THROW(basis.Features(far), InvalidArgument) << bad;
+    }
+  }
 }
 
 }  // namespace

@@ -79,6 +79,11 @@ TEST(ContinuousSampleSet, EveryBadFileIsAnErrorWithItsPosition) {
   EXPECT_THAT(error("s0,a,r,t0,terminal\n1,0,0,1,2\n"),
               HasSubstr(":2:9: field 'terminal' = 2 must be 0 or 1"));
   EXPECT_THAT(error("s0,a,r,t0,terminal\n"), HasSubstr("holds no samples"));
+  // Finite but huge (issue 31): beyond the coordinate bound, with the field's position.
+  EXPECT_THAT(error("s0,s1,a,r,t0,t1,terminal\n1,2,0,0,1,2,0\n1,1e308,0,0,1,2,0\n"),
+              HasSubstr("x.csv:3:3: field 's1' = '1e308' is outside |x| <= 1e100"));
+  EXPECT_THAT(error("s0,a,r,t0,terminal\n1,0,0,-1.5e100,0\n"),
+              HasSubstr(":2:7: field 't0' = '-1.5e100' is outside |x| <= 1e100"));
   EXPECT_THAT(ErrorOf(folder.File("missing.csv")), HasSubstr("missing.csv"));
   EXPECT_THROW(
       ContinuousSampleSet::ReadCsv(folder.Write("y.csv", "s0,a,r,t0,terminal\n1,0,0,1,0\n"), 5000),
@@ -94,7 +99,12 @@ TEST(ContinuousSampleSet, AddChecksSizesActionsAndFiniteness) {
   Eigen::VectorXd bad = ok;
   bad[1] = INFINITY;
   EXPECT_THROW(set.Add(ok, 0, 0, bad, false), InvalidArgument);
+  bad[1] = -2 * ContinuousSampleSet::kMaxCoordinate;
+  EXPECT_THROW(set.Add(bad, 0, 0, ok, false), InvalidArgument);
   EXPECT_TRUE(set.empty());
+  bad[1] = ContinuousSampleSet::kMaxCoordinate;  // the bound itself is accepted
+  set.Add(bad, 0, 0, ok, false);
+  EXPECT_EQ(set.size(), 1u);
   EXPECT_THROW(ContinuousSampleSet(0, 2), InvalidArgument);
   EXPECT_THROW(ContinuousSampleSet(2, 0), InvalidArgument);
 }

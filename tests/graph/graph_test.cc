@@ -59,6 +59,28 @@ TEST(Graph, RejectsNegativeWeightNamingTheArc) {
   }
 }
 
+// Issue 31: two arcs of 1e308 in a row summed to inf, which the engines report as unreachable. A
+// graph whose largest weight times (nodes - 1) leaves the double range is refused by name; up to
+// that bound every path length, the chain's full length included, is finite.
+TEST(Graph, RefusesWeightsWhosePathSumsCouldOverflow) {
+  try {
+    Graph::Directed(3, {{0, 1, 1e308}, {1, 2, 1e308}}, "huge.gr");
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("huge.gr: weights up to 1e+308 over 3 nodes could overflow"));
+  }
+  EXPECT_THROW(Graph::Undirected(4, {{0, 1, 1.0}, {2, 3, 7e307}}), InvalidArgument);
+  // A self-loop never lies on a shortest path: it is dropped before the bound is applied.
+  EXPECT_NO_THROW(Graph::Directed(2, {{0, 0, 1e308}, {0, 1, 1.0}}));
+  std::vector<Arc> chain;
+  for (NodeId u = 0; u + 1 < 10; ++u) chain.push_back({u, u + 1, 1e307});
+  const Graph g = Graph::Directed(10, chain);
+  double length = 0.0;
+  for (NodeId u = 0; u + 1 < 10; ++u) length += g.Weights(u)[0];
+  EXPECT_TRUE(std::isfinite(length));
+  EXPECT_DOUBLE_EQ(length, 9e307);
+}
+
 TEST(Graph, RejectsNonFiniteWeightAndIdsOutOfRange) {
   EXPECT_THROW(Graph::Directed(2, {{0, 1, std::nan("")}}), InvalidArgument);
   EXPECT_THROW(Graph::Directed(2, {{0, 1, std::numeric_limits<double>::infinity()}}),

@@ -50,7 +50,8 @@ class ContinuousKernelBasis {
 
   /// The t x p distances D(s_i, c_j): ED(s, u(s)) + SP(u(s), c_j) for GGK, ||s - c_j|| for OGK.
   /// Parallel over rows with num_threads (0 = all); results do not depend on it.
-  /// \throws InvalidArgument when the states have another dimension.
+  /// \throws InvalidArgument when the states have another dimension, or a component that is not
+  ///   finite or above ContinuousSampleSet::kMaxCoordinate in magnitude.
   Eigen::MatrixXd Distances(const PointMatrix& states, int num_threads = 1) const;
   /// The t x p features GaussianKernel(D(s_i, c_j), sigma).
   Eigen::MatrixXd Features(const PointMatrix& states, int num_threads = 1) const;

@@ -17,15 +17,24 @@ namespace ggk {
 /// s_i, s'_i in R^d. States are stored as t x d row-major matrices.
 ///
 /// CSV format: the header `s0,...,s{d-1},a,r,t0,...,t{d-1},terminal` in this order (t = the
-/// next state), d read from it (1 to kMaxDimension); then one sample per line: finite numbers, `a`
-/// an integer action index from 0, `terminal` 0 or 1. The number of actions is the largest index
-/// + 1 unless the reader is told more. Numbers are written in the shortest form that reads back to
-/// the same double, so a write-read round trip is exact.
+/// next state), d read from it (1 to kMaxDimension); then one sample per line: finite numbers
+/// (state components at most kMaxCoordinate in magnitude), `a` an integer action index from 0,
+/// `terminal` 0 or 1. The number of actions is the largest index + 1 unless the reader is told
+/// more. Numbers are written in the shortest form that reads back to the same double, so a
+/// write-read round trip is exact.
 class ContinuousSampleSet {
  public:
   using StateMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   static constexpr int kMaxDimension = 1024;
   static constexpr int kMaxActions = 1024;
+  /// The largest magnitude of a state component ggk accepts anywhere (sample files, state files,
+  /// Python arrays, discretisation): squared distances between two states of up to kMaxDimension
+  /// components then stay finite (1024 (2e100)^2 is about 4e203), so no SOM, k-means, nearest-unit
+  /// or kernel computation forms inf. Scale larger coordinates before handing them to ggk.
+  static constexpr double kMaxCoordinate = 1e100;
+  /// The rule kMaxCoordinate states, as error messages print it.
+  static constexpr const char* kCoordinateRule =
+      "|x| <= 1e100, the bound that keeps squared distances between states finite";
 
   /// An empty set of d-dimensional samples over `num_actions` actions.
   /// \throws InvalidArgument unless 1 <= dimension <= kMaxDimension and 1 <= num_actions <=
@@ -37,7 +46,8 @@ class ContinuousSampleSet {
   std::size_t size() const { return actions_.size(); }
   bool empty() const { return actions_.empty(); }
 
-  /// Appends one sample. \throws InvalidArgument for a wrong state size, an action outside
+  /// Appends one sample. \throws InvalidArgument for a state component above kMaxCoordinate in
+  /// magnitude, a wrong state size, an action outside
   /// [0, num_actions) or a non-finite number, naming the sample index.
   void Add(const Eigen::Ref<const Eigen::VectorXd>& s, ActionId a, double r,
            const Eigen::Ref<const Eigen::VectorXd>& s_next, bool terminal);

@@ -32,6 +32,9 @@ class CsvReader {
   std::int64_t Int(int i, std::string_view name) const;
   /// Field i as a finite double.
   double Double(int i, std::string_view name) const;
+  /// Field i as a finite double of magnitude at most `max_magnitude`; beyond it, a ParseError at
+  /// the field that names the value and `rule`.
+  double Double(int i, std::string_view name, double max_magnitude, std::string_view rule) const;
   /// Throws ParseError at field i (column of that field) with `message`.
   [[noreturn]] void Fail(int i, const std::string& message) const;
 

@@ -80,7 +80,8 @@ int UnitCount(const DiscretizationOptions& options, std::size_t n);
 /// weights[i] samples when given (DistinctRows: identical states counted once, the same fit).
 /// Deterministic for a given options.seed, whatever num_threads.
 /// \throws InvalidArgument for bad options, too few samples, more units than (distinct) samples,
-///   or weights that are not positive.
+///   weights that are not positive, or a component that is not finite or above
+///   ContinuousSampleSet::kMaxCoordinate in magnitude.
 Discretization Discretize(const PointIndex::PointMatrix& data, const DiscretizationOptions& options,
                           const Eigen::VectorXd* weights = nullptr);
 

@@ -37,7 +37,8 @@ class Graph {
   /// Builds a directed graph with arcs exactly as given (after merging and dropping self-loops).
   /// \param source names the input in error messages (for example a file name).
   /// \throws InvalidArgument naming the arc index, tail, head and weight when an id is out of
-  ///   range or a weight is negative or not finite.
+  ///   range or a weight is negative or not finite, and naming the largest weight when it times
+  ///   (nodes - 1) exceeds the double range (a path length could overflow).
   /// Complexity O(n + m log m).
   static Graph Directed(NodeId num_nodes, std::vector<Arc> arcs,
                         const std::string& source = "graph");
