@@ -37,10 +37,10 @@ void ContinuousSampleSet::Add(const Eigen::Ref<const Eigen::VectorXd>& s, Action
     throw InvalidArgument(fmt::format("sample {}: r = {} is not finite", i, r));
   if (!s.allFinite() || !s_next.allFinite())
     throw InvalidArgument(fmt::format("sample {}: a state component is not finite", i));
-  if (s.cwiseAbs().maxCoeff() > kMaxCoordinate || s_next.cwiseAbs().maxCoeff() > kMaxCoordinate) {
-    throw InvalidArgument(fmt::format(
-        "sample {}: a state component is {:g}, outside {}", i,
-        std::max(s.cwiseAbs().maxCoeff(), s_next.cwiseAbs().maxCoeff()), kCoordinateRule));
+  const double magnitude = std::max(s.cwiseAbs().maxCoeff(), s_next.cwiseAbs().maxCoeff());
+  if (magnitude > kMaxCoordinate) {
+    throw InvalidArgument(fmt::format("sample {}: a state component is {:g}, outside {}", i,
+                                      magnitude, kCoordinateRule));
   }
   states_.insert(states_.end(), s.data(), s.data() + dimension_);
   next_states_.insert(next_states_.end(), s_next.data(), s_next.data() + dimension_);
