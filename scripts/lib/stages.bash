@@ -71,8 +71,11 @@ ggk_stage_table() {
 }
 
 # ctest prints "  12/404 Test  #12: core.Random.Seeded ......   Passed    0.01 sec".
+# The last step reads all its input: a `head` that exits early would leave sort writing into a
+# closed pipe, and under `set -o pipefail` its SIGPIPE (exit 141) fails the caller at random.
 ggk_slowest_tests() {
   local log=$1 count=$2
-  grep -E 'Test +#[0-9]+: ' "$log" | sed -E 's/^.*Test +#[0-9]+: ([^ ]+) .* ([0-9.]+) sec$/\2 \1/' |
-    sort -rn | head -n "$count"
+  { grep -E 'Test +#[0-9]+: ' "$log" || true; } |
+    sed -E 's/^.*Test +#[0-9]+: ([^ ]+) .* ([0-9.]+) sec$/\2 \1/' |
+    sort -rn | awk -v count="$count" 'NR <= count'
 }
