@@ -20,6 +20,7 @@ ggk_add_module(core
     src/mdp.cc
     src/merged_transitions.cc
     src/memory_budget.cc
+    src/memory_estimate.cc
     src/random.cc
     src/grid_components.cc
     src/random_maze.cc

@@ -5,6 +5,7 @@
 #include "flag_checks.h"
 #include "ggk/core/domain_spec.h"
 #include "ggk/core/error.h"
+#include "ggk/core/input_file.h"
 #include "ggk/core/random_walk_sampler.h"
 
 namespace ggk::cli {
@@ -59,6 +60,11 @@ void SampleSourceFlags::Add(CLI::App* command) {
       ->capture_default_str()
       ->check(AtLeast(1));
   AddSeedOption(command, seed, "Seed of samples, centers and folds");
+}
+
+double SampleSourceFlags::MaxCount() const {
+  if (samples.empty()) return static_cast<double>(walks) * length;
+  return static_cast<double>(CheckInputFile(samples, "sample file")) / 12.0;
 }
 
 SampleSet SampleSourceFlags::Load(const Domain& domain) const {

@@ -40,6 +40,9 @@ struct SampleSourceFlags {
   void Add(CLI::App* command);
   /// Reads the file (checked against `domain`) or draws the walks from stream (seed, 0, sampling).
   SampleSet Load(const Domain& domain) const;
+  /// How many samples Load() gives at most, for the memory estimate: walks x length, or the rows
+  /// the file's size can hold (12 bytes a row, "12,3,0,13,0\n").
+  double MaxCount() const;
   /// Records the inputs that determine the samples: "samples_file" (or null), "walks",
   /// "length" (null with a file) and "seed".
   void Record(nlohmann::json& j) const;

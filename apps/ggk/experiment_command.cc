@@ -242,7 +242,20 @@ std::vector<TuningComparison> RunOne(const std::string& path, const std::string&
     options.progress = [name = prefix + config.name](const ExperimentEvent& e) {
       PrintProgress(name, e);
     };
+    // Ctrl-C, or mpirun ending the job because a rank died: one line on how to go on (from rank 0
+    // only, so that a job of many ranks prints it once).
+    if (session == nullptr || session->rank() == 0) {
+      SetSignalMessage(fmt::format(
+          "ggk: {}{}: stopped by a signal{}; the trials already complete are kept in {}: rerun the "
+          "same command{} to run the rest",
+          prefix, config.name,
+          session != nullptr && session->size() > 1
+              ? " (mpirun ends every rank when one dies; its own message names that rank)"
+              : "",
+          options.out_folder, session != nullptr ? " (with any number of ranks)" : ""));
+    }
     rows = RunExperiment(config, options);
+    SetSignalMessage("");
   } catch (const ExitStatus&) {
     throw;
 #if GGK_HAVE_MPI
@@ -265,21 +278,33 @@ std::vector<TuningComparison> RunOne(const std::string& path, const std::string&
 #if GGK_HAVE_MPI
   if (queue && session->size() > 1) {
     // The queue's cost per trial: how long workers waited for their next trial number.
+    // Trials kept from an earlier run are not counted as run: a resume that runs nothing says so.
     std::string per_rank;
+    int ran = 0;
+    int kept = 0;
     int requests = 0;
     double wait = 0.0;
     double max_wait = 0.0;
     for (const MpiQueueStats& s : queue->stats()) {
-      per_rank += fmt::format("{}{}", per_rank.empty() ? "" : ", ", s.trials);
+      per_rank += fmt::format("{}{}", per_rank.empty() ? "" : ", ", s.trials - s.kept);
+      ran += s.trials - s.kept;
+      kept += s.kept;
       requests += s.requests;
       wait += s.wait_seconds;
       max_wait = std::max(max_wait, s.max_wait_seconds);
     }
-    std::cerr << fmt::format(
-        "{}: {} ranks ran {} trials; waiting for a trial took {:.3f} ms on average over {} "
-        "requests (at most {:.3f} ms)\n",
-        config.name, session->size(), per_rank, requests > 0 ? 1e3 * wait / requests : 0.0,
-        requests, 1e3 * max_wait);
+    if (ran == 0) {
+      std::cerr << fmt::format(
+          "{}: nothing to run: all {} trials were complete already in {} ({} ranks)\n", config.name,
+          kept, options.out_folder, session->size());
+    } else {
+      std::cerr << fmt::format(
+          "{}: {} ranks ran {} trials{}; waiting for a trial took {:.3f} ms on average over {} "
+          "requests (at most {:.3f} ms)\n",
+          config.name, session->size(), per_rank,
+          kept > 0 ? fmt::format(" ({} more kept from an earlier run)", kept) : "",
+          requests > 0 ? 1e3 * wait / requests : 0.0, requests, 1e3 * max_wait);
+    }
   }
 #endif
   return comparisons;

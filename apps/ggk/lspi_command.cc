@@ -13,6 +13,7 @@
 #include "domain_flags.h"
 #include "flag_checks.h"
 #include "ggk/core/atomic_file.h"
+#include "ggk/core/deterministic_domain.h"
 #include "ggk/core/error.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/policy_metrics.h"
@@ -62,11 +63,14 @@ void Run(const LspiFlags& flags) {
     }
   }
   const std::unique_ptr<Domain> domain = flags.domain.Load();
-  const SampleSet samples = flags.sampling.Load(*domain);
   MethodSpec method = MethodForBasis(flags.basis, flags.kernels, flags.sigma, flags.center_strategy,
                                      flags.extension, domain->num_states());
   method.lspi.max_iterations = flags.max_iterations;
   if (flags.support > 0.0) method.basis.support = flags.support;
+  TrialMemory(method, domain->num_states(), domain->num_actions(), flags.sampling.MaxCount())
+      .Add(DeterministicDomain::Memory(domain->num_states(), domain->num_actions()))
+      .Check("ggk lspi");
+  const SampleSet samples = flags.sampling.Load(*domain);
   method.basis.dw.construction = DiffusionWaveletConstructionFromString(flags.dw_construction);
   if (!flags.quiet) {
     method.lspi.progress = [after_ms = 1000.0 * flags.progress_after](

@@ -10,6 +10,7 @@
 #include "command.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
+#include "ggk/validation/trial_queue.h"
 
 namespace {
 
@@ -70,17 +71,10 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     ggk::cli::PrintError(std::string(e.what()) + " (" + HelpHint(app) + ")");
     return 2;
-  } catch (const ggk::Error& e) {
-    ggk::cli::PrintError(e.what());
-    return 2;
-  } catch (const std::bad_alloc&) {
-    ggk::cli::PrintError(
-        "out of memory: the input needs more memory than this machine has free (use a smaller "
-        "input, or lower the sizes it asks for)");
-    return 3;
-  } catch (const std::exception& e) {
-    ggk::cli::PrintError(std::string("unexpected error: ") + e.what());
-    return 1;
+  } catch (...) {
+    const auto [message, status] = ggk::FailureOf(std::current_exception());
+    ggk::cli::PrintError(message);
+    return status;
   }
   return 0;
 }

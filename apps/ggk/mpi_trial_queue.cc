@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <new>
+#include <tuple>
 
 namespace ggk::cli {
 namespace {
@@ -18,7 +19,7 @@ namespace {
 constexpr int kDone = 13;       // a trial's file is complete
 constexpr int kHeartbeat = 14;  // still alive
 constexpr int kFail = 15;       // "STATUS\nMESSAGE"
-constexpr int kFinished = 16;   // "TRIALS REQUESTS WAIT MAX_WAIT": this rank takes no more trials
+constexpr int kFinished = 16;   // "TRIALS KEPT REQUESTS WAIT MAX_WAIT": this rank takes no more
 
 using Clock = std::chrono::steady_clock;
 
@@ -144,12 +145,8 @@ void MpiTrialQueue::Setup(const std::function<void()>& setup) {
   if (session_.rank() == 0) {
     try {
       setup();
-    } catch (const std::bad_alloc&) {
-      result = 3;
-      message = "out of memory";
-    } catch (const Error& e) {
-      result = 2;
-      message = e.what();
+    } catch (...) {
+      std::tie(message, result) = FailureOf(std::current_exception());
     }
   }
   MPI_Request request;
@@ -288,8 +285,8 @@ void MpiTrialQueue::Dispatch() {
       case kFinished: {
         MpiQueueStats s;
         s.rank = r;
-        std::sscanf(payload.c_str(), "%d %d %lf %lf", &s.trials, &s.requests, &s.wait_seconds,
-                    &s.max_wait_seconds);
+        std::sscanf(payload.c_str(), "%d %d %d %lf %lf", &s.trials, &s.kept, &s.requests,
+                    &s.wait_seconds, &s.max_wait_seconds);
         std::lock_guard<std::mutex> lock(state_mutex_);
         stats_.push_back(s);
         out[static_cast<std::size_t>(r)] = 1;
@@ -324,7 +321,11 @@ std::optional<int> MpiTrialQueue::Next() {
   return t;
 }
 
-void MpiTrialQueue::Finished(int t) {
+void MpiTrialQueue::Finished(int t, bool kept) {
+  if (kept) {
+    std::lock_guard<std::mutex> lock(state_mutex_);
+    ++mine_.kept;
+  }
   if (session_.rank() == 0) {
     std::lock_guard<std::mutex> lock(state_mutex_);
     done_[static_cast<std::size_t>(t)] = 1;
@@ -406,8 +407,8 @@ bool MpiTrialQueue::Finish() {
     if (heartbeat_.joinable()) heartbeat_.join();
     {
       std::lock_guard<std::mutex> lock(mpi_mutex_);
-      Send(kFinished, fmt::format("{} {} {:.9g} {:.9g}", mine_.trials, mine_.requests,
-                                  mine_.wait_seconds, mine_.max_wait_seconds));
+      Send(kFinished, fmt::format("{} {} {} {:.9g} {:.9g}", mine_.trials, mine_.kept,
+                                  mine_.requests, mine_.wait_seconds, mine_.max_wait_seconds));
     }
     if (leader_lost_) {
       throw RankFailure(fmt::format("{}rank 0 sent nothing for {:g} s (--rank-timeout): it died "

@@ -51,6 +51,8 @@ struct MpiQueueOptions {
 struct MpiQueueStats {
   int rank = 0;
   int trials = 0;
+  /// Of those, the trials kept from an earlier run (not computed).
+  int kept = 0;
   /// Calls of Next (one per trial, plus one per worker thread that found none left).
   int requests = 0;
   double wait_seconds = 0.0;
@@ -65,7 +67,7 @@ class MpiTrialQueue final : public TrialQueue {
   void Setup(const std::function<void()>& setup) override;
   void Start(int trials) override;
   std::optional<int> Next() override;
-  void Finished(int t) override;
+  void Finished(int t, bool kept) override;
   void Fail(const std::string& message, int status) override;
   bool Finish() override;
 

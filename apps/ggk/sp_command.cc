@@ -19,7 +19,7 @@
 #include "flag_checks.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
-#include "ggk/core/memory_budget.h"
+#include "ggk/core/memory_estimate.h"
 #include "ggk/core/parallel_for.h"
 #include "ggk/core/stopwatch.h"
 #include "ggk/graph/graph_file.h"
@@ -152,10 +152,17 @@ void Run(const SpFlags& flags) {
   }
   Queries q;
   q.point_to_point = !flags.pairs.empty() || flags.random_pairs > 0;
+  const double engines = static_cast<double>(algorithms.size());
   if (q.point_to_point) {
     if (!flags.pairs.empty()) {
       q.pairs = ReadNodePairs(flags.pairs, n);
     } else {
+      // The pairs and every engine's answers (and the reference's), before any is drawn.
+      MemoryEstimate()
+          .Add("the pairs", static_cast<double>(flags.random_pairs), sizeof(NodePair))
+          .Add("the answers", static_cast<double>(flags.random_pairs) * (engines + 1),
+               sizeof(double))
+          .Check(fmt::format("--random-pairs {}", flags.random_pairs));
       Rng rng = Rng::ForStream(flags.seed, 0, StreamPurpose::kQueries);
       q.pairs = RandomNodePairs(flags.random_pairs, n, rng);
     }
@@ -172,12 +179,11 @@ void Run(const SpFlags& flags) {
   }
   // Every one-to-all answer is kept per engine for the agreement check and the outputs.
   if (!q.point_to_point) {
-    const double bytes = static_cast<double>(q.sources.size()) * n * sizeof(double) *
-                         static_cast<double>(algorithms.size() + 1);
-    CheckMemory(fmt::format("{} one-to-all distance rows of {} nodes for {} engine(s)",
-                            q.sources.size(), n, algorithms.size()),
-                bytes >= 1.8e19 ? std::numeric_limits<std::uint64_t>::max()
-                                : static_cast<std::uint64_t>(bytes));
+    MemoryEstimate()
+        .Add("the distance rows", static_cast<double>(q.sources.size()) * (engines + 1),
+             static_cast<double>(n) * sizeof(double))
+        .Check(fmt::format("{} one-to-all distance rows of {} nodes for {} engine(s)",
+                           q.sources.size(), n, algorithms.size()));
   }
   ShortestPathEngine::Options options;
   options.landmarks.num_landmarks = flags.landmarks;

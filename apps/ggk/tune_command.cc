@@ -13,6 +13,7 @@
 #include "command.h"
 #include "domain_flags.h"
 #include "flag_checks.h"
+#include "ggk/core/deterministic_domain.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/tuned_trial.h"
 
@@ -44,13 +45,16 @@ struct TuneFlags {
 
 void Run(const TuneFlags& flags) {
   const std::unique_ptr<Domain> domain = flags.domain.Load();
-  const SampleSet samples = flags.sampling.Load(*domain);
   MethodSpec method;
   method.basis.type = BasisTypeFromString(flags.basis);
   method.basis.num_features = flags.kernels;
   method.basis.sigma = flags.sigma;
   if (flags.support > 0.0) method.basis.support = flags.support;
   method.extension = DefaultExtension(method.basis.type);
+  TrialMemory(method, domain->num_states(), domain->num_actions(), flags.sampling.MaxCount())
+      .Add(DeterministicDomain::Memory(domain->num_states(), domain->num_actions()))
+      .Check("ggk tune");
+  const SampleSet samples = flags.sampling.Load(*domain);
   WidthTuner::Options tuning;
   tuning.objective = WidthObjectiveFromString(flags.objective);
   if (tuning.objective == WidthObjective::kPolicyValue && flags.starts_option != nullptr &&

@@ -133,7 +133,9 @@ ArmDomain ArmDomain::FromJson(const JsonValue& root, const std::string& source,
   if (g.object_radius <= 0.0) object.Required("radius").Fail("must be positive");
 
   // The states: collision-free configurations, theta1-major.
-  CheckMemory("arm state grid", static_cast<std::uint64_t>(configurations) * 64);
+  MemoryEstimate memory = Memory(static_cast<double>(configurations), kNumActions);
+  memory.Add("the configuration index", static_cast<double>(configurations), sizeof(StateId));
+  memory.Check(fmt::format("an arm state grid of {} configurations", configurations));
   const auto angle1 = [&](int i) { return arm.theta1_.min + i * arm.step_deg_; };
   const auto angle2 = [&](int i) { return arm.theta2_.min + i * arm.step_deg_; };
   arm.state_at_.assign(static_cast<std::size_t>(configurations), -1);

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cctype>
@@ -49,9 +50,17 @@ void Unregister(int slot) {
   g_in_use[slot].store(false);
 }
 
+// The line OnSignal writes to stderr, set before the work starts (SetSignalMessage).
+constexpr std::size_t kMessageBytes = 1024;
+std::array<char, kMessageBytes> g_message{};
+std::atomic<std::size_t> g_message_size{0};
+
 extern "C" void OnSignal(int signal_number) {
   for (int i = 0; i < kSlots; ++i) {
     if (g_in_use[i].load() && g_temporaries[i][0] != '\0') ::unlink(g_temporaries[i].data());
+  }
+  if (const std::size_t size = g_message_size.load(); size > 0) {
+    [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, g_message.data(), size);
   }
   ::signal(signal_number, SIG_DFL);
   ::raise(signal_number);
@@ -136,6 +145,15 @@ int RemoveStale(const fs::path& folder, const std::string& target) {
 }  // namespace
 
 int RemoveStaleTemporaryFiles(const std::string& folder) { return RemoveStale(folder, ""); }
+
+void SetSignalMessage(std::string_view line) {
+  g_message_size.store(0);
+  if (line.empty()) return;
+  const std::size_t size = std::min(line.size(), kMessageBytes - 1);
+  std::memcpy(g_message.data(), line.data(), size);
+  g_message[size] = '\n';
+  g_message_size.store(size + 1);
+}
 
 void RemoveTemporaryFilesOnSignal() {
   ::signal(SIGINT, OnSignal);

@@ -8,6 +8,12 @@
 
 namespace ggk {
 
+MemoryEstimate DeterministicDomain::Memory(double num_states, int num_actions) {
+  return MemoryEstimate()
+      .Add("state-action tables and the true model", num_states * num_actions, 40)
+      .Add("per-state tables and the exact solution", num_states, 64);
+}
+
 void DeterministicDomain::Finish(GoalConvention convention, std::vector<std::string> action_names,
                                  std::vector<StateId> successor,
                                  std::vector<std::uint8_t> is_goal) {

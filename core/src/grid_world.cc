@@ -60,6 +60,12 @@ GridWorld GridWorld::FromString(std::string_view text, const std::string& source
   world.name_ = source;
   world.height_ = static_cast<int>(rows.size());
   world.width_ = static_cast<int>(rows.front().cells.size());
+  // The domain's tables, checked against the memory budget before any is filled: at most one
+  // state per character of the text.
+  const double cells = static_cast<double>(world.width_) * world.height_;
+  MemoryEstimate memory = Memory(std::min<double>(cells, static_cast<double>(text.size())), 4);
+  memory.Add("the cell index", cells, sizeof(StateId));
+  memory.Check(fmt::format("{}: a maze of {} x {} cells", source, world.width_, world.height_));
   world.state_at_.assign(static_cast<std::size_t>(world.width_) * world.height_, -1);
   bool any_free = false;
   std::vector<std::uint8_t> is_goal;

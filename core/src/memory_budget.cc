@@ -9,6 +9,7 @@
 #include <string>
 
 #include "ggk/core/error.h"
+#include "ggk/core/memory_estimate.h"
 
 namespace ggk {
 namespace {
@@ -54,12 +55,7 @@ std::uint64_t MemoryBudget() {
 }
 
 void CheckMemory(std::string_view what, std::uint64_t bytes) {
-  const std::uint64_t budget = MemoryBudget();
-  if (bytes > budget) {
-    throw InvalidArgument(fmt::format(
-        "{} needs about {} bytes, more than the {} bytes ggk may use (GGK_MEMORY_LIMIT raises it)",
-        what, bytes, budget));
-  }
+  MemoryEstimate().Add(std::string(what), static_cast<double>(bytes), 1.0).Check(what);
 }
 
 }  // namespace ggk

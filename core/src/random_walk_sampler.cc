@@ -20,7 +20,25 @@ RandomWalkSampler::RandomWalkSampler(const Options& options) : options_(options)
   options_.Validate();
 }
 
+MemoryEstimate RandomWalkSampler::Memory(int dimension) const {
+  GGK_CHECK(dimension >= 0);
+  // A continuous sample: s and s_next (2 d doubles), the reward, the action and the terminal flag.
+  const double bytes_each =
+      dimension == 0 ? sizeof(ggk::Sample)
+                     : 16.0 * dimension + sizeof(double) + sizeof(ActionId) + sizeof(std::uint8_t);
+  return MemoryEstimate().Add(
+      "samples", static_cast<double>(options_.num_walks) * options_.walk_length, bytes_each);
+}
+
+namespace {
+std::string Protocol(const RandomWalkSampler::Options& options) {
+  return fmt::format("{} random-walk series of {} transitions", options.num_walks,
+                     options.walk_length);
+}
+}  // namespace
+
 SampleSet RandomWalkSampler::Sample(const Domain& domain, Rng& rng) const {
+  Memory().Check(Protocol(options_));
   const int n = domain.num_states();
   std::vector<StateId> starts;
   std::vector<std::vector<ActionId>> allowed(n);
@@ -49,6 +67,7 @@ SampleSet RandomWalkSampler::Sample(const Domain& domain, Rng& rng) const {
 }
 
 ContinuousSampleSet RandomWalkSampler::Sample(const ContinuousDomain& domain, Rng& rng) const {
+  Memory(domain.dimension()).Check(Protocol(options_));
   const int m = domain.num_actions();
   ContinuousSampleSet samples(domain.dimension(), m);
   std::vector<ActionId> allowed;

@@ -99,6 +99,8 @@ SampleSet SampleSet::ReadCsv(const std::string& path, const Domain* domain,
     }
     set.push_back(x);
   }
+  // Every command that reads samples learns or builds from them: none has a use for zero.
+  if (set.empty()) throw ParseError(path, 2, 1, "the file holds no samples, only the header");
   return set;
 }
 

@@ -27,6 +27,10 @@ std::vector<NodePair> ReadNodePairs(const std::string& path, NodeId num_nodes) {
     }
     pairs.emplace_back(ids[0], ids[1]);
   }
+  if (pairs.empty()) {
+    throw ParseError(path, in.line() + 1, 1,
+                     "the file holds no pairs (one 's t' of 0-based node ids per line)");
+  }
   return pairs;
 }
 

@@ -1,5 +1,6 @@
 // ggk's exceptions as Python's: bad arguments and bad file contents are ValueError, files that
-// cannot be read or written OSError, numerical breakdowns ArithmeticError; the message is ggk's.
+// cannot be read or written OSError, numerical breakdowns ArithmeticError,
+// requests over the memory budget MemoryError; the message is ggk's.
 
 #include <filesystem>
 
@@ -27,6 +28,8 @@ void BindErrors(py::module_& m) {
       } else {
         PyErr_SetString(parse_error.ptr(), e.what());
       }
+    } catch (const ResourceExhausted& e) {
+      PyErr_SetString(PyExc_MemoryError, e.what());
     } catch (const InvalidArgument& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const IoError& e) {

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -91,6 +92,24 @@ ExactSolution ValueIteration::Solve(const Mdp& mdp, ExactSolverSummary* summary)
   const int m = mdp.num_actions();
   const double gamma = mdp.gamma();
   const bool jacobi = options_.sweep == ValueIterationSweep::kJacobi;
+  // The stopping rule bounds ||V - V*||_inf by tolerance gamma / (1 - gamma). A tolerance near the
+  // rewards' scale stops after one sweep with values of no use (1e300 gave V* = 0 where it is
+  // 0.254), so that bound must stay within kMaxValueError of the values' scale max|r| / (1 -
+  // gamma).
+  double scale = 0.0;
+  for (StateId s = 0; s < n; ++s) {
+    for (ActionId a = 0; a < m; ++a) {
+      if (mdp.is_allowed(s, a)) scale = std::max(scale, std::abs(mdp.reward(s, a)));
+    }
+  }
+  if (options_.tolerance * gamma > kMaxValueError * scale) {
+    throw InvalidArgument(fmt::format(
+        "value iteration: tolerance {:g} is too coarse for rewards up to {:g} at gamma {:g}: the "
+        "values could be off by {:.3g} (tolerance x gamma / (1 - gamma)), more than {:g} of their "
+        "scale {:.3g}; use a tolerance of at most {:.3g}",
+        options_.tolerance, scale, gamma, options_.tolerance * gamma / (1 - gamma), kMaxValueError,
+        scale / (1 - gamma), kMaxValueError * scale / gamma));
+  }
 
   std::vector<StateId> order;
   if (options_.sweep == ValueIterationSweep::kGaussSeidelRewardOrder) {

@@ -124,7 +124,7 @@ TEST_F(GgkBasis, SpectralWaveletsEqualTheLibraryAndReportTheirLevels) {
   for (const std::string construction : {"qr-tree", "spectral"}) {
     const CommandResult small = Shell("GGK_MEMORY_LIMIT=60K " + ggk::testing::GgkBinary() + " " +
                                       tree + " --dw-construction " + construction);
-    EXPECT_EQ(small.status, 2) << construction;
+    EXPECT_EQ(small.status, 3) << construction;
     EXPECT_THAT(small.err, HasSubstr("47-state")) << construction;
     EXPECT_THAT(small.err, HasSubstr("more than the 61440 bytes ggk may use")) << construction;
   }

@@ -6,6 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "testing/cli_runner.h"
 #include "testing/test_support.h"
@@ -203,7 +206,7 @@ TEST(GgkHardening, GraphHeadersCannotAskForGigabytes) {
   const std::string budget = folder.Write("budget.gr", "p sp 1000000 1\na 1 2 1\n");
   const CommandResult limited =
       testing::Shell("GGK_MEMORY_LIMIT=1M " + ggk::testing::GgkBinary() + " sp --graph " + budget);
-  EXPECT_EQ(limited.status, 2);
+  EXPECT_EQ(limited.status, 3);  // resources: exit 3
   EXPECT_THAT(limited.err, HasSubstr("more than the 1048576 bytes ggk may use"));
 }
 
@@ -246,6 +249,127 @@ TEST(GgkHardening, RanksWithoutMpiAreRefused) {
   EXPECT_FALSE(std::filesystem::exists(folder.File("x")));
 }
 #endif
+
+// Issue 31, items 4 and 5: absurd counts were exit 1 ("unexpected error: vector::reserve"), and
+// the memory budget covered only graph headers and diffusion wavelets. Now each command checks
+// one estimate of what it will allocate before it starts: exit 3, the estimate and the limit.
+CommandResult Limited(const std::string& limit, const std::string& arguments) {
+  return testing::Shell("GGK_MEMORY_LIMIT=" + limit + " " + ggk::testing::GgkBinary() + " " +
+                        arguments);
+}
+
+void ExpectRefusedForMemory(const CommandResult& run, const std::string& what) {
+  EXPECT_EQ(run.status, 3) << run.err;
+  EXPECT_THAT(run.err, HasSubstr(what));
+  EXPECT_THAT(run.err, HasSubstr("GGK_MEMORY_LIMIT raises it"));
+  ExpectOneLine(run);
+}
+
+TEST(GgkHardening, AbsurdCountsAreRefusedBeforeAnythingIsAllocated) {
+  testing::TemporaryFolder folder;
+  ExpectRefusedForMemory(Ggk("sp --graph " + testing::SourcePath("data/fuzz/dimacs/tiny.gr") +
+                             " --random-pairs 18446744073709551615"),
+                         "--random-pairs 18446744073709551615 needs about");
+  ExpectRefusedForMemory(Ggk("lspi " + Maze() + " --walks 2147483647 --length 2147483647"),
+                         "ggk lspi needs about");
+  ExpectRefusedForMemory(Ggk("sample " + Maze() + " --walks 2000000000 --length 2000000000 --out " +
+                             folder.File("s.csv")),
+                         "2000000000 random-walk series of 2000000000 transitions needs about");
+  EXPECT_FALSE(std::filesystem::exists(folder.File("s.csv")));
+}
+
+TEST(GgkHardening, EveryCommandChecksItsMemoryEstimateUnderASmallLimit) {
+  testing::TemporaryFolder folder;
+  // 10^8 samples (2.2 GiB), 10^8 random pairs, 10^7 samples for LSPI.
+  ExpectRefusedForMemory(
+      Limited("64M",
+              "sample " + Maze() + " --walks 10000 --length 10000 --out " + folder.File("s.csv")),
+      "needs about 2.2 GiB");
+  ExpectRefusedForMemory(
+      Limited("64M", "sp --graph " + testing::SourcePath("data/fuzz/dimacs/tiny.gr") +
+                         " --random-pairs 100000000"),
+      "--random-pairs 100000000 needs about");
+  ExpectRefusedForMemory(Limited("64M", "lspi " + Maze() + " --walks 1000 --length 10000 --quiet"),
+                         "ggk lspi needs about");
+  ExpectRefusedForMemory(Limited("64M", "tune " + Maze() + " --walks 1000 --length 10000"),
+                         "ggk tune needs about");
+  // A maze of 600 x 600 free cells: its tables are refused before they are filled.
+  std::string rows(600 * 601, '.');
+  for (int r = 1; r <= 600; ++r) rows[static_cast<std::size_t>(r) * 601 - 1] = '\n';
+  rows[0] = 'G';
+  const std::string maze = folder.Write("big.txt", rows);
+  ExpectRefusedForMemory(Limited("32M", "lspi --domain maze:" + maze + " --quiet"),
+                         "a maze of 600 x 600 cells needs about");
+  ExpectRefusedForMemory(Limited("32M", "solve --domain maze:" + maze),
+                         "a maze of 600 x 600 cells needs about");
+  // The paper's arm with 1,584 kernels: its dense basis alone is far above 100 MiB.
+  ExpectRefusedForMemory(
+      Limited("100M", "lspi --domain arm:" + testing::SourcePath("data/arm/paper.json") +
+                          " --kernels 1584 --quiet"),
+      "the state and state-action bases");
+  // An experiment of 5 x 10^7 samples a trial: refused before config.json is written.
+  const std::string config =
+      folder.Write("c.json", "{\"name\": \"x\", \"domain\": \"maze:" + testing::MazePath("sutton") +
+                                 "\", \"walks\": 5000, \"length\": 10000, \"trials\": 2, "
+                                 "\"methods\": [{\"name\": \"G\", \"kernels\": [10]}]}");
+  const CommandResult experiment =
+      Limited("256M", "experiment " + config + " --jobs 2 --out " + folder.File("out"));
+  ExpectRefusedForMemory(experiment, "the experiment (2 trial(s) side by side");
+  EXPECT_FALSE(std::filesystem::exists(folder.File("out/config.json")));
+  // Within the budget the same commands run.
+  const CommandResult fits = Limited("64M", "lspi " + Maze() + " --quiet --json");
+  EXPECT_EQ(fits.status, 0) << fits.err;
+}
+
+// Issue 31, item 7: a tolerance at the rewards' scale stopped after one sweep, reported converged.
+TEST(GgkHardening, AToleranceTooCoarseForTheRewardsIsRefused) {
+  const CommandResult run = Ggk("solve " + Maze() + " --tolerance 1e300 --sweep jacobi --json");
+  EXPECT_EQ(run.status, 2) << run.out;
+  EXPECT_THAT(run.err,
+              HasSubstr("tolerance 1e+300 is too coarse for rewards up to 1 at gamma 0.9"));
+  ExpectOneLine(run);
+  EXPECT_EQ(Ggk("solve " + Maze() + " --tolerance 1e-3 --sweep jacobi --json").status, 0);
+}
+
+// Issue 31, item 10: stopping at the iteration cap was never a flag.
+TEST(GgkHardening, LspiStoppedAtItsCapIsFlagged) {
+  const CommandResult capped = Ggk("lspi " + Maze() + " --max-iterations 1 --json --quiet");
+  ASSERT_EQ(capped.status, 0) << capped.err;
+  const nlohmann::json j = nlohmann::json::parse(capped.out);
+  ASSERT_EQ(j["termination"], "max-iterations");
+  EXPECT_THAT(j["flags"].get<std::vector<std::string>>(), ::testing::Contains("max-iterations"));
+  EXPECT_THAT(j["warnings"].dump(), HasSubstr("LSPI stopped at its cap of 1 iterations"));
+  const CommandResult converged = Ggk("lspi " + Maze() + " --json --quiet");
+  ASSERT_EQ(converged.status, 0) << converged.err;
+  const nlohmann::json c = nlohmann::json::parse(converged.out);
+  ASSERT_NE(c["termination"], "max-iterations");
+  EXPECT_THAT(c["flags"].get<std::vector<std::string>>(),
+              Not(::testing::Contains("max-iterations")));
+}
+
+// Issue 31, item 8: a sample file of only the header gave ggk graph and ggk basis an all-zero
+// output with exit 0; a pairs file without pairs ran 0 queries.
+TEST(GgkHardening, EmptySampleAndPairFilesAreRefused) {
+  testing::TemporaryFolder folder;
+  const std::string samples = folder.Write("empty.csv", "s,a,r,s_next,absorbing\n");
+  for (const std::string& command :
+       {"graph " + Maze() + " --samples " + samples + " --out " + folder.File("g.gr"),
+        "basis " + Maze() + " --samples " + samples + " --kernels 2 --out " + folder.File("b.csv"),
+        "lspi " + Maze() + " --samples " + samples}) {
+    const CommandResult run = Ggk(command);
+    EXPECT_EQ(run.status, 2) << command;
+    EXPECT_THAT(run.err, HasSubstr(samples + ":2:1: the file holds no samples, only the header"))
+        << command;
+    ExpectOneLine(run);
+  }
+  EXPECT_FALSE(std::filesystem::exists(folder.File("b.csv")));
+  const std::string pairs = folder.Write("pairs.txt", "# no pairs\n\n");
+  const CommandResult run =
+      Ggk("sp --graph " + testing::SourcePath("data/fuzz/dimacs/tiny.gr") + " --pairs " + pairs);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr(pairs + ":3:1: the file holds no pairs"));
+  ExpectOneLine(run);
+}
 
 }  // namespace
 }  // namespace ggk

@@ -134,6 +134,8 @@ TEST(Mpi, ARunCutShortByADeadRankResumesWithAnotherNumberOfRanks) {
   const CommandResult cut =
       Mpirun(3, "experiment " + config + " --out " + out, "-x GGK_MPI_FAULT=1:1:exit");
   EXPECT_NE(cut.status, 0);
+  // Issue 31, item 12: ggk printed nothing; now rank 0 says how to go on (mpirun names the rank).
+  EXPECT_THAT(cut.err, HasSubstr("rerun the same command (with any number of ranks)"));
   EXPECT_FALSE(std::filesystem::exists(out + "/summary.csv"));
   int kept = 0;
   for (const auto& entry : std::filesystem::directory_iterator(out + "/trials"))
@@ -148,6 +150,10 @@ TEST(Mpi, ARunCutShortByADeadRankResumesWithAnotherNumberOfRanks) {
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_THAT(again.err, Not(HasSubstr("done (")));
   ExpectSameTables(Read(folder.File("alone")), Read(out));
+  // A resume under MPI that runs nothing says so.
+  const CommandResult nothing = Mpirun(2, "experiment " + config + " --out " + out);
+  ASSERT_EQ(nothing.status, 0) << nothing.err;
+  EXPECT_THAT(nothing.err, HasSubstr("heavy: nothing to run: all 12 trials were complete already"));
 }
 
 TEST(Mpi, ARanksErrorReachesTheUserOnceWithItsRank) {

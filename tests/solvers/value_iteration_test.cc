@@ -99,5 +99,30 @@ TEST(ValueIteration, RejectsInvalidOptions) {
   EXPECT_EQ(ValueIterationSweepFromString("jacobi"), ValueIterationSweep::kJacobi);
 }
 
+// Issue 31, item 7: --tolerance 1e300 stopped Jacobi after one sweep and wrote V* = 0 where the
+// value is 0.254, reported converged. A tolerance whose error bound exceeds 1% of the values'
+// scale is refused; one within it meets its bound against the closed form.
+TEST(ValueIteration, RefusesATolerancePastTheRewardsScaleAndMeetsItsBoundWithin) {
+  const GridWorld maze = GridWorld::FromFile(testing::MazePath("sutton"));
+  const double gamma = 0.9;
+  const Mdp mdp = maze.TrueMdp(gamma);
+  const Eigen::VectorXd expected = testing::ClosedFormValues(maze, gamma);
+  ValueIteration::Options options;
+  options.sweep = ValueIterationSweep::kJacobi;
+  options.tolerance = 1e300;
+  EXPECT_THAT([&] { ValueIteration(options).Solve(mdp); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  ::testing::HasSubstr("tolerance 1e+300 is too coarse for rewards up to 1")));
+  // The largest accepted tolerance: 0.01 x max|r| / gamma.
+  options.tolerance = kMaxValueError / gamma;
+  ExactSolverSummary summary;
+  const ExactSolution coarse = ValueIteration(options).Solve(mdp, &summary);
+  EXPECT_TRUE(summary.converged);
+  EXPECT_LE((coarse.v - expected).lpNorm<Eigen::Infinity>(),
+            options.tolerance * gamma / (1 - gamma) + 1e-12);
+  options.tolerance *= 1.5;
+  EXPECT_THROW(ValueIteration(options).Solve(mdp), InvalidArgument);
+}
+
 }  // namespace
 }  // namespace ggk

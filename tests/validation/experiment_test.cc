@@ -93,7 +93,7 @@ class SharedQueue {
       if (i >= static_cast<int>(shared_.order_.size())) return std::nullopt;
       return shared_.order_[static_cast<std::size_t>(i)];
     }
-    void Finished(int t) override {
+    void Finished(int t, bool) override {
       std::lock_guard<std::mutex> lock(shared_.mutex_);
       ++shared_.finished_trials_[t];
     }
@@ -166,7 +166,7 @@ TEST_F(Experiment, TheMergingProcessNamesATrialFileItCannotSee) {
       if (next_ > 0) return std::nullopt;  // trials 1-3 "ran elsewhere"
       return next_++;
     }
-    void Finished(int) override {}
+    void Finished(int, bool) override {}
     void Fail(const std::string&, int) override {}
     bool Finish() override { return true; }
 
@@ -351,6 +351,33 @@ TEST_F(Experiment, IncompleteTrialFilesAreRunAgain) {
   EXPECT_EQ(WithoutTimings(ReadAll(folder_.File("run/trials.csv"))), expected);
   ASSERT_EQ(second.size(), first.size());
   for (const SummaryRow& row : second) EXPECT_EQ(row.trials, 2);
+}
+
+// Issue 31, item 9: a trial file edited to hold fraction_optimal = 1.5 was merged on resume.
+TEST_F(Experiment, TrialRowsOutsideTheirRangesAreRunAgain) {
+  const ExperimentConfig config = ExperimentConfig::FromFile(WriteConfig(methods_));
+  ExperimentOptions options = Options("run", 1);
+  options.quick = true;
+  RunExperiment(config, options);
+  const std::string expected = WithoutTimings(ReadAll(folder_.File("run/trials.csv")));
+  const std::string trial1 = folder_.File("run/trials/trial_0001.csv");
+  std::string text = ReadAll(trial1);
+  // Replace the first row's fraction_optimal field by 1.5.
+  const std::string header = text.substr(0, text.find('\n'));
+  int column = 0;
+  for (std::size_t at = 0; at < header.find("fraction_optimal"); ++at) column += header[at] == ',';
+  std::size_t start = header.size() + 1;
+  for (int c = 0; c < column; ++c) start = text.find(',', start) + 1;
+  text.replace(start, text.find(',', start) - start, "1.5");
+  std::ofstream(trial1, std::ios::trunc) << text;
+  std::vector<std::string> reasons;
+  options.progress = [&](const ExperimentEvent& e) {
+    if (e.kind == ExperimentEvent::Kind::kTrialIncomplete) reasons.push_back(e.message);
+  };
+  RunExperiment(config, options);
+  ASSERT_EQ(reasons.size(), 1u);
+  EXPECT_THAT(reasons[0], HasSubstr("column 'fraction_optimal' = 1.5 is outside [0, 1]"));
+  EXPECT_EQ(WithoutTimings(ReadAll(folder_.File("run/trials.csv"))), expected);
 }
 
 TEST_F(Experiment, PolicyErrorsCountEveryTrialsNonOptimalStates) {

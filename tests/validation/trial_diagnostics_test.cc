@@ -14,8 +14,10 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using ::testing::IsEmpty;
 
+// A converged run with these (condition, fallback) iterations.
 Lspi::Summary History(std::vector<std::pair<double, bool>> iterations) {
   Lspi::Summary s;
+  s.termination = Lspi::Termination::kConverged;
   for (const auto& [condition, fallback] : iterations) {
     Lspi::Iteration it;
     it.lstd.condition_estimate = condition;
@@ -39,6 +41,36 @@ TEST(TrialDiagnostics, ConditionAndRankFlags) {
   RunDiagnostics earlier;
   DiagnoseLstd(History({{1e12, false}, {10, false}}), &earlier);
   EXPECT_THAT(earlier.flags, IsEmpty());
+}
+
+// Issue 31, item 10: LSPI at its iteration cap, or with a weight change that grows, was unflagged.
+TEST(TrialDiagnostics, IterationCapAndGrowingWeightChangesAreFlagged) {
+  Lspi::Summary capped = History({{1e3, false}, {1e3, false}});
+  capped.termination = Lspi::Termination::kMaxIterations;
+  capped.history.back().weight_change = 0.5;
+  RunDiagnostics at_cap;
+  DiagnoseLstd(capped, &at_cap);
+  EXPECT_THAT(at_cap.flags, ElementsAre("max-iterations"));
+  EXPECT_THAT(at_cap.warnings[0], HasSubstr("cap of 2 iterations"));
+  // A policy cycle is its own termination, not the cap.
+  capped.termination = Lspi::Termination::kPolicyCycle;
+  RunDiagnostics cycle;
+  DiagnoseLstd(capped, &cycle);
+  EXPECT_THAT(cycle.flags, IsEmpty());
+  // Weight changes 1, 0.1, 0.5: grown 5 times from the smallest earlier one, not flagged;
+  // 1, 0.1, 2: grown 20 times, flagged.
+  Lspi::Summary growing = History({{1e3, false}, {1e3, false}, {1e3, false}});
+  growing.history[0].weight_change = 1.0;
+  growing.history[1].weight_change = 0.1;
+  growing.history[2].weight_change = 0.5;
+  RunDiagnostics mild;
+  DiagnoseLstd(growing, &mild);
+  EXPECT_THAT(mild.flags, IsEmpty());
+  growing.history[2].weight_change = 2.0;
+  RunDiagnostics diverging;
+  DiagnoseLstd(growing, &diverging);
+  EXPECT_THAT(diverging.flags, ElementsAre("weights-diverging"));
+  EXPECT_THAT(diverging.warnings[0], HasSubstr("grew from 0.1 to 2"));
 }
 
 // A 3 x 3 room on the left with the goal, walled off from a 1-cell-wide room on the right.

@@ -80,6 +80,25 @@ std::vector<int> RandomUnits(int units, int p, Rng& rng) {
   return all;
 }
 
+MemoryEstimate ContinuousPipelineMemory(const ContinuousSampleSet& samples,
+                                        const ContinuousMethodSpec& method,
+                                        const DiscretizationOptions& discretization) {
+  const double t = static_cast<double>(samples.size());
+  const double units =
+      discretization.method == DiscretizationMethod::kSom && discretization.rows > 0
+          ? static_cast<double>(discretization.rows) * discretization.columns
+      : discretization.method == DiscretizationMethod::kKMeans && discretization.clusters > 0
+          ? discretization.clusters
+          : 5.0 * std::sqrt(t);
+  const double p = method.kernels;
+  const double k = p * samples.num_actions();
+  return MemoryEstimate()
+      .Add("the features at s and s_next and their distances", t * p, 3 * sizeof(double))
+      .Add("the units' distances to the centers", units * p, sizeof(double))
+      .Add("the unit graph and the assignments", t + units, 2 * sizeof(double))
+      .Add("LSTD-Q's A and its factorization", k * k, 2 * sizeof(double));
+}
+
 ContinuousPipelineResult LearnContinuousFromSamples(const ContinuousSampleSet& samples,
                                                     const ContinuousMethodSpec& method,
                                                     const ContinuousPipelineOptions& options) {
@@ -100,6 +119,7 @@ ContinuousPipelineResult LearnContinuousFromSamples(const ContinuousSampleSet& s
   DiscretizationOptions discretization = DiscretizationFromString(options.discretize);
   discretization.seed = options.seed;
   discretization.num_threads = method.num_threads;
+  ContinuousPipelineMemory(samples, method, discretization).Check("the continuous pipeline");
   ContinuousPipelineResult out;
   out.units = BuildUnitGraphOf(samples, discretization);
   const int k = static_cast<int>(out.units.discretization.units.rows());

@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "ggk/core/atomic_file.h"
+#include "ggk/core/deterministic_domain.h"
 #include "ggk/core/domain_spec.h"
 #include "ggk/core/error.h"
 #include "ggk/core/stopwatch.h"
@@ -110,6 +111,31 @@ void CheckOrWriteConfig(const ExperimentConfig& config, const fs::path& out) {
   WriteFileAtomically(saved.string(), [&](std::ostream& o) { o << canonical; });
 }
 
+// Before the exact solutions: the domains with their solutions, one per goal convention, and the
+// largest trial times the trials that run side by side.
+void CheckExperimentMemory(const ExperimentConfig& config, const Domain& domain,
+                           const ExperimentOptions& options) {
+  const double n = domain.num_states();
+  const int m = domain.num_actions();
+  const double samples =
+      static_cast<double>(config.sampling.num_walks) * config.sampling.walk_length;
+  MemoryEstimate largest;
+  for (const MethodSweep& sweep : config.methods) {
+    for (int kernels : sweep.kernels) {
+      MethodSpec method = sweep.method;
+      method.basis.num_features = std::max(kernels, 1);
+      MemoryEstimate trial = TrialMemory(method, n, m, samples);
+      if (trial.bytes() > largest.bytes()) largest = std::move(trial);
+    }
+  }
+  const int side_by_side = std::min(options.jobs, std::max(config.trials, 1));
+  MemoryEstimate memory;
+  memory.Add(DeterministicDomain::Memory(n, m), static_cast<double>(config.goals.size()))
+      .Add(largest, side_by_side);
+  memory.Check(
+      fmt::format("the experiment ({} trial(s) side by side, the largest method's)", side_by_side));
+}
+
 }  // namespace
 
 std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
@@ -132,6 +158,7 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
     for (GoalConvention g : config.goals) {
       domains.push_back(LoadDomain(config.domain, g));
       CheckAgainstDomain(config, *domains.back());
+      if (domains.size() == 1) CheckExperimentMemory(config, *domains.back(), options);
       exact.push_back(SolveExactly(domains.back()->TrueMdp(config.gamma), ExactSolverOptions()));
     }
     GGK_CHECK(!domains.empty());
@@ -228,7 +255,7 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
             trial_rows[static_cast<std::size_t>(t)] = std::move(*kept);
             if (errors) error_rows[static_cast<std::size_t>(t)] = std::move(*errors);
             have[static_cast<std::size_t>(t)] = 1;
-            queue.Finished(t);
+            queue.Finished(t, true);
             report({ExperimentEvent::Kind::kTrialKept, t, ++done, trials, 0, seconds(), ""});
             continue;
           }
@@ -290,7 +317,7 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
         trial_rows[static_cast<std::size_t>(t)] = std::move(records);
         error_rows[static_cast<std::size_t>(t)] = std::move(errors);
         have[static_cast<std::size_t>(t)] = 1;
-        queue.Finished(t);
+        queue.Finished(t, false);
         report({ExperimentEvent::Kind::kTrialFinished, t, ++done, trials, 0, seconds(), ""});
       } catch (...) {
         const std::exception_ptr error = std::current_exception();

@@ -50,6 +50,27 @@ TrialResult LearnAndScore(const MethodSpec& method, const StateActionBasis& feat
   return result;
 }
 
+MemoryEstimate TrialMemory(const MethodSpec& method, double num_states, int num_actions,
+                           double num_samples) {
+  const BasisOptions& basis = method.basis;
+  const bool sparse = basis.type == BasisType::kTabular || basis.support != kFullSupport;
+  const double p = basis.num_features;
+  const double k = p * num_actions;  // state-action features, copy and shift alike
+  MemoryEstimate memory;
+  memory.Add("samples", num_samples, sizeof(Sample))
+      .Add("the sample graph and merged transitions", num_samples, 32)
+      .Add("graph nodes, distances and per-state results", num_states, 136);
+  if (sparse) {
+    memory.Add("the sparse bases", num_states * num_actions, 16)
+        .Add("LSTD-Q's sparse system", k * num_actions, 48);
+  } else {
+    // The state basis (8 n p) and the state-action rows evaluated per state (4 m n p bytes).
+    memory.Add("the state and state-action bases", num_states * p, 8.0 + 4.0 * num_actions)
+        .Add("LSTD-Q's A and its factorization", k * k, 16);
+  }
+  return memory;
+}
+
 TrialResult RunTrial(const MethodSpec& method, const Domain& domain, const SampleSet& samples,
                      const ExactSolution& exact, double gamma, std::uint64_t seed,
                      std::uint64_t trial) {

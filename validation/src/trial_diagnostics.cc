@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "ggk/graph/components.h"
@@ -24,6 +25,26 @@ void DiagnoseLstd(const Lspi::Summary& summary, RunDiagnostics* out) {
         fmt::format("LSTD-Q's condition estimate is {:.3g} in the last iteration (above {:g}): "
                     "the weights may be dominated by rounding",
                     condition, kIllConditioned));
+  }
+  const Lspi::Iteration& last = summary.history.back();
+  if (summary.termination == Lspi::Termination::kMaxIterations) {
+    out->Add("max-iterations",
+             fmt::format("LSPI stopped at its cap of {} iterations without converging (last "
+                         "weight change {:.3g}, {} policy changes): raise --max-iterations or "
+                         "read the policy as unfinished",
+                         summary.iterations, last.weight_change, last.policy_changes));
+  }
+  // The weight change should shrink; grown tenfold from its smallest earlier value, the
+  // iteration is moving away from a fixed point.
+  double smallest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < summary.history.size(); ++i)
+    smallest = std::min(smallest, summary.history[i].weight_change);
+  if (summary.history.size() >= 3 && last.weight_change > kDivergingGrowth * smallest &&
+      last.weight_change > 0.0) {
+    out->Add("weights-diverging",
+             fmt::format("LSPI's weight change grew from {:.3g} to {:.3g} in the last iteration "
+                         "(more than {:g} times): the iteration diverges",
+                         smallest, last.weight_change, kDivergingGrowth));
   }
   int fallbacks = 0;
   for (const Lspi::Iteration& it : summary.history) fallbacks += it.lstd.fallback_used ? 1 : 0;

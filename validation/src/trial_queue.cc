@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <new>
+#include <stdexcept>
 
 #include "ggk/core/error.h"
 
@@ -12,7 +13,18 @@ std::pair<std::string, int> FailureOf(const std::exception_ptr& error) {
   try {
     std::rethrow_exception(error);
   } catch (const std::bad_alloc&) {
-    return {"out of memory", 3};
+    return {
+        "out of memory: the input needs more memory than this machine has free (use a "
+        "smaller input, or lower the sizes it asks for)",
+        3};
+  } catch (const std::length_error& e) {
+    // A container asked for more than the address space (vector::reserve of an absurd count).
+    return {fmt::format("out of memory: a request larger than any memory ({}); lower the sizes "
+                        "the input asks for",
+                        e.what()),
+            3};
+  } catch (const ResourceExhausted& e) {
+    return {e.what(), 3};
   } catch (const Error& e) {
     return {e.what(), 2};
   } catch (const std::exception& e) {

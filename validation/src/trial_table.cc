@@ -25,48 +25,65 @@ struct Column {
 
 // Numbers are read back exactly as written; inf and nan are values here (a run may diverge and
 // the table must say so), unlike in input files.
-double ParseDouble(const CsvReader& in, int i, std::string_view name) {
+// Each column's range: a row edited (or damaged) into an impossible value, a fraction of 1.5,
+// is not a trial to merge; the runner then runs that trial again and says why.
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+};
+constexpr Range kAny;
+constexpr Range kNonNegative{0.0, std::numeric_limits<double>::infinity()};
+constexpr Range kFraction{0.0, 1.0};
+
+double ParseDouble(const CsvReader& in, int i, std::string_view name, Range range) {
   const std::string_view text = in.field(i);
   double value = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || ec != std::errc() || end != text.data() + text.size())
     in.Fail(i, fmt::format("column '{}' = '{}' is not a number", name, Printable(text)));
+  if (value < range.lo || value > range.hi) {  // NaN passes: a diverged run's value
+    in.Fail(i, fmt::format("column '{}' = {} is outside [{:g}, {:g}]", name, Printable(text),
+                           range.lo, range.hi));
+  }
   return value;
 }
 
-int ParseInt(const CsvReader& in, int i, std::string_view name) {
+int ParseInt(const CsvReader& in, int i, std::string_view name, Range range) {
   const std::int64_t v = in.Int(i, name);
   if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
     in.Fail(i, fmt::format("column '{}' = {} is out of range", name, v));
+  if (static_cast<double>(v) < range.lo || static_cast<double>(v) > range.hi)
+    in.Fail(i,
+            fmt::format("column '{}' = {} is outside [{:g}, {:g}]", name, v, range.lo, range.hi));
   return static_cast<int>(v);
 }
 
 template <typename Member>
-Column Real(std::string_view name, Member TrialRecord::*member, bool timing = false) {
+Column Real(std::string_view name, Member TrialRecord::*member, Range range, bool timing = false) {
   return {{name, timing},
           [member](const TrialRecord& r) { return fmt::format("{}", r.*member); },
-          [member, name](const CsvReader& in, int i, TrialRecord& r) {
-            r.*member = ParseDouble(in, i, name);
+          [member, name, range](const CsvReader& in, int i, TrialRecord& r) {
+            r.*member = ParseDouble(in, i, name, range);
           }};
 }
 
 // A real that is not defined for every domain: NaN is written as an empty field and read back.
-Column OptionalReal(std::string_view name, double TrialRecord::*member) {
+Column OptionalReal(std::string_view name, double TrialRecord::*member, Range range) {
   return {{name, false},
           [member](const TrialRecord& r) {
             return std::isnan(r.*member) ? std::string() : fmt::format("{}", r.*member);
           },
-          [member, name](const CsvReader& in, int i, TrialRecord& r) {
+          [member, name, range](const CsvReader& in, int i, TrialRecord& r) {
             r.*member = in.field(i).empty() ? std::numeric_limits<double>::quiet_NaN()
-                                            : ParseDouble(in, i, name);
+                                            : ParseDouble(in, i, name, range);
           }};
 }
 
-Column Integer(std::string_view name, int TrialRecord::*member) {
+Column Integer(std::string_view name, int TrialRecord::*member, Range range = kNonNegative) {
   return {{name, false},
           [member](const TrialRecord& r) { return fmt::format("{}", r.*member); },
-          [member, name](const CsvReader& in, int i, TrialRecord& r) {
-            r.*member = ParseInt(in, i, name);
+          [member, name, range](const CsvReader& in, int i, TrialRecord& r) {
+            r.*member = ParseInt(in, i, name, range);
           }};
 }
 
@@ -85,15 +102,15 @@ const std::vector<Column>& Columns() {
       Text("method", &TrialRecord::method),
       Text("basis", &TrialRecord::basis),
       Text("extension", &TrialRecord::extension),
-      Real("sigma", &TrialRecord::sigma),
+      Real("sigma", &TrialRecord::sigma, kNonNegative),
       Integer("kernels", &TrialRecord::kernels),
       Integer("features", &TrialRecord::features),
       // Empty for continuous domains, which have no exact solution to compare with.
-      OptionalReal("mse", &TrialRecord::mse),
-      OptionalReal("fraction_optimal", &TrialRecord::fraction_optimal),
-      OptionalReal("fraction_locally_optimal", &TrialRecord::fraction_locally_optimal),
-      OptionalReal("success_rate", &TrialRecord::success_rate),
-      OptionalReal("test_score", &TrialRecord::test_score),
+      OptionalReal("mse", &TrialRecord::mse, kNonNegative),
+      OptionalReal("fraction_optimal", &TrialRecord::fraction_optimal, kFraction),
+      OptionalReal("fraction_locally_optimal", &TrialRecord::fraction_locally_optimal, kFraction),
+      OptionalReal("success_rate", &TrialRecord::success_rate, kFraction),
+      OptionalReal("test_score", &TrialRecord::test_score, kAny),
       Integer("iterations", &TrialRecord::iterations),
       Text("termination", &TrialRecord::termination),
       Integer("rank", &TrialRecord::rank),
@@ -105,14 +122,14 @@ const std::vector<Column>& Columns() {
            in.Fail(i, fmt::format("column 'fallback' = '{}' must be 0 or 1", Printable(t)));
          r.fallback = t == "1";
        }},
-      OptionalReal("condition", &TrialRecord::condition),
+      OptionalReal("condition", &TrialRecord::condition, kNonNegative),
       Text("flags", &TrialRecord::flags),
-      Real("graph_ms", &TrialRecord::graph_ms, true),
-      Real("basis_ms", &TrialRecord::basis_ms, true),
-      Real("lspi_ms", &TrialRecord::lspi_ms, true),
-      Real("total_ms", &TrialRecord::total_ms, true),
-      Real("tuned_sigma", &TrialRecord::tuned_sigma),
-      Real("tune_ms", &TrialRecord::tune_ms, true),
+      Real("graph_ms", &TrialRecord::graph_ms, kNonNegative, true),
+      Real("basis_ms", &TrialRecord::basis_ms, kNonNegative, true),
+      Real("lspi_ms", &TrialRecord::lspi_ms, kNonNegative, true),
+      Real("total_ms", &TrialRecord::total_ms, kNonNegative, true),
+      Real("tuned_sigma", &TrialRecord::tuned_sigma, kNonNegative),
+      Real("tune_ms", &TrialRecord::tune_ms, kNonNegative, true),
   };
   return columns;
 }

@@ -5,6 +5,7 @@
 #include <functional>
 #include <ostream>
 #include <string>
+#include <string_view>
 
 namespace ggk {
 
@@ -27,5 +28,10 @@ int RemoveStaleTemporaryFiles(const std::string& folder);
 /// Installs SIGINT and SIGTERM handlers that delete the temporary files of the writes in progress,
 /// then re-raise the signal with its default action (the exit status stays that of the signal).
 void RemoveTemporaryFilesOnSignal();
+
+/// The line those handlers write to stderr before re-raising, for example how to resume the work
+/// the signal stopped (at most 1,023 bytes are kept; empty: none). Set it before the work starts:
+/// the handler reads it without locking.
+void SetSignalMessage(std::string_view line);
 
 }  // namespace ggk

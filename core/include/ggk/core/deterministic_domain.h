@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ggk/core/domain.h"
+#include "ggk/core/memory_estimate.h"
 
 namespace ggk {
 
@@ -28,6 +29,12 @@ class DeterministicDomain : public Domain {
   bool CanProduce(StateId s, ActionId a, const Transition& t) const override;
   Mdp TrueMdp(double gamma) const override;
   std::span<const int> DistanceToGoal() const override { return distance_to_goal_; }
+
+  /// The memory of a domain of `num_states` states and `num_actions` actions with its true model
+  /// and exact solution: about 40 bytes per state-action pair and 64 per state, from ggk solve's
+  /// peak on room mazes (224 MB at 10^6 states, 4 actions). Subclasses check it before they fill
+  /// their tables; TrialMemory adds it to a trial's estimate.
+  static MemoryEstimate Memory(double num_states, int num_actions);
 
   /// The state that a reaches from s, or -1 when a is disallowed there by the geometry (ignores
   /// goal absorption).

@@ -50,6 +50,13 @@ class IoError : public Error {
   explicit IoError(const std::string& message) : Error(message) {}
 };
 
+/// A request needs more memory than ggk may use (MemoryBudget(), GGK_MEMORY_LIMIT) or than the
+/// machine has; the message names the estimate and the limit. The command line exits 3 on it.
+class ResourceExhausted : public Error {
+ public:
+  explicit ResourceExhausted(const std::string& message) : Error(message) {}
+};
+
 /// A computation produced a non-finite value or broke down numerically.
 class NumericalError : public Error {
  public:

@@ -13,9 +13,8 @@ namespace ggk {
 /// \throws InvalidArgument when GGK_MEMORY_LIMIT is set but not a size.
 std::uint64_t MemoryBudget();
 
-/// Refuses a request for `bytes` above MemoryBudget():
-/// "WHAT needs about N bytes, more than the M bytes ggk may use (GGK_MEMORY_LIMIT raises it)".
-/// \throws InvalidArgument.
+/// Refuses a request for `bytes` above MemoryBudget(): a MemoryEstimate of one part.
+/// \throws ResourceExhausted naming N, M and GGK_MEMORY_LIMIT.
 void CheckMemory(std::string_view what, std::uint64_t bytes);
 
 }  // namespace ggk

@@ -5,6 +5,7 @@
 #include "ggk/core/continuous_domain.h"
 #include "ggk/core/continuous_sample_set.h"
 #include "ggk/core/domain.h"
+#include "ggk/core/memory_estimate.h"
 #include "ggk/core/random.h"
 #include "ggk/core/sample_set.h"
 
@@ -30,12 +31,18 @@ class RandomWalkSampler {
 
   explicit RandomWalkSampler(const Options& options);
 
+  /// What Sample() allocates: num_walks x walk_length samples of a finite domain (`dimension` 0)
+  /// or of a continuous domain with states of `dimension` coordinates.
+  MemoryEstimate Memory(int dimension = 0) const;
+
   /// Draws num_walks * walk_length samples using only rng (deterministic for a given rng state).
-  /// \throws InvalidArgument when the domain has no start candidate.
+  /// Memory() is checked against the budget first.
+  /// \throws InvalidArgument when the domain has no start candidate; ResourceExhausted above the
+  /// memory budget.
   SampleSet Sample(const Domain& domain, Rng& rng) const;
   /// The same protocol on a continuous domain: each series starts at ContinuousDomain::Reset,
   /// takes uniformly drawn allowed actions and restarts after a terminal step.
-  /// \throws InvalidArgument when a state allows no action.
+  /// \throws InvalidArgument when a state allows no action; ResourceExhausted above the budget.
   ContinuousSampleSet Sample(const ContinuousDomain& domain, Rng& rng) const;
 
  private:

@@ -50,7 +50,8 @@ class SampleSet {
   /// (Domain::CanProduce: the next state, the reward and the absorbing flag).
   /// \throws ParseError naming file, line and column for: a missing file (line 0), a wrong header,
   ///   a wrong number of fields, a non-numeric or non-finite field, an absorbing flag other than
-  ///   0/1, and (with a domain) a sample that breaks one of the rules above.
+  ///   0/1, (with a domain) a sample that breaks one of the rules above, and a file with the
+  ///   header only (no command has a use for zero samples).
   static SampleSet ReadCsv(const std::string& path, const Domain* domain = nullptr,
                            bool check_transitions = true);
 

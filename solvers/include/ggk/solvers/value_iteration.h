@@ -32,6 +32,10 @@ std::string ToString(ValueIterationSweep sweep);
 /// Parses "jacobi", "gauss-seidel" or "gauss-seidel-reward-order".
 ValueIterationSweep ValueIterationSweepFromString(std::string_view text);
 
+/// The largest error bound tolerance * gamma / (1 - gamma) value iteration accepts, as a share of
+/// the values' scale max|r| / (1 - gamma): a coarser tolerance is refused, not met in one sweep.
+inline constexpr double kMaxValueError = 0.01;
+
 /// Value iteration: repeat Bellman optimality sweeps until the sup-norm change of a sweep falls
 /// below `tolerance` (then ||V - V*||_inf <= tolerance * gamma / (1 - gamma)).
 class ValueIteration {
@@ -50,7 +54,8 @@ class ValueIteration {
   explicit ValueIteration(const Options& options);
 
   /// Solves `mdp`. Complexity O(iterations * nnz(P)). Thread-safe (no shared mutable state).
-  /// \throws NumericalError if a value becomes non-finite, naming the first bad state.
+  /// \throws NumericalError if a value becomes non-finite, naming the first bad state;
+  /// InvalidArgument when tolerance * gamma is above kMaxValueError * max|r| (see above).
   ExactSolution Solve(const Mdp& mdp, ExactSolverSummary* summary = nullptr) const;
 
  private:

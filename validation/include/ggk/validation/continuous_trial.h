@@ -11,6 +11,7 @@
 
 #include "ggk/bases/continuous_kernel_basis.h"
 #include "ggk/core/continuous_sample_set.h"
+#include "ggk/core/memory_estimate.h"
 #include "ggk/core/random.h"
 #include "ggk/graph/discretization.h"
 #include "ggk/graph/graph.h"
@@ -108,6 +109,13 @@ struct ContinuousPipelineResult {
   std::vector<int> centers;
   ContinuousLearning learning;
 };
+
+/// The memory LearnContinuousFromSamples needs beside the samples: the features at s and s_next
+/// (t p each), the units' distances to the centers, the unit graph and LSTD-Q's dense system
+/// (16 k^2 bytes, k = m p). LearnContinuousFromSamples checks it before it discretizes.
+MemoryEstimate ContinuousPipelineMemory(const ContinuousSampleSet& samples,
+                                        const ContinuousMethodSpec& method,
+                                        const DiscretizationOptions& discretization);
 
 /// BuildUnitGraphOf (with method.num_threads), `method.kernels` RandomUnits from
 /// Rng::ForStream(seed, 0, kCenters), then LearnContinuous.

@@ -11,6 +11,7 @@
 #include "ggk/bases/state_action_basis.h"
 #include "ggk/bases/state_basis_factory.h"
 #include "ggk/core/domain.h"
+#include "ggk/core/memory_estimate.h"
 #include "ggk/core/sample_set.h"
 #include "ggk/graph/sample_graph.h"
 #include "ggk/solvers/exact_solution.h"
@@ -87,6 +88,16 @@ TrialResult LearnAndScore(const MethodSpec& method, const StateActionBasis& feat
 /// \throws InvalidArgument for an unknown basis, center strategy or extension.
 MethodSpec MethodForBasis(std::string_view basis, int kernels, double sigma,
                           std::string_view centers, std::string_view extension, int num_states);
+
+/// The memory one trial of `method` needs on a domain of `num_states` states and `num_actions`
+/// actions from `num_samples` samples, beside the domain and its exact solution
+/// (DeterministicDomain::Memory, which callers add once however many trials run): samples, the
+/// sample graph and merged transitions, the state and state-action bases (n p dense; one entry
+/// per state for a sparse basis, a lower bound), LSTD-Q's system (A and its factorization, 16 k^2
+/// bytes dense) and the per-state results. The constants are ggk lspi's measured peaks on room
+/// mazes (docs/reliability.md). ggk lspi, tune and experiment check it before they sample.
+MemoryEstimate TrialMemory(const MethodSpec& method, double num_states, int num_actions,
+                           double num_samples);
 
 /// Runs `method` on `samples` of `domain` and scores it against `exact`. Centers are drawn from
 /// Rng::ForStream(seed, trial, kCenters), so two methods of one trial with the same center options

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// What a reader of a run must not miss: ill-conditioned or rank-deficient LSTD-Q systems, Q-hat
+/// What a reader of a run must not miss: ill-conditioned or rank-deficient LSTD-Q systems, LSPI
+/// stopped at its iteration cap or diverging, Q-hat
 /// outside the range rewards allow, samples that never reach a goal or see a reward, a sample
 /// graph in pieces, states that cannot reach a goal. Each becomes a flag (a short name, in
 /// trials.csv and the summaries' `flagged` count) and a sentence (in `ggk lspi --json`
@@ -19,6 +20,10 @@ namespace ggk {
 /// LSTD-Q systems whose condition estimate exceeds this are flagged "ill-conditioned".
 inline constexpr double kIllConditioned = 1e8;
 
+/// Flagged "weights-diverging" when LSPI's last weight change is more than this times the smallest
+/// earlier one (three iterations at least).
+inline constexpr double kDivergingGrowth = 10.0;
+
 /// Flags and sentences of one run.
 struct RunDiagnostics {
   std::vector<std::string> flags;
@@ -26,8 +31,10 @@ struct RunDiagnostics {
   void Add(std::string flag, std::string warning);
 };
 
-/// "ill-conditioned" (the last iteration's condition estimate above kIllConditioned) and
-/// "rank-deficient" (any iteration fell back to the minimum-norm solution).
+/// "ill-conditioned" (the last iteration's condition estimate above kIllConditioned),
+/// "max-iterations" (LSPI stopped at its cap, not converged and not in a policy cycle),
+/// "weights-diverging" (the last weight change above kDivergingGrowth times the smallest earlier
+/// one) and "rank-deficient" (any iteration fell back to the minimum-norm solution).
 void DiagnoseLstd(const Lspi::Summary& summary, RunDiagnostics* out);
 
 /// A finite-domain run: DiagnoseLstd, plus "q-out-of-range" (an allowed Q-hat outside

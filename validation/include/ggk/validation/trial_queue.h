@@ -18,8 +18,9 @@
 namespace ggk {
 
 /// An exception as the message TrialQueue::Fail reports and the exit status it deserves: 3 for
-/// std::bad_alloc ("out of memory"), 2 for ggk::Error, 1 for anything else ("unexpected error:
-/// ..."). The one mapping of the runner and the command line's MPI path.
+/// resources (std::bad_alloc and std::length_error, "out of memory: ...", and ResourceExhausted,
+/// over the memory budget), 2 for any other ggk::Error, 1 for anything else ("unexpected error:
+/// ..."). The one mapping of the command line, the experiment runner and the MPI path.
 std::pair<std::string, int> FailureOf(const std::exception_ptr& error);
 
 /// The interface RunExperiment schedules through. Calls from one process: Setup once, Start
@@ -41,9 +42,9 @@ class TrialQueue {
   /// stops. Thread-safe; may block while another process answers.
   virtual std::optional<int> Next() = 0;
 
-  /// Trial `t` (from Next) is complete: its file is written, or was kept from an earlier run.
-  /// Thread-safe.
-  virtual void Finished(int t) = 0;
+  /// Trial `t` (from Next) is complete: its file is written, or (`kept`) was kept from an
+  /// earlier run. Thread-safe.
+  virtual void Finished(int t, bool kept) = 0;
 
   /// This process failed with `message`; no process takes a new trial after this. `status` is
   /// the exit status the failure deserves (2 bad input, 3 resources ran out).
@@ -62,7 +63,7 @@ class LocalTrialQueue final : public TrialQueue {
   void Setup(const std::function<void()>& setup) override { setup(); }
   void Start(int trials) override;
   std::optional<int> Next() override;
-  void Finished(int) override {}
+  void Finished(int, bool) override {}
   void Fail(const std::string&, int) override;
   bool Finish() override { return true; }
 
