@@ -21,6 +21,7 @@ ggk_add_module(core
     src/merged_transitions.cc
     src/memory_budget.cc
     src/memory_estimate.cc
+    src/number_rule.cc
     src/random.cc
     src/grid_components.cc
     src/random_maze.cc

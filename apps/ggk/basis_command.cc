@@ -176,10 +176,10 @@ void AddBasisCommand(CLI::App& app) {
       ->add_option("--kernels", flags->kernels,
                    "Number of functions p (kernels, eigenvectors or wavelets)")
       ->capture_default_str()
-      ->check(AtLeast(1));
+      ->check(Rule(BasisOptions::kKernelsRule));
   command->add_option("--sigma", flags->sigma, "Gaussian width (ogk, ggk)")
       ->capture_default_str()
-      ->check(Positive());
+      ->check(Rule(kKernelWidthRule));
   command
       ->add_option("--center-strategy", flags->center_strategy,
                    "goals-uniform, uniform, evenly-spaced, goals-farthest or explicit")
@@ -201,10 +201,10 @@ void AddBasisCommand(CLI::App& app) {
                     "GLE: normalized Laplacian I - D^-1/2 W D^-1/2");
   command->add_option("--levels", flags->levels, "DW: levels")
       ->capture_default_str()
-      ->check(AtLeast(1));
+      ->check(Rule(DiffusionWaveletBasis::kLevelsRule));
   command->add_option("--precision", flags->precision, "DW: Gram-Schmidt precision")
       ->capture_default_str()
-      ->check(Positive());
+      ->check(Rule(DiffusionWaveletBasis::kPrecisionRule));
   command->add_option("--dw-order", flags->dw_order, "DW: global-first or local-first")
       ->capture_default_str()
       ->check(CLI::IsMember(EnumNames(kDiffusionWaveletOrderNames)));
@@ -217,7 +217,10 @@ void AddBasisCommand(CLI::App& app) {
                    "Seconds after which DW prints one progress line per level on stderr")
       ->capture_default_str()
       ->check(Between(0.0, 1e6));
-  command->callback([flags] { Run(*flags); });
+  command->callback([flags, command] {
+    RefuseOptionsNotFor(flags->basis, GivenOptions(*command));
+    Run(*flags);
+  });
 }
 
 }  // namespace ggk::cli

@@ -55,10 +55,10 @@ void SampleSourceFlags::Add(CLI::App* command) {
                     "can make each transition (for samples of another model)");
   command->add_option("--walks", walks, "Random-walk series N")
       ->capture_default_str()
-      ->check(AtLeast(1));
+      ->check(Rule(RandomWalkSampler::kWalksRule));
   command->add_option("--length", length, "Transitions per series L")
       ->capture_default_str()
-      ->check(AtLeast(1));
+      ->check(Rule(RandomWalkSampler::kLengthRule));
   AddSeedOption(command, seed, "Seed of samples, centers and folds");
 }
 

@@ -2,13 +2,16 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <vector>
 
 #include "ggk/bases/diffusion_wavelet_basis.h"
 #include "ggk/core/error.h"
+#include "ggk/core/mdp.h"
 
 namespace ggk::cli {
 namespace {
@@ -99,6 +102,43 @@ CLI::Validator Between(double min, double max) {
                      fmt::format("NUMBER in [{}, {}]", min, max));
 }
 
+CLI::Validator Rule(const NumberRule& rule) {
+  return NumberWhere([rule](double x) { return rule.Holds(x); }, "must be " + rule.Text(),
+                     "NUMBER " + rule.Text());
+}
+
+std::set<std::string> GivenOptions(const CLI::App& command) {
+  std::set<std::string> given;
+  for (const CLI::Option* option : command.get_options()) {
+    if (option->count() > 0) given.insert(option->get_name());
+  }
+  return given;
+}
+
+void RefuseOptionsNotFor(const std::string& basis, const std::set<std::string>& given) {
+  struct Family {
+    std::vector<std::string> bases;
+    std::vector<std::string> options;
+    const char* names;
+  };
+  static const std::vector<Family> kFamilies = {
+      {{"ogk", "ggk", "ggk-copy"},
+       {"--sigma", "--support", "--center-strategy", "--centers"},
+       "ogk, ggk and ggk-copy"},
+      {{"gle"}, {"--normalized"}, "gle"},
+      {{"dw"}, {"--levels", "--precision", "--dw-order", "--dw-construction"}, "dw"},
+  };
+  for (const Family& family : kFamilies) {
+    if (std::find(family.bases.begin(), family.bases.end(), basis) != family.bases.end()) continue;
+    for (const std::string& option : family.options) {
+      if (given.contains(option)) {
+        throw InvalidArgument(fmt::format("{} applies to {}, not to --basis {}", option,
+                                          family.names, Printable(basis, 20)));
+      }
+    }
+  }
+}
+
 CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description) {
   const CLI::Validator exact(
       [](std::string& text) -> std::string {
@@ -120,7 +160,7 @@ CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t& seed, const std::st
 CLI::Option* AddGammaOption(CLI::App* command, double& gamma) {
   return command->add_option("--gamma", gamma, "Discount factor, 0 <= gamma < 1")
       ->capture_default_str()
-      ->check(HalfOpen(0.0, 1.0));
+      ->check(Rule(kDiscountRule));
 }
 
 CLI::Option* AddDwConstructionOption(CLI::App* command, std::string& construction) {

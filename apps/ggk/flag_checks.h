@@ -4,8 +4,11 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <set>
 #include <string>
 #include <utility>
+
+#include "ggk/core/number_rule.h"
 
 namespace ggk::cli {
 
@@ -25,6 +28,19 @@ CLI::Validator Positive();
 
 /// A finite number with min <= x <= max: "must be from MIN to MAX, not X".
 CLI::Validator Between(double min, double max);
+
+/// A setting's one rule (NumberRule: the library's Validate and the config's key read the same
+/// constant): "must be RULE, not X".
+CLI::Validator Rule(const NumberRule& rule);
+
+/// The options of `command` given on its command line, by their long names ("--sigma").
+std::set<std::string> GivenOptions(const CLI::App& command);
+
+/// Refuses, by name, a given option that does not apply to `--basis BASIS`: --sigma, --support,
+/// --center-strategy and --centers belong to ogk, ggk and ggk-copy; --normalized to gle;
+/// --levels, --precision, --dw-order and --dw-construction to dw.
+/// \throws InvalidArgument "--sigma applies to ogk, ggk and ggk-copy, not to --basis gle".
+void RefuseOptionsNotFor(const std::string& basis, const std::set<std::string>& given);
 
 /// Adds `--seed` (a decimal integer 0 .. 2^64-1, exactly; -1, 2^64 and 1e23 are refused).
 CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& description);

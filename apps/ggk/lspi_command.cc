@@ -62,6 +62,13 @@ void Run(const LspiFlags& flags) {
           "{} is for continuous states (--continuous-samples or --domain khepera:PATH)", name));
     }
   }
+  // Flags that do not apply to the chosen method are refused by name, not ignored.
+  if (flags.given.contains("--threads")) {
+    throw InvalidArgument(
+        "--threads is for continuous states (--continuous-samples or --domain khepera:PATH); "
+        "finite domains run on one thread");
+  }
+  RefuseOptionsNotFor(flags.basis, flags.given);
   const std::unique_ptr<Domain> domain = flags.domain.Load();
   MethodSpec method = MethodForBasis(flags.basis, flags.kernels, flags.sigma, flags.center_strategy,
                                      flags.extension, domain->num_states());
@@ -248,16 +255,16 @@ void AddLspiCommand(CLI::App& app) {
       ->check(CLI::IsMember({"ggk", "ggk-copy", "ogk", "gle", "dw", "tabular"}));
   command->add_option("--kernels", flags->kernels, "Number of state functions p (k = 4 p features)")
       ->capture_default_str()
-      ->check(AtLeast(1));
+      ->check(Rule(BasisOptions::kKernelsRule));
   command->add_option("--sigma", flags->sigma, "Gaussian width")
       ->capture_default_str()
-      ->check(Positive());
+      ->check(Rule(kKernelWidthRule));
   AddDwConstructionOption(command, flags->dw_construction);
   command
       ->add_option("--support", flags->support,
                    "Compact support C of ogk and ggk: kernels are 0 beyond C sigma (along the "
                    "graph for ggk) and features are sparse; default: full support")
-      ->check(Between(1e-6, 1e6));
+      ->check(Rule(kKernelSupportRule));
   command->add_flag("--quiet", flags->quiet, "No progress lines on stderr");
   command
       ->add_option("--progress-after", flags->progress_after,
@@ -286,18 +293,18 @@ void AddLspiCommand(CLI::App& app) {
                    "Relative pivot under which LSTD-Q's A counts as rank deficient (the "
                    "minimum-norm solution is then used); numpy's lstsq uses about 1e-14")
       ->capture_default_str()
-      ->check(Between(1e-300, 0.5));
+      ->check(Rule(LstdQ::kRankToleranceRule));
   command->add_option("--weights-out", flags->weights_out,
                       "Finite domains: CSV feature,action,kernel,weight of the final weights");
   command->add_option("--ridge", flags->ridge, "Ridge lambda >= 0")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(Rule(LstdQ::kRidgeRule));
   command->add_option("--form", flags->form, "fixed-point or bellman-residual")
       ->capture_default_str()
       ->check(CLI::IsMember(EnumNames(kLstdFormNames)));
   command->add_option("--max-iterations", flags->max_iterations, "LSPI iteration cap")
       ->capture_default_str()
-      ->check(AtLeast(1));
+      ->check(Rule(Lspi::kMaxIterationsRule));
   command->add_option("--out", flags->out,
                       "CSV per state: state,x,y (theta1,theta2 for the "
                       "arm),is_goal,v_star,v_hat,policy,optimal_policy,action_optimal,error "
@@ -309,8 +316,8 @@ void AddLspiCommand(CLI::App& app) {
                       "this file alone (no --domain needed)");
   command
       ->add_option("--actions", flags->actions,
-                   "Continuous samples: the number of actions when more than the largest index "
-                   "+ 1")
+                   "Continuous samples: the number of actions (default: the largest index + 1; "
+                   "a file that uses more is refused)")
       ->check(IntegerIn(1, 1024));
   command
       ->add_option("--discretize", flags->discretize,
@@ -336,7 +343,10 @@ void AddLspiCommand(CLI::App& app) {
                    "results do not depend on it")
       ->capture_default_str()
       ->check(IntegerIn(0, 1024));
-  command->callback([flags] { Run(*flags); });
+  command->callback([flags, command] {
+    flags->given = GivenOptions(*command);
+    Run(*flags);
+  });
 }
 
 }  // namespace ggk::cli

@@ -2,6 +2,7 @@
 // The flags of ggk lspi, shared by the finite path (lspi_command.cc) and the continuous one
 // (continuous_lspi_command.cc).
 
+#include <set>
 #include <string>
 
 #include "domain_flags.h"
@@ -42,6 +43,8 @@ struct LspiFlags {
   std::string test_domain;
   int trajectory_steps = 0;
   int threads = 1;
+  // The options given on the command line ("--sigma"), to refuse those that do not apply.
+  std::set<std::string> given;
 };
 
 /// ggk lspi on continuous states: --continuous-samples or a continuous --domain.

@@ -27,46 +27,10 @@ struct PolicyFlags {
   bool json = false;
 };
 
-// The state rows of a CSV with the header s0,...,s{d-1}.
-ContinuousKernelBasis::PointMatrix ReadStates(const std::string& path, int d) {
-  CsvReader reader(path);
-  std::string header;
-  for (int k = 0; k < d; ++k) header += fmt::format("{}s{}", k > 0 ? "," : "", k);
-  if (!reader.NextRow())
-    throw ParseError(path, 1, 1, fmt::format("file is empty; expected the header {}", header));
-  if (reader.num_fields() != d) {
-    reader.Fail(0, fmt::format("the header has {} columns; the model's states have {} ({})",
-                               reader.num_fields(), d, header));
-  }
-  std::vector<std::string> names;
-  for (int k = 0; k < d; ++k) {
-    names.push_back(fmt::format("s{}", k));
-    if (reader.field(k) != names.back()) {
-      reader.Fail(k, fmt::format("header column {} is '{}', expected '{}' (the header is {})",
-                                 k + 1, Printable(reader.field(k)), names.back(), header));
-    }
-  }
-  std::vector<double> values;
-  while (reader.NextRow()) {
-    if (reader.num_fields() != d) {
-      throw ParseError(
-          path, reader.line(), 1,
-          fmt::format("row has {} fields, expected {} ({})", reader.num_fields(), d, header));
-    }
-    for (int k = 0; k < d; ++k) {
-      values.push_back(reader.Double(k, names[k], ContinuousSampleSet::kMaxCoordinate,
-                                     ContinuousSampleSet::kCoordinateRule));
-    }
-  }
-  if (values.empty()) throw ParseError(path, 2, 1, "the file holds no states, only the header");
-  return Eigen::Map<const ContinuousKernelBasis::PointMatrix>(
-      values.data(), static_cast<Eigen::Index>(values.size() / d), d);
-}
-
 void Run(const PolicyFlags& flags) {
   const ContinuousModel model = ContinuousModel::FromFile(flags.model);
   const ContinuousKernelBasis::PointMatrix states =
-      ReadStates(flags.states, model.basis().dimension());
+      ContinuousSampleSet::ReadStatesCsv(flags.states, model.basis().dimension());
   const Stopwatch watch;
   const Eigen::MatrixXd q = model.QValues(states, flags.threads);
   const double ms = watch.ElapsedMs();

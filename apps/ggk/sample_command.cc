@@ -112,10 +112,10 @@ void AddSampleCommand(CLI::App& app) {
   flags->domain.Add(command, true, true);
   command->add_option("--walks", flags->walks, "Number of random-walk series N")
       ->capture_default_str()
-      ->check(AtLeast(1));
+      ->check(Rule(RandomWalkSampler::kWalksRule));
   command->add_option("--length", flags->length, "Transitions per series L")
       ->capture_default_str()
-      ->check(AtLeast(1));
+      ->check(Rule(RandomWalkSampler::kLengthRule));
   AddSeedOption(command, flags->seed, "Seed; one seed gives one sample set");
   command->add_option("--out", flags->out, "Output CSV file")->required();
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");

@@ -152,15 +152,15 @@ void AddTuneCommand(CLI::App& app) {
       ->check(CLI::IsMember({"ggk", "ogk"}));
   command->add_option("--kernels", flags->kernels, "Number of kernels p")
       ->capture_default_str()
-      ->check(AtLeast(1));
+      ->check(Rule(BasisOptions::kKernelsRule));
   command->add_option("--sigma", flags->sigma, "Starting width of the first LSPI run")
       ->capture_default_str()
-      ->check(Positive());
+      ->check(Rule(kKernelWidthRule));
   command
       ->add_option("--support", flags->support,
                    "Compact support C: kernels are 0 beyond C sigma and features are sparse "
                    "(policy-value with one width only); default: full support")
-      ->check(Between(1e-6, 1e6));
+      ->check(Rule(kKernelSupportRule));
   command->add_flag("--per-kernel", flags->per_kernel,
                     "Tune one width per kernel instead of one global width (with policy-value: a "
                     "Ceres refinement of the searched width, kept when its policy scores at least "
@@ -192,9 +192,11 @@ void AddTuneCommand(CLI::App& app) {
           ->delimiter(',')
           ->capture_default_str();
   command->add_option("--min-sigma", flags->min_sigma, "Lower bound on the widths")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(Rule(kKernelWidthRule));
   command->add_option("--max-sigma", flags->max_sigma, "Upper bound on the widths")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(Rule(kKernelWidthRule));
   command->add_flag("--all-starts", flags->all_starts,
                     "Run Levenberg-Marquardt from every start and keep the best end");
   command->add_option("--rounds", flags->rounds, "Rounds of tune-then-LSPI")

@@ -190,12 +190,8 @@ void DiffusionWaveletBasis::Options::Validate() const {
   if (num_features < 1)
     throw InvalidArgument(
         fmt::format("DiffusionWaveletBasis: num_features = {} must be >= 1", num_features));
-  if (levels < 1)
-    throw InvalidArgument(fmt::format("DiffusionWaveletBasis: levels = {} must be >= 1", levels));
-  if (!(precision > 0.0) || !std::isfinite(precision)) {
-    throw InvalidArgument(
-        fmt::format("DiffusionWaveletBasis: precision = {} must be finite and > 0", precision));
-  }
+  kLevelsRule.Check(levels, "DiffusionWaveletBasis: levels");
+  kPrecisionRule.Check(precision, "DiffusionWaveletBasis: precision");
 }
 
 std::string ToString(DiffusionWaveletConstruction construction) {

@@ -7,7 +7,7 @@
 namespace ggk {
 
 void CheckKernelWidth(double sigma, const char* owner) {
-  if (!(sigma >= kMinKernelWidth && sigma <= kMaxKernelWidth)) {
+  if (!kKernelWidthRule.Holds(sigma)) {
     throw InvalidArgument(fmt::format("{}: sigma = {} must be between {} and {}", owner, sigma,
                                       kMinKernelWidth, kMaxKernelWidth));
   }

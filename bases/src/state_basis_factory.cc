@@ -11,13 +11,15 @@
 namespace ggk {
 
 void BasisOptions::Validate() const {
-  if (num_features < 1)
-    throw InvalidArgument(
-        fmt::format("basis: number of functions p = {} must be >= 1", num_features));
-  if ((type == BasisType::kOrdinaryGaussian || type == BasisType::kGeodesicGaussian) &&
-      (!(sigma > 0.0) || !std::isfinite(sigma))) {
-    throw InvalidArgument(fmt::format("basis: sigma = {} must be finite and > 0", sigma));
+  if (type == BasisType::kTabular) {
+    if (num_features < 1)
+      throw InvalidArgument(
+          fmt::format("basis: number of functions p = {} must be >= 1", num_features));
+  } else {
+    kKernelsRule.Check(num_features, "basis: number of functions p");
   }
+  if (type == BasisType::kOrdinaryGaussian || type == BasisType::kGeodesicGaussian)
+    kKernelWidthRule.Check(sigma, "basis: sigma");
   if (!(support > 0.0)) {
     throw InvalidArgument(fmt::format(
         "basis: support C = {} must be > 0 (kernels cut beyond C sigma; infinity for none)",

@@ -122,6 +122,12 @@ ContinuousSampleSet ContinuousSampleSet::ReadCsv(const std::string& path, int mi
       reader.Fail(d,
                   fmt::format("field 'a' = {} must be an action index in [0, {})", a, kMaxActions));
     }
+    // A count of actions that the file exceeds is a mistake, not a lower bound to ignore.
+    if (min_actions > 0 && a >= min_actions) {
+      reader.Fail(d, fmt::format("field 'a' = {} is not an action of the {} given (--actions); "
+                                 "give at least {}",
+                                 a, min_actions, a + 1));
+    }
     const double r = reader.Double(d + 1, "r");
     const std::int64_t flag = reader.Int(2 * d + 2, "terminal");
     if (flag != 0 && flag != 1)
@@ -148,6 +154,44 @@ void ContinuousSampleSet::WriteCsv(const std::string& path) const {
       out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
     }
   });
+}
+
+ContinuousSampleSet::StateMatrix ContinuousSampleSet::ReadStatesCsv(const std::string& path,
+                                                                    int d) {
+  if (d < 1 || d > kMaxDimension)
+    throw InvalidArgument(
+        fmt::format("states of {} components: must be 1 to {}", d, kMaxDimension));
+  CsvReader reader(path);
+  std::string header;
+  for (int k = 0; k < d; ++k) header += fmt::format("{}s{}", k > 0 ? "," : "", k);
+  if (!reader.NextRow())
+    throw ParseError(path, 1, 1, fmt::format("file is empty; expected the header {}", header));
+  if (reader.num_fields() != d) {
+    reader.Fail(0, fmt::format("the header has {} columns; the model's states have {} ({})",
+                               reader.num_fields(), d, header));
+  }
+  std::vector<std::string> names;
+  for (int k = 0; k < d; ++k) {
+    names.push_back(fmt::format("s{}", k));
+    if (reader.field(k) != names.back()) {
+      reader.Fail(k, fmt::format("header column {} is '{}', expected '{}' (the header is {})",
+                                 k + 1, Printable(reader.field(k)), names.back(), header));
+    }
+  }
+  std::vector<double> values;
+  while (reader.NextRow()) {
+    if (reader.num_fields() != d) {
+      throw ParseError(
+          path, reader.line(), 1,
+          fmt::format("row has {} fields, expected {} ({})", reader.num_fields(), d, header));
+    }
+    for (int k = 0; k < d; ++k) {
+      values.push_back(reader.Double(k, names[k], kMaxCoordinate, kCoordinateRule));
+    }
+  }
+  if (values.empty()) throw ParseError(path, 2, 1, "the file holds no states, only the header");
+  return Eigen::Map<const StateMatrix>(values.data(), static_cast<Eigen::Index>(values.size() / d),
+                                       d);
 }
 
 }  // namespace ggk

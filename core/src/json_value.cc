@@ -444,6 +444,17 @@ double JsonField::Number(double min, double max, bool max_exclusive) const {
   return out;
 }
 
+double JsonField::Number(const NumberRule& rule) const {
+  // Integers are read as exact literals (1.5, 1e3 and 400 digits refused as such).
+  const double value =
+      rule.integer
+          ? static_cast<double>(Integer(std::numeric_limits<std::int64_t>::min(),
+                                        std::numeric_limits<std::int64_t>::max()))
+          : Number(-std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
+  if (!rule.Holds(value)) Fail(fmt::format("must be {}, not {}", rule.Text(), Shown(*value_)));
+  return value;
+}
+
 bool JsonField::Boolean() const {
   if (value_->kind() != JsonValue::Kind::kBoolean)
     Fail(fmt::format("must be true or false, not {}", Shown(*value_)));

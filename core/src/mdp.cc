@@ -16,7 +16,7 @@ Mdp::Mdp(std::vector<TransitionMatrix> transitions, Eigen::MatrixXd reward,
       transitions_(std::move(transitions)),
       reward_(std::move(reward)),
       allowed_(std::move(allowed)) {
-  if (!(gamma_ >= 0.0 && gamma_ < 1.0)) {
+  if (!kDiscountRule.Holds(gamma_)) {
     throw InvalidArgument(
         fmt::format("Mdp: gamma = {} is outside [0, 1); pass a discount such as 0.9", gamma_));
   }

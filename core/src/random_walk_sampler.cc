@@ -7,13 +7,8 @@
 namespace ggk {
 
 void RandomWalkSampler::Options::Validate() const {
-  if (num_walks < 1) {
-    throw InvalidArgument(fmt::format("RandomWalkSampler: num_walks = {} must be >= 1", num_walks));
-  }
-  if (walk_length < 1) {
-    throw InvalidArgument(
-        fmt::format("RandomWalkSampler: walk_length = {} must be >= 1", walk_length));
-  }
+  kWalksRule.Check(num_walks, "RandomWalkSampler: num_walks");
+  kLengthRule.Check(walk_length, "RandomWalkSampler: walk_length");
 }
 
 RandomWalkSampler::RandomWalkSampler(const Options& options) : options_(options) {

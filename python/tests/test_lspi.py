@@ -25,8 +25,9 @@ def test_lspi_equals_the_command_line(setup, maze_path, tmp_path, basis, kernels
     maze, samples, path = setup
     mine = ggk.lspi(maze, samples, basis=basis, kernels=kernels, sigma=sigma, seed=2)
     weights = tmp_path / "w.csv"
+    width = ("--sigma", sigma) if basis in ("ggk", "ggk-copy", "ogk") else ()
     cli = json.loads(run_ggk("lspi", "--domain", "maze:" + maze_path, "--samples", path,
-                             "--basis", basis, "--kernels", kernels, "--sigma", sigma, "--seed", 2,
+                             "--basis", basis, "--kernels", kernels, *width, "--seed", 2,
                              "--json", "--weights-out", weights))
     for key in ("mse", "fraction_optimal", "fraction_locally_optimal", "iterations",
                 "termination", "rank", "fallback_used", "max_abs_weight", "flags", "warnings",

@@ -44,8 +44,7 @@ std::string ToString(Lspi::Termination termination) {
 }
 
 void Lspi::Options::Validate() const {
-  if (max_iterations < 1)
-    throw InvalidArgument(fmt::format("Lspi: max_iterations = {} must be >= 1", max_iterations));
+  kMaxIterationsRule.Check(max_iterations, "Lspi: max_iterations");
   if (!(weight_tolerance > 0.0)) {
     throw InvalidArgument(fmt::format("Lspi: weight_tolerance = {} must be > 0", weight_tolerance));
   }

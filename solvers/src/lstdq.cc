@@ -195,13 +195,8 @@ LstdForm LstdFormFromString(std::string_view text) {
 }
 
 void LstdQ::Options::Validate() const {
-  if (!(ridge >= 0.0) || !std::isfinite(ridge)) {
-    throw InvalidArgument(fmt::format("LstdQ: ridge = {} must be finite and >= 0", ridge));
-  }
-  if (!(rank_tolerance > 0.0 && rank_tolerance < 1.0)) {
-    throw InvalidArgument(
-        fmt::format("LstdQ: rank_tolerance = {} must be in (0, 1)", rank_tolerance));
-  }
+  kRidgeRule.Check(ridge, "LstdQ: ridge");
+  kRankToleranceRule.Check(rank_tolerance, "LstdQ: rank_tolerance");
   if (iterative_features < 1) {
     throw InvalidArgument(
         fmt::format("LstdQ: iterative_features = {} must be >= 1", iterative_features));

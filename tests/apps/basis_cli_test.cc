@@ -44,7 +44,8 @@ TEST_F(GgkBasis, CsvEqualsTheLibraryForEveryFamily) {
     const std::string csv = folder_.File(std::string(family) + ".csv");
     const CommandResult run =
         Ggk("basis" + maze_flag_ + " --samples " + samples_ + " --basis " + family +
-            " --kernels 8 --sigma 3 --seed 5 --out " + csv + " --json");
+            " --kernels 8 --seed 5 --out " + csv + " --json" +
+            (std::string(family) == "ogk" || std::string(family) == "ggk" ? " --sigma 3" : ""));
     ASSERT_EQ(run.status, 0) << run.err;
     const nlohmann::json j = nlohmann::json::parse(run.out);
     EXPECT_EQ(j["states"], 47);

@@ -10,6 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "ggk/bases/diffusion_wavelet_basis.h"
+#include "ggk/bases/gaussian_kernel_basis.h"
+#include "ggk/bases/state_basis_factory.h"
+#include "ggk/core/mdp.h"
+#include "ggk/core/number_rule.h"
+#include "ggk/core/random_walk_sampler.h"
+#include "ggk/solvers/lspi.h"
+#include "ggk/solvers/lstdq.h"
 #include "testing/cli_runner.h"
 #include "testing/test_support.h"
 
@@ -69,12 +77,13 @@ TEST(GgkHardening, RangesReadAsRulesWithoutTheTypesLimits) {
   const struct {
     std::string args, rule, command;
   } cases[] = {
-      {"sample " + Maze() + " --walks 0 --length 5" + out, "--walks: must be at least 1, not 0",
-       "sample"},
-      {"sample " + Maze() + " --walks 2 --length -3" + out, "--length: must be at least 1, not -3",
-       "sample"},
-      {"lspi " + Maze() + " --sigma 0", "--sigma: must be greater than 0, not 0", "lspi"},
-      {"lspi " + Maze() + " --kernels 0", "--kernels: must be at least 1, not 0", "lspi"},
+      {"sample " + Maze() + " --walks 0 --length 5" + out,
+       "--walks: must be an integer from 1 to 1000000, not 0", "sample"},
+      {"sample " + Maze() + " --walks 2 --length -3" + out,
+       "--length: must be an integer from 1 to 100000000, not -3", "sample"},
+      {"lspi " + Maze() + " --sigma 0", "--sigma: must be from 1e-100 to 1e+100, not 0", "lspi"},
+      {"lspi " + Maze() + " --kernels 0", "--kernels: must be an integer from 1 to 100000, not 0",
+       "lspi"},
       {"solve " + Maze() + " --tolerance -1", "--tolerance: must be greater than 0, not -1",
        "solve"},
       {"sp --graph g.gr --landmarks 65", "--landmarks: must be from 1 to 64, not 65", "sp"},
@@ -95,7 +104,7 @@ TEST(GgkHardening, RangesReadAsRulesWithoutTheTypesLimits) {
 TEST(GgkHardening, GammaOneSaysTheRangeIsOpen) {
   const CommandResult run = Ggk("solve " + Maze() + " --gamma 1");
   EXPECT_EQ(run.status, 2);
-  EXPECT_THAT(run.err, HasSubstr("1 must be >= 0 and < 1"));
+  EXPECT_THAT(run.err, HasSubstr("--gamma: must be at least 0 and less than 1, not 1"));
   EXPECT_THAT(run.err, HasSubstr("run 'ggk solve --help'"));
 }
 
@@ -139,7 +148,7 @@ TEST(GgkHardening, TuneScanIsBoundedAndTuneTakesGamma) {
   EXPECT_THAT(scan.err, HasSubstr("100000000 is outside the range 0 to 10000"));
   const CommandResult gamma = Ggk("tune " + Maze() + " --gamma 1.5");
   EXPECT_EQ(gamma.status, 2);
-  EXPECT_THAT(gamma.err, HasSubstr("1.5 must be >= 0 and < 1"));
+  EXPECT_THAT(gamma.err, HasSubstr("--gamma: must be at least 0 and less than 1, not 1.5"));
 }
 
 TEST(GgkHardening, TinyWidthIsRefusedNotNaN) {
@@ -150,7 +159,7 @@ TEST(GgkHardening, TinyWidthIsRefusedNotNaN) {
       Ggk("basis " + Maze() + " --samples " + samples +
           " --basis ggk --kernels 3 --sigma 1e-300 --out " + folder.File("b.csv"));
   EXPECT_EQ(run.status, 2) << run.out;
-  EXPECT_THAT(run.err, HasSubstr("sigma = 1e-300 must be between 1e-100 and 1e+100"));
+  EXPECT_THAT(run.err, HasSubstr("--sigma: must be from 1e-100 to 1e+100, not 1e-300"));
   EXPECT_FALSE(std::filesystem::exists(folder.File("b.csv")));
 }
 
@@ -270,11 +279,21 @@ TEST(GgkHardening, AbsurdCountsAreRefusedBeforeAnythingIsAllocated) {
   ExpectRefusedForMemory(Ggk("sp --graph " + testing::SourcePath("data/fuzz/dimacs/tiny.gr") +
                              " --random-pairs 18446744073709551615"),
                          "--random-pairs 18446744073709551615 needs about");
-  ExpectRefusedForMemory(Ggk("lspi " + Maze() + " --walks 2147483647 --length 2147483647"),
+  // Counts beyond a setting's rule are refused by the rule, naming the flag (exit 2); within
+  // the rules, the product is refused by the memory estimate (exit 3).
+  for (const std::string& command :
+       {"lspi " + Maze(), "sample " + Maze() + " --out " + folder.File("s.csv")}) {
+    const CommandResult rule = Ggk(command + " --walks 2147483647 --length 2147483647");
+    EXPECT_EQ(rule.status, 2) << command;
+    EXPECT_THAT(rule.err,
+                HasSubstr("--walks: must be an integer from 1 to 1000000, not 2147483647"));
+    ExpectOneLine(rule);
+  }
+  ExpectRefusedForMemory(Ggk("lspi " + Maze() + " --walks 1000000 --length 100000000"),
                          "ggk lspi needs about");
-  ExpectRefusedForMemory(Ggk("sample " + Maze() + " --walks 2000000000 --length 2000000000 --out " +
-                             folder.File("s.csv")),
-                         "2000000000 random-walk series of 2000000000 transitions needs about");
+  ExpectRefusedForMemory(
+      Ggk("sample " + Maze() + " --walks 1000000 --length 100000000 --out " + folder.File("s.csv")),
+      "1000000 random-walk series of 100000000 transitions needs about");
   EXPECT_FALSE(std::filesystem::exists(folder.File("s.csv")));
 }
 
@@ -369,6 +388,92 @@ TEST(GgkHardening, EmptySampleAndPairFilesAreRefused) {
   EXPECT_EQ(run.status, 2);
   EXPECT_THAT(run.err, HasSubstr(pairs + ":3:1: the file holds no pairs"));
   ExpectOneLine(run);
+}
+
+// Issue 31, item 6: the command line and the config applied different rules to one setting. Each
+// setting now has one NumberRule, read by the flag, the config key and the library; the oracle
+// here is that rule's own text, which both refusals must carry.
+TEST(GgkHardening, FlagsAndConfigKeysShareOneRulePerSetting) {
+  testing::TemporaryFolder folder;
+  struct Setting {
+    std::string command;  // the flag's command, the flag and the bad value
+    std::string key;      // the config's key and value, in the method object or the top one
+    bool top;
+    std::string basis;
+    NumberRule rule;
+  };
+  const std::vector<Setting> settings = {
+      {"lspi --sigma 1e-101", "\"sigma\": 1e-101", false, "ggk", kKernelWidthRule},
+      {"lspi --kernels 100001", "\"kernels\": 100001", false, "ggk", BasisOptions::kKernelsRule},
+      {"basis --basis dw --levels 65", "\"levels\": 65", false, "dw",
+       DiffusionWaveletBasis::kLevelsRule},
+      {"basis --basis dw --precision 2", "\"precision\": 2", false, "dw",
+       DiffusionWaveletBasis::kPrecisionRule},
+      {"lspi --ridge 2e6", "\"ridge\": 2e6", false, "ggk", LstdQ::kRidgeRule},
+      {"lspi --rank-tolerance 0.5", "\"rank_tolerance\": 0.5", false, "ggk",
+       LstdQ::kRankToleranceRule},
+      {"lspi --max-iterations 10001", "\"max_iterations\": 10001", false, "ggk",
+       Lspi::kMaxIterationsRule},
+      {"lspi --walks 1000001", "\"walks\": 1000001", true, "ggk", RandomWalkSampler::kWalksRule},
+      {"lspi --gamma 1", "\"gamma\": 1", true, "ggk", kDiscountRule},
+  };
+  for (const Setting& s : settings) {
+    const std::string flag = s.command.substr(0, s.command.rfind(' '));
+    const CommandResult cli = Ggk(s.command + " " + Maze() + " --samples x.csv");
+    EXPECT_EQ(cli.status, 2) << s.command;
+    EXPECT_THAT(cli.err, HasSubstr("must be " + s.rule.Text())) << s.command << ": " << cli.err;
+    const std::string method =
+        "{\"name\": \"M\", \"basis\": \"" + s.basis + "\"" + (s.top ? "" : ", " + s.key) + "}";
+    const std::string config = folder.Write(
+        "c.json", "{\"name\": \"x\", \"domain\": \"maze:" + testing::MazePath("sutton") + "\", " +
+                      (s.top ? s.key + ", " : "") + "\"methods\": [" + method + "]}");
+    const CommandResult run = Ggk("experiment " + config + " --out " + folder.File("out"));
+    EXPECT_EQ(run.status, 2) << s.key;
+    EXPECT_THAT(run.err, HasSubstr("must be " + s.rule.Text())) << s.key << ": " << run.err;
+    EXPECT_FALSE(std::filesystem::exists(folder.File("out/config.json"))) << s.key;
+  }
+  // The config that used to be written and then refused runs, corrected, in the same folder.
+  const std::string fixed = folder.Write(
+      "fixed.json", "{\"name\": \"x\", \"domain\": \"maze:" + testing::MazePath("sutton") +
+                        "\", \"walks\": 2, \"length\": 50, \"trials\": 1, \"methods\": "
+                        "[{\"name\": \"M\", \"sigma\": 1e-100, \"kernels\": 2}]}");
+  const CommandResult ran = Ggk("experiment " + fixed + " --out " + folder.File("out"));
+  EXPECT_EQ(ran.status, 0) << ran.err;
+}
+
+// Issue 31, item 6: options that do not apply were accepted and ignored.
+TEST(GgkHardening, OptionsThatDoNotApplyAreRefusedByName) {
+  testing::TemporaryFolder folder;
+  const std::string samples = folder.File("s.csv");
+  ASSERT_EQ(Ggk("sample " + Maze() + " --walks 2 --length 50 --out " + samples).status, 0);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"lspi " + Maze() + " --basis gle --sigma 3",
+       "--sigma applies to ogk, ggk and ggk-copy, "
+       "not to --basis gle"},
+      {"lspi " + Maze() + " --threads 2", "--threads is for continuous states"},
+      {"lspi " + Maze() + " --basis ogk --dw-construction spectral",
+       "--dw-construction applies to dw, not to --basis ogk"},
+      {"basis " + Maze() + " --samples " + samples + " --basis ggk --levels 3 --out " +
+           folder.File("b.csv"),
+       "--levels applies to dw, not to --basis ggk"},
+      {"lspi --continuous-samples " + testing::SourcePath("data/fuzz/continuous/samples.csv") +
+           " --discretize som:0x0",
+       "rows '0' must be an integer in [1, 1e6]"},
+  };
+  for (const auto& [command, message] : cases) {
+    const CommandResult run = Ggk(command);
+    EXPECT_EQ(run.status, 2) << command;
+    EXPECT_THAT(run.err, HasSubstr(message)) << command;
+    ExpectOneLine(run);
+  }
+  // --actions below the actions a file uses was ignored.
+  const std::string continuous =
+      folder.Write("c.csv", "s0,a,r,t0,terminal\n0.1,0,0,0.2,0\n0.2,3,1,0.3,0\n0.3,1,0,0.4,0\n");
+  const CommandResult actions =
+      Ggk("lspi --continuous-samples " + continuous + " --actions 1 --kernels 1 --sigma 1");
+  EXPECT_EQ(actions.status, 2);
+  EXPECT_THAT(actions.err, HasSubstr(continuous + ":3:"));
+  EXPECT_THAT(actions.err, HasSubstr("field 'a' = 3 is not an action of the 1 given (--actions)"));
 }
 
 }  // namespace

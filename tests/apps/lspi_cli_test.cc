@@ -111,7 +111,7 @@ TEST(GgkLspi, SparseFeaturesAreSolvedSparseAndReportedSo) {
 
   const CommandResult gle = Ggk(base + " --basis gle --support 2");
   EXPECT_EQ(gle.status, 2);
-  EXPECT_THAT(gle.err, HasSubstr("compact support (C = 2) applies to the ogk and ggk kernels"));
+  EXPECT_THAT(gle.err, HasSubstr("--support applies to ogk, ggk and ggk-copy, not to --basis gle"));
   EXPECT_EQ(std::count(gle.err.begin(), gle.err.end(), '\n'), 1) << gle.err;
   const CommandResult zero = Ggk(base + " --basis ggk --support 0");
   EXPECT_EQ(zero.status, 2) << zero.err;

@@ -49,13 +49,14 @@ TEST(ContinuousSampleSet, CsvRoundTripIsExact) {
   EXPECT_EQ(testing::ReadAll(folder.File("s.csv")), testing::ReadAll(folder.File("t.csv")));
 }
 
-TEST(ContinuousSampleSet, ActionCountIsLargestIndexPlusOneUnlessToldMore) {
+TEST(ContinuousSampleSet, ActionCountIsLargestIndexPlusOneOrTheCountGiven) {
   TemporaryFolder folder;
   const std::string path =
       folder.Write("s.csv", "s0,a,r,t0,terminal\n0.5,0,1,0.25,0\n0.25,2,0,0.5,1\n");
   EXPECT_EQ(ContinuousSampleSet::ReadCsv(path).num_actions(), 3);
   EXPECT_EQ(ContinuousSampleSet::ReadCsv(path, 5).num_actions(), 5);
-  EXPECT_EQ(ContinuousSampleSet::ReadCsv(path, 2).num_actions(), 3);
+  // Fewer actions than the file uses is a mistake (issue 31, item 6), refused at the row.
+  EXPECT_THAT(ErrorOf(path, 2), HasSubstr("s.csv:3:6: field 'a' = 2 is not an action of the 2"));
   const ContinuousSampleSet set = ContinuousSampleSet::ReadCsv(path);
   EXPECT_TRUE(set.terminal(1));
   EXPECT_EQ(set.next_state(0)[0], 0.25);

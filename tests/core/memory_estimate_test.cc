@@ -83,16 +83,17 @@ TEST(MemoryEstimate, ChecksAgainstTheBudgetFromTheEnvironment) {
 TEST(MemoryEstimate, TheSamplerRefusesBeforeAllocating) {
   const GridWorld maze = GridWorld::FromFile(testing::MazePath("sutton"));
   RandomWalkSampler::Options options;
-  options.num_walks = 2'000'000'000;
-  options.walk_length = 2'000'000'000;
+  // The largest protocol the rules allow: 10^6 series of 10^8 transitions.
+  options.num_walks = 1'000'000;
+  options.walk_length = 100'000'000;
   const RandomWalkSampler sampler(options);
-  EXPECT_DOUBLE_EQ(sampler.Memory().bytes(), 4e18 * sizeof(Sample));
+  EXPECT_DOUBLE_EQ(sampler.Memory().bytes(), 1e14 * sizeof(Sample));
   Rng rng(1);
   EXPECT_THAT([&] { sampler.Sample(maze, rng); },
               ::testing::ThrowsMessage<ResourceExhausted>(
-                  HasSubstr("2000000000 random-walk series of 2000000000 transitions needs")));
+                  HasSubstr("1000000 random-walk series of 100000000 transitions needs")));
   // Continuous samples of d coordinates: s and s_next, the reward, the action, the flag.
-  EXPECT_DOUBLE_EQ(sampler.Memory(2).bytes(), 4e18 * (32 + 8 + sizeof(ActionId) + 1));
+  EXPECT_DOUBLE_EQ(sampler.Memory(2).bytes(), 1e14 * (32 + 8 + sizeof(ActionId) + 1));
 }
 
 TEST(MemoryEstimate, AMazeIsCheckedBeforeItsTablesAreFilled) {

@@ -82,7 +82,8 @@ TEST(RandomWalkSampler, RejectsInvalidOptions) {
     RandomWalkSampler sampler(Protocol(1, -3));
     FAIL();
   } catch (const InvalidArgument& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("walk_length = -3 must be >= 1"));
+    EXPECT_THAT(e.what(),
+                ::testing::HasSubstr("walk_length = -3 must be an integer from 1 to 100000000"));
   }
 }
 

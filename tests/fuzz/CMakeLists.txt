@@ -9,7 +9,8 @@ set(_ggk_fuzz_corpora
   "graph_files|${PROJECT_SOURCE_DIR}/data/fuzz/dimacs ${PROJECT_SOURCE_DIR}/data/fuzz/matrix_market"
   "pairs|${PROJECT_SOURCE_DIR}/data/fuzz/pairs"
   "sample_csv|${PROJECT_SOURCE_DIR}/data/fuzz/samples"
-  "continuous_inputs|${PROJECT_SOURCE_DIR}/data/fuzz/continuous")
+  "continuous_inputs|${PROJECT_SOURCE_DIR}/data/fuzz/continuous"
+  "arm_geometry|${PROJECT_SOURCE_DIR}/data/arm ${PROJECT_SOURCE_DIR}/data/fuzz/arm")
 foreach(entry IN LISTS _ggk_fuzz_corpora)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 name)

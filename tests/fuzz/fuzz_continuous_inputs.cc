@@ -1,6 +1,7 @@
 // Fuzz harness: the continuous pipeline's input files, each input tried as a continuous sample
-// CSV, a model JSON and a Khepera arena. Inputs that parse are written back and must read to the
-// same samples or to a model with the same Q-hat; anything else must be a ggk::Error.
+// CSV, a states CSV (ggk policy --states), a model JSON and a Khepera arena. Inputs that parse are
+// written back and must read to the same samples or to a model with the same Q-hat; anything else
+// must be a ggk::Error.
 
 #include <cstdint>
 
@@ -17,6 +18,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string copy = ggk::fuzz::ScratchPath("copy.csv");
     samples.WriteCsv(copy);
     FUZZ_CHECK(ggk::ContinuousSampleSet::ReadCsv(copy, samples.num_actions()) == samples);
+  } catch (const ggk::Error&) {
+  }
+  try {
+    // As many components as the first line has fields.
+    int d = 1;
+    for (std::size_t i = 0; i < size && data[i] != '\n'; ++i) d += data[i] == ',';
+    if (d <= ggk::ContinuousSampleSet::kMaxDimension) {
+      const ggk::ContinuousSampleSet::StateMatrix states =
+          ggk::ContinuousSampleSet::ReadStatesCsv(path, d);
+      FUZZ_CHECK(states.rows() >= 1 && states.cols() == d);
+      FUZZ_CHECK(states.cwiseAbs().maxCoeff() <= ggk::ContinuousSampleSet::kMaxCoordinate);
+    }
   } catch (const ggk::Error&) {
   }
   try {

@@ -41,7 +41,7 @@ TEST_F(ExperimentConfigTest, EmptyGoalListIsRefused) {
 
 TEST_F(ExperimentConfigTest, IntegersAreExact) {
   EXPECT_THAT(Error(Config("{\"name\": \"G\"}", ", \"walks\": 4294967297")),
-              HasSubstr("field 'walks': 4294967297 is outside the range 1 to 1000000"));
+              HasSubstr("field 'walks': must be an integer from 1 to 1000000, not 4294967297"));
   EXPECT_THAT(Error(Config("{\"name\": \"G\"}", ", \"walks\": 1.5")),
               HasSubstr("field 'walks': 1.5 must be an integer"));
   EXPECT_THAT(Error(Config("{\"name\": \"G\"}", ", \"walks\": 1e3")),
@@ -61,7 +61,7 @@ TEST_F(ExperimentConfigTest, IntegersAreExact) {
   EXPECT_THAT(Error(Config("{\"name\": \"G\", \"kernels\": [4, 2.0]}")),
               HasSubstr("field 'methods[0].kernels[1]': 2.0 must be an integer"));
   EXPECT_THAT(Error(Config("{\"name\": \"G\"}", ", \"gamma\": 1")),
-              HasSubstr("field 'gamma': 1 must be >= 0 and < 1"));
+              HasSubstr("field 'gamma': must be at least 0 and less than 1, not 1"));
   EXPECT_THAT(Error(Config("{\"name\": \"G\"}", ", \"gamma\": 1e400")),
               HasSubstr("is not a finite double-precision number"));
 }
@@ -96,8 +96,10 @@ TEST_F(ExperimentConfigTest, ErrorsNameTheJsonPathLineAndColumn) {
       "{\"name\": \"x\", \"domain\": \"maze:m.txt\",\n"
       " \"methods\": [{\"name\": \"A\"},\n"
       "   {\"name\": \"B\", \"kernels\": [3, 0]}]}";
-  EXPECT_THAT(Error(text),
-              HasSubstr("bad.json:3:33: field 'methods[1].kernels[1]': 0 is outside the range 1"));
+  EXPECT_THAT(
+      Error(text),
+      HasSubstr("bad.json:3:33: field 'methods[1].kernels[1]': must be an integer from 1 to "
+                "100000, not 0"));
   EXPECT_THAT(Error("{\"name\": \"x\""), HasSubstr("bad.json:1:13: not valid JSON"));
   EXPECT_THAT(Error("[1]"), HasSubstr("the config must be a JSON object"));
   EXPECT_THAT(Error(Config("{\"name\": \"G\", \"kernel\": 5}")),
@@ -133,7 +135,7 @@ TEST_F(ExperimentConfigTest, KeysThatDoNotApplyAreRefused) {
   EXPECT_THAT(Error(Config("{\"name\": \"L\", \"basis\": \"gle\", \"support\": 3}")),
               HasSubstr("field 'methods[0].support': applies only to ogk, ggk"));
   EXPECT_THAT(Error(Config("{\"name\": \"G\", \"support\": 0}")),
-              HasSubstr("a compact support must be > 0"));
+              HasSubstr("must be greater than 0 and at most 1000000, not 0"));
   EXPECT_THAT(Error(Config("{\"name\": \"G\", \"support\": \"half\"}")),
               HasSubstr("must be a number > 0 or \"full\""));
   EXPECT_THAT(Error(Config("{\"name\": \"G\", \"support\": 3, \"tune\": \"cv-td\"}")),

@@ -25,11 +25,8 @@ using Json = nlohmann::ordered_json;
 
 // Upper bounds that keep every allocation a config drives within reason; each is far above what
 // the paper's protocols use (20 walks x 500, 100 trials, 40 kernels).
-constexpr std::int64_t kMaxWalks = 1'000'000;
-constexpr std::int64_t kMaxLength = 100'000'000;
 constexpr std::int64_t kMaxSamplesPerTrial = 50'000'000;  // about 1.2 GB of samples
 constexpr std::int64_t kMaxTrials = 1'000'000;
-constexpr std::int64_t kMaxKernels = 100'000;
 constexpr std::int64_t kMaxRunsPerTrial = 100'000;
 
 // One key: documentation, reader, writer, and when it applies (nullptr: always).
@@ -116,17 +113,15 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        },
        [](const MethodSweep& m) { return Json(ToString(m.method.basis.centers.strategy)); },
        IsKernel},
-      {{"support", "number or \"full\"", "> 0, at most 1e6, or \"full\"", "full", "ogk, ggk", "",
-        "compact support C: kernels are 0 beyond C sigma and the basis is sparse"},
+      {{"support", "number or \"full\"", kKernelSupportRule.Text() + ", or \"full\"", "full",
+        "ogk, ggk", "", "compact support C: kernels are 0 beyond C sigma and the basis is sparse"},
        [](const JsonField& f, MethodSweep& m) {
          if (f.value().kind() == JsonValue::Kind::kString) {
            if (f.String() != "full") f.Fail("must be a number > 0 or \"full\"");
            m.method.basis.support = kFullSupport;
            return;
          }
-         const double support = f.Number(0.0, 1e6);
-         if (!(support > 0.0)) f.Fail("a compact support must be > 0");
-         m.method.basis.support = support;
+         m.method.basis.support = f.Number(kKernelSupportRule);
        },
        [](const MethodSweep& m) {
          return m.method.basis.support == kFullSupport ? Json("full")
@@ -155,16 +150,17 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        [](const JsonField& f, MethodSweep& m) { m.method.basis.gle.normalized = f.Boolean(); },
        [](const MethodSweep& m) { return Json(m.method.basis.gle.normalized); },
        IsGle},
-      {{"levels", "integer", "1 to 64", "10", "dw", "", "levels of the diffusion-wavelet tree"},
+      {{"levels", "integer", DiffusionWaveletBasis::kLevelsRule.Text(), "10", "dw", "",
+        "levels of the diffusion-wavelet tree"},
        [](const JsonField& f, MethodSweep& m) {
-         m.method.basis.dw.levels = static_cast<int>(f.Integer(1, 64));
+         m.method.basis.dw.levels = static_cast<int>(f.Number(DiffusionWaveletBasis::kLevelsRule));
        },
        [](const MethodSweep& m) { return Json(m.method.basis.dw.levels); },
        IsDw},
-      {{"precision", "number", "> 0 and < 1", "1e-10", "dw", "",
+      {{"precision", "number", DiffusionWaveletBasis::kPrecisionRule.Text(), "1e-10", "dw", "",
         "diffusion-wavelet compression precision"},
        [](const JsonField& f, MethodSweep& m) {
-         m.method.basis.dw.precision = f.Number(std::numeric_limits<double>::min(), 1.0, true);
+         m.method.basis.dw.precision = f.Number(DiffusionWaveletBasis::kPrecisionRule);
        },
        [](const MethodSweep& m) { return Json(m.method.basis.dw.precision); },
        IsDw},
@@ -184,15 +180,17 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        },
        [](const MethodSweep& m) { return Json(ToString(m.method.lspi.lstd.solver)); },
        nullptr},
-      {{"ridge", "number", "0 to 1e6", "0", "", "", "ridge added to LSTD-Q's A"},
-       [](const JsonField& f, MethodSweep& m) { m.method.lspi.lstd.ridge = f.Number(0.0, 1e6); },
+      {{"ridge", "number", LstdQ::kRidgeRule.Text(), "0", "", "", "ridge added to LSTD-Q's A"},
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.lspi.lstd.ridge = f.Number(LstdQ::kRidgeRule);
+       },
        [](const MethodSweep& m) { return Json(m.method.lspi.lstd.ridge); },
        nullptr},
-      {{"rank_tolerance", "number", "> 0 and < 0.5", "1e-10", "", "",
+      {{"rank_tolerance", "number", LstdQ::kRankToleranceRule.Text(), "1e-10", "", "",
         "relative pivot under which LSTD-Q's A counts as rank deficient (minimum-norm solution; "
         "numpy's lstsq uses about 1e-14)"},
        [](const JsonField& f, MethodSweep& m) {
-         m.method.lspi.lstd.rank_tolerance = f.Number(1e-300, 0.5, true);
+         m.method.lspi.lstd.rank_tolerance = f.Number(LstdQ::kRankToleranceRule);
        },
        [](const MethodSweep& m) { return Json(m.method.lspi.lstd.rank_tolerance); },
        nullptr},
@@ -203,10 +201,10 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        },
        [](const MethodSweep& m) { return Json(ToString(m.method.lspi.lstd.form)); },
        nullptr},
-      {{"max_iterations", "integer", "1 to 10000", "20", "", "iterations",
+      {{"max_iterations", "integer", Lspi::kMaxIterationsRule.Text(), "20", "", "iterations",
         "cap on LSPI's policy-evaluation steps"},
        [](const JsonField& f, MethodSweep& m) {
-         m.method.lspi.max_iterations = static_cast<int>(f.Integer(1, 10000));
+         m.method.lspi.max_iterations = static_cast<int>(f.Number(Lspi::kMaxIterationsRule));
        },
        [](const MethodSweep& m) { return Json(m.method.lspi.max_iterations); },
        nullptr},
@@ -267,36 +265,34 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        [](const JsonField& f, MethodSweep& m) { m.method.tuning.screen_starts = f.Boolean(); },
        [](const MethodSweep& m) { return Json(m.method.tuning.screen_starts); },
        IsTuned},
-      {{"tune_min_sigma", "number", "> 0, below tune_max_sigma", "0.25", "tuned", "",
-        "lower bound on the tuned widths"},
+      {{"tune_min_sigma", "number", kKernelWidthRule.Text() + ", below tune_max_sigma", "0.25",
+        "tuned", "", "lower bound on the tuned widths"},
        [](const JsonField& f, MethodSweep& m) {
-         m.method.tuning.min_sigma = f.Number(std::numeric_limits<double>::min(), 1e300);
+         m.method.tuning.min_sigma = f.Number(kKernelWidthRule);
        },
        [](const MethodSweep& m) { return Json(m.method.tuning.min_sigma); },
        IsTuned},
-      {{"tune_max_sigma", "number", "above tune_min_sigma", "30", "tuned", "",
-        "upper bound on the tuned widths"},
+      {{"tune_max_sigma", "number", kKernelWidthRule.Text() + ", above tune_min_sigma", "30",
+        "tuned", "", "upper bound on the tuned widths"},
        [](const JsonField& f, MethodSweep& m) {
-         m.method.tuning.max_sigma = f.Number(std::numeric_limits<double>::min(), 1e300);
+         m.method.tuning.max_sigma = f.Number(kKernelWidthRule);
        },
        [](const MethodSweep& m) { return Json(m.method.tuning.max_sigma); },
        IsTuned},
-      {{"sigma", "list of numbers", "distinct, > 0, at most 1e6", "5", "ogk, ggk", "sigma",
-        "kernel widths to sweep (the starting width of a tuned method)"},
+      {{"sigma", "list of numbers", "distinct, each " + kKernelWidthRule.Text(), "5", "ogk, ggk",
+        "sigma", "kernel widths to sweep (the starting width of a tuned method)"},
        [](const JsonField& f, MethodSweep& m) {
-         m.sigmas = ReadDistinct<double>(f, [](const JsonField& e) {
-           const double sigma = e.Number(0.0, 1e6);
-           if (!(sigma > 0.0)) e.Fail("a kernel width must be > 0");
-           return sigma;
-         });
+         m.sigmas =
+             ReadDistinct<double>(f, [](const JsonField& e) { return e.Number(kKernelWidthRule); });
        },
        [](const MethodSweep& m) { return Json(m.sigmas); },
        IsKernel},
-      {{"kernels", "list of integers", fmt::format("distinct, 1 to {}", kMaxKernels), "10",
+      {{"kernels", "list of integers", "distinct, each " + BasisOptions::kKernelsRule.Text(), "10",
         "all but tabular", "kernels, features", "numbers of state functions p to sweep"},
        [](const JsonField& f, MethodSweep& m) {
-         m.kernels = ReadDistinct<int>(
-             f, [](const JsonField& e) { return static_cast<int>(e.Integer(1, kMaxKernels)); });
+         m.kernels = ReadDistinct<int>(f, [](const JsonField& e) {
+           return static_cast<int>(e.Number(BasisOptions::kKernelsRule));
+         });
        },
        [](const MethodSweep& m) { return Json(m.kernels); },
        [](const MethodSweep& m) { return m.method.basis.type != BasisType::kTabular; }},
@@ -358,22 +354,23 @@ const std::vector<Key<ExperimentConfig>>& TopKeys() {
          return list;
        },
        [](const ExperimentConfig& c) { return !c.continuous(); }},
-      {{"gamma", "number", ">= 0 and < 1", "0.9", "", "", "discount factor"},
-       [](const JsonField& f, ExperimentConfig& c) { c.gamma = f.Number(0.0, 1.0, true); },
+      {{"gamma", "number", kDiscountRule.Text(), "0.9", "", "", "discount factor"},
+       [](const JsonField& f, ExperimentConfig& c) { c.gamma = f.Number(kDiscountRule); },
        [](const ExperimentConfig& c) { return Json(c.gamma); },
        nullptr},
-      {{"walks", "integer", fmt::format("1 to {}", kMaxWalks), "20", "", "",
+      {{"walks", "integer", RandomWalkSampler::kWalksRule.Text(), "20", "", "",
         "random-walk series N per trial"},
        [](const JsonField& f, ExperimentConfig& c) {
-         c.sampling.num_walks = static_cast<int>(f.Integer(1, kMaxWalks));
+         c.sampling.num_walks = static_cast<int>(f.Number(RandomWalkSampler::kWalksRule));
        },
        [](const ExperimentConfig& c) { return Json(c.sampling.num_walks); },
        nullptr},
       {{"length", "integer",
-        fmt::format("1 to {}, and walks x length at most {}", kMaxLength, kMaxSamplesPerTrial),
+        fmt::format("{}, and walks x length at most {}", RandomWalkSampler::kLengthRule.Text(),
+                    kMaxSamplesPerTrial),
         "300", "", "", "transitions L per series"},
        [](const JsonField& f, ExperimentConfig& c) {
-         c.sampling.walk_length = static_cast<int>(f.Integer(1, kMaxLength));
+         c.sampling.walk_length = static_cast<int>(f.Number(RandomWalkSampler::kLengthRule));
        },
        [](const ExperimentConfig& c) { return Json(c.sampling.walk_length); },
        nullptr},

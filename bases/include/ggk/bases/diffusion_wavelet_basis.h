@@ -11,6 +11,7 @@
 
 #include "ggk/bases/state_basis.h"
 #include "ggk/core/enum_names.h"
+#include "ggk/core/number_rule.h"
 #include "ggk/graph/graph.h"
 
 namespace ggk {
@@ -61,12 +62,17 @@ DiffusionWaveletConstruction DiffusionWaveletConstructionFromString(std::string_
 /// construction (DiffusionWaveletConstruction) replaces the QR tree for large graphs.
 class DiffusionWaveletBasis final : public StateBasis {
  public:
+  /// The rules of levels and precision, read by Options::Validate, the config and the flags.
+  static constexpr NumberRule kLevelsRule{1, 64, false, false, true};
+  static constexpr NumberRule kPrecisionRule{0.0, 1.0, true, true};
+
   struct Options {
     /// Number of functions p taken from the dictionary, in [1, n].
     int num_features = 20;
-    /// Levels J, >= 1 (the paper ran the authors' code with 10).
+    /// Levels J, 1 to 64 (kLevelsRule; the paper ran the authors' code with 10).
     int levels = 10;
-    /// Absolute Gram-Schmidt and sparsification threshold, > 0 (the paper: 1e-10).
+    /// Absolute Gram-Schmidt and sparsification threshold, in (0, 1) (kPrecisionRule; the paper:
+    /// 1e-10).
     double precision = 1e-10;
     DiffusionWaveletOrder order = DiffusionWaveletOrder::kGlobalFirst;
     DiffusionWaveletConstruction construction = DiffusionWaveletConstruction::kQrTree;

@@ -10,6 +10,7 @@
 
 #include "ggk/bases/kernel_distances.h"
 #include "ggk/bases/state_basis.h"
+#include "ggk/core/number_rule.h"
 
 namespace ggk {
 
@@ -17,6 +18,12 @@ namespace ggk {
 /// D >= 0, +infinity included (1 / (2 sigma^2) is finite and > 0, so never 0 * infinity).
 inline constexpr double kMinKernelWidth = 1e-100;
 inline constexpr double kMaxKernelWidth = 1e100;
+/// The one rule of every kernel width: CheckKernelWidth, the config's sigma and tune bounds, and
+/// the flags --sigma, --min-sigma and --max-sigma.
+inline constexpr NumberRule kKernelWidthRule{kMinKernelWidth, kMaxKernelWidth};
+/// Compact support C as a user sets it (the config's support, --support); "full" (kFullSupport)
+/// is the other choice.
+inline constexpr NumberRule kKernelSupportRule{0.0, 1e6, true};
 
 /// K(D) = exp(-D^2 / (2 sigma^2)) for a distance D >= 0 (+infinity gives exactly 0) and sigma in
 /// [kMinKernelWidth, kMaxKernelWidth]. Every kernel basis and the width tuner evaluate kernels

@@ -10,16 +10,20 @@
 #include "ggk/bases/laplacian_eigen_basis.h"
 #include "ggk/bases/state_basis.h"
 #include "ggk/core/domain.h"
+#include "ggk/core/number_rule.h"
 #include "ggk/core/random.h"
 #include "ggk/graph/graph.h"
 
 namespace ggk {
 
 struct BasisOptions {
+  /// The rule of p as a user sets it (the config's kernels, --kernels); tabular takes p = n.
+  static constexpr NumberRule kKernelsRule{1, 100000, false, false, true};
+
   BasisType type = BasisType::kGeodesicGaussian;
-  /// p: kernels (OGK, GGK) or eigenvectors / wavelets (GLE, DW), >= 1.
+  /// p: kernels (OGK, GGK) or eigenvectors / wavelets (GLE, DW), kKernelsRule (tabular: n).
   int num_features = 10;
-  /// Kernel width of OGK and GGK, finite and > 0.
+  /// Kernel width of OGK and GGK, kKernelWidthRule.
   double sigma = 5.0;
   /// Compact support C of OGK and GGK (> 0): kernels are 0 beyond C sigma and the basis is
   /// sparse. kFullSupport (default): never cut. Other families refuse a finite C.

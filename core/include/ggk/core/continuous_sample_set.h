@@ -67,12 +67,18 @@ class ContinuousSampleSet {
   const std::vector<ActionId>& actions() const { return actions_; }
   const std::vector<double>& rewards() const { return rewards_; }
 
-  /// Reads a sample CSV file; the set has max(min_actions, largest index + 1) actions.
+  /// Reads a sample CSV file; the set has min_actions actions when given (> 0), else the largest
+  /// index + 1.
   /// \throws ParseError naming file, line and column for: a missing or empty file, a header that
   ///   is not `s0..s{d-1},a,r,t0..t{d-1},terminal`, a wrong number of fields, a field that is not
-  ///   a finite number, an action that is not an integer in [0, kMaxActions) (or at least
-  ///   min_actions when given), a terminal flag other than 0/1, and a file without samples.
+  ///   a finite number, an action that is not an integer in [0, kMaxActions) (below min_actions
+  ///   when given), a terminal flag other than 0/1, and a file without samples.
   static ContinuousSampleSet ReadCsv(const std::string& path, int min_actions = 0);
+  /// Reads a CSV of states alone, header s0,...,s{d-1} (ggk policy --states), one row each,
+  /// every component finite with |x| <= kMaxCoordinate.
+  /// \throws ParseError naming file, line and column for: a missing or empty file, a header that
+  ///   is not s0..s{d-1}, a wrong number of fields, a bad number, and a file without states.
+  static StateMatrix ReadStatesCsv(const std::string& path, int dimension);
   /// Writes the CSV file atomically (temporary file, fsync, rename).
   void WriteCsv(const std::string& path) const;
   /// The header for dimension d.

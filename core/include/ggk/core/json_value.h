@@ -14,6 +14,8 @@
 #include <string_view>
 #include <vector>
 
+#include "ggk/core/number_rule.h"
+
 namespace ggk {
 
 /// One JSON value (RFC 8259) with its 1-based position in the text.
@@ -88,6 +90,8 @@ class JsonField {
   std::uint64_t Unsigned(std::uint64_t min, std::uint64_t max) const;
   /// A finite number in [min, max]; `max_exclusive` makes the upper bound open.
   double Number(double min, double max, bool max_exclusive = false) const;
+  /// A value following `rule` (an integer literal when rule.integer): "must be RULE, not X".
+  double Number(const NumberRule& rule) const;
   bool Boolean() const;
   /// A string of at most `max_length` bytes.
   const std::string& String(std::size_t max_length = 4096) const;

@@ -8,9 +8,13 @@
 #include <cstdint>
 #include <vector>
 
+#include "ggk/core/number_rule.h"
 #include "ggk/core/types.h"
 
 namespace ggk {
+
+/// The rule of a discount factor: 0 <= gamma < 1 (the Mdp, the config's gamma, --gamma).
+inline constexpr NumberRule kDiscountRule{0.0, 1.0, false, true};
 
 /// Finite MDP (S, A, P, R, gamma) with an allowed-action mask.
 ///

@@ -6,6 +6,7 @@
 #include "ggk/core/continuous_sample_set.h"
 #include "ggk/core/domain.h"
 #include "ggk/core/memory_estimate.h"
+#include "ggk/core/number_rule.h"
 #include "ggk/core/random.h"
 #include "ggk/core/sample_set.h"
 
@@ -20,10 +21,15 @@ namespace ggk {
 /// toward nothing (the series still makes walk_length transitions).
 class RandomWalkSampler {
  public:
+  /// The rules of N and L, read by Options::Validate, the config and the flags (--walks,
+  /// --length); the memory budget bounds their product (Memory()).
+  static constexpr NumberRule kWalksRule{1, 1e6, false, false, true};
+  static constexpr NumberRule kLengthRule{1, 1e8, false, false, true};
+
   struct Options {
-    /// Number of series N, >= 1.
+    /// Number of series N (kWalksRule).
     int num_walks = 20;
-    /// Transitions per series L, >= 1.
+    /// Transitions per series L (kLengthRule).
     int walk_length = 300;
     /// Throws InvalidArgument naming the field, value and rule.
     void Validate() const;

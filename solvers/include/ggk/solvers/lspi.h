@@ -10,6 +10,7 @@
 
 #include "ggk/bases/state_action_basis.h"
 #include "ggk/core/domain.h"
+#include "ggk/core/number_rule.h"
 #include "ggk/core/sample_set.h"
 #include "ggk/solvers/exact_solution.h"
 #include "ggk/solvers/lstdq.h"
@@ -24,6 +25,9 @@ namespace ggk {
 class Lspi {
  public:
   struct Iteration;
+
+  /// The rule of max_iterations, read by Options::Validate, the config and --max-iterations.
+  static constexpr NumberRule kMaxIterationsRule{1, 10000, false, false, true};
 
   struct Options {
     /// Cap on policy-evaluation steps, >= 1 (the reference default: 20).

@@ -12,6 +12,7 @@
 
 #include "ggk/bases/state_action_basis.h"
 #include "ggk/core/enum_names.h"
+#include "ggk/core/number_rule.h"
 
 namespace ggk {
 
@@ -110,6 +111,10 @@ void AssembleSparseLstdQ(const BlockFeatures& phi, const BlockFeatures& phi_next
 
 class LstdQ {
  public:
+  /// The rules of ridge and rank_tolerance, read by Options::Validate, the config and the flags.
+  static constexpr NumberRule kRidgeRule{0.0, 1e6};
+  static constexpr NumberRule kRankToleranceRule{1e-300, 0.5, false, true};
+
   struct Options {
     LinearSolverType solver = LinearSolverType::kAuto;
     /// Ridge lambda >= 0: solves (A + lambda I) w = b.
