@@ -121,3 +121,12 @@ def test_every_public_name_and_attribute_has_a_docstring():
                     missing.append(f"{name}.{attr}")
     assert not missing, f"no docstring: {missing}"
     assert "Least-squares policy iteration" in ggk.lspi.__doc__
+
+
+def test_a_request_over_the_memory_budget_is_a_memory_error(maze_path, monkeypatch):
+    # 10^4 x 10^4 samples of 24 bytes (2.2 GiB) against a 1 MiB budget: refused before sampling.
+    maze = ggk.load_maze(maze_path)
+    monkeypatch.setenv("GGK_MEMORY_LIMIT", "1M")
+    with pytest.raises(MemoryError, match="more than the 1048576 bytes ggk may use"):
+        ggk.sample(maze, walks=10000, length=10000, seed=1)
+    assert len(ggk.sample(maze, walks=2, length=10, seed=1)) == 20
