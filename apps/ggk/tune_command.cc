@@ -173,7 +173,8 @@ void AddTuneCommand(CLI::App& app) {
   command
       ->add_option("--shrinkage", flags->shrinkage,
                    "With --per-kernel: penalty pulling the log-widths toward their mean")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(Rule(WidthTuner::kShrinkageRule));
   command
       ->add_option(
           "--objective", flags->objective,
@@ -184,7 +185,7 @@ void AddTuneCommand(CLI::App& app) {
       ->check(CLI::IsMember(EnumNames(kWidthObjectiveNames)));
   command->add_option("--folds", flags->folds, "Folds of cv-td and mspbe")
       ->capture_default_str()
-      ->check(Between(2, 100));
+      ->check(Rule(WidthTuner::kFoldsRule));
   flags->starts_option =
       command
           ->add_option("--starts", flags->starts,
@@ -201,7 +202,7 @@ void AddTuneCommand(CLI::App& app) {
                     "Run Levenberg-Marquardt from every start and keep the best end");
   command->add_option("--rounds", flags->rounds, "Rounds of tune-then-LSPI")
       ->capture_default_str()
-      ->check(AtLeast(1));
+      ->check(Rule(kTuneRoundsRule));
   command
       ->add_option("--scan", flags->scan,
                    "Also print the objective at this many log-spaced widths over the bounds, for "

@@ -25,8 +25,15 @@ void RandomMazeOptions::Validate() const {
   }
 }
 
+MemoryEstimate RandomMazeOptions::Memory() const {
+  return MemoryEstimate().Add("the maze's cells and text",
+                              static_cast<double>(width) * static_cast<double>(height), 7);
+}
+
 std::string GenerateRandomMaze(const RandomMazeOptions& options) {
   options.Validate();
+  options.Memory().Check(
+      fmt::format("a random maze of {} x {} cells", options.width, options.height));
   const int w = options.width;
   const int h = options.height;
   const std::size_t cells = static_cast<std::size_t>(w) * h;

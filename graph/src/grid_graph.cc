@@ -25,6 +25,13 @@ Graph GenerateRandomGridGraph(const RandomGridGraphOptions& options) {
     throw InvalidArgument(
         fmt::format("RandomGridGraphOptions: max_weight = {} must be >= 1", options.max_weight));
   }
+  // The text, then the maze's tables, then the graph (two arcs an edge, two edges a cell), all
+  // checked before the first cell is drawn.
+  const double cells = static_cast<double>(options.maze.width) * options.maze.height;
+  MemoryEstimate memory = options.maze.Memory();
+  memory.Add(DeterministicDomain::Memory(cells, GridWorld::kNumActions))
+      .Add("the graph's arcs", 4 * cells, 2 * sizeof(Arc));
+  memory.Check(fmt::format("--random-grid {}x{}", options.maze.width, options.maze.height));
   const GridWorld maze = GridWorld::FromString(GenerateRandomMaze(options.maze), "random maze");
   Graph unit = BuildGridGraph(maze);
   if (options.weights == GridWeights::kUnit) return unit;

@@ -211,6 +211,12 @@ void LstdQ::Options::Validate() const {
   }
 }
 
+MemoryEstimate LstdQ::Memory(double num_features, bool sparse, double nonzeros) {
+  if (sparse) return MemoryEstimate().Add("LSTD-Q's sparse system", nonzeros, 48);
+  return MemoryEstimate().Add("LSTD-Q's A and its working copies", num_features * num_features,
+                              4 * sizeof(double));
+}
+
 LstdQ::LstdQ(const Options& options) : options_(options) { options_.Validate(); }
 
 LstdQFixedTerms PrepareLstdQ(const BlockFeatures& phi, const Eigen::VectorXd& rewards,

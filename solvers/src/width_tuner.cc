@@ -92,16 +92,14 @@ void WidthTuner::Options::Validate() const {
       }
     }
   }
-  if (folds < 2) throw InvalidArgument(fmt::format("WidthTuner: folds = {} must be >= 2", folds));
+  kFoldsRule.Check(folds, "WidthTuner: folds");
   if (!(ridge >= 0.0) || !std::isfinite(ridge))
     throw InvalidArgument(fmt::format("WidthTuner: ridge = {} must be finite and >= 0", ridge));
   if (!(projection_ridge > 0.0) || !std::isfinite(projection_ridge)) {
     throw InvalidArgument(
         fmt::format("WidthTuner: projection_ridge = {} must be finite and > 0", projection_ridge));
   }
-  if (!(shrinkage >= 0.0) || !std::isfinite(shrinkage))
-    throw InvalidArgument(
-        fmt::format("WidthTuner: shrinkage = {} must be finite and >= 0", shrinkage));
+  kShrinkageRule.Check(shrinkage, "WidthTuner: shrinkage");
   if (shrinkage > 0.0 && !per_kernel) {
     throw InvalidArgument(fmt::format(
         "WidthTuner: shrinkage = {} acts on per-kernel widths only: set per_kernel", shrinkage));

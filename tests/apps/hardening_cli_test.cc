@@ -18,6 +18,8 @@
 #include "ggk/core/random_walk_sampler.h"
 #include "ggk/solvers/lspi.h"
 #include "ggk/solvers/lstdq.h"
+#include "ggk/solvers/width_tuner.h"
+#include "ggk/validation/tuned_trial.h"
 #include "testing/cli_runner.h"
 #include "testing/test_support.h"
 
@@ -295,6 +297,10 @@ TEST(GgkHardening, AbsurdCountsAreRefusedBeforeAnythingIsAllocated) {
       Ggk("sample " + Maze() + " --walks 1000000 --length 100000000 --out " + folder.File("s.csv")),
       "1000000 random-walk series of 100000000 transitions needs about");
   EXPECT_FALSE(std::filesystem::exists(folder.File("s.csv")));
+  // A 44000 x 44000 random grid allocated 1.9 GB before it ran out.
+  ExpectRefusedForMemory(Ggk("graph --random-grid 44000x44000 --out " + folder.File("g.gr")),
+                         "--random-grid 44000x44000 needs about");
+  EXPECT_FALSE(std::filesystem::exists(folder.File("g.gr")));
 }
 
 TEST(GgkHardening, EveryCommandChecksItsMemoryEstimateUnderASmallLimit) {
@@ -335,6 +341,12 @@ TEST(GgkHardening, EveryCommandChecksItsMemoryEstimateUnderASmallLimit) {
       Limited("256M", "experiment " + config + " --jobs 2 --out " + folder.File("out"));
   ExpectRefusedForMemory(experiment, "the experiment (2 trial(s) side by side");
   EXPECT_FALSE(std::filesystem::exists(folder.File("out/config.json")));
+  // 1,024 actions of continuous samples: LSTD-Q's dense A of (1024 p)^2 entries, refused.
+  ExpectRefusedForMemory(
+      Limited("100M", "lspi --continuous-samples " +
+                          testing::SourcePath("data/fuzz/continuous/samples.csv") +
+                          " --actions 1024 --kernels 5 --sigma 100"),
+      "the continuous pipeline needs about 800.0 MiB: LSTD-Q's A and its working copies");
   // Within the budget the same commands run.
   const CommandResult fits = Limited("64M", "lspi " + Maze() + " --quiet --json");
   EXPECT_EQ(fits.status, 0) << fits.err;
@@ -416,6 +428,12 @@ TEST(GgkHardening, FlagsAndConfigKeysShareOneRulePerSetting) {
        Lspi::kMaxIterationsRule},
       {"lspi --walks 1000001", "\"walks\": 1000001", true, "ggk", RandomWalkSampler::kWalksRule},
       {"lspi --gamma 1", "\"gamma\": 1", true, "ggk", kDiscountRule},
+      {"tune --folds 101", "\"tune\": \"cv-td\", \"tune_folds\": 101", false, "ggk",
+       WidthTuner::kFoldsRule},
+      {"tune --shrinkage 2e6", "\"tune\": \"cv-td\", \"tune_shrinkage\": 2e6", false, "ggk",
+       WidthTuner::kShrinkageRule},
+      {"tune --rounds 101", "\"tune\": \"cv-td\", \"tune_rounds\": 101", false, "ggk",
+       kTuneRoundsRule},
   };
   for (const Setting& s : settings) {
     const std::string flag = s.command.substr(0, s.command.rfind(' '));

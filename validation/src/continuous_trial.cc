@@ -14,6 +14,7 @@
 #include "ggk/core/stopwatch.h"
 #include "ggk/graph/components.h"
 #include "ggk/solvers/continuous_lspi.h"
+#include "ggk/solvers/lstdq.h"
 #include "ggk/validation/continuous_rollout.h"
 #include "ggk/validation/trial_diagnostics.h"
 
@@ -96,7 +97,7 @@ MemoryEstimate ContinuousPipelineMemory(const ContinuousSampleSet& samples,
       .Add("the features at s and s_next and their distances", t * p, 3 * sizeof(double))
       .Add("the units' distances to the centers", units * p, sizeof(double))
       .Add("the unit graph and the assignments", t + units, 2 * sizeof(double))
-      .Add("LSTD-Q's A and its factorization", k * k, 2 * sizeof(double));
+      .Add(LstdQ::Memory(k, false));
 }
 
 ContinuousPipelineResult LearnContinuousFromSamples(const ContinuousSampleSet& samples,

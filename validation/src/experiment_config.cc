@@ -235,20 +235,24 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
          return IsTuned(m) && m.method.tuning.objective == WidthObjective::kPolicyValue &&
                 m.method.tuning.per_kernel;
        }},
-      {{"tune_shrinkage", "number", "0 to 1e6", "0", "tuned", "",
+      {{"tune_shrinkage", "number", WidthTuner::kShrinkageRule.Text(), "0", "tuned", "",
         "penalty pulling per-kernel log-widths toward their mean"},
-       [](const JsonField& f, MethodSweep& m) { m.method.tuning.shrinkage = f.Number(0.0, 1e6); },
+       [](const JsonField& f, MethodSweep& m) {
+         m.method.tuning.shrinkage = f.Number(WidthTuner::kShrinkageRule);
+       },
        [](const MethodSweep& m) { return Json(m.method.tuning.shrinkage); },
        IsTuned},
-      {{"tune_rounds", "integer", "1 to 100", "3", "tuned", "", "tune-then-LSPI rounds"},
+      {{"tune_rounds", "integer", kTuneRoundsRule.Text(), "3", "tuned", "",
+        "tune-then-LSPI rounds"},
        [](const JsonField& f, MethodSweep& m) {
-         m.method.tune_rounds = static_cast<int>(f.Integer(1, 100));
+         m.method.tune_rounds = static_cast<int>(f.Number(kTuneRoundsRule));
        },
        [](const MethodSweep& m) { return Json(m.method.tune_rounds); },
        IsTuned},
-      {{"tune_folds", "integer", "2 to 100", "5", "tuned", "", "cross-validation folds"},
+      {{"tune_folds", "integer", WidthTuner::kFoldsRule.Text(), "5", "tuned", "",
+        "cross-validation folds"},
        [](const JsonField& f, MethodSweep& m) {
-         m.method.tuning.folds = static_cast<int>(f.Integer(2, 100));
+         m.method.tuning.folds = static_cast<int>(f.Number(WidthTuner::kFoldsRule));
        },
        [](const MethodSweep& m) { return Json(m.method.tuning.folds); },
        IsTuned},

@@ -5,6 +5,7 @@
 #include "ggk/core/estimated_model.h"
 #include "ggk/core/stopwatch.h"
 #include "ggk/solvers/greedy_policy.h"
+#include "ggk/solvers/lstdq.h"
 #include "ggk/validation/trial_diagnostics.h"
 
 namespace ggk {
@@ -62,11 +63,11 @@ MemoryEstimate TrialMemory(const MethodSpec& method, double num_states, int num_
       .Add("graph nodes, distances and per-state results", num_states, 136);
   if (sparse) {
     memory.Add("the sparse bases", num_states * num_actions, 16)
-        .Add("LSTD-Q's sparse system", k * num_actions, 48);
+        .Add(LstdQ::Memory(k, true, k * num_actions));
   } else {
     // The state basis (8 n p) and the state-action rows evaluated per state (4 m n p bytes).
     memory.Add("the state and state-action bases", num_states * p, 8.0 + 4.0 * num_actions)
-        .Add("LSTD-Q's A and its factorization", k * k, 16);
+        .Add(LstdQ::Memory(k, false));
   }
   return memory;
 }

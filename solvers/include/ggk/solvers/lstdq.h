@@ -12,6 +12,7 @@
 
 #include "ggk/bases/state_action_basis.h"
 #include "ggk/core/enum_names.h"
+#include "ggk/core/memory_estimate.h"
 #include "ggk/core/number_rule.h"
 
 namespace ggk {
@@ -114,6 +115,12 @@ class LstdQ {
   /// The rules of ridge and rank_tolerance, read by Options::Validate, the config and the flags.
   static constexpr NumberRule kRidgeRule{0.0, 1e6};
   static constexpr NumberRule kRankToleranceRule{1e-300, 0.5, false, true};
+
+  /// The memory of one solve with `num_features` features: dense, A and three k x k working
+  /// copies (the factorization, the condition estimate's LU, the minimum-norm fallback), 32 k^2
+  /// bytes, as measured (k = 5120: 899 MiB peak); sparse, about `nonzeros` entries of A and of
+  /// its factors.
+  static MemoryEstimate Memory(double num_features, bool sparse, double nonzeros = 0.0);
 
   struct Options {
     LinearSolverType solver = LinearSolverType::kAuto;

@@ -15,6 +15,7 @@
 #include "ggk/core/domain.h"
 #include "ggk/core/enum_names.h"
 #include "ggk/core/estimated_model.h"
+#include "ggk/core/number_rule.h"
 #include "ggk/core/sample_set.h"
 #include "ggk/solvers/exact_solution.h"
 
@@ -61,6 +62,11 @@ std::vector<int> AssignFolds(std::size_t num_samples, int folds, std::uint64_t s
 /// differentiation through the LSTD-Q solve), with d K / d log sigma_j = K D^2 / sigma_j^2.
 class WidthTuner {
  public:
+  /// The rules of folds and shrinkage, read by Options::Validate, the config (tune_folds,
+  /// tune_shrinkage) and the flags (--folds, --shrinkage).
+  static constexpr NumberRule kFoldsRule{2, 100, false, false, true};
+  static constexpr NumberRule kShrinkageRule{0.0, 1e6};
+
   struct Options {
     WidthObjective objective = WidthObjective::kCvTd;
     /// One global width (false) or one per kernel (true). With kPolicyValue (RunTunedTrial),

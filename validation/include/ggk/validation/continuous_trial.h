@@ -112,7 +112,7 @@ struct ContinuousPipelineResult {
 
 /// The memory LearnContinuousFromSamples needs beside the samples: the features at s and s_next
 /// (t p each), the units' distances to the centers, the unit graph and LSTD-Q's dense system
-/// (16 k^2 bytes, k = m p). LearnContinuousFromSamples checks it before it discretizes.
+/// (LstdQ::Memory, k = m p). LearnContinuousFromSamples checks it before it discretizes.
 MemoryEstimate ContinuousPipelineMemory(const ContinuousSampleSet& samples,
                                         const ContinuousMethodSpec& method,
                                         const DiscretizationOptions& discretization);

@@ -93,8 +93,8 @@ MethodSpec MethodForBasis(std::string_view basis, int kernels, double sigma,
 /// actions from `num_samples` samples, beside the domain and its exact solution
 /// (DeterministicDomain::Memory, which callers add once however many trials run): samples, the
 /// sample graph and merged transitions, the state and state-action bases (n p dense; one entry
-/// per state for a sparse basis, a lower bound), LSTD-Q's system (A and its factorization, 16 k^2
-/// bytes dense) and the per-state results. The constants are ggk lspi's measured peaks on room
+/// per state for a sparse basis, a lower bound), LSTD-Q's system (LstdQ::Memory) and the
+/// per-state results. The constants are ggk lspi's measured peaks on room
 /// mazes (docs/reliability.md). ggk lspi, tune and experiment check it before they sample.
 MemoryEstimate TrialMemory(const MethodSpec& method, double num_states, int num_actions,
                            double num_samples);

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "ggk/core/number_rule.h"
 #include "ggk/solvers/width_tuner.h"
 #include "ggk/validation/trial.h"
 
@@ -40,6 +41,9 @@ struct TunedTrialResult {
   /// The global width, or the median of the per-kernel widths (the upper one for an even count).
   double median_sigma() const;
 };
+
+/// The rule of the tune-then-LSPI rounds: the config's tune_rounds and `ggk tune --rounds`.
+inline constexpr NumberRule kTuneRoundsRule{1, 100, false, false, true};
 
 /// For a GGK or OGK `method` (centers, p, starting sigma, extension, LSPI options): distances from
 /// the centers (shortest paths on the sample graph, or Euclidean), LSPI at the starting width,
