@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <vector>
 
@@ -57,55 +56,26 @@ CLI::Validator IntegerIn(std::int64_t min, std::int64_t max) {
       fmt::format("INT in [{}, {}]", min, max));
 }
 
-CLI::Validator HalfOpen(double min, double max) {
+// A finite number, then the rule, whose text is the message.
+CLI::Validator Rule(const NumberRule& rule) {
   return CLI::Validator(
-      [min, max](std::string& text) -> std::string {
-        double value = 0.0;
-        if (!ParseNumber(text, value))
-          return fmt::format("'{}' is not a finite number", Printable(text, 40));
-        if (!(value >= min && value < max))
-          return fmt::format("{} must be >= {} and < {}", Printable(text, 40), min, max);
-        return "";
-      },
-      fmt::format("NUMBER in [{}, {})", min, max));
-}
-
-// The validators below share one shape: a finite number, then one comparison whose rule is the
-// message.
-namespace {
-CLI::Validator NumberWhere(std::function<bool(double)> accept, std::string rule,
-                           std::string description) {
-  return CLI::Validator(
-      [accept = std::move(accept), rule](std::string& text) -> std::string {
+      [rule](std::string& text) -> std::string {
         double value = 0.0;
         if (!ParseNumber(text, value))
           return fmt::format("must be a finite number, not '{}'", Printable(text, 40));
-        if (!accept(value)) return fmt::format("{}, not {}", rule, Printable(text, 40));
+        if (!rule.Holds(value))
+          return fmt::format("must be {}, not {}", rule.Text(), Printable(text, 40));
         return "";
       },
-      std::move(description));
-}
-}  // namespace
-
-CLI::Validator AtLeast(double min) {
-  return NumberWhere([min](double x) { return x >= min; }, fmt::format("must be at least {}", min),
-                     fmt::format("NUMBER >= {}", min));
+      "NUMBER " + rule.Text());
 }
 
-CLI::Validator Positive() {
-  return NumberWhere([](double x) { return x > 0.0; }, "must be greater than 0", "NUMBER > 0");
-}
+// The plain ranges are rules too: one implementation of the check and of its wording.
+CLI::Validator AtLeast(double min) { return Rule({min, std::numeric_limits<double>::infinity()}); }
 
-CLI::Validator Between(double min, double max) {
-  return NumberWhere([min, max](double x) { return x >= min && x <= max; },
-                     fmt::format("must be from {} to {}", min, max),
-                     fmt::format("NUMBER in [{}, {}]", min, max));
-}
+CLI::Validator Positive() { return Rule({0.0, std::numeric_limits<double>::infinity(), true}); }
 
-CLI::Validator Rule(const NumberRule& rule) {
-  return NumberWhere([rule](double x) { return rule.Holds(x); }, "must be " + rule.Text(),
-                     "NUMBER " + rule.Text());
-}
+CLI::Validator Between(double min, double max) { return Rule({min, max}); }
 
 std::set<std::string> GivenOptions(const CLI::App& command) {
   std::set<std::string> given;

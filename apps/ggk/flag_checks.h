@@ -16,9 +16,6 @@ namespace ggk::cli {
 /// out-of-range values instead of letting them wrap or truncate.
 CLI::Validator IntegerIn(std::int64_t min, std::int64_t max);
 
-/// A finite number x with min <= x < max.
-CLI::Validator HalfOpen(double min, double max);
-
 /// A finite number x >= min; refusals read "must be at least MIN, not X" (never the type's
 /// limits, which CLI11's PositiveNumber printed with 309 digits).
 CLI::Validator AtLeast(double min);
