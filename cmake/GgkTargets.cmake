@@ -32,6 +32,12 @@ if(GGK_SANITIZE)
   target_compile_options(ggk_build_flags INTERFACE -O1 -g1
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(ggk_build_flags INTERFACE -fsanitize=address,undefined)
+  # Executables without PIE: the instrumented ggk carries 36 MB of relative relocations (ASan's
+  # global descriptors, UBSan's type data) that the loader applied at every start, 0.5 s a run
+  # against 0.27 s without (measured with `ggk --version`); the CLI tests start it hundreds of
+  # times. Objects stay position independent, so shared libraries are unaffected.
+  target_link_options(ggk_build_flags INTERFACE
+    $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-no-pie>)
 endif()
 
 include(GNUInstallDirs)
