@@ -10,6 +10,12 @@
 
 namespace ggk {
 
+MemoryEstimate BasisOptions::Memory(double num_states) const {
+  const bool sparse = type == BasisType::kTabular || support != kFullSupport;
+  if (sparse) return MemoryEstimate().Add("the sparse state basis", num_states, 16);
+  return MemoryEstimate().Add("the state basis", num_states * num_features, sizeof(double));
+}
+
 void BasisOptions::Validate() const {
   if (type == BasisType::kTabular) {
     if (num_features < 1)

@@ -25,8 +25,17 @@ void KnnGraphOptions::Validate() const {
   }
 }
 
+MemoryEstimate KnnGraphOptions::Memory() const {
+  const double n = num_points;
+  return MemoryEstimate()
+      .Add("the points and their k-d tree", n, sizeof(double) * dimension + 16)
+      .Add("the edges and the graph's arcs", n * k, 3 * sizeof(Arc));
+}
+
 Graph GenerateKnnGraph(const KnnGraphOptions& options, std::vector<double>* points_out) {
   options.Validate();
+  options.Memory().Check(
+      fmt::format("--knn {} (k = {}, d = {})", options.num_points, options.k, options.dimension));
   const std::size_t n = static_cast<std::size_t>(options.num_points);
   Rng rng = Rng::ForStream(options.seed, 2, StreamPurpose::kGeneration);
   std::vector<double> points(n * options.dimension);

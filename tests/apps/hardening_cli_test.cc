@@ -297,6 +297,9 @@ TEST(GgkHardening, AbsurdCountsAreRefusedBeforeAnythingIsAllocated) {
       Ggk("sample " + Maze() + " --walks 1000000 --length 100000000 --out " + folder.File("s.csv")),
       "1000000 random-walk series of 100000000 transitions needs about");
   EXPECT_FALSE(std::filesystem::exists(folder.File("s.csv")));
+  // A k-nearest-neighbour graph of 2^31 - 1 points of 32 components.
+  ExpectRefusedForMemory(Ggk("graph --knn 2147483647 --dimension 32 --out " + folder.File("g.gr")),
+                         "--knn 2147483647 (k = 8, d = 32) needs about");
   // A 44000 x 44000 random grid allocated 1.9 GB before it ran out.
   ExpectRefusedForMemory(Ggk("graph --random-grid 44000x44000 --out " + folder.File("g.gr")),
                          "--random-grid 44000x44000 needs about");
@@ -327,11 +330,12 @@ TEST(GgkHardening, EveryCommandChecksItsMemoryEstimateUnderASmallLimit) {
                          "a maze of 600 x 600 cells needs about");
   ExpectRefusedForMemory(Limited("32M", "solve --domain maze:" + maze),
                          "a maze of 600 x 600 cells needs about");
-  // The paper's arm with 1,584 kernels: its dense basis alone is far above 100 MiB.
+  // The paper's arm with 1,584 kernels: LSTD-Q's dense system of (4 x 1584)^2 entries alone is
+  // far above 100 MiB.
   ExpectRefusedForMemory(
       Limited("100M", "lspi --domain arm:" + testing::SourcePath("data/arm/paper.json") +
                           " --kernels 1584 --quiet"),
-      "the state and state-action bases");
+      "LSTD-Q's A and its working copies");
   // An experiment of 5 x 10^7 samples a trial: refused before config.json is written.
   const std::string config =
       folder.Write("c.json", "{\"name\": \"x\", \"domain\": \"maze:" + testing::MazePath("sutton") +
@@ -341,6 +345,12 @@ TEST(GgkHardening, EveryCommandChecksItsMemoryEstimateUnderASmallLimit) {
       Limited("256M", "experiment " + config + " --jobs 2 --out " + folder.File("out"));
   ExpectRefusedForMemory(experiment, "the experiment (2 trial(s) side by side");
   EXPECT_FALSE(std::filesystem::exists(folder.File("out/config.json")));
+  // ggk basis with 10^5 dense kernels on Sutton's maze: 47 x 10^5 doubles, above 1 MiB.
+  const std::string samples = folder.File("s.csv");
+  ASSERT_EQ(Ggk("sample " + Maze() + " --walks 2 --length 50 --out " + samples).status, 0);
+  ExpectRefusedForMemory(Limited("1M", "basis " + Maze() + " --samples " + samples +
+                                           " --kernels 100000 --out " + folder.File("b.csv")),
+                         "ggk basis needs about 35.9 MiB");
   // 1,024 actions of continuous samples: LSTD-Q's dense A of (1024 p)^2 entries, refused.
   ExpectRefusedForMemory(
       Limited("100M", "lspi --continuous-samples " +

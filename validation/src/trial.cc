@@ -61,12 +61,13 @@ MemoryEstimate TrialMemory(const MethodSpec& method, double num_states, int num_
   memory.Add("samples", num_samples, sizeof(Sample))
       .Add("the sample graph and merged transitions", num_samples, 32)
       .Add("graph nodes, distances and per-state results", num_states, 136);
+  memory.Add(basis.Memory(num_states));
   if (sparse) {
-    memory.Add("the sparse bases", num_states * num_actions, 16)
+    memory.Add("the sparse state-action rows", num_states * (num_actions - 1), 16)
         .Add(LstdQ::Memory(k, true, k * num_actions));
   } else {
-    // The state basis (8 n p) and the state-action rows evaluated per state (4 m n p bytes).
-    memory.Add("the state and state-action bases", num_states * p, 8.0 + 4.0 * num_actions)
+    // The state-action rows evaluated per state: 4 m n p bytes (measured on room mazes).
+    memory.Add("the state-action rows", num_states * p, 4.0 * num_actions)
         .Add(LstdQ::Memory(k, false));
   }
   return memory;

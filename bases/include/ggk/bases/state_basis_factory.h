@@ -10,6 +10,7 @@
 #include "ggk/bases/laplacian_eigen_basis.h"
 #include "ggk/bases/state_basis.h"
 #include "ggk/core/domain.h"
+#include "ggk/core/memory_estimate.h"
 #include "ggk/core/number_rule.h"
 #include "ggk/core/random.h"
 #include "ggk/graph/graph.h"
@@ -38,6 +39,9 @@ struct BasisOptions {
   DiffusionWaveletBasis::Options dw;
   /// Throws InvalidArgument naming the field, value and rule.
   void Validate() const;
+  /// The memory of the basis on `num_states` states: n x p doubles when dense; when sparse
+  /// (tabular, a compact support) one entry per state, a lower bound.
+  MemoryEstimate Memory(double num_states) const;
 };
 
 /// Builds the basis of `options.type` on `graph` (one node per state of `domain`). Random center

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "ggk/core/memory_estimate.h"
 #include "ggk/graph/graph.h"
 
 namespace ggk {
@@ -18,6 +19,9 @@ struct KnnGraphOptions {
   int k = 8;
   std::uint64_t seed = 1;
   void Validate() const;
+  /// What GenerateKnnGraph allocates: the points and their k-d tree, the n k edges and the
+  /// graph's arcs (both ways); checked before the first point is drawn.
+  MemoryEstimate Memory() const;
 };
 
 /// Connects every point with its k nearest neighbours (Euclidean weights), undirected. A k-d tree
