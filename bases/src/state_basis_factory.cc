@@ -11,8 +11,7 @@
 namespace ggk {
 
 MemoryEstimate BasisOptions::Memory(double num_states) const {
-  const bool sparse = type == BasisType::kTabular || support != kFullSupport;
-  if (sparse) return MemoryEstimate().Add("the sparse state basis", num_states, 16);
+  if (sparse()) return MemoryEstimate().Add("the sparse state basis", num_states, 16);
   return MemoryEstimate().Add("the state basis", num_states * num_features, sizeof(double));
 }
 

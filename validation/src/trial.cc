@@ -54,7 +54,6 @@ TrialResult LearnAndScore(const MethodSpec& method, const StateActionBasis& feat
 MemoryEstimate TrialMemory(const MethodSpec& method, double num_states, int num_actions,
                            double num_samples) {
   const BasisOptions& basis = method.basis;
-  const bool sparse = basis.type == BasisType::kTabular || basis.support != kFullSupport;
   const double p = basis.num_features;
   const double k = p * num_actions;  // state-action features, copy and shift alike
   MemoryEstimate memory;
@@ -62,7 +61,7 @@ MemoryEstimate TrialMemory(const MethodSpec& method, double num_states, int num_
       .Add("the sample graph and merged transitions", num_samples, 32)
       .Add("graph nodes, distances and per-state results", num_states, 136);
   memory.Add(basis.Memory(num_states));
-  if (sparse) {
+  if (basis.sparse()) {
     memory.Add("the sparse state-action rows", num_states * (num_actions - 1), 16)
         .Add(LstdQ::Memory(k, true, k * num_actions));
   } else {

@@ -39,6 +39,8 @@ struct BasisOptions {
   DiffusionWaveletBasis::Options dw;
   /// Throws InvalidArgument naming the field, value and rule.
   void Validate() const;
+  /// Whether the basis is stored sparse: tabular, or a kernel basis with a compact support.
+  bool sparse() const { return type == BasisType::kTabular || support != kFullSupport; }
   /// The memory of the basis on `num_states` states: n x p doubles when dense; when sparse
   /// (tabular, a compact support) one entry per state, a lower bound.
   MemoryEstimate Memory(double num_states) const;
