@@ -4,18 +4,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "command.h"
 #include "domain_flags.h"
 #include "flag_checks.h"
 #include "ggk/core/arm_domain.h"
 #include "ggk/core/atomic_file.h"
+#include "ggk/core/deterministic_domain.h"
 #include "ggk/core/error.h"
 #include "ggk/core/grid_world.h"
+#include "ggk/graph/components.h"
 #include "ggk/solvers/exact_solver.h"
 
 namespace ggk::cli {
@@ -59,6 +64,71 @@ void WriteSolutionCsv(const std::string& path, const Domain& domain,
   });
 }
 
+// The shape of a deterministic domain's state space: the connected components of its moves (a
+// move and its reverse are one edge) and, for the arm, the regions of colliding configurations in
+// the joint grid (4-neighbour) and how many of them touch an edge of the joint ranges.
+struct Topology {
+  int components = 0;
+  int largest_component = 0;
+  int obstacle_regions = 0;
+  int obstacle_regions_at_edge = 0;
+};
+
+int LargestOf(const std::vector<int>& sizes) {
+  return sizes.empty() ? 0 : *std::max_element(sizes.begin(), sizes.end());
+}
+
+Topology TopologyOf(const Domain& domain) {
+  Topology topology;
+  const auto* moves = dynamic_cast<const DeterministicDomain*>(&domain);
+  if (moves == nullptr) return topology;
+  std::vector<Arc> edges;
+  for (StateId s = 0; s < moves->num_states(); ++s) {
+    for (ActionId a = 0; a < moves->num_actions(); ++a) {
+      const StateId next = moves->Successor(s, a);
+      if (next >= 0) edges.push_back({static_cast<NodeId>(s), static_cast<NodeId>(next), 1.0});
+    }
+  }
+  std::vector<int> sizes;
+  ComponentLabels(Graph::Undirected(moves->num_states(), std::move(edges), domain.name()), &sizes);
+  topology.components = static_cast<int>(sizes.size());
+  topology.largest_component = LargestOf(sizes);
+  const auto* arm = dynamic_cast<const ArmDomain*>(&domain);
+  if (arm == nullptr) return topology;
+  const int rows = arm->theta1().count;
+  const int columns = arm->theta2().count;
+  std::vector<int> cell(static_cast<std::size_t>(rows) * columns, -1);  // -1: free
+  std::vector<std::pair<int, int>> colliding;
+  for (int i = 0; i < rows; ++i) {
+    for (int j = 0; j < columns; ++j) {
+      if (arm->StateAtIndex(i, j) >= 0) continue;
+      cell[static_cast<std::size_t>(i) * columns + j] = static_cast<int>(colliding.size());
+      colliding.emplace_back(i, j);
+    }
+  }
+  const auto at = [&](int i, int j) { return cell[static_cast<std::size_t>(i) * columns + j]; };
+  std::vector<Arc> touching;
+  for (const auto& [i, j] : colliding) {
+    const auto u = static_cast<NodeId>(at(i, j));
+    if (i + 1 < rows && at(i + 1, j) >= 0)
+      touching.push_back({u, static_cast<NodeId>(at(i + 1, j)), 1.0});
+    if (j + 1 < columns && at(i, j + 1) >= 0)
+      touching.push_back({u, static_cast<NodeId>(at(i, j + 1)), 1.0});
+  }
+  const std::vector<int> region = ComponentLabels(Graph::Undirected(
+      static_cast<NodeId>(colliding.size()), std::move(touching), "colliding configurations"));
+  std::vector<std::uint8_t> at_edge;
+  for (std::size_t k = 0; k < colliding.size(); ++k) {
+    if (static_cast<std::size_t>(region[k]) >= at_edge.size()) at_edge.resize(region[k] + 1, 0);
+    const auto [i, j] = colliding[k];
+    if (i == 0 || j == 0 || i == rows - 1 || j == columns - 1) at_edge[region[k]] = 1;
+  }
+  topology.obstacle_regions = static_cast<int>(at_edge.size());
+  topology.obstacle_regions_at_edge =
+      static_cast<int>(std::count(at_edge.begin(), at_edge.end(), std::uint8_t{1}));
+  return topology;
+}
+
 void PrintMaps(const GridWorld& maze, const ExactSolution& solution) {
   static const char* const kArrows[4] = {"\u2191", "\u2193", "\u2190", "\u2192"};
   std::cout << "V* (## wall, G goal):\n";
@@ -84,6 +154,8 @@ void PrintMaps(const GridWorld& maze, const ExactSolution& solution) {
 
 void Run(const SolveFlags& flags) {
   const std::unique_ptr<Domain> domain = flags.domain.Load();
+  // Before the true model: the moves' graph is freed before the model is built.
+  const Topology topology = TopologyOf(*domain);
   const Mdp mdp = domain->TrueMdp(flags.gamma);
   ExactSolverOptions options;
   options.method = ExactMethodFromString(flags.method);
@@ -119,10 +191,14 @@ void Run(const SolveFlags& flags) {
                         {"v_max", v_max},
                         {"goals", domain->goals().size()},
                         {"unreachable_states", unreachable},
-                        {"max_distance_to_goal", max_distance}};
+                        {"max_distance_to_goal", max_distance},
+                        {"components", topology.components},
+                        {"largest_component", topology.largest_component}};
     if (arm != nullptr) {
       j["grid"] = {arm->theta1().count, arm->theta2().count};
       j["colliding_configurations"] = arm->num_colliding();
+      j["obstacle_regions"] = topology.obstacle_regions;
+      j["obstacle_regions_at_edge"] = topology.obstacle_regions_at_edge;
     }
     if (const TestProtocol* test = domain->test_protocol()) {
       j["test_starts"] = test->starts.size();
@@ -140,9 +216,15 @@ void Run(const SolveFlags& flags) {
         v_max);
     std::cout << fmt::format("{} goals, {} states that cannot reach a goal, largest distance {}\n",
                              domain->goals().size(), unreachable, max_distance);
+    std::cout << fmt::format("{} connected component{} of the moves, the largest of {} states\n",
+                             topology.components, topology.components == 1 ? "" : "s",
+                             topology.largest_component);
     if (arm != nullptr) {
-      std::cout << fmt::format("arm: {} x {} joint grid, {} colliding configurations\n",
-                               arm->theta1().count, arm->theta2().count, arm->num_colliding());
+      std::cout << fmt::format(
+          "arm: {} x {} joint grid, {} colliding configurations in {} region{} ({} touching an "
+          "edge of the joint ranges)\n",
+          arm->theta1().count, arm->theta2().count, arm->num_colliding(), topology.obstacle_regions,
+          topology.obstacle_regions == 1 ? "" : "s", topology.obstacle_regions_at_edge);
     }
     if (const TestProtocol* test = domain->test_protocol()) {
       std::cout << fmt::format("test: {} starts ({}), step cap {}\n", test->starts.size(),

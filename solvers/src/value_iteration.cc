@@ -95,14 +95,15 @@ ExactSolution ValueIteration::Solve(const Mdp& mdp, ExactSolverSummary* summary)
   // The stopping rule bounds ||V - V*||_inf by tolerance gamma / (1 - gamma). A tolerance near the
   // rewards' scale stops after one sweep with values of no use (1e300 gave V* = 0 where it is
   // 0.254), so that bound must stay within kMaxValueError of the values' scale max|r| / (1 -
-  // gamma).
+  // gamma). Rewards that are all 0 have no scale to lose.
   double scale = 0.0;
   for (StateId s = 0; s < n; ++s) {
     for (ActionId a = 0; a < m; ++a) {
       if (mdp.is_allowed(s, a)) scale = std::max(scale, std::abs(mdp.reward(s, a)));
     }
   }
-  if (options_.tolerance * gamma > kMaxValueError * scale) {
+  // Without a reward V* = 0, which the first sweep reaches exactly whatever the tolerance.
+  if (scale > 0.0 && options_.tolerance * gamma > kMaxValueError * scale) {
     throw InvalidArgument(fmt::format(
         "value iteration: tolerance {:g} is too coarse for rewards up to {:g} at gamma {:g}: the "
         "values could be off by {:.3g} (tolerance x gamma / (1 - gamma)), more than {:g} of their "

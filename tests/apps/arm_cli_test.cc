@@ -9,6 +9,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "ggk/core/arm_domain.h"
 #include "testing/cli_runner.h"
@@ -53,6 +55,93 @@ TEST(GgkArm, SolveWritesJointAnglesAndCounts) {
   EXPECT_EQ(rows[0][2], "theta2");
   EXPECT_EQ(rows[0][7], "q_shoulder+");
   EXPECT_EQ(rows[0][10], "q_elbow-");
+}
+
+// The shape ggk solve reports (components of the moves, regions of colliding configurations and
+// whether they touch an edge of the joint ranges) against a breadth-first search over the joint
+// grid of the state file. Sweeps are not checked here, so a move is allowed exactly when both
+// neighbouring configurations are free, which the search assumes.
+struct GridShape {
+  int components = 0;
+  int regions = 0;
+  int regions_at_edge = 0;
+};
+
+GridShape SearchGrid(const std::vector<std::vector<std::string>>& rows, int rows1, int rows2,
+                     double min1, double min2, double step) {
+  std::vector<int> free(static_cast<std::size_t>(rows1) * rows2, 0);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const int a = static_cast<int>(std::lround((std::stod(rows[i][1]) - min1) / step));
+    const int b = static_cast<int>(std::lround((std::stod(rows[i][2]) - min2) / step));
+    free[static_cast<std::size_t>(a) * rows2 + b] = 1;
+  }
+  GridShape shape;
+  std::vector<int> seen(free.size(), 0);
+  for (int kind : {1, 0}) {
+    for (std::size_t start = 0; start < free.size(); ++start) {
+      if (free[start] != kind || seen[start]) continue;
+      bool at_edge = false;
+      std::vector<std::size_t> stack{start};
+      seen[start] = 1;
+      while (!stack.empty()) {
+        const std::size_t c = stack.back();
+        stack.pop_back();
+        const int a = static_cast<int>(c) / rows2, b = static_cast<int>(c) % rows2;
+        if (a == 0 || b == 0 || a == rows1 - 1 || b == rows2 - 1) at_edge = true;
+        const int da[4] = {1, -1, 0, 0}, db[4] = {0, 0, 1, -1};
+        for (int k = 0; k < 4; ++k) {
+          const int x = a + da[k], y = b + db[k];
+          if (x < 0 || y < 0 || x >= rows1 || y >= rows2) continue;
+          const std::size_t n = static_cast<std::size_t>(x) * rows2 + y;
+          if (free[n] == kind && !seen[n]) {
+            seen[n] = 1;
+            stack.push_back(n);
+          }
+        }
+      }
+      if (kind == 1) {
+        ++shape.components;
+      } else {
+        ++shape.regions;
+        if (at_edge) ++shape.regions_at_edge;
+      }
+    }
+  }
+  return shape;
+}
+
+TEST(GgkArm, SolveReportsTheShapeOfTheJointSpace) {
+  testing::TemporaryFolder folder;
+  // An island (a disc out of link 1's reach), a band (a disc that link 1 meets) and two islands.
+  const std::string island =
+      R"("obstacles": [{"type": "disc", "center": [0, 1.85], "radius": 0.8}])";
+  const std::string band = R"("obstacles": [{"type": "disc", "center": [0, 1.1], "radius": 0.47}])";
+  const std::string two = R"("obstacles": [{"type": "disc", "center": [-1.2, 1.2], "radius": 0.25},
+                                          {"type": "disc", "center": [1.2, 1.2], "radius": 0.25}])";
+  // What each should look like: one region inside one free space; a region from edge to edge
+  // that splits the free space; two regions (each touching the elbow's range edge).
+  const std::vector<std::vector<int>> expected = {{1, 1, 0}, {2, 1, 1}, {1, 2, 2}};
+  int checked = 0;
+  for (const std::string& obstacles : {island, band, two}) {
+    const std::string tag = std::to_string(checked);
+    std::string text = R"({"links": [1, 1], "base": [0, 0], "theta1": {"min": 0, "max": 180},
+        "theta2": {"min": -140, "max": 140}, "step_deg": 5, "check_sweep": false, )";
+    text += obstacles;
+    text += R"(, "object": {"center": [0, 0.3], "radius": 2.5}})";
+    const std::string path = folder.Write("arm" + tag + ".json", text);
+    const std::string csv = folder.File("v" + tag + ".csv");
+    const CommandResult run = Ggk("solve --domain arm:" + path + " --json --out " + csv);
+    ASSERT_EQ(run.status, 0) << run.err;
+    const nlohmann::json j = nlohmann::json::parse(run.out);
+    const GridShape oracle = SearchGrid(Rows(csv), 37, 57, 0, -140, 5);
+    EXPECT_EQ(j["components"], oracle.components) << obstacles;
+    EXPECT_EQ(j["obstacle_regions"], oracle.regions) << obstacles;
+    EXPECT_EQ(j["obstacle_regions_at_edge"], oracle.regions_at_edge) << obstacles;
+    EXPECT_EQ((std::vector<int>{oracle.components, oracle.regions, oracle.regions_at_edge}),
+              expected[checked]);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3);
 }
 
 // The trajectory is a path of the arm: one step on one joint per row, every pose collision-free

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <vector>
 
+#include "ggk/validation/statistics.h"
 #include "ggk/validation/trial_table.h"
 #include "testing/cli_runner.h"
 #include "testing/test_support.h"
@@ -153,6 +155,71 @@ TEST(GgkCompare, SelectsANumberOfKernelsPairsAcrossTwoAndComparesTwoMetrics) {
   fails("--a GGK@x --b OGK", "must be a positive integer");
   fails("--a GGK@7 --b OGK", "no trial of GGK@7");
   fails("--a GGK --b OGK --metric-b speed", "metric 'speed' is unknown");
+}
+
+// Issue 32: two identical methods over 3 trials printed t = 9.42e+15, p = 1.13e-32 and
+// "reproduced". Equal trials now get an exact statement and "A > B" is not reproduced; the
+// signed-rank test is computed from trials.csv here; --expect equivalent judges the interval
+// against the margin.
+TEST(GgkCompare, EqualTrialsAreAnExactStatementAndEquivalenceNeedsTheIntervalInTheBand) {
+  testing::TemporaryFolder folder;
+  const std::string config = folder.Write(
+      "c.json", "{\"name\": \"same\", \"domain\": \"maze:" + testing::MazePath("sutton") +
+                    "\", \"walks\": 6, \"length\": 150, \"trials\": 8, \"seed\": 2, \"methods\": ["
+                    "{\"name\": \"GGK\", \"basis\": \"ggk\", \"sigma\": [5], \"kernels\": [6]},"
+                    "{\"name\": \"GGK2\", \"basis\": \"ggk\", \"sigma\": [5], \"kernels\": [6]},"
+                    "{\"name\": \"OGK\", \"basis\": \"ogk\", \"sigma\": [1], \"kernels\": [6]}]}");
+  ASSERT_EQ(Ggk("experiment " + config + " --out " + folder.File("r")).status, 0);
+  const auto row = [&](const std::string& args) {
+    const CommandResult run = Ggk("compare " + folder.File("r") + " " + args + " --json");
+    EXPECT_EQ(run.status, 0) << args << ": " << run.err;
+    return run.status == 0 ? nlohmann::json::parse(run.out)["rows"][0] : nlohmann::json();
+  };
+  const nlohmann::json same = row("--a GGK --b GGK2 --expect greater");
+  EXPECT_EQ(same["test"], "exact");
+  EXPECT_TRUE(same["constant"].get<bool>());
+  EXPECT_EQ(same["statement"], "equal in every trial");
+  EXPECT_TRUE(same["t"].is_null());
+  EXPECT_TRUE(same["p_value"].is_null());
+  EXPECT_EQ(same["verdict"], "not reproduced");
+  EXPECT_EQ(row("--a GGK --b GGK2 --metric mse --expect equivalent --margin 1%")["verdict"],
+            "reproduced");
+  EXPECT_THAT(Ggk("compare " + folder.File("r") + " --a GGK --b GGK2 --expect less").out,
+              HasSubstr("(equal in every trial)"));
+
+  // GGK against OGK: the signed-rank test of the per-trial differences, from trials.csv.
+  std::map<int, double> ggk, ogk;
+  for (const TrialRecord& r : ReadTrialFile(folder.File("r/trials.csv"))) {
+    if (r.method == "GGK") ggk[r.trial] = r.mse;
+    if (r.method == "OGK") ogk[r.trial] = r.mse;
+  }
+  std::vector<double> d;
+  for (const auto& [t, v] : ggk) d.push_back(v - ogk.at(t));
+  const SignedRankTest expected = WilcoxonSignedRank(d);
+  const nlohmann::json mse = row("--a GGK --b OGK --metric mse");
+  ASSERT_FALSE(mse["constant"].get<bool>());
+  EXPECT_EQ(mse["signed_rank"]["n"], expected.n);
+  EXPECT_DOUBLE_EQ(mse["signed_rank"]["w_plus"].get<double>(), expected.w_plus);
+  EXPECT_DOUBLE_EQ(mse["signed_rank"]["p_value"].get<double>(), expected.p_value);
+  // Equivalence: the verdict follows the interval and the band (25% of |mean B|, or an absolute
+  // margin larger than any difference).
+  const double low = mse["low"], high = mse["high"];
+  const double band = 0.25 * std::abs(mse["mean_b"].get<double>());
+  EXPECT_EQ(row("--a GGK --b OGK --metric mse --expect equivalent --margin 25%")["verdict"],
+            EquivalenceVerdict(low, high, -band, band));
+  EXPECT_EQ(row("--a GGK --b OGK --metric mse --expect equivalent --margin 1e6")["verdict"],
+            "reproduced");
+  const auto fails = [&](const std::string& args, const std::string& message) {
+    const CommandResult r = Ggk("compare " + folder.File("r") + " " + args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_THAT(r.err, HasSubstr(message)) << args;
+  };
+  fails("--a GGK --b OGK --expect equivalent", "--expect equivalent needs --margin");
+  fails("--a GGK --b OGK --expect greater --margin 1", "--margin is only taken with --expect");
+  fails("--a GGK --b OGK --expect equivalent --margin 0",
+        "--margin: must be a number greater than 0");
+  fails("--a GGK --b OGK --expect equivalent --margin 5%%", "not '5%%'");
+  fails("--a GGK --b OGK --expect equivalent --margin x", "not 'x'");
 }
 
 TEST(GgkLspiDiagnostics, JsonCarriesConditionFlagsWarningsAndHistory) {

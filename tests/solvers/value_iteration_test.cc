@@ -124,5 +124,18 @@ TEST(ValueIteration, RefusesATolerancePastTheRewardsScaleAndMeetsItsBoundWithin)
   EXPECT_THROW(ValueIteration(options).Solve(mdp), InvalidArgument);
 }
 
+// A model without a reward (every state a goal under the absorbing convention, so no allowed
+// action) has V* = 0 exactly; the rule above has no scale to apply and must not refuse it.
+TEST(ValueIteration, SolvesAModelWithoutRewardsAtAnyTolerance) {
+  const GridWorld maze = GridWorld::FromString("GG\nGG\n", "all-goals");
+  const Mdp mdp = maze.TrueMdp(0.9);
+  ValueIteration::Options options;
+  options.tolerance = 1e-12;
+  ExactSolverSummary summary;
+  const ExactSolution solution = ValueIteration(options).Solve(mdp, &summary);
+  EXPECT_TRUE(summary.converged);
+  EXPECT_EQ(solution.v.lpNorm<Eigen::Infinity>(), 0.0);
+}
+
 }  // namespace
 }  // namespace ggk
