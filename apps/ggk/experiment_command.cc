@@ -65,7 +65,8 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& Reproductio
       {"fig6-7", {"fig6-7-sutton", "fig6-7-three_room"}},
       {"fig8-9", {"fig8-9-sutton", "fig8-9-three_room"}},
       {"fig10", {"fig8-9-sutton", "fig8-9-three_room"}},
-      {"arm", {"fig11-13-arm"}},
+      {"arm", {"fig11-13-arm", "fig11-13-arm-band"}},
+      {"arm-sweep", {"arm-sweep"}},
       {"khepera", {"fig14-19-khepera"}},
   };
   return table;
@@ -393,11 +394,13 @@ void AddExperimentCommands(CLI::App& app) {
                                            "study (sensitivity), or all");
   reproduce
       ->add_option("name", rflags->name,
-                   "fig1-4, fig6-7, fig8-9, fig10, arm, khepera, sensitivity, tuning (the "
-                   "width-selection benchmark over 40 room mazes, not part of all) or all")
+                   "fig1-4, fig6-7, fig8-9, fig10, arm (both geometries, both goal "
+                   "conventions), arm-sweep (the arm's width and rank-cutoff sweep, not part of "
+                   "all), khepera, sensitivity, tuning (the width-selection benchmark over 40 "
+                   "room mazes, not part of all) or all")
       ->required()
-      ->check(CLI::IsMember({"fig1-4", "fig6-7", "fig8-9", "fig10", "arm", "khepera", "sensitivity",
-                             "tuning", "all"}));
+      ->check(CLI::IsMember({"fig1-4", "fig6-7", "fig8-9", "fig10", "arm", "arm-sweep", "khepera",
+                             "sensitivity", "tuning", "all"}));
   reproduce->add_option("--out", rflags->out, "Parent folder of the results (default results/)");
   reproduce->add_option("--data", rflags->data,
                         "Folder with experiments/*.json and mazes/ (default: the data installed "
@@ -411,7 +414,7 @@ void AddExperimentCommands(CLI::App& app) {
   reproduce->callback([rflags] {
     std::vector<std::string> configs;
     for (const auto& [name, list] : Reproductions()) {
-      if (rflags->name != "all" && name != rflags->name) continue;
+      if (rflags->name == "all" ? name == "arm-sweep" : name != rflags->name) continue;
       for (const std::string& c : list) {
         if (std::find(configs.begin(), configs.end(), c) == configs.end()) configs.push_back(c);
       }

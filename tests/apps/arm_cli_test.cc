@@ -45,12 +45,17 @@ TEST(GgkArm, SolveWritesJointAnglesAndCounts) {
   const CommandResult run = Ggk("solve --domain " + kArm + " --json --out " + folder.File("v.csv"));
   ASSERT_EQ(run.status, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
-  EXPECT_EQ(j["states"], 1584);
-  EXPECT_EQ(j["goals"], 14);
+  // The reconstruction's declared shape (scripts/arm-reconstruction, docs/arm.md): 1606 free
+  // configurations, 16 goals, one connected free space around one island obstacle.
+  EXPECT_EQ(j["states"], 1606);
+  EXPECT_EQ(j["goals"], 16);
   EXPECT_EQ(j["unreachable_states"], 0);
-  EXPECT_EQ(j["colliding_configurations"], 37 * 72 - 1584);
+  EXPECT_EQ(j["colliding_configurations"], 37 * 59 - 1606);
+  EXPECT_EQ(j["components"], 1);
+  EXPECT_EQ(j["obstacle_regions"], 1);
+  EXPECT_EQ(j["obstacle_regions_at_edge"], 0);
   const auto rows = Rows(folder.File("v.csv"));
-  ASSERT_EQ(rows.size(), 1585u);
+  ASSERT_EQ(rows.size(), 1607u);
   EXPECT_EQ(rows[0][1], "theta1");
   EXPECT_EQ(rows[0][2], "theta2");
   EXPECT_EQ(rows[0][7], "q_shoulder+");
@@ -158,7 +163,7 @@ TEST(GgkArm, LspiReportsSuccessRateAndAValidTrajectory) {
   const double success = j["success_rate"].get<double>();
   EXPECT_GE(success, 0.0);
   EXPECT_LE(success, 1.0);
-  EXPECT_EQ(j["test_starts"], 1584 - 14);
+  EXPECT_EQ(j["test_starts"], 1606 - 16);
   const auto states = Rows(folder.File("states.csv"));
   const auto column = std::find(states[0].begin(), states[0].end(), "reaches_goal");
   ASSERT_NE(column, states[0].end());
@@ -169,7 +174,7 @@ TEST(GgkArm, LspiReportsSuccessRateAndAValidTrajectory) {
     ++starts;
     reached += states[i][at] == "1";
   }
-  EXPECT_EQ(starts, 1570);
+  EXPECT_EQ(starts, 1590);
   EXPECT_DOUBLE_EQ(success, static_cast<double>(reached) / starts);
 
   const ArmDomain arm =
@@ -177,8 +182,8 @@ TEST(GgkArm, LspiReportsSuccessRateAndAValidTrajectory) {
   const auto path = Rows(folder.File("a.csv"));
   ASSERT_GE(path.size(), 2u);  // header and the start
   EXPECT_EQ(path[0][7], "hand_x");
-  EXPECT_EQ(path[1][2], "10");
-  EXPECT_EQ(path[1][3], "90");
+  EXPECT_EQ(path[1][2], "30");  // A
+  EXPECT_EQ(path[1][3], "0");
   for (std::size_t i = 1; i < path.size(); ++i) {
     const double t1 = std::stod(path[i][2]), t2 = std::stod(path[i][3]);
     EXPECT_FALSE(arm.geometry().Collides(t1, t2)) << i;

@@ -206,8 +206,8 @@ TEST(ArmDomain, TrueModelMatchesValueIterationAndTheClosedForm) {
     ArmDomain::Options options;
     options.goal_convention = convention;
     const ArmDomain arm = ArmDomain::FromFile(testing::SourcePath("data/arm/paper.json"), options);
-    EXPECT_EQ(arm.num_states(), 1584);
-    EXPECT_EQ(arm.goals().size(), 14u);
+    EXPECT_EQ(arm.num_states(), 1606);
+    EXPECT_EQ(arm.goals().size(), 16u);
     const int n = arm.num_states();
     std::vector<int> d(n, -1);
     std::deque<StateId> queue;
@@ -259,13 +259,13 @@ TEST(ArmDomain, TestProtocolAndPathExamples) {
   const TestProtocol* test = arm.test_protocol();
   ASSERT_NE(test, nullptr);
   EXPECT_EQ(test->kind, "random-non-goal");
-  EXPECT_EQ(test->starts.size(), 1584u - 14u);
+  EXPECT_EQ(test->starts.size(), 1606u - 16u);
   int largest = 0;
   for (int d : arm.DistanceToGoal()) largest = std::max(largest, d);
   EXPECT_EQ(test->step_cap, 2 * largest);
   ASSERT_EQ(arm.path_examples().size(), 2u);
   EXPECT_EQ(arm.path_examples()[0].first, "A");
-  EXPECT_EQ(arm.path_examples()[0].second, arm.StateAt(10, 90));
+  EXPECT_EQ(arm.path_examples()[0].second, arm.StateAt(30, 0));
   EXPECT_TRUE(arm.IsGoal(arm.path_examples()[1].second));
   EXPECT_EQ(arm.CoordinateHeader(), "theta1,theta2");
   EXPECT_EQ(arm.coordinate_unit(), 5.0);

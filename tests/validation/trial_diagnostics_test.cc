@@ -3,9 +3,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <set>
+
+#include "ggk/core/arm_domain.h"
 #include "ggk/core/grid_world.h"
+#include "ggk/core/random.h"
+#include "ggk/core/random_walk_sampler.h"
 #include "ggk/graph/sample_graph.h"
 #include "ggk/validation/experiment_summary.h"
+#include "testing/test_support.h"
 
 namespace ggk {
 namespace {
@@ -124,6 +131,31 @@ TEST(TrialDiagnostics, QRangeGoalsAndUnreachableStates) {
   DiagnoseFiniteRun(maze, away, Lspi::Summary(), result, 0.9, &blind);
   // Without rewards Q-hat must be 0: the 5s are out of range too.
   EXPECT_THAT(blind.flags, ElementsAre("q-out-of-range", "no-goal-sampled"));
+}
+
+// The arm has 16 goals; the samples of 50 random walks enter some of them. The oracle counts the
+// distinct next states of rewarded transitions (entering a goal is the only reward).
+TEST(TrialDiagnostics, GoalsEnteredCountsDistinctRewardedNextStates) {
+  const ArmDomain arm =
+      ArmDomain::FromFile(testing::SourcePath("data/arm/paper.json"), ArmDomain::Options());
+  int distinct_counts = 0;
+  std::set<int> seen_counts;
+  for (std::uint64_t seed : {1, 2, 3, 4}) {
+    RandomWalkSampler::Options options;
+    options.num_walks = 10;
+    options.walk_length = 300;
+    Rng rng(seed);
+    const SampleSet samples = RandomWalkSampler(options).Sample(arm, rng);
+    std::set<StateId> rewarded;
+    for (const Sample& x : samples)
+      if (x.r > 0) rewarded.insert(x.s_next);
+    EXPECT_EQ(GoalsEntered(arm, samples), static_cast<int>(rewarded.size())) << seed;
+    seen_counts.insert(static_cast<int>(rewarded.size()));
+    ++distinct_counts;
+  }
+  EXPECT_EQ(distinct_counts, 4);
+  EXPECT_GE(seen_counts.size(), 2u);  // the count varies with the walks
+  EXPECT_EQ(GoalsEntered(arm, SampleSet()), 0);
 }
 
 TEST(TrialDiagnostics, VisitedStatesInTwoComponentsFlagTheGraph) {

@@ -46,6 +46,7 @@ TrialResult LearnAndScore(const MethodSpec& method, const StateActionBasis& feat
       result.lspi.weights.size() > 0 ? result.lspi.weights.cwiseAbs().maxCoeff() : 0.0;
   RunDiagnostics diagnostics;
   DiagnoseFiniteRun(domain, samples, summary, result.lspi, gamma, &diagnostics);
+  result.goals_entered = GoalsEntered(domain, samples);
   result.flags = std::move(diagnostics.flags);
   result.warnings = std::move(diagnostics.warnings);
   return result;

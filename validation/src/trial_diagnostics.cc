@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <set>
+#include <vector>
 
 #include "ggk/graph/components.h"
 
@@ -56,17 +58,27 @@ void DiagnoseLstd(const Lspi::Summary& summary, RunDiagnostics* out) {
   }
 }
 
+int GoalsEntered(const Domain& domain, const SampleSet& samples) {
+  std::vector<std::uint8_t> entered(static_cast<std::size_t>(domain.num_states()), 0);
+  int count = 0;
+  for (const Sample& x : samples) {
+    if (x.s_next < 0 || x.s_next >= domain.num_states() || !domain.IsGoal(x.s_next)) continue;
+    if (!entered[x.s_next]) ++count;
+    entered[x.s_next] = 1;
+  }
+  return count;
+}
+
 void DiagnoseFiniteRun(const Domain& domain, const SampleSet& samples, const Lspi::Summary& summary,
                        const Lspi::Result& result, double gamma, RunDiagnostics* out) {
   DiagnoseLstd(summary, out);
   double r_min = 0.0;
   double r_max = 0.0;
-  bool goal_sampled = false;
   for (const Sample& x : samples) {
     r_min = std::min(r_min, x.r);
     r_max = std::max(r_max, x.r);
-    goal_sampled = goal_sampled || domain.IsGoal(x.s_next);
   }
+  const bool goal_sampled = GoalsEntered(domain, samples) > 0;
   const double low = r_min / (1.0 - gamma);
   const double high = r_max / (1.0 - gamma);
   const double slack = 1e-9 * (1.0 + std::max(std::abs(low), std::abs(high)));

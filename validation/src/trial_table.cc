@@ -130,6 +130,7 @@ const std::vector<Column>& Columns() {
       Real("total_ms", &TrialRecord::total_ms, kNonNegative, true),
       Real("tuned_sigma", &TrialRecord::tuned_sigma, kNonNegative),
       Real("tune_ms", &TrialRecord::tune_ms, kNonNegative, true),
+      Integer("goals_entered", &TrialRecord::goals_entered),
   };
   return columns;
 }
@@ -163,6 +164,7 @@ TrialRecord TrialRecord::Of(int trial, std::string goal, const MethodSpec& metho
   r.total_ms = result.total_ms;
   r.tuned_sigma = result.tuned_sigma;
   r.tune_ms = result.tune_ms;
+  r.goals_entered = result.goals_entered;
   return r;
 }
 

@@ -59,6 +59,8 @@ struct TrialResult {
   /// Tuned methods: the tuned width (the median of per-kernel widths) and the tuning time.
   double tuned_sigma = 0.0;
   double tune_ms = 0.0;
+  /// Distinct goal states the trial's samples enter (GoalsEntered); 0 on continuous domains.
+  int goals_entered = 0;
   /// LSPI's per-iteration record.
   std::vector<Lspi::Iteration> history;
   /// Q-hat and the greedy policy, for per-state outputs.

@@ -37,6 +37,10 @@ struct RunDiagnostics {
 /// one) and "rank-deficient" (any iteration fell back to the minimum-norm solution).
 void DiagnoseLstd(const Lspi::Summary& summary, RunDiagnostics* out);
 
+/// The number of distinct goal states that the samples' transitions enter (s_next a goal): how
+/// much of the reward the samples ever show LSPI (the arm's success follows it, issue 32).
+int GoalsEntered(const Domain& domain, const SampleSet& samples);
+
 /// A finite-domain run: DiagnoseLstd, plus "q-out-of-range" (an allowed Q-hat outside
 /// [min(0, r_min), max(0, r_max)] / (1 - gamma), r over the samples), "no-goal-sampled" (no
 /// sample enters a goal) and, as a warning only (a property of the domain, not of the run),

@@ -53,6 +53,8 @@ struct TrialRecord {
   /// Tuned methods: the median tuned width and the tuning time; 0 otherwise.
   double tuned_sigma = 0.0;
   double tune_ms = 0.0;
+  /// Distinct goal states the trial's samples enter (TrialResult::goals_entered).
+  int goals_entered = 0;
 
   /// The record of `result` with the run's labels.
   static TrialRecord Of(int trial, std::string goal, const MethodSpec& method, double sigma,
