@@ -35,3 +35,16 @@ def wilson(k, n):
     centre = (p + z2 / (2 * n)) / (1 + z2 / n)
     half = Z95 * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n)
     return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def equivalence(low, high, band_low, band_high):
+    """The equivalence rule of validation/statistics.h (EquivalenceVerdict): "reproduced" when the
+    interval [low, high] lies inside the band, "not reproduced" when they do not overlap,
+    "inconclusive" otherwise; with a 95% interval, two one-sided tests (TOST) at 0.025 each."""
+    if not (low <= high and band_low <= band_high):
+        raise ValueError(f"equivalence: [{low}, {high}] in [{band_low}, {band_high}]")
+    if low >= band_low and high <= band_high:
+        return "reproduced"
+    if high < band_low or low > band_high:
+        return "not reproduced"
+    return "inconclusive"

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "ggk/validation/policy_error_record.h"
 #include "ggk/validation/trial_table.h"
@@ -135,6 +137,29 @@ TEST_F(Verdicts, TablesFollowTheTrialsAndReplaceTheReportsBlocks) {
   std::ostringstream expected;
   expected << "minus elsewhere, per trial: " << (mean >= 0 ? "+" : "") << Fixed(mean, 3);
   EXPECT_THAT(text, HasSubstr(expected.str()));
+
+  // Fig. 3a, a printed value: the equivalence rule against +-25% of 1.03e-2, from the 95% t
+  // interval of GGK's MSE computed here (t quantile 3.182 at 3 degrees of freedom).
+  std::vector<double> mse;
+  for (const TrialRecord& r : ReadTrialFile(folder_.File("results/fig1-4/trials.csv"))) {
+    if (r.method == "GGK" && r.goal == "absorbing") mse.push_back(r.mse);
+  }
+  ASSERT_EQ(mse.size(), 4u);
+  double m = 0.0, v = 0.0;
+  for (double x : mse) m += x / 4;
+  for (double x : mse) v += (x - m) * (x - m) / 3;
+  const double h = 3.182 * std::sqrt(v / 4);
+  const double lo = 1.03e-2 * 0.75, hi = 1.03e-2 * 1.25;
+  const std::string rule = (m - h >= lo && m + h <= hi)  ? "reproduced"
+                           : (m + h < lo || m - h > hi) ? "not reproduced"
+                                                        : "inconclusive";
+  const std::size_t row = text.find("| Fig. 3a: GGK's MSE is 0.0103 |");
+  ASSERT_NE(row, std::string::npos);
+  const std::string line = text.substr(row, text.find('\n', row) - row);
+  EXPECT_THAT(line, HasSubstr("(equivalence, TOST) | **" + rule + "** |")) << line;
+  // The best-family claim compares each family at its own best width.
+  EXPECT_THAT(text, HasSubstr("GGK is the best family, each family at its own best width"));
+  EXPECT_THAT(text, HasSubstr("by t and signed rank"));
 }
 
 // Split from the test above (which would take over 30 s under the sanitizers): the same figure
