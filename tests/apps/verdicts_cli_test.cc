@@ -150,7 +150,7 @@ TEST_F(Verdicts, TablesFollowTheTrialsAndReplaceTheReportsBlocks) {
   for (double x : mse) v += (x - m) * (x - m) / 3;
   const double h = 3.182 * std::sqrt(v / 4);
   const double lo = 1.03e-2 * 0.75, hi = 1.03e-2 * 1.25;
-  const std::string rule = (m - h >= lo && m + h <= hi)  ? "reproduced"
+  const std::string rule = (m - h >= lo && m + h <= hi) ? "reproduced"
                            : (m + h < lo || m - h > hi) ? "not reproduced"
                                                         : "inconclusive";
   const std::size_t row = text.find("| Fig. 3a: GGK's MSE is 0.0103 |");
