@@ -72,19 +72,18 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& Reproductio
   return table;
 }
 
-// The width-selection benchmark: every config in <data>/experiments/tuning/, by name.
-std::vector<std::string> TuningBenchmarkConfigs(const std::string& data) {
+// The reproductions that are a folder of configs (not part of `all`): every config in
+// <data>/experiments/<name>/, by name. `tuning` is the width-selection benchmark (written by
+// data/tuning/generate), `khepera-sensitivity` the Khepera's reconstruction sweep.
+std::vector<std::string> ConfigsIn(const std::string& data, const std::string& name) {
   std::vector<std::string> names;
   std::error_code error;
-  const fs::path folder = fs::path(data) / "experiments" / "tuning";
+  const fs::path folder = fs::path(data) / "experiments" / name;
   for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
-    if (it->path().extension() == ".json") names.push_back("tuning/" + it->path().stem().string());
+    if (it->path().extension() == ".json") names.push_back(name + "/" + it->path().stem().string());
   }
-  if (names.empty()) {
-    throw InvalidArgument(
-        fmt::format("{}: no benchmark configs (*.json) there; data/tuning/generate writes them",
-                    folder.string()));
-  }
+  if (names.empty())
+    throw InvalidArgument(fmt::format("{}: no configs (*.json) there", folder.string()));
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -396,11 +395,12 @@ void AddExperimentCommands(CLI::App& app) {
       ->add_option("name", rflags->name,
                    "fig1-4, fig6-7, fig8-9, fig10, arm (both geometries, both goal "
                    "conventions), arm-sweep (the arm's width and rank-cutoff sweep, not part of "
-                   "all), khepera, sensitivity, tuning (the width-selection benchmark over 40 "
+                   "all), khepera, khepera-sensitivity (the Khepera's reconstruction sweep, not "
+                   "part of all), sensitivity, tuning (the width-selection benchmark over 40 "
                    "room mazes, not part of all) or all")
       ->required()
       ->check(CLI::IsMember({"fig1-4", "fig6-7", "fig8-9", "fig10", "arm", "arm-sweep", "khepera",
-                             "sensitivity", "tuning", "all"}));
+                             "khepera-sensitivity", "sensitivity", "tuning", "all"}));
   reproduce->add_option("--out", rflags->out, "Parent folder of the results (default results/)");
   reproduce->add_option("--data", rflags->data,
                         "Folder with experiments/*.json and mazes/ (default: the data installed "
@@ -421,7 +421,7 @@ void AddExperimentCommands(CLI::App& app) {
     }
     const std::string data = rflags->data.empty() ? DefaultDataFolder() : rflags->data;
     const bool benchmark = rflags->name == "tuning";
-    if (benchmark) configs = TuningBenchmarkConfigs(data);
+    if (benchmark || rflags->name == "khepera-sensitivity") configs = ConfigsIn(data, rflags->name);
     const std::string parent = rflags->out.empty() ? "results" : rflags->out;
     WithRanks([&](MpiSession* session) {
       std::vector<TuningBenchmarkRow> rows;

@@ -68,10 +68,16 @@ std::unique_ptr<Domain> LoadDomain(std::string_view spec, GoalConvention convent
   return std::make_unique<GridWorld>(GridWorld::FromFile(file, options));
 }
 
+std::unique_ptr<ContinuousDomain> LoadContinuousDomain(std::string_view spec,
+                                                       const std::string& base_folder) {
+  return LoadContinuousDomain(spec, base_folder, KheperaOptions());
+}
+
 bool IsContinuousDomainSpec(std::string_view spec) { return spec.starts_with("khepera:"); }
 
 std::unique_ptr<ContinuousDomain> LoadContinuousDomain(std::string_view spec,
-                                                       const std::string& base_folder) {
+                                                       const std::string& base_folder,
+                                                       const KheperaOptions& khepera) {
   const auto [kind, path] = Split(spec, base_folder);
   if (kind != "khepera") {
     throw InvalidArgument(
@@ -79,7 +85,7 @@ std::unique_ptr<ContinuousDomain> LoadContinuousDomain(std::string_view spec,
                     Printable(spec)));
   }
   return std::make_unique<KheperaDomain>(
-      KheperaDomain::FromFile(path.lexically_normal().string(), KheperaOptions()));
+      KheperaDomain::FromFile(path.lexically_normal().string(), khepera));
 }
 
 }  // namespace ggk

@@ -51,6 +51,15 @@ class KheperaEpisode : public ContinuousEpisode {
 
 }  // namespace
 
+void KheperaOptions::ReadRecon(const JsonField& f) {
+  f.RequireObject();
+  f.RequireKeys({"sensor_noise", "cone_deg", "wheel_slip", "action_ms"});
+  if (const auto v = f.Get("sensor_noise")) sensor_noise = v->Number(kSensorNoiseRule);
+  if (const auto v = f.Get("cone_deg")) cone_deg = v->Number(kConeRule);
+  if (const auto v = f.Get("wheel_slip")) wheel_slip = v->Number(kSlipRule);
+  if (const auto v = f.Get("action_ms")) action_ms = v->Number(kActionMsRule);
+}
+
 void KheperaOptions::Validate() const {
   const auto positive = [](double v, const char* field, double max) {
     if (!(v > 0.0 && v <= max)) {

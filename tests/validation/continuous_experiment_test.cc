@@ -73,6 +73,41 @@ TEST_F(ContinuousExperiment, ParsesWithCopyAndUniformDefaultsAndRoundTrips) {
   EXPECT_EQ(Parse(own.substr(0, at) + own.substr(end)).test_domain, config.domain);
 }
 
+// The sensitivity study's key: the simulator's reconstructed parameters, read with their rules,
+// written back by the canonical JSON, and applied to the runs (noise-free sensors and no slip
+// give other samples, so other tables, than the defaults).
+TEST_F(ContinuousExperiment, SimulatorKeySetsTheReconParametersAndRoundTrips) {
+  const ExperimentConfig config = Parse(Config(
+      methods_, ", \"simulator\": {\"sensor_noise\": 0, \"cone_deg\": 10, \"wheel_slip\": 0, "
+                "\"action_ms\": 300}"));
+  EXPECT_EQ(config.simulator.sensor_noise, 0.0);
+  EXPECT_EQ(config.simulator.cone_deg, 10.0);
+  EXPECT_EQ(config.simulator.wheel_slip, 0.0);
+  EXPECT_EQ(config.simulator.action_ms, 300.0);
+  EXPECT_EQ(config.simulator.rays_per_sensor, KheperaOptions().rays_per_sensor);
+  const std::string canonical = config.CanonicalJson();
+  EXPECT_THAT(canonical, HasSubstr("\"simulator\""));
+  const ExperimentConfig back = ExperimentConfig::FromText(canonical, "c.json", "");
+  EXPECT_EQ(back.CanonicalJson(), canonical);
+  EXPECT_EQ(back.simulator.action_ms, 300.0);
+  // The defaults are the RECON values.
+  EXPECT_EQ(Parse(Config(methods_)).simulator.sensor_noise, KheperaOptions().sensor_noise);
+  EXPECT_THAT(ErrorOf(Config(methods_, ", \"simulator\": {\"sensor_noise\": 1}")),
+              HasSubstr("field 'simulator.sensor_noise'"));
+  EXPECT_THAT(ErrorOf(Config(methods_, ", \"simulator\": {\"cone_deg\": 0}")),
+              HasSubstr("greater than 0"));
+  EXPECT_THAT(ErrorOf(Config(methods_, ", \"simulator\": {\"noise\": 0.1}")),
+              HasSubstr("noise"));
+  EXPECT_THAT(ErrorOf(Config(methods_, ", \"simulator\": 3")), HasSubstr("simulator"));
+  EXPECT_THAT(ErrorOf("{\"name\": \"m\", \"domain\": \"maze:" + testing::MazePath("sutton") +
+                      "\", \"simulator\": {}, \"methods\": [{\"name\": \"G\"}]}"),
+              HasSubstr("field 'simulator': applies only to khepera"));
+  RunExperiment(Parse(Config(methods_)), Options("default", 1));
+  RunExperiment(config, Options("changed", 1));
+  EXPECT_NE(WithoutTimings(ReadAll(folder_.File("default/trials.csv"))),
+            WithoutTimings(ReadAll(folder_.File("changed/trials.csv"))));
+}
+
 TEST_F(ContinuousExperiment, RefusesWhatNeedsAFiniteModelByName) {
   EXPECT_THAT(ErrorOf(Config("{\"name\": \"G\", \"basis\": \"gle\", \"kernels\": [4]}")),
               HasSubstr("field 'methods[0].basis': continuous domains take ggk"));

@@ -151,8 +151,8 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
   std::unique_ptr<ContinuousDomain> continuous;
   std::unique_ptr<ContinuousDomain> continuous_test;
   if (config.continuous()) {
-    continuous = LoadContinuousDomain(config.domain);
-    continuous_test = LoadContinuousDomain(config.test_domain);
+    continuous = LoadContinuousDomain(config.domain, "", config.simulator);
+    continuous_test = LoadContinuousDomain(config.test_domain, "", config.simulator);
     CheckContinuousConfig(config, *continuous, *continuous_test);
   } else {
     for (GoalConvention g : config.goals) {

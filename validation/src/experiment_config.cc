@@ -346,6 +346,21 @@ const std::vector<Key<ExperimentConfig>>& TopKeys() {
        },
        [](const ExperimentConfig& c) { return Json(c.discretize); },
        [](const ExperimentConfig& c) { return c.continuous(); }},
+      {{"simulator", "object",
+        fmt::format("sensor_noise {}, cone_deg {}, wheel_slip {}, action_ms {}; each optional",
+                    KheperaOptions::kSensorNoiseRule.Text(), KheperaOptions::kConeRule.Text(),
+                    KheperaOptions::kSlipRule.Text(), KheperaOptions::kActionMsRule.Text()),
+        "the RECON values (0.1, 30, 0.1, 200)", "khepera", "",
+        "the Khepera simulator's reconstructed parameters, for both arenas (docs/khepera.md, "
+        "sensitivity study)"},
+       [](const JsonField& f, ExperimentConfig& c) { c.simulator.ReadRecon(f); },
+       [](const ExperimentConfig& c) {
+         return Json{{"sensor_noise", c.simulator.sensor_noise},
+                     {"cone_deg", c.simulator.cone_deg},
+                     {"wheel_slip", c.simulator.wheel_slip},
+                     {"action_ms", c.simulator.action_ms}};
+       },
+       [](const ExperimentConfig& c) { return c.continuous(); }},
       {{"goals", "list of strings", "distinct, " + Choices(kGoalConventionNames), "[\"absorbing\"]",
         "maze, arm", "goal", "goal conventions; each trial runs under each"},
        [](const JsonField& f, ExperimentConfig& c) {

@@ -11,6 +11,10 @@
 #include "ggk/core/goal_convention.h"
 
 namespace ggk {
+struct KheperaOptions;
+}
+
+namespace ggk {
 
 /// Loads the domain `spec` names: "maze:PATH" (a GridWorld maze file) or "arm:PATH" (an
 /// ArmDomain geometry file). A relative PATH is taken
@@ -28,8 +32,13 @@ std::string ResolveDomainSpec(std::string_view spec, const std::string& base_fol
 /// Whether `spec` names a continuous-state domain ("khepera:PATH", a KheperaDomain arena).
 bool IsContinuousDomainSpec(std::string_view spec);
 
-/// Loads the continuous domain `spec` names ("khepera:PATH"), relative paths as LoadDomain.
+/// Loads the continuous domain `spec` names ("khepera:PATH"), relative paths as LoadDomain, with
+/// the simulator's parameters `khepera`.
 /// \throws InvalidArgument for a finite or unknown kind; ParseError for a bad or missing file.
+std::unique_ptr<ContinuousDomain> LoadContinuousDomain(std::string_view spec,
+                                                       const std::string& base_folder,
+                                                       const KheperaOptions& khepera);
+/// The same with the simulator's default parameters.
 std::unique_ptr<ContinuousDomain> LoadContinuousDomain(std::string_view spec,
                                                        const std::string& base_folder = "");
 

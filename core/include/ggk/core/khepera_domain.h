@@ -13,7 +13,9 @@
 #include <vector>
 
 #include "ggk/core/continuous_domain.h"
+#include "ggk/core/json_value.h"
 #include "ggk/core/khepera_arena.h"
+#include "ggk/core/number_rule.h"
 
 namespace ggk {
 
@@ -51,6 +53,16 @@ struct KheperaOptions {
   int test_repetitions = 5;
   /// \throws InvalidArgument naming the field, value and rule.
   void Validate() const;
+
+  /// The rules of the reconstructed (RECON) parameters a config may set (the experiment key
+  /// `simulator`, sensitivity studies): sensor_noise, cone_deg, wheel_slip, action_ms.
+  static constexpr NumberRule kSensorNoiseRule{0.0, 1.0, false, true};
+  static constexpr NumberRule kConeRule{0.0, 180.0, true, false};
+  static constexpr NumberRule kSlipRule{0.0, 1.0, false, true};
+  static constexpr NumberRule kActionMsRule{1.0, 1e5};
+  /// Reads those four from the object `f` (each optional; the others keep their values).
+  /// \throws ParseError naming the field, value and rule, or an unknown key.
+  void ReadRecon(const JsonField& f);
 };
 
 class KheperaDomain : public ContinuousDomain {

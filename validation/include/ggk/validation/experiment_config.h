@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ggk/core/goal_convention.h"
+#include "ggk/core/khepera_domain.h"
 #include "ggk/core/random_walk_sampler.h"
 #include "ggk/validation/trial.h"
 
@@ -43,6 +44,9 @@ struct ExperimentConfig {
   std::string test_domain;
   /// Continuous domains: "som", "som:RxC" or "kmeans:K" (DiscretizationFromString).
   std::string discretize = "som";
+  /// Continuous domains: the Khepera simulator's parameters for both arenas; the key
+  /// `simulator` sets the reconstructed ones (KheperaOptions::ReadRecon), for sensitivity studies.
+  KheperaOptions simulator;
   /// Finite domains only (a continuous domain has no goals; its rows say "none").
   std::vector<GoalConvention> goals = {GoalConvention::kAbsorbing};
   double gamma = 0.9;
