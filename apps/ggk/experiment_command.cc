@@ -74,7 +74,8 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& Reproductio
 
 // The reproductions that are a folder of configs (not part of `all`): every config in
 // <data>/experiments/<name>/, by name. `tuning` is the width-selection benchmark (written by
-// data/tuning/generate), `khepera-sensitivity` the Khepera's reconstruction sweep.
+// data/tuning/generate), `khepera-sensitivity` the Khepera's reconstruction sweep and
+// `khepera-factorial` its second phase (written by scripts/khepera-factorial).
 std::vector<std::string> ConfigsIn(const std::string& data, const std::string& name) {
   std::vector<std::string> names;
   std::error_code error;
@@ -395,12 +396,14 @@ void AddExperimentCommands(CLI::App& app) {
       ->add_option("name", rflags->name,
                    "fig1-4, fig6-7, fig8-9, fig10, arm (both geometries, both goal "
                    "conventions), arm-sweep (the arm's width and rank-cutoff sweep, not part of "
-                   "all), khepera, khepera-sensitivity (the Khepera's reconstruction sweep, not "
-                   "part of all), sensitivity, tuning (the width-selection benchmark over 40 "
-                   "room mazes, not part of all) or all")
+                   "all), khepera, khepera-sensitivity and khepera-factorial (the Khepera's "
+                   "reconstruction sweep, one at a time and the factorial of the three most "
+                   "influential settings; not part of all), sensitivity, tuning (the "
+                   "width-selection benchmark over 40 room mazes, not part of all) or all")
       ->required()
       ->check(CLI::IsMember({"fig1-4", "fig6-7", "fig8-9", "fig10", "arm", "arm-sweep", "khepera",
-                             "khepera-sensitivity", "sensitivity", "tuning", "all"}));
+                             "khepera-sensitivity", "khepera-factorial", "sensitivity", "tuning",
+                             "all"}));
   reproduce->add_option("--out", rflags->out, "Parent folder of the results (default results/)");
   reproduce->add_option("--data", rflags->data,
                         "Folder with experiments/*.json and mazes/ (default: the data installed "
@@ -421,7 +424,7 @@ void AddExperimentCommands(CLI::App& app) {
     }
     const std::string data = rflags->data.empty() ? DefaultDataFolder() : rflags->data;
     const bool benchmark = rflags->name == "tuning";
-    if (benchmark || rflags->name == "khepera-sensitivity") configs = ConfigsIn(data, rflags->name);
+    if (benchmark || rflags->name.starts_with("khepera-")) configs = ConfigsIn(data, rflags->name);
     const std::string parent = rflags->out.empty() ? "results" : rflags->out;
     WithRanks([&](MpiSession* session) {
       std::vector<TuningBenchmarkRow> rows;
