@@ -64,6 +64,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& Reproductio
       {"fig1-4", {"fig1-4"}},
       {"fig6-7", {"fig6-7-sutton", "fig6-7-three_room"}},
       {"fig8-9", {"fig8-9-sutton", "fig8-9-three_room"}},
+      {"fig8-9-cutoffs", {"fig8-9-sutton-cutoffs", "fig8-9-three_room-cutoffs"}},
       {"fig10", {"fig8-9-sutton", "fig8-9-three_room"}},
       {"arm", {"fig11-13-arm", "fig11-13-arm-band"}},
       {"arm-sweep", {"arm-sweep"}},
@@ -394,14 +395,16 @@ void AddExperimentCommands(CLI::App& app) {
                                            "study (sensitivity), or all");
   reproduce
       ->add_option("name", rflags->name,
-                   "fig1-4, fig6-7, fig8-9, fig10, arm (both geometries, both goal "
+                   "fig1-4, fig6-7, fig8-9, fig8-9-cutoffs (Figures 8-9 at two more LSTD-Q rank "
+                   "cutoffs, not part of all), fig10, arm (both geometries, both goal "
                    "conventions), arm-sweep (the arm's width and rank-cutoff sweep, not part of "
                    "all), khepera, khepera-sensitivity and khepera-factorial (the Khepera's "
                    "reconstruction sweep, one at a time and the factorial of the three most "
                    "influential settings; not part of all), sensitivity, tuning (the "
                    "width-selection benchmark over 40 room mazes, not part of all) or all")
       ->required()
-      ->check(CLI::IsMember({"fig1-4", "fig6-7", "fig8-9", "fig10", "arm", "arm-sweep", "khepera",
+      ->check(CLI::IsMember({"fig1-4", "fig6-7", "fig8-9", "fig8-9-cutoffs", "fig10", "arm",
+                             "arm-sweep", "khepera",
                              "khepera-sensitivity", "khepera-factorial", "sensitivity", "tuning",
                              "all"}));
   reproduce->add_option("--out", rflags->out, "Parent folder of the results (default results/)");
@@ -417,7 +420,9 @@ void AddExperimentCommands(CLI::App& app) {
   reproduce->callback([rflags] {
     std::vector<std::string> configs;
     for (const auto& [name, list] : Reproductions()) {
-      if (rflags->name == "all" ? name == "arm-sweep" : name != rflags->name) continue;
+      // `all` is the paper's figures; the studies beyond them run by name.
+      const bool study = name == "arm-sweep" || name == "fig8-9-cutoffs";
+      if (rflags->name == "all" ? study : name != rflags->name) continue;
       for (const std::string& c : list) {
         if (std::find(configs.begin(), configs.end(), c) == configs.end()) configs.push_back(c);
       }
