@@ -1,8 +1,12 @@
-"""The t-intervals of the figure scripts (plot-arm, plot-khepera): one copy of the table and the rule.
+"""The t-intervals of the figure scripts (plot-arm, plot-khepera): one copy of the table and the rule;
+the equivalence rule, and splice, which replaces a generated table's block in a report (the three
+verdict scripts share it).
 
 The C++ side (validation/statistics.h, `ggk compare`) is the reference; these scripts judge
 claims that need per-run files ggk compare does not read (trajectories, probes)."""
 import math
+import os
+import sys
 
 # Two-sided 95% Student t quantiles for df = 1..30; beyond, the normal 1.96.
 T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
@@ -48,3 +52,37 @@ def equivalence(low, high, band_low, band_high):
     if high < band_low or low > band_high:
         return "not reproduced"
     return "inconclusive"
+
+
+def _fail(message):
+    print(f"{os.path.basename(sys.argv[0])}: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def splice(reports, sections):
+    """Replaces each section's block in the reports that have it; a section no report has fails."""
+    texts = {}
+    for report in reports:
+        try:
+            with open(report) as f:
+                texts[report] = f.read()
+        except OSError as e:
+            _fail(f"{report}: cannot read ({e.strerror})")
+    for name, table in sections.items():
+        begin, end = f"<!-- verdicts:{name} -->", f"<!-- /verdicts:{name} -->"
+        found = False
+        for report, text in texts.items():
+            i, j = text.find(begin), text.find(end)
+            if i < 0 or j < i:
+                continue
+            texts[report] = text[:i + len(begin)] + "\n" + table + text[j:]
+            found = True
+        if not found:
+            _fail(f"{', '.join(reports)}: no block {begin} ... {end}")
+    for report, text in texts.items():
+        temporary = report + ".tmp"
+        with open(temporary, "w") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(temporary, report)

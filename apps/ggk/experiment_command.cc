@@ -404,9 +404,8 @@ void AddExperimentCommands(CLI::App& app) {
                    "width-selection benchmark over 40 room mazes, not part of all) or all")
       ->required()
       ->check(CLI::IsMember({"fig1-4", "fig6-7", "fig8-9", "fig8-9-cutoffs", "fig10", "arm",
-                             "arm-sweep", "khepera",
-                             "khepera-sensitivity", "khepera-factorial", "sensitivity", "tuning",
-                             "all"}));
+                             "arm-sweep", "khepera", "khepera-sensitivity", "khepera-factorial",
+                             "sensitivity", "tuning", "all"}));
   reproduce->add_option("--out", rflags->out, "Parent folder of the results (default results/)");
   reproduce->add_option("--data", rflags->data,
                         "Folder with experiments/*.json and mazes/ (default: the data installed "

@@ -77,9 +77,10 @@ TEST_F(ContinuousExperiment, ParsesWithCopyAndUniformDefaultsAndRoundTrips) {
 // written back by the canonical JSON, and applied to the runs (noise-free sensors and no slip
 // give other samples, so other tables, than the defaults).
 TEST_F(ContinuousExperiment, SimulatorKeySetsTheReconParametersAndRoundTrips) {
-  const ExperimentConfig config = Parse(Config(
-      methods_, ", \"simulator\": {\"sensor_noise\": 0, \"cone_deg\": 10, \"wheel_slip\": 0, "
-                "\"action_ms\": 300}"));
+  const ExperimentConfig config =
+      Parse(Config(methods_,
+                   ", \"simulator\": {\"sensor_noise\": 0, \"cone_deg\": 10, \"wheel_slip\": 0, "
+                   "\"action_ms\": 300}"));
   EXPECT_EQ(config.simulator.sensor_noise, 0.0);
   EXPECT_EQ(config.simulator.cone_deg, 10.0);
   EXPECT_EQ(config.simulator.wheel_slip, 0.0);
@@ -96,8 +97,7 @@ TEST_F(ContinuousExperiment, SimulatorKeySetsTheReconParametersAndRoundTrips) {
               HasSubstr("field 'simulator.sensor_noise'"));
   EXPECT_THAT(ErrorOf(Config(methods_, ", \"simulator\": {\"cone_deg\": 0}")),
               HasSubstr("greater than 0"));
-  EXPECT_THAT(ErrorOf(Config(methods_, ", \"simulator\": {\"noise\": 0.1}")),
-              HasSubstr("noise"));
+  EXPECT_THAT(ErrorOf(Config(methods_, ", \"simulator\": {\"noise\": 0.1}")), HasSubstr("noise"));
   EXPECT_THAT(ErrorOf(Config(methods_, ", \"simulator\": 3")), HasSubstr("simulator"));
   EXPECT_THAT(ErrorOf("{\"name\": \"m\", \"domain\": \"maze:" + testing::MazePath("sutton") +
                       "\", \"simulator\": {}, \"methods\": [{\"name\": \"G\"}]}"),
