@@ -4,8 +4,10 @@ verdict scripts share it).
 
 The C++ side (validation/statistics.h, `ggk compare`) is the reference; these scripts judge
 claims that need per-run files ggk compare does not read (trajectories, probes)."""
+import json
 import math
 import os
+import subprocess
 import sys
 
 # Two-sided 95% Student t quantiles for df = 1..30; beyond, the normal 1.96.
@@ -86,3 +88,33 @@ def splice(reports, sections):
             f.flush()
             os.fsync(f.fileno())
         os.replace(temporary, report)
+
+
+def combine(verdicts):
+    """Several verdicts into one: all reproduced: reproduced; any not reproduced: not reproduced;
+    otherwise (or none at all) inconclusive."""
+    if verdicts and all(v == "reproduced" for v in verdicts):
+        return "reproduced"
+    if any(v == "not reproduced" for v in verdicts):
+        return "not reproduced"
+    return "inconclusive"
+
+
+def compare(ggk, table, a, b, metric, expect=None, goal=None, pool=False, margin=None, metric_b=None):
+    """The rows of `ggk compare TABLE --a A --b B --metric METRIC ... --json`: the one statistics
+    implementation (validation/statistics.h) behind every paired verdict of the scripts."""
+    command = [ggk, "compare", table, "--a", a, "--b", b, "--metric", metric, "--json"]
+    if goal:
+        command += ["--goal", goal]
+    if metric_b:
+        command += ["--metric-b", metric_b]
+    if pool:
+        command.append("--pool")
+    if expect:
+        command += ["--expect", expect]
+    if margin:
+        command += ["--margin", margin]
+    run = subprocess.run(command, capture_output=True, text=True)
+    if run.returncode != 0:
+        _fail(f"{' '.join(command)}: {run.stderr.strip()}")
+    return json.loads(run.stdout)["rows"]
