@@ -84,8 +84,14 @@ std::vector<std::string> ConfigsIn(const std::string& data, const std::string& n
   for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
     if (it->path().extension() == ".json") names.push_back(name + "/" + it->path().stem().string());
   }
-  if (names.empty())
-    throw InvalidArgument(fmt::format("{}: no configs (*.json) there", folder.string()));
+  if (names.empty()) {
+    // Two of these folders are written by a script; say which.
+    const std::string writer = name == "tuning" ? "; data/tuning/generate writes them"
+                               : name == "khepera-factorial"
+                                   ? "; scripts/khepera-factorial writes them"
+                                   : "";
+    throw InvalidArgument(fmt::format("{}: no configs (*.json) there{}", folder.string(), writer));
+  }
   std::sort(names.begin(), names.end());
   return names;
 }

@@ -106,6 +106,11 @@ TEST(GgkReproduceTuning, NamesAMissingBenchmark) {
   const CommandResult r = Ggk("reproduce tuning --quick --data " + folder.File("data"));
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.err, HasSubstr("data/tuning/generate"));
+  // The Khepera's factorial is written by its script from the sensitivity study's results.
+  const CommandResult factorial =
+      Ggk("reproduce khepera-factorial --quick --data " + folder.File("data"));
+  EXPECT_EQ(factorial.status, 2);
+  EXPECT_THAT(factorial.err, HasSubstr("scripts/khepera-factorial writes them"));
 }
 
 }  // namespace
