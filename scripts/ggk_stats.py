@@ -118,3 +118,11 @@ def compare(ggk, table, a, b, metric, expect=None, goal=None, pool=False, margin
     if run.returncode != 0:
         _fail(f"{' '.join(command)}: {run.stderr.strip()}")
     return json.loads(run.stdout)["rows"]
+
+
+def interval(row, spec=".3g"):
+    """A ggk compare row's difference and 95% interval in the number format `spec`, or its exact
+    statement when the differences are one number."""
+    if row.get("constant"):
+        return f"{row['difference']:+{spec}} ({row['statement']})"
+    return f"{row['difference']:+{spec}} [{row['low']:{spec}}, {row['high']:{spec}}]"

@@ -62,13 +62,7 @@ Margin ParseMargin(const CompareFlags& flags) {
   const NumberRule rule =
       m.relative ? NumberRule{0.0, 1000.0, true, false} : NumberRule{0.0, 1e300, true, false};
   double value = 0.0;
-  std::size_t used = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !rule.Holds(value)) {
+  if (!ParseNumber(text, value) || !rule.Holds(value)) {
     throw InvalidArgument(fmt::format("--margin: must be a number {}{}, not '{}'", rule.Text(),
                                       m.relative ? " followed by %" : " (or a percentage)",
                                       flags.margin));
@@ -81,8 +75,8 @@ Margin ParseMargin(const CompareFlags& flags) {
 std::string RowVerdict(const CompareFlags& flags, const Margin& margin, const Comparison& c) {
   if (flags.expect.empty()) return "";
   if (flags.expect == "equivalent") {
+    // Constant differences have low = high = the difference, so the band decides them exactly.
     const double m = margin.For(c);
-    if (c.constant) return std::abs(c.difference) <= m ? "reproduced" : "not reproduced";
     return EquivalenceVerdict(c.low, c.high, -m, m);
   }
   return Verdict(c, flags.expect == "greater" ? 1 : -1, flags.confidence);

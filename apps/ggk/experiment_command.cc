@@ -55,42 +55,51 @@ std::string DefaultDataFolder() {
       "it with --data, for example --data data in a checkout");
 }
 
-// The reproductions of the paper's figures and the configs each runs.
+// A name of `ggk reproduce`: the configs it runs, named in `configs` or every config in
+// <data>/experiments/<name>/ (`folder`; `writer` names the script that writes that folder, if
+// one does), and whether `all` runs it (the paper's figures do; the studies beyond them run by
+// name).
+struct Reproduction {
+  std::string name;
+  std::vector<std::string> configs;
+  bool in_all = true;
+  bool folder = false;
+  std::string writer;
+};
+
 // In the order `all` runs them: the width study first, so the paper's headline comparison
 // (Figures 8-9) is the last table printed.
-const std::vector<std::pair<std::string, std::vector<std::string>>>& Reproductions() {
-  static const std::vector<std::pair<std::string, std::vector<std::string>>> table = {
-      {"sensitivity", {"sensitivity-sutton", "sensitivity-three_room"}},
-      {"fig1-4", {"fig1-4"}},
-      {"fig6-7", {"fig6-7-sutton", "fig6-7-three_room"}},
-      {"fig8-9", {"fig8-9-sutton", "fig8-9-three_room"}},
-      {"fig8-9-cutoffs", {"fig8-9-sutton-cutoffs", "fig8-9-three_room-cutoffs"}},
-      {"fig10", {"fig8-9-sutton", "fig8-9-three_room"}},
-      {"arm", {"fig11-13-arm", "fig11-13-arm-band"}},
-      {"arm-sweep", {"arm-sweep"}},
-      {"khepera", {"fig14-19-khepera"}},
+const std::vector<Reproduction>& Reproductions() {
+  static const std::vector<Reproduction> table = {
+      // name, configs, in `all`, a folder of configs, the script that writes the folder
+      {"sensitivity", {"sensitivity-sutton", "sensitivity-three_room"}, true, false, ""},
+      {"fig1-4", {"fig1-4"}, true, false, ""},
+      {"fig6-7", {"fig6-7-sutton", "fig6-7-three_room"}, true, false, ""},
+      {"fig8-9", {"fig8-9-sutton", "fig8-9-three_room"}, true, false, ""},
+      {"fig8-9-cutoffs", {"fig8-9-sutton-cutoffs", "fig8-9-three_room-cutoffs"}, false, false, ""},
+      {"fig10", {"fig8-9-sutton", "fig8-9-three_room"}, true, false, ""},
+      {"arm", {"fig11-13-arm", "fig11-13-arm-band"}, true, false, ""},
+      {"arm-sweep", {"arm-sweep"}, false, false, ""},
+      {"khepera", {"fig14-19-khepera"}, true, false, ""},
+      {"khepera-sensitivity", {}, false, true, ""},
+      {"khepera-factorial", {}, false, true, "scripts/khepera-factorial"},
+      {"tuning", {}, false, true, "data/tuning/generate"},
   };
   return table;
 }
 
-// The reproductions that are a folder of configs (not part of `all`): every config in
-// <data>/experiments/<name>/, by name. `tuning` is the width-selection benchmark (written by
-// data/tuning/generate), `khepera-sensitivity` the Khepera's reconstruction sweep and
-// `khepera-factorial` its second phase (written by scripts/khepera-factorial).
-std::vector<std::string> ConfigsIn(const std::string& data, const std::string& name) {
+// Every config in <data>/experiments/<r.name>/, by name, sorted.
+std::vector<std::string> ConfigsIn(const std::string& data, const Reproduction& r) {
   std::vector<std::string> names;
   std::error_code error;
-  const fs::path folder = fs::path(data) / "experiments" / name;
+  const fs::path folder = fs::path(data) / "experiments" / r.name;
   for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
-    if (it->path().extension() == ".json") names.push_back(name + "/" + it->path().stem().string());
+    if (it->path().extension() == ".json")
+      names.push_back(r.name + "/" + it->path().stem().string());
   }
   if (names.empty()) {
-    // Two of these folders are written by a script; say which.
-    const std::string writer = name == "tuning" ? "; data/tuning/generate writes them"
-                               : name == "khepera-factorial"
-                                   ? "; scripts/khepera-factorial writes them"
-                                   : "";
-    throw InvalidArgument(fmt::format("{}: no configs (*.json) there{}", folder.string(), writer));
+    throw InvalidArgument(fmt::format("{}: no configs (*.json) there{}", folder.string(),
+                                      r.writer.empty() ? "" : "; " + r.writer + " writes them"));
   }
   std::sort(names.begin(), names.end());
   return names;
@@ -409,9 +418,12 @@ void AddExperimentCommands(CLI::App& app) {
                    "influential settings; not part of all), sensitivity, tuning (the "
                    "width-selection benchmark over 40 room mazes, not part of all) or all")
       ->required()
-      ->check(CLI::IsMember({"fig1-4", "fig6-7", "fig8-9", "fig8-9-cutoffs", "fig10", "arm",
-                             "arm-sweep", "khepera", "khepera-sensitivity", "khepera-factorial",
-                             "sensitivity", "tuning", "all"}));
+      ->check(CLI::IsMember([] {
+        std::vector<std::string> names;
+        for (const Reproduction& r : Reproductions()) names.push_back(r.name);
+        names.push_back("all");
+        return names;
+      }()));
   reproduce->add_option("--out", rflags->out, "Parent folder of the results (default results/)");
   reproduce->add_option("--data", rflags->data,
                         "Folder with experiments/*.json and mazes/ (default: the data installed "
@@ -423,18 +435,15 @@ void AddExperimentCommands(CLI::App& app) {
                       "Fewer trials (each config's quick_trials), same figures");
   AddRankTimeout(*reproduce, *rflags);
   reproduce->callback([rflags] {
+    const std::string data = rflags->data.empty() ? DefaultDataFolder() : rflags->data;
     std::vector<std::string> configs;
-    for (const auto& [name, list] : Reproductions()) {
-      // `all` is the paper's figures; the studies beyond them run by name.
-      const bool study = name == "arm-sweep" || name == "fig8-9-cutoffs";
-      if (rflags->name == "all" ? study : name != rflags->name) continue;
-      for (const std::string& c : list) {
+    for (const Reproduction& r : Reproductions()) {
+      if (rflags->name == "all" ? !r.in_all : r.name != rflags->name) continue;
+      for (const std::string& c : r.folder ? ConfigsIn(data, r) : r.configs) {
         if (std::find(configs.begin(), configs.end(), c) == configs.end()) configs.push_back(c);
       }
     }
-    const std::string data = rflags->data.empty() ? DefaultDataFolder() : rflags->data;
     const bool benchmark = rflags->name == "tuning";
-    if (benchmark || rflags->name.starts_with("khepera-")) configs = ConfigsIn(data, rflags->name);
     const std::string parent = rflags->out.empty() ? "results" : rflags->out;
     WithRanks([&](MpiSession* session) {
       std::vector<TuningBenchmarkRow> rows;

@@ -13,15 +13,11 @@
 #include "ggk/core/mdp.h"
 
 namespace ggk::cli {
-namespace {
-
 bool ParseNumber(const std::string& text, double& value) {
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   return !text.empty() && ec == std::errc() && end == text.data() + text.size() &&
          std::isfinite(value);
 }
-
-}  // namespace
 
 std::pair<int, int> ParseWidthByHeight(const std::string& flag, const std::string& text, int min,
                                        int max) {

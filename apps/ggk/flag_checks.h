@@ -26,6 +26,10 @@ CLI::Validator Positive();
 /// A finite number with min <= x <= max: "must be from MIN to MAX, not X".
 CLI::Validator Between(double min, double max);
 
+/// Whether `text` is exactly one finite number (no spaces, no trailing characters); it goes to
+/// `value`. The parsing behind Rule and the flags that take more than a number (--margin 25%).
+bool ParseNumber(const std::string& text, double& value);
+
 /// A setting's one rule (NumberRule: the library's Validate and the config's key read the same
 /// constant): "must be RULE, not X".
 CLI::Validator Rule(const NumberRule& rule);

@@ -74,10 +74,6 @@ struct Topology {
   int obstacle_regions_at_edge = 0;
 };
 
-int LargestOf(const std::vector<int>& sizes) {
-  return sizes.empty() ? 0 : *std::max_element(sizes.begin(), sizes.end());
-}
-
 Topology TopologyOf(const Domain& domain) {
   Topology topology;
   const auto* moves = dynamic_cast<const DeterministicDomain*>(&domain);
@@ -92,7 +88,7 @@ Topology TopologyOf(const Domain& domain) {
   std::vector<int> sizes;
   ComponentLabels(Graph::Undirected(moves->num_states(), std::move(edges), domain.name()), &sizes);
   topology.components = static_cast<int>(sizes.size());
-  topology.largest_component = LargestOf(sizes);
+  topology.largest_component = sizes.empty() ? 0 : *std::max_element(sizes.begin(), sizes.end());
   const auto* arm = dynamic_cast<const ArmDomain*>(&domain);
   if (arm == nullptr) return topology;
   const int rows = arm->theta1().count;
@@ -115,11 +111,13 @@ Topology TopologyOf(const Domain& domain) {
     if (j + 1 < columns && at(i, j + 1) >= 0)
       touching.push_back({u, static_cast<NodeId>(at(i, j + 1)), 1.0});
   }
-  const std::vector<int> region = ComponentLabels(Graph::Undirected(
-      static_cast<NodeId>(colliding.size()), std::move(touching), "colliding configurations"));
-  std::vector<std::uint8_t> at_edge;
+  std::vector<int> region_sizes;
+  const std::vector<int> region =
+      ComponentLabels(Graph::Undirected(static_cast<NodeId>(colliding.size()), std::move(touching),
+                                        "colliding configurations"),
+                      &region_sizes);
+  std::vector<std::uint8_t> at_edge(region_sizes.size(), 0);
   for (std::size_t k = 0; k < colliding.size(); ++k) {
-    if (static_cast<std::size_t>(region[k]) >= at_edge.size()) at_edge.resize(region[k] + 1, 0);
     const auto [i, j] = colliding[k];
     if (i == 0 || j == 0 || i == rows - 1 || j == columns - 1) at_edge[region[k]] = 1;
   }

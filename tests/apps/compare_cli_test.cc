@@ -21,6 +21,14 @@ using testing::Ggk;
 using ::testing::HasSubstr;
 using testing::ReadAll;
 
+// `ggk compare RESULTS ARGS` exits 2 with `message` in its error.
+void ExpectCompareRefuses(const std::string& results, const std::string& args,
+                          const std::string& message) {
+  const CommandResult r = Ggk("compare " + results + " " + args);
+  EXPECT_EQ(r.status, 2) << args;
+  EXPECT_THAT(r.err, HasSubstr(message)) << args;
+}
+
 TEST(GgkCompare, PairedDifferencesMatchTheTrialsTable) {
   testing::TemporaryFolder folder;
   const std::string config = folder.Write(
@@ -63,9 +71,7 @@ TEST(GgkCompare, PairedDifferencesMatchTheTrialsTable) {
   // Text output too, and the rules.
   EXPECT_THAT(Ggk("compare " + folder.File("r") + " --a GGK --b OGK:5").out, HasSubstr("paired"));
   const auto fails = [&](const std::string& args, const std::string& message) {
-    const CommandResult r = Ggk("compare " + folder.File("r") + " " + args);
-    EXPECT_EQ(r.status, 2) << args;
-    EXPECT_THAT(r.err, HasSubstr(message)) << args;
+    ExpectCompareRefuses(folder.File("r"), args, message);
   };
   fails("--a GGK --b OGK", "OGK ran at 2 widths: give one, for example OGK:1");
   fails("--a GGK --b DW", "no trial of DW");
@@ -147,9 +153,7 @@ TEST(GgkCompare, SelectsANumberOfKernelsPairsAcrossTwoAndComparesTwoMetrics) {
       Ggk("compare " + folder.File("r") + " --a GGK:5@4 --b OGK@12 --metric mse");
   EXPECT_THAT(text.out, HasSubstr("4/12"));
   const auto fails = [&](const std::string& args, const std::string& message) {
-    const CommandResult r = Ggk("compare " + folder.File("r") + " " + args);
-    EXPECT_EQ(r.status, 2) << args;
-    EXPECT_THAT(r.err, HasSubstr(message)) << args;
+    ExpectCompareRefuses(folder.File("r"), args, message);
   };
   fails("--a GGK@0 --b OGK", "must be a positive integer");
   fails("--a GGK@x --b OGK", "must be a positive integer");
@@ -210,9 +214,7 @@ TEST(GgkCompare, EqualTrialsAreAnExactStatementAndEquivalenceNeedsTheIntervalInT
   EXPECT_EQ(row("--a GGK --b OGK --metric mse --expect equivalent --margin 1e6")["verdict"],
             "reproduced");
   const auto fails = [&](const std::string& args, const std::string& message) {
-    const CommandResult r = Ggk("compare " + folder.File("r") + " " + args);
-    EXPECT_EQ(r.status, 2) << args;
-    EXPECT_THAT(r.err, HasSubstr(message)) << args;
+    ExpectCompareRefuses(folder.File("r"), args, message);
   };
   fails("--a GGK --b OGK --expect equivalent", "--expect equivalent needs --margin");
   fails("--a GGK --b OGK --expect greater --margin 1", "--margin is only taken with --expect");
