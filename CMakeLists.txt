@@ -18,13 +18,17 @@ endif()
 option(GGK_BUILD_TESTS "Build the GoogleTest suite" ${_ggk_top})
 option(GGK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${_ggk_top})
 option(GGK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(GGK_FUZZ "Build the libFuzzer harnesses (clang only; scripts/fuzz)" OFF)
+option(GGK_FUZZ "Add libFuzzer coverage and the fuzz harnesses to the sanitizer build (clang)" OFF)
 option(GGK_WERROR "Treat compiler warnings on ggk's own targets as errors (CI)" OFF)
+if(GGK_FUZZ AND NOT (GGK_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
+  message(FATAL_ERROR "ggk: GGK_FUZZ=ON needs GGK_SANITIZE=ON and clang (the dev preset sets "
+    "all three; this build has GGK_SANITIZE=${GGK_SANITIZE} and ${CMAKE_CXX_COMPILER_ID})")
+endif()
 # The Python package needs position-independent static libraries; the sanitizer and fuzz builds
 # skip it (an ASan-instrumented extension needs an instrumented interpreter), and its tests run
 # in the release build.
 set(_ggk_python_default ON)
-if(GGK_SANITIZE OR GGK_FUZZ)
+if(GGK_SANITIZE)
   set(_ggk_python_default OFF)
 endif()
 option(GGK_PYTHON "Build the Python package ggk (pybind11)" ${_ggk_python_default})
@@ -40,13 +44,15 @@ include(cmake/GgkTargets.cmake)
 
 add_subdirectory(core)
 add_subdirectory(graph)
+add_subdirectory(domains)
 add_subdirectory(bases)
 add_subdirectory(solvers)
 add_subdirectory(validation)
 
 add_library(ggk INTERFACE)
 add_library(ggk::ggk ALIAS ggk)
-target_link_libraries(ggk INTERFACE ggk_core ggk_graph ggk_bases ggk_solvers ggk_validation)
+target_link_libraries(ggk INTERFACE ggk_core ggk_graph ggk_domains ggk_bases ggk_solvers
+  ggk_validation)
 set_target_properties(ggk PROPERTIES EXPORT_NAME ggk)
 install(TARGETS ggk EXPORT ggkTargets)
 

@@ -15,13 +15,6 @@ if(_ggk_source_from_build MATCHES "^(\\.\\./)*\\.\\.$")
   target_compile_options(ggk_build_flags INTERFACE -ffile-prefix-map=${_ggk_source_from_build}/=)
 endif()
 target_link_options(ggk_build_flags INTERFACE ${GGK_LINK_OPTIONS})
-if(GGK_FUZZ)
-  # Coverage for libFuzzer in every ggk library; the harnesses link -fsanitize=fuzzer. Line
-  # tables only: a finding's stack trace keeps file:line, and the build is a quarter faster.
-  target_compile_options(ggk_build_flags INTERFACE -O1 -gline-tables-only
-    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
-  target_link_options(ggk_build_flags INTERFACE -fsanitize=address,undefined)
-endif()
 if(GGK_WERROR)
   target_compile_options(ggk_build_flags INTERFACE -Werror)
 endif()
@@ -29,8 +22,8 @@ if(GGK_SANITIZE)
   # -O1 as the sanitizer documentation recommends: Eigen at -O0 makes the dense tests 10x slower.
   # -g1 (line tables): the sanitizers' stack traces keep file:line, and the CLI's files compile
   # 28% faster than with full debug information (sp_command.cc: 28 s against 39 s).
-  target_compile_options(ggk_build_flags INTERFACE -O1 -g1
-    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_compile_options(ggk_build_flags INTERFACE -O1 -g1 -fsanitize=address,undefined
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(ggk_build_flags INTERFACE -fsanitize=address,undefined)
   # Executables without PIE: the instrumented ggk carries 36 MB of relative relocations (ASan's
   # global descriptors, UBSan's type data) that the loader applied at every start, 0.5 s a run
@@ -39,6 +32,23 @@ if(GGK_SANITIZE)
   target_link_options(ggk_build_flags INTERFACE
     $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-no-pie>)
 endif()
+
+# ggk_fuzz_coverage(<target> [SOURCES <file>...]): with GGK_FUZZ, libFuzzer's coverage
+# (-fsanitize=fuzzer-no-link: edge counters and comparison tracing) in the target's units, or only
+# in the listed ones. The sanitizer build is the fuzz build (one compile of the libraries for the
+# suite and the harnesses), so coverage goes where the harnesses parse, not into the numerics:
+# in every unit it made the sanitizer suite 27% slower (218 s against 172 s; two tests past 30 s).
+function(ggk_fuzz_coverage target)
+  if(NOT GGK_FUZZ)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+  if(ARG_SOURCES)
+    set_source_files_properties(${ARG_SOURCES} PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+  else()
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+endfunction()
 
 include(GNUInstallDirs)
 

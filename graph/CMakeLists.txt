@@ -7,7 +7,6 @@ ggk_add_module(graph
     src/fibonacci_heap.cc
     src/graph.cc
     src/graph_file.cc
-    src/grid_graph.cc
     src/knn_graph.cc
     src/landmark_index.cc
     src/matrix_market.cc
@@ -18,3 +17,6 @@ ggk_add_module(graph
     src/shortest_path_tree.cc
   DEPENDS ggk::core Threads::Threads
   PRIVATE_DEPENDS nanoflann::nanoflann)
+# The graph file readers the fuzz harnesses reach (tests/fuzz), not the engines.
+ggk_fuzz_coverage(ggk_graph SOURCES src/dimacs.cc src/matrix_market.cc src/node_pairs.cc
+  src/graph_file.cc)

@@ -10,7 +10,8 @@ pybind11_add_module(ggk_python MODULE NO_EXTRAS
   src/bind_graphs.cc
   src/bind_bases.cc
   src/bind_learning.cc
-  src/bind_continuous.cc)
+  src/bind_continuous.cc
+  src/bind_environments.cc)
 target_link_libraries(ggk_python PRIVATE ggk::ggk ggk_build_flags)
 set_target_properties(ggk_python PROPERTIES
   OUTPUT_NAME _ggk

@@ -14,3 +14,5 @@ ggk_add_module(solvers
     src/width_tuner.cc
   DEPENDS ggk::bases
   PRIVATE_DEPENDS SuiteSparse::UMFPACK SuiteSparse::SPQR Ceres::ceres)
+# The model reader the fuzz harnesses reach (tests/fuzz), not the solvers.
+ggk_fuzz_coverage(ggk_solvers SOURCES src/continuous_model.cc)

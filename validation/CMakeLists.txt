@@ -5,6 +5,7 @@ ggk_add_module(validation
     src/experiment.cc
     src/experiment_config.cc
     src/experiment_summary.cc
+    src/grid_reference.cc
     src/method_comparison.cc
     src/policy_error_record.cc
     src/policy_metrics.cc
@@ -17,5 +18,7 @@ ggk_add_module(validation
     src/tuning_benchmark.cc
     src/tuning_comparison.cc
     src/tuned_trial.cc
-  DEPENDS ggk::solvers
+  DEPENDS ggk::solvers ggk::domains
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
+# The config reader the fuzz harnesses reach (tests/fuzz).
+ggk_fuzz_coverage(ggk_validation SOURCES src/experiment_config.cc)

@@ -12,6 +12,7 @@ add_executable(ggk_cli
   mpi_session.cc
   policy_command.cc
   progress_lines.cc
+  reference_command.cc
   sample_command.cc
   solve_command.cc
   sp_command.cc

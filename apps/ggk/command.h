@@ -26,5 +26,6 @@ void AddTuneCommand(CLI::App& app);
 void AddPolicyCommand(CLI::App& app);
 void AddCompareCommand(CLI::App& app);
 void AddMazeCommand(CLI::App& app);
+void AddReferenceCommand(CLI::App& app);
 
 }  // namespace ggk::cli

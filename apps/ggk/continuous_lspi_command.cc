@@ -7,15 +7,18 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "ggk/core/atomic_file.h"
-#include "ggk/core/domain_spec.h"
 #include "ggk/core/error.h"
 #include "ggk/core/random_walk_sampler.h"
 #include "ggk/core/stopwatch.h"
+#include "ggk/domains/domain_spec.h"
+#include "ggk/domains/state_space_domain.h"
 #include "ggk/validation/continuous_rollout.h"
 #include "ggk/validation/continuous_trial.h"
+#include "ggk/validation/grid_reference.h"
 #include "lspi_flags.h"
 
 namespace ggk::cli {
@@ -75,6 +78,26 @@ void RunContinuousLspi(const LspiFlags& flags) {
   if (!flags.test_domain.empty() && !testing) {
     throw InvalidArgument(fmt::format(
         "--test-domain {} has no test start (its file gives no \"start\")", flags.test_domain));
+  }
+  // The reference V* of a testbed, read before anything is learned so that a wrong file stops the
+  // run at once.
+  std::optional<GridReference> reference;
+  const auto* state_space = dynamic_cast<const StateSpaceDomain*>(domain.get());
+  if (!flags.reference.empty()) {
+    if (state_space == nullptr) {
+      throw InvalidArgument(
+          "--reference needs a --domain that a grid reference exists for (mountain-car, "
+          "puddle-world, inverted-pendulum, acrobot)");
+    }
+    reference = GridReference::ReadFile(flags.reference, *state_space);
+    if (reference->gamma() != flags.gamma) {
+      throw InvalidArgument(fmt::format(
+          "--reference {} was computed with gamma {}, this run has --gamma {}: V-hat and V* "
+          "would not be values of the same task",
+          flags.reference, reference->gamma(), flags.gamma));
+    }
+  } else if (flags.given.contains("--eval-states")) {
+    throw InvalidArgument("--eval-states applies with --reference");
   }
   if (!flags.trajectory_out.empty() && !testing) {
     throw InvalidArgument(
@@ -150,6 +173,25 @@ void RunContinuousLspi(const LspiFlags& flags) {
     Rng rng = Rng::ForStream(flags.sampling.seed, 0, StreamPurpose::kTest);
     test = TestContinuousPolicy(*learned.model, *tester, rng);
   }
+  // V-hat = max_a Q-hat against the reference's V* on the domain's fixed evaluation states.
+  double reference_mse = 0.0;
+  double reference_max_error = 0.0;
+  std::size_t evaluated = 0;
+  if (reference) {
+    const std::vector<Eigen::VectorXd> states = state_space->EvaluationStates(flags.eval_states);
+    ContinuousKernelBasis::PointMatrix points(static_cast<Eigen::Index>(states.size()),
+                                              state_space->dimension());
+    for (std::size_t i = 0; i < states.size(); ++i)
+      points.row(static_cast<Eigen::Index>(i)) = states[i].transpose();
+    const Eigen::MatrixXd q = learned.model->QValues(points, flags.threads);
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      const double error =
+          q.row(static_cast<Eigen::Index>(i)).maxCoeff() - reference->Value(states[i]);
+      reference_mse += error * error / static_cast<double>(states.size());
+      reference_max_error = std::max(reference_max_error, std::abs(error));
+    }
+    evaluated = states.size();
+  }
   std::vector<ContinuousStep> trajectory;
   if (!flags.trajectory_out.empty()) {
     Rng rng = Rng::ForStream(flags.sampling.seed, 1, StreamPurpose::kTest);
@@ -220,7 +262,17 @@ void RunContinuousLspi(const LspiFlags& flags) {
       j["test_score"] = test.score;
       j["test_scores"] = test.scores;
       j["test_failures"] = test.failures;
+      j["test_successes"] = test.successes;
+      j["test_mean_steps"] = test.mean_steps;
       j["test_steps"] = tester->test_protocol()->steps;
+    }
+    if (reference) {
+      j["reference"] = {{"file", flags.reference},
+                        {"resolution", reference->resolution()},
+                        {"converged", reference->converged()},
+                        {"evaluation_states", evaluated},
+                        {"mse", reference_mse},
+                        {"max_abs_error", reference_max_error}};
     }
     if (!trajectory.empty()) j["trajectory_steps"] = trajectory.size();
     std::cout << j.dump() << '\n';
@@ -244,10 +296,17 @@ void RunContinuousLspi(const LspiFlags& flags) {
       units.graph_ms, learned.basis_ms, learned.lspi_ms, total_ms);
   if (testing) {
     std::cout << fmt::format(
-        "test in {}: mean score {:.2f} over {} runs of {} steps ({} ended "
-        "in a collision)\n",
+        "test in {}: mean score {:.2f} over {} runs of at most {} steps ({} failed, {} reached "
+        "a terminal state, {:.1f} steps on average)\n",
         tester->name(), test.score, test.scores.size(), tester->test_protocol()->steps,
-        test.failures);
+        test.failures, test.successes, test.mean_steps);
+  }
+  if (reference) {
+    std::cout << fmt::format(
+        "against the reference {} ({} grid): MSE of V-hat {:.4g} on {} evaluation states (largest "
+        "error {:.4g})\n",
+        flags.reference, fmt::join(reference->resolution(), "x"), reference_mse, evaluated,
+        reference_max_error);
   }
   for (const std::string& w : warnings) std::cout << "warning: " << w << '\n';
   if (!flags.model_out.empty()) std::cout << "wrote " << flags.model_out << '\n';

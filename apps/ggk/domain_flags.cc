@@ -3,10 +3,10 @@
 #include <fmt/format.h>
 
 #include "flag_checks.h"
-#include "ggk/core/domain_spec.h"
 #include "ggk/core/error.h"
 #include "ggk/core/input_file.h"
 #include "ggk/core/random_walk_sampler.h"
+#include "ggk/domains/domain_spec.h"
 
 namespace ggk::cli {
 

@@ -19,22 +19,42 @@ bool ParseNumber(const std::string& text, double& value) {
          std::isfinite(value);
 }
 
+std::vector<int> ParseDimensions(const std::string& flag, const std::string& text, int count,
+                                 int min, int max) {
+  std::vector<int> out;
+  std::size_t start = 0;
+  bool ok = true;
+  while (ok) {
+    const std::size_t x = text.find('x', start);
+    const std::string part = text.substr(start, x == std::string::npos ? x : x - start);
+    int value = 0;
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+    ok = !part.empty() && ec == std::errc() && end == part.data() + part.size() && value >= min &&
+         value <= max;
+    out.push_back(value);
+    if (x == std::string::npos) break;
+    start = x + 1;
+  }
+  if (!ok || static_cast<int>(out.size()) != count) {
+    std::string form = "N";
+    for (int i = 1; i < count; ++i) form += "xN";
+    throw InvalidArgument(
+        fmt::format("{} '{}' is not {} ({} whole number{} from {} to {}, joined by 'x')", flag,
+                    Printable(text), form, count, count == 1 ? "" : "s", min, max));
+  }
+  return out;
+}
+
 std::pair<int, int> ParseWidthByHeight(const std::string& flag, const std::string& text, int min,
                                        int max) {
-  const auto whole = [](const std::string& part, int* value) {
-    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), *value);
-    return !part.empty() && ec == std::errc() && end == part.data() + part.size();
-  };
-  const std::size_t x = text.find('x');
-  int w = 0;
-  int h = 0;
-  if (x == std::string::npos || !whole(text.substr(0, x), &w) || !whole(text.substr(x + 1), &h) ||
-      w < min || h < min || w > max || h > max) {
+  try {
+    const std::vector<int> d = ParseDimensions(flag, text, 2, min, max);
+    return {d[0], d[1]};
+  } catch (const InvalidArgument&) {
     throw InvalidArgument(fmt::format(
         "{} '{}' is not WIDTHxHEIGHT with both whole numbers from {} to {} (e.g. 30x20)", flag,
         Printable(text), min, max));
   }
-  return {w, h};
 }
 
 CLI::Validator IntegerIn(std::int64_t min, std::int64_t max) {

@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "ggk/core/number_rule.h"
 
@@ -50,6 +51,11 @@ CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t& seed, const std::st
 /// gets a one-line InvalidArgument naming `flag`, the value and the rule.
 std::pair<int, int> ParseWidthByHeight(const std::string& flag, const std::string& text, int min,
                                        int max);
+
+/// "N1xN2x...": exactly `count` whole numbers in [min, max] joined by 'x' (500x500, 20x20x20x20);
+/// otherwise a one-line InvalidArgument naming `flag`, the value and the rule.
+std::vector<int> ParseDimensions(const std::string& flag, const std::string& text, int count,
+                                 int min, int max);
 
 /// Adds `--gamma` (0 <= gamma < 1, default 0.9 shown).
 CLI::Option* AddGammaOption(CLI::App* command, double& gamma);

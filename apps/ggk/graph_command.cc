@@ -12,8 +12,8 @@
 #include "domain_flags.h"
 #include "flag_checks.h"
 #include "ggk/core/error.h"
+#include "ggk/domains/grid_graph.h"
 #include "ggk/graph/graph_file.h"
-#include "ggk/graph/grid_graph.h"
 #include "ggk/graph/knn_graph.h"
 #include "ggk/graph/sample_graph.h"
 

@@ -13,8 +13,8 @@
 #include "domain_flags.h"
 #include "flag_checks.h"
 #include "ggk/core/atomic_file.h"
-#include "ggk/core/deterministic_domain.h"
 #include "ggk/core/error.h"
+#include "ggk/domains/deterministic_domain.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/policy_metrics.h"
 #include "ggk/validation/state_table.h"
@@ -55,6 +55,8 @@ void Run(const LspiFlags& flags) {
   for (const auto& [set, name] : {std::pair{!flags.model_out.empty(), "--model-out"},
                                   std::pair{!flags.q_out.empty(), "--q-out"},
                                   std::pair{!flags.test_domain.empty(), "--test-domain"},
+                                  std::pair{!flags.reference.empty(), "--reference"},
+                                  std::pair{flags.given.contains("--eval-states"), "--eval-states"},
                                   std::pair{flags.actions != 0, "--actions"},
                                   std::pair{flags.trajectory_steps != 0, "--trajectory-steps"}}) {
     if (set) {
@@ -337,6 +339,15 @@ void AddLspiCommand(CLI::App& app) {
                    "Continuous states: steps of --trajectory-out from the test start (default: "
                    "the test's step cap); collisions stop a move, not the run (map building)")
       ->check(IntegerIn(1, 1000000));
+  command->add_option("--reference", flags->reference,
+                      "Continuous testbeds: a grid reference of the --domain (ggk reference "
+                      "--out) with the same --gamma; reports the MSE of V-hat = max_a Q-hat "
+                      "against its V* on the evaluation states");
+  command
+      ->add_option("--eval-states", flags->eval_states,
+                   "With --reference: how many of the domain's fixed evaluation states")
+      ->capture_default_str()
+      ->check(IntegerIn(1, 10'000'000));
   command
       ->add_option("--threads", flags->threads,
                    "Continuous states: threads of the feature computations (0 = all); "

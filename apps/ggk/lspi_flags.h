@@ -42,6 +42,8 @@ struct LspiFlags {
   std::string q_out;
   std::string test_domain;
   int trajectory_steps = 0;
+  std::string reference;
+  int eval_states = 1000;
   int threads = 1;
   // The options given on the command line ("--sigma"), to refuse those that do not apply.
   std::set<std::string> given;

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   ggk::cli::AddPolicyCommand(app);
   ggk::cli::AddCompareCommand(app);
   ggk::cli::AddMazeCommand(app);
+  ggk::cli::AddReferenceCommand(app);
   ggk::RemoveTemporaryFilesOnSignal();
   if (argc > 1 && argv[1][0] != '-') {
     const std::string name = argv[1];

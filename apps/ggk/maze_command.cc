@@ -10,8 +10,8 @@
 #include "flag_checks.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
-#include "ggk/core/random_maze.h"
-#include "ggk/core/room_maze.h"
+#include "ggk/domains/random_maze.h"
+#include "ggk/domains/room_maze.h"
 
 namespace ggk::cli {
 namespace {

@@ -15,11 +15,11 @@
 #include "command.h"
 #include "domain_flags.h"
 #include "flag_checks.h"
-#include "ggk/core/arm_domain.h"
 #include "ggk/core/atomic_file.h"
-#include "ggk/core/deterministic_domain.h"
 #include "ggk/core/error.h"
-#include "ggk/core/grid_world.h"
+#include "ggk/domains/arm_domain.h"
+#include "ggk/domains/deterministic_domain.h"
+#include "ggk/domains/grid_world.h"
 #include "ggk/graph/components.h"
 #include "ggk/solvers/exact_solver.h"
 
@@ -64,9 +64,10 @@ void WriteSolutionCsv(const std::string& path, const Domain& domain,
   });
 }
 
-// The shape of a deterministic domain's state space: the connected components of its moves (a
-// move and its reverse are one edge) and, for the arm, the regions of colliding configurations in
-// the joint grid (4-neighbour) and how many of them touch an edge of the joint ranges.
+// The shape of a finite domain's state space: the connected components of its moves (a move and
+// its reverse are one edge; a stochastic domain's moves are its true model's transitions) and, for
+// the arm, the regions of colliding configurations in the joint grid (4-neighbour) and how many of
+// them touch an edge of the joint ranges.
 struct Topology {
   int components = 0;
   int largest_component = 0;
@@ -76,17 +77,32 @@ struct Topology {
 
 Topology TopologyOf(const Domain& domain) {
   Topology topology;
-  const auto* moves = dynamic_cast<const DeterministicDomain*>(&domain);
-  if (moves == nullptr) return topology;
   std::vector<Arc> edges;
-  for (StateId s = 0; s < moves->num_states(); ++s) {
-    for (ActionId a = 0; a < moves->num_actions(); ++a) {
-      const StateId next = moves->Successor(s, a);
-      if (next >= 0) edges.push_back({static_cast<NodeId>(s), static_cast<NodeId>(next), 1.0});
+  if (const auto* moves = dynamic_cast<const DeterministicDomain*>(&domain)) {
+    for (StateId s = 0; s < moves->num_states(); ++s) {
+      for (ActionId a = 0; a < moves->num_actions(); ++a) {
+        const StateId next = moves->Successor(s, a);
+        if (next >= 0) edges.push_back({static_cast<NodeId>(s), static_cast<NodeId>(next), 1.0});
+      }
+    }
+  } else {
+    // A stochastic domain (the chain walk): every transition of its true model with a non-zero
+    // probability; the model is freed before the solve builds its own.
+    const Mdp mdp = domain.TrueMdp(0.0);
+    for (ActionId a = 0; a < mdp.num_actions(); ++a) {
+      const Mdp::TransitionMatrix& p = mdp.transitions(a);
+      for (int s = 0; s < p.outerSize(); ++s) {
+        for (Mdp::TransitionMatrix::InnerIterator it(p, s); it; ++it) {
+          if (it.value() > 0.0 && it.col() != s)
+            edges.push_back({static_cast<NodeId>(s), static_cast<NodeId>(it.col()), 1.0});
+        }
+      }
     }
   }
   std::vector<int> sizes;
-  ComponentLabels(Graph::Undirected(moves->num_states(), std::move(edges), domain.name()), &sizes);
+  ComponentLabels(
+      Graph::Undirected(static_cast<NodeId>(domain.num_states()), std::move(edges), domain.name()),
+      &sizes);
   topology.components = static_cast<int>(sizes.size());
   topology.largest_component = sizes.empty() ? 0 : *std::max_element(sizes.begin(), sizes.end());
   const auto* arm = dynamic_cast<const ArmDomain*>(&domain);

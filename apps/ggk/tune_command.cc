@@ -13,7 +13,7 @@
 #include "command.h"
 #include "domain_flags.h"
 #include "flag_checks.h"
-#include "ggk/core/deterministic_domain.h"
+#include "ggk/domains/deterministic_domain.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/tuned_trial.h"
 

@@ -16,8 +16,8 @@
 #include "ggk/bases/geodesic_gaussian_basis.h"
 #include "ggk/bases/laplacian_eigen_basis.h"
 #include "ggk/bases/ordinary_gaussian_basis.h"
-#include "ggk/core/random_maze.h"
-#include "ggk/graph/grid_graph.h"
+#include "ggk/domains/grid_graph.h"
+#include "ggk/domains/random_maze.h"
 
 namespace {
 

@@ -31,8 +31,8 @@
 #include <vector>
 
 #include "ggk/core/error.h"
+#include "ggk/domains/grid_graph.h"
 #include "ggk/graph/graph_file.h"
-#include "ggk/graph/grid_graph.h"
 #include "ggk/graph/knn_graph.h"
 #include "ggk/graph/node_pairs.h"
 #include "ggk/graph/shortest_path_engine.h"

@@ -8,8 +8,8 @@
 #include <map>
 #include <memory>
 
-#include "ggk/core/grid_world.h"
-#include "ggk/core/random_maze.h"
+#include "ggk/domains/grid_world.h"
+#include "ggk/domains/random_maze.h"
 #include "ggk/solvers/policy_iteration.h"
 #include "ggk/solvers/value_iteration.h"
 

@@ -13,6 +13,20 @@ std::vector<ActionId> Domain::AllowedActions(StateId s) const {
   return actions;
 }
 
+std::vector<StateId> Domain::StartStates() const {
+  std::vector<StateId> starts;
+  for (StateId s = 0; s < num_states(); ++s) {
+    if (IsGoal(s)) continue;
+    for (ActionId a = 0; a < num_actions(); ++a) {
+      if (IsAllowed(s, a)) {
+        starts.push_back(s);
+        break;
+      }
+    }
+  }
+  return starts;
+}
+
 std::string Domain::CoordinateHeader() const {
   return fmt::format("{}", fmt::join(CoordinateNames(), ","));
 }

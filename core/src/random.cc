@@ -1,5 +1,7 @@
 #include "ggk/core/random.h"
 
+#include <cmath>
+
 namespace ggk {
 namespace {
 __extension__ using Uint128 = unsigned __int128;
@@ -53,5 +55,14 @@ std::uint64_t Rng::UniformInt(std::uint64_t n) {
 }
 
 double Rng::UniformDouble() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
+
+double Rng::Normal() {
+  for (;;) {
+    const double u = 2.0 * UniformDouble() - 1.0;
+    const double v = 2.0 * UniformDouble() - 1.0;
+    const double r = u * u + v * v;
+    if (r > 0.0 && r < 1.0) return u * std::sqrt(-2.0 * std::log(r) / r);
+  }
+}
 
 }  // namespace ggk

@@ -35,12 +35,9 @@ std::string Protocol(const RandomWalkSampler::Options& options) {
 SampleSet RandomWalkSampler::Sample(const Domain& domain, Rng& rng) const {
   Memory().Check(Protocol(options_));
   const int n = domain.num_states();
-  std::vector<StateId> starts;
+  const std::vector<StateId> starts = domain.StartStates();
   std::vector<std::vector<ActionId>> allowed(n);
-  for (StateId s = 0; s < n; ++s) {
-    allowed[s] = domain.AllowedActions(s);
-    if (!domain.IsGoal(s) && !allowed[s].empty()) starts.push_back(s);
-  }
+  for (StateId s = 0; s < n; ++s) allowed[s] = domain.AllowedActions(s);
   if (starts.empty()) {
     throw InvalidArgument(fmt::format(
         "{}: no start state for random walks (every state is a goal or has no allowed action)",

@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "ggk/core/error.h"
-#include "ggk/core/grid_world.h"
+#include "ggk/domains/grid_world.h"
 #include "ggk/solvers/exact_solver.h"
 
 int main(int argc, char** argv) {

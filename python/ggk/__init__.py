@@ -36,15 +36,16 @@ from ._ggk import (  # noqa: F401
     shortest_paths,
     solve,
 )
-from ._environments import Policy, collect  # noqa: F401
+from ._environments import Box, Discrete, Env, Policy, collect, make  # noqa: F401
 from ._graphs import _from_scipy, _to_scipy
 
 __all__ = [
-    "ContinuousKernels", "ContinuousModel", "ContinuousResult", "ContinuousSampleSet", "DiffusionWavelets",
-    "Discretization", "Domain", "GeodesicGaussian", "Graph", "LaplacianEigen", "LspiResult",
-    "NumericalError", "OrdinaryGaussian", "ParseError", "Policy", "SampleSet", "Solution",
-    "StateBasis", "collect", "discretize", "load_domain", "load_maze", "lspi", "lspi_continuous",
-    "run_experiment", "sample", "shortest_paths", "solve", "tune",
+    "Box", "ContinuousKernels", "ContinuousModel", "ContinuousResult", "ContinuousSampleSet",
+    "DiffusionWavelets", "Discrete", "Discretization", "Domain", "Env", "GeodesicGaussian",
+    "Graph", "LaplacianEigen", "LspiResult", "NumericalError", "OrdinaryGaussian", "ParseError",
+    "Policy", "SampleSet", "Solution", "StateBasis", "collect", "discretize", "load_domain",
+    "load_maze", "lspi", "lspi_continuous", "make", "run_experiment", "sample", "shortest_paths",
+    "solve", "tune",
 ]
 
 Graph.from_scipy = staticmethod(_from_scipy)

@@ -97,3 +97,95 @@ class Policy:
 
     def __repr__(self):
         return f"<ggk.Policy over a {self.model.basis} model with {self.model.num_actions} actions>"
+
+
+class Discrete:
+    """The action space (and a finite domain's observation space) of a ggk environment: the
+    integers 0..n-1, Gymnasium's Discrete without Gymnasium."""
+
+    def __init__(self, n):
+        self.n = int(n)
+        self.shape = ()
+
+    def contains(self, x):
+        """Whether x is an integer in 0..n-1."""
+        import operator
+
+        try:
+            return 0 <= operator.index(x) < self.n
+        except TypeError:
+            return False
+
+    def __repr__(self):
+        return f"Discrete({self.n})"
+
+
+class Box:
+    """The observation space of a continuous ggk environment: the box [low, high] of float64
+    vectors, Gymnasium's Box without Gymnasium."""
+
+    def __init__(self, low, high):
+        import numpy as np
+
+        self.low = np.asarray(low, dtype=np.float64)
+        self.high = np.asarray(high, dtype=np.float64)
+        self.shape = self.low.shape
+        self.dtype = np.float64
+
+    def contains(self, x):
+        """Whether x is a vector of the box's shape inside [low, high]."""
+        import numpy as np
+
+        x = np.asarray(x, dtype=np.float64)
+        return x.shape == self.shape and bool(np.all(x >= self.low) and np.all(x <= self.high))
+
+    def __repr__(self):
+        return f"Box({self.low.tolist()}, {self.high.tolist()})"
+
+
+class Env:
+    """A ggk domain as an environment with the Gymnasium convention (ggk.make): reset(seed=None)
+    -> (observation, info), step(action) -> (observation, reward, terminated, truncated, info).
+
+    Finite domains (maze:, arm:, chain) observe the state id (observation_space Discrete(n));
+    continuous ones (khepera:, mountain-car, puddle-world, inverted-pendulum, acrobot) observe the
+    state vector (observation_space Box(low, high)). An episode is truncated after
+    max_episode_steps steps (default: the domain's test length for continuous domains, none for
+    finite ones). info carries "failed" for continuous steps (a collision, a fall). One seed
+    determines every episode: make(spec, seed=s), or reset(seed=s) to restart the stream."""
+
+    def __init__(self, spec, seed=0, goal="absorbing", max_episode_steps=None):
+        from ._ggk import _Environment
+
+        self._env = _Environment(str(spec), int(seed), str(goal), max_episode_steps)
+        self.action_space = Discrete(self._env.num_actions)
+        if self._env.discrete:
+            self.observation_space = Discrete(self._env.num_states)
+        else:
+            low, high = self._env.bounds
+            self.observation_space = Box(low, high)
+        self.spec = self._env.spec
+        self.max_episode_steps = self._env.max_episode_steps
+        self.action_names = list(self._env.action_names)
+
+    def reset(self, seed=None, options=None):
+        """Starts an episode: (observation, info). A seed restarts the environment's stream; without
+        one the stream goes on. `options` is accepted for Gymnasium's signature and unused."""
+        return self._env.reset(seed=None if seed is None else int(seed))
+
+    def step(self, action):
+        """Takes `action`: (observation, reward, terminated, truncated, info). Raises ValueError
+        for an action out of range or not allowed, and after the episode has ended."""
+        return self._env.step(int(action))
+
+    def close(self):
+        """Nothing to release (Gymnasium's signature)."""
+
+    def __repr__(self):
+        return f"<ggk.Env {self.spec}: {self.observation_space}, {self.action_space}>"
+
+
+def make(spec, seed=0, goal="absorbing", max_episode_steps=None):
+    """The environment of a ggk domain spec, for example ggk.make("mountain-car", seed=1),
+    ggk.make("maze:data/mazes/sutton.txt") or ggk.make("chain"); see Env."""
+    return Env(spec, seed=seed, goal=goal, max_episode_steps=max_episode_steps)

@@ -7,12 +7,12 @@
 
 #include "bindings.h"
 #include "ggk/core/domain.h"
-#include "ggk/core/domain_spec.h"
 #include "ggk/core/error.h"
 #include "ggk/core/mdp.h"
 #include "ggk/core/random.h"
 #include "ggk/core/random_walk_sampler.h"
 #include "ggk/core/sample_set.h"
+#include "ggk/domains/domain_spec.h"
 #include "ggk/solvers/exact_solver.h"
 
 namespace ggk::python {

@@ -22,6 +22,7 @@ void BindGraphs(py::module_& m);
 void BindBases(py::module_& m);
 void BindLearning(py::module_& m);
 void BindContinuous(py::module_& m);
+void BindEnvironments(py::module_& m);
 
 // The discount factor every learning call takes: gamma in [0, 1).
 inline void CheckGamma(double gamma) {

@@ -14,4 +14,5 @@ PYBIND11_MODULE(_ggk, m) {
   ggk::python::BindBases(m);
   ggk::python::BindLearning(m);
   ggk::python::BindContinuous(m);
+  ggk::python::BindEnvironments(m);
 }

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "ggk/core/arm_domain.h"
+#include "ggk/domains/arm_domain.h"
 #include "testing/cli_runner.h"
 #include "testing/test_support.h"
 

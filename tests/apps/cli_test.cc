@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "ggk/core/grid_world.h"
 #include "ggk/core/sample_set.h"
+#include "ggk/domains/grid_world.h"
 #include "testing/cli_runner.h"
 #include "testing/test_support.h"
 

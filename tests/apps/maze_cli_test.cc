@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "ggk/core/grid_world.h"
+#include "ggk/domains/grid_world.h"
 #include "testing/cli_runner.h"
 #include "testing/test_support.h"
 

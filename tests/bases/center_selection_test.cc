@@ -8,7 +8,7 @@
 #include <set>
 
 #include "ggk/core/error.h"
-#include "ggk/graph/grid_graph.h"
+#include "ggk/domains/grid_graph.h"
 #include "ggk/graph/shortest_path_engine.h"
 #include "testing/test_support.h"
 

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "ggk/core/error.h"
-#include "ggk/core/random_maze.h"
-#include "ggk/graph/grid_graph.h"
+#include "ggk/domains/grid_graph.h"
+#include "ggk/domains/random_maze.h"
 #include "testing/test_support.h"
 
 namespace ggk {

@@ -9,7 +9,7 @@
 #include "ggk/bases/ordinary_gaussian_basis.h"
 #include "ggk/core/error.h"
 #include "ggk/core/random_walk_sampler.h"
-#include "ggk/graph/grid_graph.h"
+#include "ggk/domains/grid_graph.h"
 #include "ggk/graph/sample_graph.h"
 #include "testing/graph_oracles.h"
 #include "testing/test_support.h"

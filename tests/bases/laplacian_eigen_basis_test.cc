@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "ggk/core/error.h"
-#include "ggk/core/random_maze.h"
 #include "ggk/core/random_walk_sampler.h"
-#include "ggk/graph/grid_graph.h"
+#include "ggk/domains/grid_graph.h"
+#include "ggk/domains/random_maze.h"
 #include "ggk/graph/sample_graph.h"
 #include "testing/test_support.h"
 

@@ -7,9 +7,9 @@
 #include <string>
 
 #include "ggk/core/error.h"
-#include "ggk/core/grid_world.h"
 #include "ggk/core/random_walk_sampler.h"
 #include "ggk/core/sample_set.h"
+#include "ggk/domains/grid_world.h"
 #include "testing/test_support.h"
 
 namespace ggk {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <thread>
 #include <vector>
@@ -71,6 +72,33 @@ TEST(Rng, UniformDoubleIsInUnitIntervalWithMeanOneHalf) {
   }
   // Standard error of the mean is sqrt(1/12 / draws) ~ 9e-4; allow 5 of them.
   EXPECT_NEAR(sum / draws, 0.5, 5 * 9.2e-4);
+}
+
+TEST(Rng, NormalFollowsTheStandardNormalDistribution) {
+  Rng rng(99);
+  const int n = 100000;
+  std::vector<double> x(n);
+  double sum = 0.0, squares = 0.0, fourth = 0.0;
+  for (double& v : x) {
+    v = rng.Normal();
+    sum += v;
+    squares += v * v;
+    fourth += v * v * v * v;
+  }
+  // Moments within five standard errors: mean 0 (se 1/sqrt n), variance 1 (se sqrt(2/n)),
+  // fourth moment 3 (se sqrt(96/n)).
+  EXPECT_NEAR(sum / n, 0.0, 5.0 / std::sqrt(n));
+  EXPECT_NEAR(squares / n, 1.0, 5.0 * std::sqrt(2.0 / n));
+  EXPECT_NEAR(fourth / n, 3.0, 5.0 * std::sqrt(96.0 / n));
+  // Kolmogorov-Smirnov against the closed-form CDF; 1.63 / sqrt(n) is the 1% critical value.
+  std::sort(x.begin(), x.end());
+  double d = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double cdf = 0.5 * std::erfc(-x[static_cast<std::size_t>(i)] / std::sqrt(2.0));
+    d = std::max({d, std::abs(cdf - static_cast<double>(i) / n),
+                  std::abs(cdf - static_cast<double>(i + 1) / n)});
+  }
+  EXPECT_LT(d, 1.63 / std::sqrt(n));
 }
 
 TEST(Rng, ShuffleIsAPermutation) {

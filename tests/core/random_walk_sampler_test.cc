@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "ggk/core/error.h"
-#include "ggk/core/grid_world.h"
+#include "ggk/domains/grid_world.h"
 #include "testing/test_support.h"
 
 namespace ggk {

@@ -9,7 +9,7 @@
 
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
-#include "ggk/core/grid_world.h"
+#include "ggk/domains/grid_world.h"
 #include "testing/cli_runner.h"
 #include "testing/test_support.h"
 

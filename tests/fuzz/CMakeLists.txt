@@ -1,8 +1,9 @@
 # Fuzz harnesses of the parsers (docs/reliability.md). Each harness is one LLVMFuzzerTestOneInput:
 # - in every build, fuzz_<name>_replay links it with replay_main.cc and ctest runs it on its seed
 #   corpus (label fuzz-corpus), so the corpora are regression tests;
-# - with -DGGK_FUZZ=ON and clang (scripts/fuzz), fuzz_<name> links it with libFuzzer under
-#   ASan/UBSan for coverage-guided fuzzing.
+# - in the sanitizer build with -DGGK_FUZZ=ON (the dev preset: clang), fuzz_<name> also links it
+#   with libFuzzer for coverage-guided fuzzing (scripts/fuzz), on the same instrumented libraries
+#   that the sanitizer suite tests (coverage in the parsers' units: ggk_fuzz_coverage).
 set(_ggk_fuzz_corpora
   "experiment_config|${PROJECT_SOURCE_DIR}/data/experiments ${PROJECT_SOURCE_DIR}/data/fuzz/experiment_config"
   "maze|${PROJECT_SOURCE_DIR}/data/mazes"
@@ -20,13 +21,13 @@ foreach(entry IN LISTS _ggk_fuzz_corpora)
     add_executable(fuzz_${name} fuzz_${name}.cc)
     target_link_libraries(fuzz_${name} PRIVATE ggk::ggk ggk_build_flags)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
-  else()
-    add_executable(fuzz_${name}_replay fuzz_${name}.cc replay_main.cc)
-    target_link_libraries(fuzz_${name}_replay PRIVATE ggk::ggk ggk_build_flags)
-    if(GGK_BUILD_TESTS)
-      add_test(NAME fuzz_corpus_${name} COMMAND fuzz_${name}_replay ${corpus})
-      set_tests_properties(fuzz_corpus_${name} PROPERTIES LABELS "fuzz-corpus;fuzz")
-    endif()
+    ggk_fuzz_coverage(fuzz_${name})
+  endif()
+  add_executable(fuzz_${name}_replay fuzz_${name}.cc replay_main.cc)
+  target_link_libraries(fuzz_${name}_replay PRIVATE ggk::ggk ggk_build_flags)
+  if(GGK_BUILD_TESTS)
+    add_test(NAME fuzz_corpus_${name} COMMAND fuzz_${name}_replay ${corpus})
+    set_tests_properties(fuzz_corpus_${name} PROPERTIES LABELS "fuzz-corpus;fuzz")
   endif()
   set_property(GLOBAL APPEND PROPERTY GGK_FUZZ_CORPORA "${name}=${corpus}")
 endforeach()

@@ -8,8 +8,8 @@
 #include <string_view>
 
 #include "fuzz_target.h"
-#include "ggk/core/arm_domain.h"
 #include "ggk/core/error.h"
+#include "ggk/domains/arm_domain.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

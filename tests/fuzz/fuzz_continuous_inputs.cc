@@ -8,7 +8,7 @@
 #include "fuzz_target.h"
 #include "ggk/core/continuous_sample_set.h"
 #include "ggk/core/error.h"
-#include "ggk/core/khepera_arena.h"
+#include "ggk/domains/khepera_arena.h"
 #include "ggk/solvers/continuous_model.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

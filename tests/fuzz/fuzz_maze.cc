@@ -6,7 +6,7 @@
 
 #include "fuzz_target.h"
 #include "ggk/core/error.h"
-#include "ggk/core/grid_world.h"
+#include "ggk/domains/grid_world.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -5,8 +5,8 @@
 
 #include "fuzz_target.h"
 #include "ggk/core/error.h"
-#include "ggk/core/grid_world.h"
 #include "ggk/core/sample_set.h"
+#include "ggk/domains/grid_world.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const ggk::GridWorld maze = ggk::GridWorld::FromString("..#.\n....\n.#.G\n", "fuzz-maze");

@@ -8,7 +8,7 @@
 
 #include "ggk/core/error.h"
 #include "ggk/core/random_walk_sampler.h"
-#include "ggk/graph/grid_graph.h"
+#include "ggk/domains/grid_graph.h"
 #include "ggk/graph/knn_graph.h"
 #include "ggk/graph/sample_graph.h"
 #include "ggk/graph/shortest_path_engine.h"

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "ggk/core/error.h"
-#include "ggk/graph/grid_graph.h"
+#include "ggk/domains/grid_graph.h"
 #include "ggk/graph/shortest_path_engine.h"
 #include "testing/graph_oracles.h"
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "ggk/core/error.h"
+#include "ggk/domains/grid_graph.h"
 #include "ggk/graph/bounded_search.h"
-#include "ggk/graph/grid_graph.h"
 #include "testing/graph_oracles.h"
 
 namespace ggk {

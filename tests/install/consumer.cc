@@ -2,8 +2,8 @@
 #include <cstdio>
 
 #include "ggk/bases/geodesic_gaussian_basis.h"
-#include "ggk/core/grid_world.h"
-#include "ggk/graph/grid_graph.h"
+#include "ggk/domains/grid_graph.h"
+#include "ggk/domains/grid_world.h"
 #include "ggk/solvers/exact_solver.h"
 
 int main() {

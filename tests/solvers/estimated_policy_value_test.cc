@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "ggk/core/error.h"
-#include "ggk/core/grid_world.h"
 #include "ggk/core/merged_transitions.h"
 #include "ggk/core/random.h"
+#include "ggk/domains/grid_world.h"
 #include "testing/policy_oracles.h"
 #include "testing/test_support.h"
 

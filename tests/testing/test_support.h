@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "ggk/core/grid_world.h"
 #include "ggk/core/mdp.h"
 #include "ggk/core/random.h"
+#include "ggk/domains/grid_world.h"
 #include "testing/build_paths.h"
 
 namespace ggk::testing {

@@ -15,9 +15,9 @@
 #include <thread>
 #include <vector>
 
-#include "ggk/core/domain_spec.h"
 #include "ggk/core/error.h"
 #include "ggk/core/random_walk_sampler.h"
+#include "ggk/domains/domain_spec.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/policy_error_record.h"
 #include "ggk/validation/trial_queue.h"

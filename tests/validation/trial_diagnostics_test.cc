@@ -6,10 +6,10 @@
 #include <cstdint>
 #include <set>
 
-#include "ggk/core/arm_domain.h"
-#include "ggk/core/grid_world.h"
 #include "ggk/core/random.h"
 #include "ggk/core/random_walk_sampler.h"
+#include "ggk/domains/arm_domain.h"
+#include "ggk/domains/grid_world.h"
 #include "ggk/graph/sample_graph.h"
 #include "ggk/validation/experiment_summary.h"
 #include "testing/test_support.h"

@@ -13,6 +13,25 @@ ActionId GreedyContinuousAction(const ContinuousModel& model, const Eigen::Vecto
   return ContinuousLspi::Greedy(model.QValues(row))[0];
 }
 
+std::vector<ContinuousStep> FollowContinuousPolicy(const ContinuousPolicy& policy,
+                                                   ContinuousEpisode& episode, int steps,
+                                                   bool stop_on_failure, Rng& rng) {
+  std::vector<ContinuousStep> out;
+  for (int k = 0; k < steps; ++k) {
+    ContinuousStep step;
+    step.state = episode.state();
+    step.description = episode.Describe();
+    step.action = policy(step.state);
+    const ContinuousTransition t = episode.Step(step.action, rng);
+    step.reward = t.reward;
+    step.failed = t.failed;
+    step.terminal = t.terminal;
+    out.push_back(std::move(step));
+    if ((t.failed && stop_on_failure) || t.terminal) break;
+  }
+  return out;
+}
+
 std::vector<ContinuousStep> FollowContinuousPolicy(const ContinuousModel& model,
                                                    ContinuousEpisode& episode, int steps,
                                                    bool stop_on_failure, Rng& rng) {
@@ -20,45 +39,48 @@ std::vector<ContinuousStep> FollowContinuousPolicy(const ContinuousModel& model,
     throw InvalidArgument(fmt::format("the model has {} state components, the domain {}",
                                       model.basis().dimension(), episode.state().size()));
   }
-  std::vector<ContinuousStep> out;
-  for (int k = 0; k < steps; ++k) {
-    ContinuousStep step;
-    step.state = episode.state();
-    step.description = episode.Describe();
-    step.action = GreedyContinuousAction(model, step.state);
-    const ContinuousTransition t = episode.Step(step.action, rng);
-    step.reward = t.reward;
-    step.failed = t.failed;
-    out.push_back(std::move(step));
-    if ((t.failed && stop_on_failure) || t.terminal) break;
-  }
-  return out;
+  return FollowContinuousPolicy(
+      [&](const Eigen::VectorXd& s) { return GreedyContinuousAction(model, s); }, episode, steps,
+      stop_on_failure, rng);
 }
 
-ContinuousTestResult TestContinuousPolicy(const ContinuousModel& model,
+ContinuousTestResult TestContinuousPolicy(const ContinuousPolicy& policy,
                                           const ContinuousDomain& domain, Rng& rng) {
   const ContinuousTestProtocol* test = domain.test_protocol();
   if (test == nullptr)
     throw InvalidArgument(fmt::format("{} defines no test start", domain.name()));
-  if (model.num_actions() != domain.num_actions()) {
-    throw InvalidArgument(fmt::format("the model has {} actions, {} has {}", model.num_actions(),
-                                      domain.name(), domain.num_actions()));
-  }
   ContinuousTestResult result;
   for (int r = 0; r < test->repetitions; ++r) {
     std::unique_ptr<ContinuousEpisode> episode = domain.ResetToTestStart(rng);
     const std::vector<ContinuousStep> steps =
-        FollowContinuousPolicy(model, *episode, test->steps, true, rng);
+        FollowContinuousPolicy(policy, *episode, test->steps, true, rng);
     double score = 0.0;
     for (const ContinuousStep& s : steps) {
       if (s.failed) break;
-      score += s.reward;
+      score += test->score == ContinuousTestScore::kRewardSum ? s.reward : 1.0;
     }
     if (!steps.empty() && steps.back().failed) ++result.failures;
+    if (!steps.empty() && steps.back().terminal && !steps.back().failed) ++result.successes;
     result.scores.push_back(score);
     result.score += score / test->repetitions;
+    result.mean_steps += static_cast<double>(steps.size()) / test->repetitions;
   }
   return result;
+}
+
+ContinuousTestResult TestContinuousPolicy(const ContinuousModel& model,
+                                          const ContinuousDomain& domain, Rng& rng) {
+  if (model.num_actions() != domain.num_actions()) {
+    throw InvalidArgument(fmt::format("the model has {} actions, {} has {}", model.num_actions(),
+                                      domain.name(), domain.num_actions()));
+  }
+  if (model.basis().dimension() != domain.dimension()) {
+    throw InvalidArgument(fmt::format("the model has {} state components, {} has {}",
+                                      model.basis().dimension(), domain.name(),
+                                      domain.dimension()));
+  }
+  return TestContinuousPolicy(
+      [&](const Eigen::VectorXd& s) { return GreedyContinuousAction(model, s); }, domain, rng);
 }
 
 void WriteContinuousTrajectory(const std::string& path, const ContinuousDomain& domain,

@@ -18,10 +18,10 @@
 #include <utility>
 
 #include "ggk/core/atomic_file.h"
-#include "ggk/core/deterministic_domain.h"
-#include "ggk/core/domain_spec.h"
 #include "ggk/core/error.h"
 #include "ggk/core/stopwatch.h"
+#include "ggk/domains/deterministic_domain.h"
+#include "ggk/domains/domain_spec.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/continuous_trial.h"
 #include "ggk/validation/policy_error_record.h"

@@ -12,9 +12,9 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "ggk/core/domain_spec.h"
 #include "ggk/core/error.h"
 #include "ggk/core/json_value.h"
+#include "ggk/domains/domain_spec.h"
 #include "ggk/graph/discretization.h"
 #include "ggk/validation/tuned_trial.h"
 

@@ -25,14 +25,20 @@ struct ContinuousTransition {
   bool failed = false;
 };
 
+/// What a policy test scores: the sum of the rewards before the first failed step (the Khepera,
+/// mountain car's negated steps to the goal), or the number of steps before it (the inverted
+/// pendulum's balancing steps).
+enum class ContinuousTestScore { kRewardSum, kStepsBeforeFailure };
+
 /// How a continuous domain's policies are tested when it defines a test: from the domain's test
-/// start, follow the greedy policy for at most `steps` steps, stopping at the first failed step;
-/// the score is the sum of the rewards of the steps before it. Each test is repeated
+/// start, follow the greedy policy for at most `steps` steps, stopping at the first failed step
+/// or a terminal one; the score is `score` of the steps before a failure. Each test is repeated
 /// `repetitions` times with independent noise and the scores averaged (the paper's Khepera: 150
 /// steps, stop on collision, 5 repetitions).
 struct ContinuousTestProtocol {
   int steps = 0;
   int repetitions = 1;
+  ContinuousTestScore score = ContinuousTestScore::kRewardSum;
 };
 
 /// A running episode: the current state and a step function. Owns the simulator's hidden state

@@ -92,6 +92,9 @@ class Domain {
 
   /// Allowed actions of s, ascending.
   std::vector<ActionId> AllowedActions(StateId s) const;
+  /// Where episodes start (random walks, Python's reset): every state that is not a goal and has
+  /// an allowed action, ascending.
+  std::vector<StateId> StartStates() const;
   /// The coordinate columns of output tables: CoordinateNames() joined by commas ("x,y").
   std::string CoordinateHeader() const;
   /// Coordinates(s) as CSV fields, shortest round-trip form ("3,7").

@@ -51,6 +51,9 @@ class Rng {
   std::uint64_t UniformInt(std::uint64_t n);
   /// Uniform double in [0, 1) with 53 random bits.
   double UniformDouble();
+  /// Standard normal deviate (Marsaglia's polar method on UniformDouble; the second deviate of
+  /// each pair is discarded, so a draw depends only on the stream's position).
+  double Normal();
   /// Fisher-Yates shuffle, portable (std::shuffle's algorithm is implementation-defined).
   template <typename T>
   void Shuffle(std::span<T> values) {

@@ -4,6 +4,7 @@
 /// Figure 17) and map building (Figure 19).
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,8 @@ struct ContinuousStep {
   ActionId action = kNoAction;
   double reward = 0.0;
   bool failed = false;
+  /// The step ended the episode.
+  bool terminal = false;
   /// ContinuousEpisode::Describe() before the step (the Khepera's pose).
   std::vector<double> description;
 };
@@ -27,22 +30,39 @@ struct ContinuousStep {
 /// The greedy action of `model` at state s (ContinuousLspi::Greedy; all actions allowed).
 ActionId GreedyContinuousAction(const ContinuousModel& model, const Eigen::VectorXd& s);
 
-/// Follows the greedy policy for at most `steps` steps from the episode's state; with
-/// `stop_on_failure` the run ends after the first failed step (which is recorded).
+/// A policy on continuous states: the action to take in s.
+using ContinuousPolicy = std::function<ActionId(const Eigen::VectorXd&)>;
+
+/// Follows `policy` for at most `steps` steps from the episode's state, ending after a terminal
+/// step, and with `stop_on_failure` after the first failed step (which is recorded).
+std::vector<ContinuousStep> FollowContinuousPolicy(const ContinuousPolicy& policy,
+                                                   ContinuousEpisode& episode, int steps,
+                                                   bool stop_on_failure, Rng& rng);
+/// The same with `model`'s greedy policy. \throws InvalidArgument when the model's dimension
+/// differs from the episode's.
 std::vector<ContinuousStep> FollowContinuousPolicy(const ContinuousModel& model,
                                                    ContinuousEpisode& episode, int steps,
                                                    bool stop_on_failure, Rng& rng);
 
 /// The domain's test protocol (ContinuousTestProtocol): each repetition starts at the test start,
-/// stops at the first failed step, and scores the sum of the rewards before it.
+/// stops at the first failed step or a terminal one, and scores the protocol's score of the
+/// steps before a failure.
 struct ContinuousTestResult {
   /// Mean score over the repetitions.
   double score = 0.0;
   std::vector<double> scores;
-  /// Repetitions that ended in a failure (a collision) before the step cap.
+  /// Repetitions that ended in a failure (a collision, a fall) before the step cap.
   int failures = 0;
+  /// Repetitions that ended in a terminal step that did not fail (the goal reached).
+  int successes = 0;
+  /// Mean number of steps taken per repetition.
+  double mean_steps = 0.0;
 };
-/// \throws InvalidArgument when the domain defines no test, or the model's sizes differ from it.
+/// \throws InvalidArgument when the domain defines no test.
+ContinuousTestResult TestContinuousPolicy(const ContinuousPolicy& policy,
+                                          const ContinuousDomain& domain, Rng& rng);
+/// The same with `model`'s greedy policy. \throws InvalidArgument when the model's sizes differ
+/// from the domain's.
 ContinuousTestResult TestContinuousPolicy(const ContinuousModel& model,
                                           const ContinuousDomain& domain, Rng& rng);
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "ggk/core/goal_convention.h"
-#include "ggk/core/khepera_domain.h"
 #include "ggk/core/random_walk_sampler.h"
+#include "ggk/domains/khepera_domain.h"
 #include "ggk/validation/trial.h"
 
 namespace ggk {

@@ -1,0 +1,99 @@
+"""Every ggk domain as a Gymnasium-style environment (ggk.make): the 5-tuple convention, seeds,
+truncation, and the dynamics against numpy reimplementations of the published equations."""
+import math
+
+import numpy as np
+import pytest
+
+import ggk
+
+
+def mountain_car_step(x, v, a):
+    """Sutton and Barto (2018), section 10.1, written independently of ggk."""
+    v = min(max(v + 0.001 * (a - 1) - 0.0025 * math.cos(3 * x), -0.07), 0.07)
+    x = min(max(x + v, -1.2), 0.5)
+    if x <= -1.2 and v < 0:
+        v = 0.0
+    return x, v, x >= 0.5
+
+
+def test_mountain_car_steps_follow_the_equations_and_the_convention():
+    env = ggk.make("mountain-car", seed=3)
+    assert env.action_space.n == 3
+    np.testing.assert_array_equal(env.observation_space.low, [-1.2, -0.07])
+    np.testing.assert_array_equal(env.observation_space.high, [0.5, 0.07])
+    obs, info = env.reset()
+    assert info == {}
+    assert -0.6 <= obs[0] < -0.4 and obs[1] == 0.0
+    rng = np.random.default_rng(0)
+    x, v = obs
+    for _ in range(300):
+        a = int(rng.integers(3))
+        obs, reward, terminated, truncated, info = env.step(a)
+        x, v, done = mountain_car_step(x, v, a)
+        assert obs == pytest.approx([x, v], abs=1e-15)
+        assert reward == -1.0 and terminated == done and not info["failed"]
+        assert env.observation_space.contains(obs)
+        if terminated or truncated:
+            break
+
+
+def test_one_seed_determines_the_episodes_and_reset_restarts_the_stream():
+    def run(env, seed):
+        obs, _ = env.reset(seed=seed)
+        out = [obs.copy()]
+        for t in range(50):
+            obs, *_ = env.step(t % 4)
+            out.append(obs.copy())
+        return np.array(out)
+
+    a = run(ggk.make("puddle-world"), 8)
+    b = run(ggk.make("puddle-world", seed=123), 8)
+    c = run(ggk.make("puddle-world"), 9)
+    np.testing.assert_array_equal(a, b)
+    assert not np.array_equal(a, c)
+
+
+def test_episodes_are_truncated_and_ended_episodes_refuse_steps():
+    env = ggk.make("inverted-pendulum", seed=1, max_episode_steps=5)
+    assert env.max_episode_steps == 5
+    env.reset()
+    results = [env.step(1) for _ in range(5)]
+    terminated = any(r[2] for r in results)
+    assert terminated or results[-1][3]
+    with pytest.raises(ValueError, match="reset"):
+        env.step(1)
+    with pytest.raises(ValueError, match="outside"):
+        env.reset()
+        env.step(3)
+
+
+def test_finite_domains_observe_state_ids():
+    chain = ggk.make("chain", seed=2)
+    assert chain.observation_space.n == 50 and chain.action_space.n == 2
+    state, _ = chain.reset()
+    assert chain.observation_space.contains(state)
+    moves = 0
+    for _ in range(2000):
+        nxt, reward, terminated, truncated, _ = chain.step(1)
+        assert abs(nxt - state) <= 1 and not terminated and not truncated
+        assert reward == (1.0 if nxt + 1 in (10, 41) else 0.0)
+        moves += nxt == min(state + 1, 49)
+        state = nxt
+    # Right succeeds with probability 0.9 (or stays at the end): far more than half the moves.
+    assert moves > 1500
+
+
+def test_collect_records_the_terminal_steps_of_a_ggk_environment():
+    env = ggk.make("mountain-car", seed=5)
+    samples = ggk.collect(env, episodes=20, steps=200, seed=5)
+    assert samples.dimension == 2 and samples.num_actions == 3
+    terminal = samples.terminal
+    np.testing.assert_array_equal(terminal, samples.s_next[:, 0] >= 0.5)
+
+
+def test_bad_specs_are_refused():
+    with pytest.raises(ValueError, match="not understood"):
+        ggk.make("mountain-cart")
+    with pytest.raises(ValueError, match="max_episode_steps"):
+        ggk.make("acrobot", max_episode_steps=0)
