@@ -113,6 +113,7 @@ ggk_add_test(apps compare_cli nlohmann_json::nlohmann_json)
 ggk_add_test(apps verdicts_cli nlohmann_json::nlohmann_json)
 ggk_add_test(apps lspi_cli nlohmann_json::nlohmann_json)
 ggk_add_test(apps maze_cli)
+ggk_add_test(apps classic_cli nlohmann_json::nlohmann_json)
 ggk_add_test(apps tuning_benchmark_cli)
 ggk_add_test(apps hardening_cli)
 # ggk experiment under mpirun (built with MPI only; the sanitizer build has none).

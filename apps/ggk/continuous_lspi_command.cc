@@ -66,7 +66,7 @@ void RunContinuousLspi(const LspiFlags& flags) {
     if (!flags.domain.continuous()) {
       throw InvalidArgument(
           fmt::format("--domain {} is finite; with --continuous-samples give a continuous domain "
-                      "(khepera:PATH) or none",
+                      "(khepera:PATH, mountain-car, ...) or none",
                       flags.domain.spec));
     }
     domain = flags.domain.LoadContinuous();
@@ -102,7 +102,7 @@ void RunContinuousLspi(const LspiFlags& flags) {
   if (!flags.trajectory_out.empty() && !testing) {
     throw InvalidArgument(
         "--trajectory-out on continuous states starts at a domain's test start: give "
-        "--test-domain khepera:PATH (or a --domain with a start)");
+        "--test-domain (a continuous domain with a test start), or a --domain with one");
   }
 
   const Stopwatch sampling_watch;
@@ -143,6 +143,7 @@ void RunContinuousLspi(const LspiFlags& flags) {
   pipeline.discretize = flags.discretize;
   pipeline.seed = flags.sampling.seed;
   pipeline.gamma = flags.gamma;
+  if (named != nullptr) pipeline.state_scale = DefaultStateScale(*named);
   ContinuousMethodSpec method;
   method.name = flags.basis == "ggk" ? "GGK" : "OGK";
   method.basis = BasisTypeFromString(flags.basis);
@@ -176,21 +177,11 @@ void RunContinuousLspi(const LspiFlags& flags) {
   // V-hat = max_a Q-hat against the reference's V* on the domain's fixed evaluation states.
   double reference_mse = 0.0;
   double reference_max_error = 0.0;
-  std::size_t evaluated = 0;
+  Eigen::Index evaluated = 0;
   if (reference) {
-    const std::vector<Eigen::VectorXd> states = state_space->EvaluationStates(flags.eval_states);
-    ContinuousKernelBasis::PointMatrix points(static_cast<Eigen::Index>(states.size()),
-                                              state_space->dimension());
-    for (std::size_t i = 0; i < states.size(); ++i)
-      points.row(static_cast<Eigen::Index>(i)) = states[i].transpose();
-    const Eigen::MatrixXd q = learned.model->QValues(points, flags.threads);
-    for (std::size_t i = 0; i < states.size(); ++i) {
-      const double error =
-          q.row(static_cast<Eigen::Index>(i)).maxCoeff() - reference->Value(states[i]);
-      reference_mse += error * error / static_cast<double>(states.size());
-      reference_max_error = std::max(reference_max_error, std::abs(error));
-    }
-    evaluated = states.size();
+    const ReferenceValues values = ReferenceValuesOf(*reference, *state_space, flags.eval_states);
+    reference_mse = ReferenceMse(*learned.model, values, flags.threads, &reference_max_error);
+    evaluated = values.values.size();
   }
   std::vector<ContinuousStep> trajectory;
   if (!flags.trajectory_out.empty()) {

@@ -14,9 +14,12 @@ void DomainFlags::Add(CLI::App* command, bool required, bool continuous) {
   CLI::Option* option = command->add_option(
       "--domain", spec,
       continuous ? "Domain to use: maze:PATH (a maze text file), arm:PATH (an arm geometry JSON "
-                   "file) or khepera:PATH (a Khepera arena JSON file, continuous states)"
-                 : "Domain to use: maze:PATH (a maze text file) or arm:PATH (an arm geometry "
-                   "JSON file)");
+                   "file), chain[:PATH] (the LSPI paper's chain walk), or with continuous states "
+                   "khepera:PATH (a Khepera arena), mountain-car, puddle-world, "
+                   "inverted-pendulum or acrobot (each [:PATH] of a parameter file; "
+                   "docs/classic.md)"
+                 : "Domain to use: maze:PATH (a maze text file), arm:PATH (an arm geometry "
+                   "JSON file) or chain[:PATH] (the LSPI paper's chain walk)");
   if (required) option->required();
   command
       ->add_option("--goal", goal,
@@ -35,9 +38,9 @@ std::unique_ptr<Domain> DomainFlags::Load() const {
   return LoadDomain(spec, GoalConventionFromString(goal));
 }
 
-void DomainFlags::Record(nlohmann::json& j) const {
+void DomainFlags::Record(const Domain& domain, nlohmann::json& j) const {
   j["domain"] = spec;
-  j["goal"] = goal;
+  j["goal"] = ToString(domain.goal_convention());
 }
 
 void SampleSourceFlags::Record(nlohmann::json& j) const {

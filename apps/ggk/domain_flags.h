@@ -25,8 +25,9 @@ struct DomainFlags {
   std::unique_ptr<ContinuousDomain> LoadContinuous() const;
   /// Loads the domain; throws ggk::Error subtypes with a one-line reason.
   std::unique_ptr<Domain> Load() const;
-  /// Records the inputs in a command's --json object: "domain" (the spec) and "goal".
-  void Record(nlohmann::json& j) const;
+  /// Records the inputs in a command's --json object: "domain" (the spec) and "goal", the goal
+  /// convention `domain` (the one loaded) has: the chain walk's is continuing whatever --goal says.
+  void Record(const Domain& domain, nlohmann::json& j) const;
 };
 
 /// --samples FILE, or random walks drawn with --walks, --length and --seed.

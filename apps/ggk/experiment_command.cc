@@ -84,6 +84,7 @@ const std::vector<Reproduction>& Reproductions() {
       {"khepera-sensitivity", {}, false, true, ""},
       {"khepera-factorial", {}, false, true, "scripts/khepera-factorial"},
       {"tuning", {}, false, true, "data/tuning/generate"},
+      {"classic", {}, false, true, ""},
   };
   return table;
 }
@@ -141,13 +142,19 @@ void PrintTable(const ExperimentConfig& config, const std::vector<SummaryRow>& r
                            rows.empty() ? 0 : rows.front().trials, config.sampling.num_walks,
                            config.sampling.walk_length);
   if (config.continuous()) {
-    // No exact solution: the test score (mean, standard error) at every p.
-    std::cout << fmt::format("  {:<10} {:>6} {:>7} {:>18} {:>12}\n", "method", "sigma", "kernels",
-                             "test score (se)", "time (ms)");
+    // No exact solution: the test score (mean, standard error) at every p, and with a grid
+    // reference (reference_resolution) the MSE of V-hat against it.
+    const bool reference = !config.reference_resolution.empty();
+    std::cout << fmt::format(
+        "  {:<10} {:>6} {:>7} {:>18}{} {:>12}\n", "method", "sigma", "kernels", "test score (se)",
+        reference ? fmt::format(" {:>20}", "MSE vs reference (se)") : "", "time (ms)");
     for (const SummaryRow& r : rows) {
       std::cout << fmt::format(
-          "  {:<10} {:>6g} {:>7} {:>18} {:>12.1f}\n", r.method, r.sigma, r.kernels,
-          fmt::format("{:.2f} ({:.2f})", r.test_score.mean, r.test_score.se), r.total_ms_mean);
+          "  {:<10} {:>6g} {:>7} {:>18}{} {:>12.1f}\n", r.method, r.sigma, r.kernels,
+          fmt::format("{:.2f} ({:.2f})", r.test_score.mean, r.test_score.se),
+          reference ? fmt::format(" {:>20}", fmt::format("{:.4g} ({:.2g})", r.mse.mean, r.mse.se))
+                    : "",
+          r.total_ms_mean);
     }
     return;
   }

@@ -86,7 +86,7 @@ void Run(const GraphFlags& flags) {
                      {"isolated_nodes", isolated},    {"samples", samples.size()},
                      {"samples_file", flags.samples}, {"weights", flags.weights},
                      {"directed", flags.directed},    {"out", flags.out}};
-    flags.domain.Record(j);
+    flags.domain.Record(*domain, j);
     std::cout << j.dump() << '\n';
   } else {
     std::cout << fmt::format(

@@ -60,14 +60,16 @@ void Run(const LspiFlags& flags) {
                                   std::pair{flags.actions != 0, "--actions"},
                                   std::pair{flags.trajectory_steps != 0, "--trajectory-steps"}}) {
     if (set) {
-      throw InvalidArgument(fmt::format(
-          "{} is for continuous states (--continuous-samples or --domain khepera:PATH)", name));
+      throw InvalidArgument(
+          fmt::format("{} is for continuous states (--continuous-samples or a continuous --domain: "
+                      "khepera:PATH, mountain-car, ...)",
+                      name));
     }
   }
   // Flags that do not apply to the chosen method are refused by name, not ignored.
   if (flags.given.contains("--threads")) {
     throw InvalidArgument(
-        "--threads is for continuous states (--continuous-samples or --domain khepera:PATH); "
+        "--threads is for continuous states (--continuous-samples or a continuous --domain); "
         "finite domains run on one thread");
   }
   RefuseOptionsNotFor(flags.basis, flags.given);
@@ -145,7 +147,7 @@ void Run(const LspiFlags& flags) {
                      {"basis_ms", r.basis_ms},
                      {"lspi_ms", r.lspi_ms},
                      {"total_ms", r.total_ms}};
-    flags.domain.Record(j);
+    flags.domain.Record(*domain, j);
     flags.sampling.Record(j);
     j["gamma"] = flags.gamma;
     // The back-end asked for and the one that ran (auto resolved), with A's size.

@@ -99,7 +99,7 @@ void Run(const TuneFlags& flags) {
         {"start_sigma", flags.sigma},
         {"support", flags.support > 0.0 ? nlohmann::json(flags.support) : nlohmann::json("full")},
         {"gamma", gamma}};
-    flags.domain.Record(j);
+    flags.domain.Record(*domain, j);
     flags.sampling.Record(j);
     if (flags.per_kernel) {  // one width per kernel, also when the refinement was not kept
       j["sigmas"] = r.sigmas.size() == 1

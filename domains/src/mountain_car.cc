@@ -36,6 +36,7 @@ std::vector<DomainParameter> MountainCarOptions::Parameters() {
       {"start_low", &start_low, any},
       {"start_high", &start_high, any},
       {"test_position", &test_position, any},
+      {"start_anywhere", &start_anywhere, NumberRule{0, 1, false, false, true}},
       {"test_steps", &test_steps, NumberRule{1, 1e7, false, false, true}},
   };
 }
@@ -83,6 +84,12 @@ bool MountainCar::IsTerminal(const Eigen::VectorXd& s) const {
 }
 
 Eigen::VectorXd MountainCar::SampleStart(Rng& rng) const {
+  if (options_.start_anywhere != 0.0) {
+    const double x = options_.min_position +
+                     (options_.goal_position - options_.min_position) * rng.UniformDouble();
+    const double v = options_.max_speed * (2.0 * rng.UniformDouble() - 1.0);
+    return Eigen::Vector2d(x, v);
+  }
   return Eigen::Vector2d(
       options_.start_low + (options_.start_high - options_.start_low) * rng.UniformDouble(), 0.0);
 }

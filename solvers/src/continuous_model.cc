@@ -82,15 +82,23 @@ void ReadNumbers(const JsonField& f, std::size_t count, bool null_is_infinity, d
 ContinuousModel::ContinuousModel(std::shared_ptr<const ContinuousKernelBasis> basis,
                                  Eigen::VectorXd weights, std::vector<std::string> action_names,
                                  std::vector<std::string> state_names, std::vector<Arc> edges,
-                                 Discretization discretization, double gamma)
+                                 Discretization discretization, double gamma,
+                                 Eigen::VectorXd state_scale)
     : basis_(std::move(basis)),
       weights_(std::move(weights)),
       action_names_(std::move(action_names)),
       state_names_(std::move(state_names)),
       edges_(std::move(edges)),
       discretization_(std::move(discretization)),
-      gamma_(gamma) {
+      gamma_(gamma),
+      state_scale_(std::move(state_scale)) {
   GGK_CHECK(basis_ != nullptr);
+  if (state_scale_.size() == 0) state_scale_ = Eigen::VectorXd::Ones(basis_->dimension());
+  if (state_scale_.size() != basis_->dimension() || !(state_scale_.array() > 0.0).all() ||
+      !state_scale_.allFinite()) {
+    throw InvalidArgument(fmt::format(
+        "ContinuousModel: the state scale needs {} positive finite numbers", basis_->dimension()));
+  }
   if (action_names_.empty()) throw InvalidArgument("ContinuousModel: no action");
   if (weights_.size() != static_cast<Eigen::Index>(num_actions()) * basis_->num_features()) {
     throw InvalidArgument(fmt::format("ContinuousModel: {} weights for {} actions x {} kernels",
@@ -104,7 +112,11 @@ ContinuousModel::ContinuousModel(std::shared_ptr<const ContinuousKernelBasis> ba
 
 Eigen::MatrixXd ContinuousModel::QValues(const ContinuousKernelBasis::PointMatrix& states,
                                          int num_threads) const {
-  return ContinuousLspi::QValues(basis_->Features(states, num_threads), weights_, num_actions());
+  if ((state_scale_.array() == 1.0).all())
+    return ContinuousLspi::QValues(basis_->Features(states, num_threads), weights_, num_actions());
+  const ContinuousKernelBasis::PointMatrix scaled =
+      states.array().rowwise() / state_scale_.transpose().array();
+  return ContinuousLspi::QValues(basis_->Features(scaled, num_threads), weights_, num_actions());
 }
 
 void ContinuousModel::WriteFile(const std::string& path) const {
@@ -158,7 +170,12 @@ void ContinuousModel::WriteFile(const std::string& path) const {
       }
       out << "\n  ],\n";
     }
-    out << fmt::format("  \"gamma\": {}\n}}\n", Number(gamma_));
+    out << fmt::format("  \"gamma\": {}", Number(gamma_));
+    if (!(state_scale_.array() == 1.0).all()) {
+      std::vector<double> scale(state_scale_.data(), state_scale_.data() + state_scale_.size());
+      out << ",\n  \"state_scale\": " << JoinList(scale, Number);
+    }
+    out << "\n}\n";
   });
 }
 
@@ -172,7 +189,7 @@ ContinuousModel ContinuousModel::FromFile(const std::string& path) {
   const JsonField f(root, path, "");
   f.RequireKeys({"format", "version", "dimension", "state_names", "actions", "discretization",
                  "units", "edges", "basis", "extension", "sigma", "centers", "weights", "distances",
-                 "gamma"});
+                 "gamma", "state_scale"});
   const JsonField format = f.Required("format");
   if (format.String() != kFormat)
     format.Fail(fmt::format("= '{}' must be '{}'", Printable(format.String()), kFormat));
@@ -266,6 +283,14 @@ ContinuousModel ContinuousModel::FromFile(const std::string& path) {
     distances_field->Fail("is only for ggk models");
   }
   const double gamma = f.Required("gamma").Number(0.0, 1.0, true);
+  Eigen::VectorXd state_scale = Eigen::VectorXd::Ones(d);
+  if (const std::optional<JsonField> scale = f.Get("state_scale")) {
+    ReadNumbers(*scale, static_cast<std::size_t>(d), false, state_scale.data());
+    for (int i = 0; i < d; ++i) {
+      if (!(state_scale[i] > 0.0))
+        scale->Fail(fmt::format("component {} is {}: a scale must be positive", i, state_scale[i]));
+    }
+  }
   auto basis = std::make_shared<const ContinuousKernelBasis>(
       type, std::move(units), std::move(centers), std::move(distances), sigma);
   return {std::move(basis),
@@ -274,7 +299,8 @@ ContinuousModel ContinuousModel::FromFile(const std::string& path) {
           std::move(state_names),
           std::move(edges),
           std::move(z),
-          gamma};
+          gamma,
+          std::move(state_scale)};
 }
 
 void WriteGreedyTable(std::ostream& out, const std::vector<std::string>& action_names,

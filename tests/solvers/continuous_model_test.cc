@@ -69,6 +69,47 @@ TEST(ContinuousModel, FileRoundTripGivesTheSameQValuesBitForBit) {
   }
 }
 
+TEST(ContinuousModel, AStateScaleDividesTheStatesAndRoundTrips) {
+  testing::TemporaryFolder folder;
+  const ContinuousModel plain = MakeModel(BasisType::kGeodesicGaussian, 3);
+  const Eigen::Vector2d scale(2.0, 0.25);
+  const ContinuousModel scaled(plain.basis_ptr(), plain.weights(), plain.action_names(),
+                               plain.state_names(), plain.edges(), plain.discretization(),
+                               plain.gamma(), scale);
+  Rng rng(4);
+  PointMatrix states(200, 2);
+  for (Eigen::Index i = 0; i < states.size(); ++i) states.data()[i] = rng.UniformDouble();
+  // The oracle: the unscaled model at s / scale, divided by hand.
+  PointMatrix divided = states;
+  divided.col(0) /= 2.0;
+  divided.col(1) /= 0.25;
+  EXPECT_EQ(scaled.QValues(states), plain.QValues(divided));
+  scaled.WriteFile(folder.File("scaled.json"));
+  const ContinuousModel back = ContinuousModel::FromFile(folder.File("scaled.json"));
+  EXPECT_EQ(back.state_scale(), scale);
+  EXPECT_EQ(back.QValues(states), scaled.QValues(states));
+  // A model without a scale writes none and reads back with ones.
+  plain.WriteFile(folder.File("plain.json"));
+  EXPECT_EQ(ContinuousModel::FromFile(folder.File("plain.json")).state_scale(),
+            Eigen::Vector2d::Ones());
+  // In a file, a scale that is not positive is a field error.
+  std::string text = testing::ReadAll(folder.File("scaled.json"));
+  const std::size_t at = text.find("\"state_scale\": [2, 0.25]");
+  ASSERT_NE(at, std::string::npos) << text;
+  text.replace(at, std::string("\"state_scale\": [2, 0.25]").size(), "\"state_scale\": [2, 0]");
+  try {
+    ContinuousModel::FromFile(folder.Write("bad.json", text));
+    ADD_FAILURE() << "a zero scale was accepted";
+  } catch (const ParseError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("field 'state_scale'"));
+  }
+  // Zero or a wrong count is refused.
+  EXPECT_THROW(ContinuousModel(plain.basis_ptr(), plain.weights(), plain.action_names(),
+                               plain.state_names(), plain.edges(), plain.discretization(),
+                               plain.gamma(), Eigen::Vector2d(1.0, 0.0)),
+               InvalidArgument);
+}
+
 TEST(ContinuousModel, EveryBrokenRuleIsAFieldError) {
   testing::TemporaryFolder folder;
   MakeModel(BasisType::kGeodesicGaussian, 3).WriteFile(folder.File("m.json"));

@@ -122,7 +122,7 @@ TEST_F(ContinuousExperiment, RefusesWhatNeedsAFiniteModelByName) {
   EXPECT_THAT(ErrorOf(Config(methods_, ", \"discretize\": \"som:5\"")), HasSubstr("discretize"));
   EXPECT_THAT(ErrorOf("{\"name\": \"m\", \"domain\": \"maze:" + testing::MazePath("sutton") +
                       "\", \"discretize\": \"som\", \"methods\": [{\"name\": \"G\"}]}"),
-              HasSubstr("field 'discretize': applies only to khepera"));
+              HasSubstr("field 'discretize': applies only to continuous"));
   const ExperimentConfig big =
       Parse(Config("{\"name\": \"G\", \"basis\": \"ggk\", \"kernels\": [31]}"));
   EXPECT_THROW(RunExperiment(big, Options("big", 1)), InvalidArgument);

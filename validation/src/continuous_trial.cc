@@ -7,11 +7,13 @@
 #include <filesystem>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
 #include "ggk/core/random_walk_sampler.h"
 #include "ggk/core/stopwatch.h"
+#include "ggk/domains/state_space_domain.h"
 #include "ggk/graph/components.h"
 #include "ggk/solvers/continuous_lspi.h"
 #include "ggk/solvers/lstdq.h"
@@ -100,9 +102,54 @@ MemoryEstimate ContinuousPipelineMemory(const ContinuousSampleSet& samples,
       .Add(LstdQ::Memory(k, false));
 }
 
-ContinuousPipelineResult LearnContinuousFromSamples(const ContinuousSampleSet& samples,
+ReferenceValues ReferenceValuesOf(const GridReference& reference, const StateSpaceDomain& domain,
+                                  int count) {
+  const std::vector<Eigen::VectorXd> states = domain.EvaluationStates(count);
+  ReferenceValues out;
+  out.states.resize(static_cast<Eigen::Index>(states.size()), domain.dimension());
+  out.values.resize(static_cast<Eigen::Index>(states.size()));
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    out.states.row(static_cast<Eigen::Index>(i)) = states[i].transpose();
+    out.values[static_cast<Eigen::Index>(i)] = reference.Value(states[i]);
+  }
+  return out;
+}
+
+double ReferenceMse(const ContinuousModel& model, const ReferenceValues& reference, int threads,
+                    double* max_error) {
+  const Eigen::MatrixXd q = model.QValues(reference.states, threads);
+  const Eigen::VectorXd error = q.rowwise().maxCoeff() - reference.values;
+  if (max_error != nullptr) *max_error = error.size() > 0 ? error.cwiseAbs().maxCoeff() : 0.0;
+  return error.size() > 0 ? error.squaredNorm() / static_cast<double>(error.size()) : 0.0;
+}
+
+Eigen::VectorXd DefaultStateScale(const ContinuousDomain& domain) {
+  if (const auto* box = dynamic_cast<const StateSpaceDomain*>(&domain))
+    return box->upper() - box->lower();
+  return Eigen::VectorXd();
+}
+
+ContinuousSampleSet ScaleStates(const ContinuousSampleSet& samples, const Eigen::VectorXd& scale) {
+  if (scale.size() != samples.dimension() || !scale.allFinite() || !(scale.array() > 0.0).all()) {
+    throw InvalidArgument(
+        fmt::format("a state scale needs {} positive finite numbers, one per state component",
+                    samples.dimension()));
+  }
+  ContinuousSampleSet out(samples.dimension(), samples.num_actions());
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    out.Add(samples.state(i).cwiseQuotient(scale), samples.action(i), samples.reward(i),
+            samples.next_state(i).cwiseQuotient(scale), samples.terminal(i));
+  }
+  return out;
+}
+
+ContinuousPipelineResult LearnContinuousFromSamples(const ContinuousSampleSet& raw_samples,
                                                     const ContinuousMethodSpec& method,
                                                     const ContinuousPipelineOptions& options) {
+  std::optional<ContinuousSampleSet> scaled_samples;
+  if (options.state_scale.size() > 0)
+    scaled_samples = ScaleStates(raw_samples, options.state_scale);
+  const ContinuousSampleSet& samples = scaled_samples ? *scaled_samples : raw_samples;
   std::vector<std::string> actions = options.action_names;
   std::vector<std::string> states = options.state_names;
   if (actions.empty()) {
@@ -127,7 +174,7 @@ ContinuousPipelineResult LearnContinuousFromSamples(const ContinuousSampleSet& s
   Rng center_rng = Rng::ForStream(options.seed, 0, StreamPurpose::kCenters);
   out.centers = RandomUnits(k, method.kernels, center_rng);
   out.learning = LearnContinuous(samples, out.units, method, out.centers, options.gamma,
-                                 std::move(actions), std::move(states));
+                                 std::move(actions), std::move(states), options.state_scale);
   return out;
 }
 
@@ -135,7 +182,8 @@ ContinuousLearning LearnContinuous(const ContinuousSampleSet& samples, const Uni
                                    const ContinuousMethodSpec& method,
                                    const std::vector<int>& centers, double gamma,
                                    std::vector<std::string> action_names,
-                                   std::vector<std::string> state_names) {
+                                   std::vector<std::string> state_names,
+                                   const Eigen::VectorXd& state_scale) {
   if (static_cast<int>(action_names.size()) != samples.num_actions()) {
     throw InvalidArgument(
         fmt::format("{} action names for {} actions", action_names.size(), samples.num_actions()));
@@ -186,19 +234,29 @@ ContinuousLearning LearnContinuous(const ContinuousSampleSet& samples, const Uni
   result.warnings = std::move(diagnostics.warnings);
   result.model = std::make_shared<const ContinuousModel>(
       std::move(basis), learned.weights, std::move(action_names), std::move(state_names),
-      units.edges, units.discretization, gamma);
+      units.edges, units.discretization, gamma, state_scale);
   return result;
 }
 
 std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
                                             const ContinuousDomain& domain,
                                             const ContinuousDomain& test_domain, int trial,
-                                            const std::string& out_folder) {
+                                            const std::string& out_folder,
+                                            const ReferenceValues* reference) {
   namespace fs = std::filesystem;
   const Stopwatch started;
   const auto t = static_cast<std::uint64_t>(trial);
   Rng sampling = Rng::ForStream(config.seed, t, StreamPurpose::kSampling);
-  const ContinuousSampleSet samples = RandomWalkSampler(config.sampling).Sample(domain, sampling);
+  const Eigen::VectorXd scale = DefaultStateScale(domain);
+  const ContinuousSampleSet samples = [&] {
+    ContinuousSampleSet raw = RandomWalkSampler(config.sampling).Sample(domain, sampling);
+    return scale.size() > 0 ? ScaleStates(raw, scale) : raw;
+  }();
+  // Units in the domain's own units, for the files and for the model's QValues.
+  const auto unscaled = [&](const ContinuousKernelBasis::PointMatrix& points) {
+    if (scale.size() == 0) return points;
+    return ContinuousKernelBasis::PointMatrix(points.array().rowwise() * scale.transpose().array());
+  };
   DiscretizationOptions discretization = DiscretizationFromString(config.discretize);
   discretization.seed = config.seed;
   discretization.trial = t;
@@ -216,10 +274,11 @@ std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
                           for (const std::string& name : domain.StateNames()) o << ',' << name;
                           o << '\n';
                           const Discretization& z = units.discretization;
+                          const ContinuousKernelBasis::PointMatrix at = unscaled(z.units);
                           for (int u = 0; u < k; ++u) {
                             o << fmt::format("{},{},{}", u, u / z.columns, u % z.columns);
-                            for (Eigen::Index x = 0; x < z.units.cols(); ++x)
-                              o << fmt::format(",{}", z.units(u, x));
+                            for (Eigen::Index x = 0; x < at.cols(); ++x)
+                              o << fmt::format(",{}", at(u, x));
                             o << '\n';
                           }
                         });
@@ -244,7 +303,7 @@ std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
         method.sigma = sigma;
         method.lspi = sweep.method.lspi;
         const ContinuousLearning learned = LearnContinuous(
-            samples, units, method, centers, config.gamma, actions, domain.StateNames());
+            samples, units, method, centers, config.gamma, actions, domain.StateNames(), scale);
         Rng test_rng = Rng::ForStream(config.seed, t, StreamPurpose::kTest);
         const ContinuousTestResult test =
             TestContinuousPolicy(*learned.model, test_domain, test_rng);
@@ -259,6 +318,7 @@ std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
         r.features = kernels * domain.num_actions();
         r.mse = r.fraction_optimal = r.fraction_locally_optimal =
             std::numeric_limits<double>::quiet_NaN();
+        if (reference != nullptr) r.mse = ReferenceMse(*learned.model, *reference, 1);
         r.test_score = test.score;
         r.iterations = learned.lspi.iterations;
         r.termination = ToString(learned.lspi.termination);
@@ -275,7 +335,7 @@ std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
         records.push_back(r);
         const std::string label = fmt::format("{}_s{}_p{}", sweep.method.name, sigma, kernels);
         if (save && config.save_states) {
-          const ContinuousKernelBasis::PointMatrix& at = units.discretization.units;
+          const ContinuousKernelBasis::PointMatrix at = unscaled(units.discretization.units);
           WriteFileAtomically(
               (fs::path(out_folder) / "states" / (label + ".csv")).string(),
               [&](std::ostream& o) { WriteGreedyTable(o, actions, learned.model->QValues(at)); });

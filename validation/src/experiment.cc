@@ -22,8 +22,10 @@
 #include "ggk/core/stopwatch.h"
 #include "ggk/domains/deterministic_domain.h"
 #include "ggk/domains/domain_spec.h"
+#include "ggk/domains/state_space_domain.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/continuous_trial.h"
+#include "ggk/validation/grid_reference.h"
 #include "ggk/validation/policy_error_record.h"
 #include "ggk/validation/state_table.h"
 #include "ggk/validation/trial_queue.h"
@@ -150,13 +152,41 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
   std::vector<ExactSolution> exact;
   std::unique_ptr<ContinuousDomain> continuous;
   std::unique_ptr<ContinuousDomain> continuous_test;
+  std::optional<ReferenceValues> reference;
   if (config.continuous()) {
     continuous = LoadContinuousDomain(config.domain, "", config.simulator);
     continuous_test = LoadContinuousDomain(config.test_domain, "", config.simulator);
     CheckContinuousConfig(config, *continuous, *continuous_test);
+    if (!config.reference_resolution.empty()) {
+      const auto* box = dynamic_cast<const StateSpaceDomain*>(continuous.get());
+      if (box == nullptr) {
+        throw InvalidArgument(fmt::format(
+            "config '{}': reference_resolution needs a domain a grid reference exists for "
+            "(mountain-car, puddle-world, inverted-pendulum, acrobot), not {}",
+            config.name, config.domain));
+      }
+      GridReference::Options grid_options;
+      grid_options.resolution = config.reference_resolution;
+      grid_options.gamma = config.gamma;
+      grid_options.num_threads = std::max(1, options.jobs);
+      const GridReference grid = GridReference::Compute(*box, grid_options);
+      if (!grid.converged()) {
+        throw NumericalError(fmt::format(
+            "config '{}': the grid reference did not converge in {} sweeps (last change {:.3g})",
+            config.name, grid.sweeps(), grid.residual()));
+      }
+      reference = ReferenceValuesOf(grid, *box, ExperimentConfig::kReferenceStates);
+    }
   } else {
     for (GoalConvention g : config.goals) {
       domains.push_back(LoadDomain(config.domain, g));
+      if (domains.back()->goal_convention() != g) {
+        throw InvalidArgument(fmt::format(
+            "config '{}': {} has {} goals only (its reward states end nothing); set goals to "
+            "[\"{}\"]",
+            config.name, config.domain, ToString(domains.back()->goal_convention()),
+            ToString(domains.back()->goal_convention())));
+      }
       CheckAgainstDomain(config, *domains.back());
       if (domains.size() == 1) CheckExperimentMemory(config, *domains.back(), options);
       exact.push_back(SolveExactly(domains.back()->TrueMdp(config.gamma), ExactSolverOptions()));
@@ -267,7 +297,8 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
         std::vector<TrialRecord> records;
         std::vector<PolicyErrorRecord> errors;
         if (continuous) {
-          records = RunContinuousTrial(config, *continuous, *continuous_test, t, out.string());
+          records = RunContinuousTrial(config, *continuous, *continuous_test, t, out.string(),
+                                       reference ? &*reference : nullptr);
         }
         for (std::size_t g = 0; g < domains.size(); ++g) {
           const Domain& domain = *domains[g];

@@ -324,17 +324,19 @@ const std::vector<Key<ExperimentConfig>>& TopKeys() {
        [](const JsonField& f, ExperimentConfig& c) { c.description = f.String(4096); },
        [](const ExperimentConfig& c) { return Json(c.description); },
        nullptr},
-      {{"domain", "string", "maze:PATH, arm:PATH or khepera:PATH", "required", "", "",
-        "the domain; a relative PATH is relative to the config file"},
+      {{"domain", "string",
+        "a --domain spec: maze:PATH, arm:PATH, chain[:PATH], khepera:PATH, mountain-car[:PATH], "
+        "puddle-world[:PATH], inverted-pendulum[:PATH], acrobot[:PATH]",
+        "required", "", "", "the domain; a relative PATH is relative to the config file"},
        nullptr,  // read by FromText: needs the base folder
        [](const ExperimentConfig& c) { return Json(c.domain); },
        nullptr},
-      {{"test_domain", "string", "khepera:PATH with a start", "the domain", "khepera", "test_score",
-        "where continuous policies are tested (the paper: another arena)"},
+      {{"test_domain", "string", "a continuous domain with a test", "the domain", "continuous",
+        "test_score", "where continuous policies are tested (the paper: another arena)"},
        nullptr,  // read by FromText: needs the base folder
        [](const ExperimentConfig& c) { return Json(c.test_domain); },
        [](const ExperimentConfig& c) { return c.continuous(); }},
-      {{"discretize", "string", "som, som:ROWSxCOLUMNS or kmeans:K", "som", "khepera", "",
+      {{"discretize", "string", "som, som:ROWSxCOLUMNS or kmeans:K", "som", "continuous", "",
         "how continuous states become graph nodes (default: 5 sqrt(n) SOM units)"},
        [](const JsonField& f, ExperimentConfig& c) {
          c.discretize = f.String(64);
@@ -425,7 +427,7 @@ const std::vector<Key<ExperimentConfig>>& TopKeys() {
        [](const JsonField& f, ExperimentConfig& c) { c.policy_errors = f.Boolean(); },
        [](const ExperimentConfig& c) { return Json(c.policy_errors); },
        [](const ExperimentConfig& c) { return !c.continuous(); }},
-      {{"trajectory_steps", "integer", "0 to 1000000", "0", "khepera", "",
+      {{"trajectory_steps", "integer", "0 to 1000000", "0", "continuous", "",
         "trial 0 writes each run's roll-out of this many steps from the test start to "
         "trajectories/ (map building, Figure 19)"},
        [](const JsonField& f, ExperimentConfig& c) {
@@ -433,6 +435,21 @@ const std::vector<Key<ExperimentConfig>>& TopKeys() {
        },
        [](const ExperimentConfig& c) { return Json(c.trajectory_steps); },
        [](const ExperimentConfig& c) { return c.continuous(); }},
+      {{"reference_resolution", "list of integers", "one per state component, each 2 to 65535",
+        "none", "mountain-car, puddle-world, inverted-pendulum, acrobot", "mse",
+        "a grid reference V* of this resolution (ggk reference), computed once with gamma; "
+        "each run's MSE of V-hat against it on 1000 fixed evaluation states fills mse"},
+       [](const JsonField& f, ExperimentConfig& c) {
+         c.reference_resolution.clear();
+         for (const JsonField& n : f.List(1))
+           c.reference_resolution.push_back(static_cast<int>(n.Integer(2, 65535)));
+       },
+       [](const ExperimentConfig& c) {
+         Json list = Json::array();
+         for (int n : c.reference_resolution) list.push_back(n);
+         return list;
+       },
+       [](const ExperimentConfig& c) { return c.continuous() && !c.reference_resolution.empty(); }},
       {{"methods", "list of objects", "at least one; distinct names", "required", "", "",
         "the methods and their sweeps (keys below)"},
        nullptr,  // read by FromText: nested schema
@@ -579,7 +596,9 @@ ExperimentConfig FromJson(const JsonValue& root_value, const std::string& source
             f.Fail(e.what());
           }
           if (k.doc.key == "test_domain" && !IsContinuousDomainSpec(c.test_domain))
-            f.Fail("must be a continuous domain (khepera:PATH)");
+            f.Fail(
+                "must be a continuous domain (khepera:PATH, mountain-car, puddle-world, "
+                "inverted-pendulum, acrobot)");
         } else if (k.doc.key == "methods") {
           std::set<std::string> names;
           for (const JsonField& m : f.List(1)) {

@@ -108,6 +108,12 @@ PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact,
       metrics.num_states > 0 ? static_cast<double>(optimal) / metrics.num_states : 0.0;
   metrics.fraction_optimal_ceiling =
       metrics.num_states > 0 ? static_cast<double>(reachable) / metrics.num_states : 1.0;
+  if (!domain.deterministic()) {
+    // One roll-out of a random domain says nothing about reaching a goal in d(s) steps.
+    metrics.fraction_optimal = metrics.fraction_optimal_ceiling =
+        std::numeric_limits<double>::quiet_NaN();
+    metrics.not_optimal.clear();
+  }
   metrics.fraction_locally_optimal =
       metrics.num_states > 0 ? static_cast<double>(locally) / metrics.num_states : 0.0;
   return metrics;

@@ -76,6 +76,10 @@ class Domain {
   virtual std::span<const StateId> goals() const = 0;
   virtual GoalConvention goal_convention() const = 0;
 
+  /// Whether Step ignores its rng (every deterministic domain); false when a move is random (the
+  /// chain walk). Metrics that follow one path of the policy (fraction_optimal) are only defined
+  /// for deterministic domains.
+  virtual bool deterministic() const { return true; }
   /// Takes allowed action a in s. Deterministic domains ignore rng.
   /// \throws InvalidArgument when s is out of range or a is not allowed in s.
   virtual Transition Step(StateId s, ActionId a, Rng& rng) const = 0;

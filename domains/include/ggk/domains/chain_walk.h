@@ -49,6 +49,8 @@ class ChainWalk : public Domain {
   bool IsGoal(StateId s) const override;
   std::span<const StateId> goals() const override { return goals_; }
   GoalConvention goal_convention() const override { return GoalConvention::kContinuing; }
+  /// False unless success is 0 or 1.
+  bool deterministic() const override { return options_.success == 0.0 || options_.success == 1.0; }
   Transition Step(StateId s, ActionId a, Rng& rng) const override;
   bool CanProduce(StateId s, ActionId a, const Transition& t) const override;
   Mdp TrueMdp(double gamma) const override;

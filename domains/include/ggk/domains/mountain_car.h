@@ -5,8 +5,9 @@
 ///   v' = clip(v + force a - gravity cos(3 x), -max_speed, max_speed),  a in {-1, 0, +1}
 ///   x' = clip(x + v', min_position, max_position); v' = 0 when x' = min_position
 /// The episode ends when x' >= goal_position; every step costs -1. States (x, v) lie in
-/// [-1.2, 0.5] x [-0.07, 0.07]; training episodes start at x ~ U[-0.6, -0.4), v = 0, the test at
-/// (-0.5, 0) and scores the steps to the goal (the negated reward sum, at most test_steps).
+/// [-1.2, 0.5] x [-0.07, 0.07]; training episodes start at x ~ U[-0.6, -0.4), v = 0 (or anywhere
+/// in the box, start_anywhere = 1), the test at (-0.5, 0) and scores the steps to the goal (the
+/// negated reward sum, at most test_steps).
 
 #include <string>
 #include <vector>
@@ -26,6 +27,10 @@ struct MountainCarOptions {
   double start_low = -0.6;
   double start_high = -0.4;
   double test_position = -0.5;
+  /// 1: training episodes start uniformly in the whole box instead (batch methods such as LSPI
+  /// need samples near the goal, which random walks from the valley rarely reach); 0: the
+  /// standard start above.
+  double start_anywhere = 0;
   /// The test's step cap (one run: the dynamics are deterministic).
   double test_steps = 1000;
   /// The fields above by name and rule, for parameter files (ReadDomainOptions) and

@@ -28,13 +28,16 @@ namespace ggk {
 ///   feature order);
 /// - "distances" (ggk only): p lists of k numbers, the shortest-path distance from every unit to
 ///   center j (null where unreachable);
-/// - "gamma".
-/// Q-hat(s, a) = sum_j weights[a][j] K_j(s), K_j the kernel of ContinuousKernelBasis.
+/// - "gamma";
+/// - "state_scale" (optional, d positive numbers, 1 when absent): the model works on s / scale,
+///   component by component, so units, distances and sigma are in those scaled coordinates.
+/// Q-hat(s, a) = sum_j weights[a][j] K_j(s / scale), K_j the kernel of ContinuousKernelBasis.
 class ContinuousModel {
  public:
   ContinuousModel(std::shared_ptr<const ContinuousKernelBasis> basis, Eigen::VectorXd weights,
                   std::vector<std::string> action_names, std::vector<std::string> state_names,
-                  std::vector<Arc> edges, Discretization discretization, double gamma);
+                  std::vector<Arc> edges, Discretization discretization, double gamma,
+                  Eigen::VectorXd state_scale = Eigen::VectorXd());
 
   /// \throws ParseError with file:line:column and the field for every rule the file breaks
   ///   (unknown or missing keys, sizes that disagree, ids out of range, non-finite numbers).
@@ -43,6 +46,7 @@ class ContinuousModel {
   void WriteFile(const std::string& path) const;
 
   const ContinuousKernelBasis& basis() const { return *basis_; }
+  const std::shared_ptr<const ContinuousKernelBasis>& basis_ptr() const { return basis_; }
   const Eigen::VectorXd& weights() const { return weights_; }
   int num_actions() const { return static_cast<int>(action_names_.size()); }
   const std::vector<std::string>& action_names() const { return action_names_; }
@@ -50,8 +54,11 @@ class ContinuousModel {
   const std::vector<Arc>& edges() const { return edges_; }
   const Discretization& discretization() const { return discretization_; }
   double gamma() const { return gamma_; }
+  /// The divisor of each state component before the kernels (all 1 when none was given).
+  const Eigen::VectorXd& state_scale() const { return state_scale_; }
 
-  /// Q-hat for every row of `states` (t x d): t x m. Parallel with num_threads.
+  /// Q-hat for every row of `states` (t x d, in the domain's own units): t x m. Parallel with
+  /// num_threads.
   Eigen::MatrixXd QValues(const ContinuousKernelBasis::PointMatrix& states,
                           int num_threads = 1) const;
 
@@ -63,6 +70,7 @@ class ContinuousModel {
   std::vector<Arc> edges_;
   Discretization discretization_;
   double gamma_;
+  Eigen::VectorXd state_scale_;
 };
 
 /// The table `ggk policy` writes: header `row,action,q_<name>...`, then for each row of q (t x m)

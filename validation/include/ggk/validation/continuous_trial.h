@@ -18,6 +18,7 @@
 #include "ggk/solvers/continuous_model.h"
 #include "ggk/solvers/lspi.h"
 #include "ggk/validation/experiment_config.h"
+#include "ggk/validation/grid_reference.h"
 #include "ggk/validation/trial_table.h"
 
 namespace ggk {
@@ -82,13 +83,19 @@ struct ContinuousLearning {
 };
 
 /// Learns a model on `samples` with `method`, the units and graph of `units`, and `centers`.
-/// `action_names` (one per action) and `state_names` (one per component) go into the model.
-/// \throws InvalidArgument for sizes that disagree.
+/// `action_names` (one per action) and `state_names` (one per component) go into the model, and
+/// `state_scale` (empty: none) when `samples` and `units` are in scaled coordinates, so that the
+/// model takes states in the domain's units. \throws InvalidArgument for sizes that disagree.
 ContinuousLearning LearnContinuous(const ContinuousSampleSet& samples, const UnitGraph& units,
                                    const ContinuousMethodSpec& method,
                                    const std::vector<int>& centers, double gamma,
                                    std::vector<std::string> action_names,
-                                   std::vector<std::string> state_names);
+                                   std::vector<std::string> state_names,
+                                   const Eigen::VectorXd& state_scale = Eigen::VectorXd());
+
+/// `samples` with every state and next state divided by `scale`, component by component.
+/// \throws InvalidArgument unless scale has one positive finite number per component.
+ContinuousSampleSet ScaleStates(const ContinuousSampleSet& samples, const Eigen::VectorXd& scale);
 
 /// The samples-to-model pipeline's settings besides the method (`ggk lspi --continuous-samples`,
 /// Python's ggk.lspi_continuous).
@@ -101,7 +108,30 @@ struct ContinuousPipelineOptions {
   /// One name per action and per state component; empty: a0, a1, ... and s0, s1, ...
   std::vector<std::string> action_names;
   std::vector<std::string> state_names;
+  /// Each state component is divided by its scale before the pipeline (units, kernels, sigma
+  /// and the model work on s / scale); empty: none. DefaultStateScale gives a domain's.
+  Eigen::VectorXd state_scale;
 };
+
+/// A reference V* at fixed states (GridReference::Value on StateSpaceDomain::EvaluationStates), for
+/// the MSE of a learned V-hat.
+struct ReferenceValues {
+  /// n x d, in the domain's units.
+  ContinuousKernelBasis::PointMatrix states;
+  Eigen::VectorXd values;
+};
+/// `reference` at the domain's first `count` evaluation states.
+ReferenceValues ReferenceValuesOf(const GridReference& reference, const StateSpaceDomain& domain,
+                                  int count);
+/// mean over the states of (max_a Q-hat(s, a) - V*(s))^2, and the largest |error| in `max_error`
+/// when it is not null.
+double ReferenceMse(const ContinuousModel& model, const ReferenceValues& reference, int threads,
+                    double* max_error = nullptr);
+
+/// The scale a continuous domain's states are learned in: a StateSpaceDomain's box extent
+/// (upper - lower, so sigma is a fraction of the box), nothing (empty) for other domains, whose
+/// components share one unit (the Khepera's sensors).
+Eigen::VectorXd DefaultStateScale(const ContinuousDomain& domain);
 
 /// The units and graph, the centers and the learned model.
 struct ContinuousPipelineResult {
@@ -135,9 +165,12 @@ ContinuousPipelineResult LearnContinuousFromSamples(const ContinuousSampleSet& s
 /// columns), states/graph.csv (i, j, w) and states/<label>.csv (each run's greedy action and Q-hat
 /// at the units), and trajectories/<label>.csv (each run's roll-out from the test start, noise
 /// from kRollout); label = METHOD_sSIGMA_pKERNELS.
+/// States are learned in DefaultStateScale(domain); with `reference` each run's mse is
+/// ReferenceMse against it.
 std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
                                             const ContinuousDomain& domain,
                                             const ContinuousDomain& test_domain, int trial,
-                                            const std::string& out_folder);
+                                            const std::string& out_folder,
+                                            const ReferenceValues* reference = nullptr);
 
 }  // namespace ggk

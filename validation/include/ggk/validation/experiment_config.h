@@ -39,7 +39,7 @@ struct ExperimentConfig {
   /// "maze:PATH" with PATH absolute: a relative path in the file is resolved against the config
   /// file's folder when it is read, so the canonical JSON loads back from anywhere.
   std::string domain;
-  /// Continuous domains: where the learned policies are tested ("khepera:PATH", absolute like
+  /// Continuous domains: where the learned policies are tested (a continuous spec, absolute like
   /// domain); empty means the domain itself (it needs a test start).
   std::string test_domain;
   /// Continuous domains: "som", "som:RxC" or "kmeans:K" (DiscretizationFromString).
@@ -63,8 +63,14 @@ struct ExperimentConfig {
   /// Continuous domains: steps of a roll-out from the test start that trial 0 writes for every
   /// run (map building, paper Figure 19); 0 writes none.
   int trajectory_steps = 0;
+  /// Continuous testbeds (StateSpaceDomain): the resolution of a grid reference V* (one count per
+  /// state component) computed once per run with the config's gamma; every run's MSE of V-hat
+  /// against it on the domain's first kReferenceStates evaluation states goes into the `mse`
+  /// column. Empty: none (the column stays empty).
+  std::vector<int> reference_resolution;
+  static constexpr int kReferenceStates = 1000;
 
-  /// Whether the domain has continuous states (khepera:PATH).
+  /// Whether the domain has continuous states (khepera:PATH, mountain-car, ...).
   bool continuous() const;
   std::vector<MethodSweep> methods;
 
