@@ -314,7 +314,7 @@ void BindContinuous(py::module_& m) {
          const std::string& discretize, std::uint64_t seed, double gamma, int max_iterations,
          const std::string& solver, double ridge, const std::string& form, double rank_tolerance,
          int threads, const std::vector<std::string>& action_names,
-         const std::vector<std::string>& state_names) {
+         const std::vector<std::string>& state_names, const std::vector<double>& state_scale) {
         if (basis != "ggk" && basis != "ogk") {
           throw InvalidArgument(fmt::format(
               "basis '{}': continuous states take ggk (Eq. 21) or ogk, the kernels on units",
@@ -339,6 +339,8 @@ void BindContinuous(py::module_& m) {
         options.gamma = gamma;
         options.action_names = action_names;
         options.state_names = state_names;
+        options.state_scale = Eigen::Map<const Eigen::VectorXd>(
+            state_scale.data(), static_cast<Eigen::Index>(state_scale.size()));
         ContinuousPipelineResult r;
         {
           py::gil_scoped_release release;
@@ -366,7 +368,7 @@ void BindContinuous(py::module_& m) {
       py::arg("samples"), py::arg("basis"), py::arg("kernels"), py::arg("sigma"),
       py::arg("discretize"), py::arg("seed"), py::arg("gamma"), py::arg("max_iterations"),
       py::arg("solver"), py::arg("ridge"), py::arg("form"), py::arg("rank_tolerance"),
-      py::arg("threads"), py::arg("action_names"), py::arg("state_names"));
+      py::arg("threads"), py::arg("action_names"), py::arg("state_names"), py::arg("state_scale"));
 }
 
 }  // namespace ggk::python

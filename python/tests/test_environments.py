@@ -97,3 +97,35 @@ def test_bad_specs_are_refused():
         ggk.make("mountain-cart")
     with pytest.raises(ValueError, match="max_episode_steps"):
         ggk.make("acrobot", max_episode_steps=0)
+
+
+def test_a_state_scale_reaches_the_model_and_matches_the_command_line(tmp_path):
+    """Learning from a ggk environment in box-scaled units: the model keeps the scale, takes states
+    in the environment's units, and equals ggk lspi on the same samples (which scales by the box
+    when it knows the domain)."""
+    from conftest import run_ggk
+
+    env = ggk.make("mountain-car", seed=1)
+    samples = ggk.collect(env, episodes=20, steps=40, seed=2)
+    box = env.observation_space.high - env.observation_space.low
+    learned = ggk.lspi_continuous(samples, basis="ogk", kernels=10, sigma=0.2, seed=1,
+                                  discretize="kmeans:30", gamma=0.95, state_scale=box)
+    path = tmp_path / "model.json"
+    learned.model.save(str(path))
+    text = path.read_text()
+    assert '"state_scale": [1.7' in text
+    # The oracle: the same pipeline on samples divided by hand, without a scale.
+    divided = ggk.ContinuousSampleSet(s=samples.s / box, a=samples.a, r=samples.r,
+                                      s_next=samples.s_next / box, terminal=samples.terminal,
+                                      num_actions=3)
+    plain = ggk.lspi_continuous(divided, basis="ogk", kernels=10, sigma=0.2, seed=1,
+                                discretize="kmeans:30", gamma=0.95)
+    states = samples.s[:50]
+    np.testing.assert_array_equal(learned.model.q(states), plain.model.q(states / box))
+    csv = tmp_path / "samples.csv"
+    samples.write_csv(str(csv))
+    run_ggk("lspi", "--continuous-samples", csv, "--actions", 3, "--basis", "ogk", "--kernels", 10,
+            "--sigma", 0.2, "--discretize", "kmeans:30", "--gamma", 0.95, "--seed", 1,
+            "--model-out", tmp_path / "cli.json")
+    # Without a domain the command line does not know the box: no scale, a different model.
+    assert '"state_scale"' not in (tmp_path / "cli.json").read_text()

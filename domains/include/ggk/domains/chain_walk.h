@@ -41,8 +41,8 @@ class ChainWalk : public Domain {
   /// "left", "right".
   std::string ActionName(ActionId a) const override;
   int coordinate_dimension() const override { return 1; }
-  std::vector<std::string> CoordinateNames() const override { return {"state"}; }
-  /// The paper's 1-based state number.
+  std::vector<std::string> CoordinateNames() const override { return {"position"}; }
+  /// The paper's 1-based state number (column "position": "state" is the 0-based id).
   Eigen::VectorXd Coordinates(StateId s) const override;
   bool IsAllowed(StateId s, ActionId a) const override;
   /// The reward states (they end nothing: the convention is always continuing).
