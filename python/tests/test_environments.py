@@ -129,3 +129,25 @@ def test_a_state_scale_reaches_the_model_and_matches_the_command_line(tmp_path):
             "--model-out", tmp_path / "cli.json")
     # Without a domain the command line does not know the box: no scale, a different model.
     assert '"state_scale"' not in (tmp_path / "cli.json").read_text()
+
+
+def test_the_papers_domains_are_environments_too(source):
+    maze = ggk.make(f"maze:{source}/data/mazes/sutton.txt", seed=1, max_episode_steps=50)
+    state, _ = maze.reset()
+    assert maze.observation_space.contains(state) and maze.action_space.n == 4
+    domain = ggk.load_domain(f"maze:{source}/data/mazes/sutton.txt")
+    for _ in range(50):
+        action = domain.allowed_actions(state)[0]
+        state, reward, terminated, truncated, _ = maze.step(action)
+        assert maze.observation_space.contains(state)
+        if terminated or truncated:
+            break
+    assert terminated or truncated
+    arm = ggk.make(f"arm:{source}/data/arm/paper.json", seed=1)
+    assert arm.observation_space.n == 1606
+    khepera = ggk.make(f"khepera:{source}/data/khepera/training.json", seed=1)
+    obs, _ = khepera.reset()
+    assert obs.shape == (8,) and khepera.observation_space.contains(obs)
+    assert khepera.max_episode_steps == 150
+    obs, reward, terminated, truncated, info = khepera.step(0)
+    assert set(info) == {"failed"} and reward in (1.0, -2.0)
