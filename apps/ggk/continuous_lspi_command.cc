@@ -87,7 +87,7 @@ void RunContinuousLspi(const LspiFlags& flags) {
     if (state_space == nullptr) {
       throw InvalidArgument(
           "--reference needs a --domain that a grid reference exists for (mountain-car, "
-          "puddle-world, inverted-pendulum, acrobot)");
+          "puddle-world, inverted-pendulum, acrobot, pinball:PATH)");
     }
     reference = GridReference::ReadFile(flags.reference, *state_space);
     if (reference->gamma() != flags.gamma) {

@@ -16,7 +16,9 @@ void DomainFlags::Add(CLI::App* command, bool required, bool continuous) {
       continuous ? "Domain to use: maze:PATH (a maze text file), arm:PATH (an arm geometry JSON "
                    "file), chain[:PATH] (the LSPI paper's chain walk), or with continuous states "
                    "khepera:PATH (a Khepera arena), mountain-car, puddle-world, "
-                   "inverted-pendulum or acrobot (each [:PATH] of a parameter file; "
+                   "inverted-pendulum or acrobot (each [:PATH] of a parameter file), pinball:PATH "
+                   "(an rlpy "
+                   "configuration; "
                    "docs/classic.md)"
                  : "Domain to use: maze:PATH (a maze text file), arm:PATH (an arm geometry "
                    "JSON file) or chain[:PATH] (the LSPI paper's chain walk)");

@@ -1,5 +1,5 @@
 // ggk reference: a near-exact V* and policy of a continuous testbed (mountain-car, puddle-world,
-// inverted-pendulum, acrobot) by value iteration on a grid (GridReference), with its
+// inverted-pendulum, acrobot, pinball) by value iteration on a grid (GridReference), with its
 // grid-refinement error and how its greedy policy does in the domain's test.
 
 #include <fmt/format.h>
@@ -43,7 +43,7 @@ std::unique_ptr<StateSpaceDomain> LoadStateSpaceDomain(const std::string& spec) 
   if (state_space == nullptr) {
     throw InvalidArgument(fmt::format(
         "--domain {}: a grid reference needs a domain that can be stepped from any state "
-        "(mountain-car, puddle-world, inverted-pendulum, acrobot)",
+        "(mountain-car, puddle-world, inverted-pendulum, acrobot, pinball:PATH)",
         spec));
   }
   domain.release();
@@ -183,7 +183,8 @@ void AddReferenceCommand(CLI::App& app) {
   command
       ->add_option(
           "--domain", flags->domain,
-          "mountain-car, puddle-world, inverted-pendulum or acrobot, each [:PARAMETER_FILE]")
+          "mountain-car, puddle-world, inverted-pendulum or acrobot, each [:PARAMETER_FILE], or "
+          "pinball:CONFIG")
       ->required();
   command
       ->add_option("--resolution", flags->resolution,

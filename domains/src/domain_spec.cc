@@ -13,6 +13,7 @@
 #include "ggk/domains/inverted_pendulum.h"
 #include "ggk/domains/khepera_domain.h"
 #include "ggk/domains/mountain_car.h"
+#include "ggk/domains/pinball.h"
 #include "ggk/domains/puddle_world.h"
 
 namespace ggk {
@@ -80,6 +81,7 @@ const std::vector<DomainKind>& DomainKinds() {
       {"puddle-world", true, false, "puddle-world"},
       {"inverted-pendulum", true, false, "inverted-pendulum"},
       {"acrobot", true, false, "acrobot"},
+      {"pinball", true, true, "pinball:data/classic/pinball-simple.cfg"},
   };
   return kinds;
 }
@@ -137,7 +139,7 @@ std::unique_ptr<ContinuousDomain> LoadContinuousDomain(std::string_view spec,
   if (!parsed.kind->continuous) {
     throw InvalidArgument(fmt::format(
         "domain '{}' is finite; a continuous domain is khepera:PATH, mountain-car, puddle-world, "
-        "inverted-pendulum or acrobot",
+        "inverted-pendulum, acrobot or pinball:PATH",
         Printable(spec)));
   }
   if (kind == "khepera") {
@@ -150,6 +152,8 @@ std::unique_ptr<ContinuousDomain> LoadContinuousDomain(std::string_view spec,
     return std::make_unique<PuddleWorld>(OptionsOf<PuddleWorldOptions>(parsed));
   if (kind == "inverted-pendulum")
     return std::make_unique<InvertedPendulum>(OptionsOf<InvertedPendulumOptions>(parsed));
+  if (kind == "pinball")
+    return std::make_unique<Pinball>(Pinball::FromFile(parsed.path.lexically_normal().string()));
   return std::make_unique<Acrobot>(OptionsOf<AcrobotOptions>(parsed));
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "ggk/core/error.h"
+#include "ggk/domains/arm_geometry.h"
 #include "ggk/domains/domain_parameters.h"
 
 namespace ggk {
@@ -18,14 +19,6 @@ constexpr std::array<std::array<double, 4>, 2> kPuddles = {{
 }};
 // up, down, left, right
 constexpr std::array<std::array<double, 2>, 4> kDirections = {{{0, 1}, {0, -1}, {-1, 0}, {1, 0}}};
-
-double DistanceToSegment(const Eigen::Vector2d& p, const std::array<double, 4>& seg) {
-  const Eigen::Vector2d a(seg[0], seg[1]);
-  const Eigen::Vector2d b(seg[2], seg[3]);
-  const Eigen::Vector2d ab = b - a;
-  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-  return (p - (a + t * ab)).norm();
-}
 
 ContinuousTestProtocol TestOf(const PuddleWorldOptions& o) {
   o.Validate();
@@ -100,7 +93,9 @@ Eigen::VectorXd PuddleWorld::TestStart(Rng& /*rng*/) const {
 double PuddleWorld::Reward(const Eigen::Vector2d& p) const {
   double reward = -1.0;
   for (const auto& puddle : kPuddles) {
-    const double depth = options_.puddle_radius - DistanceToSegment(p, puddle);
+    const double depth =
+        options_.puddle_radius - PointSegmentDistance(p, Eigen::Vector2d(puddle[0], puddle[1]),
+                                                      Eigen::Vector2d(puddle[2], puddle[3]));
     if (depth > 0.0) reward -= options_.puddle_penalty * depth;
   }
   return reward;

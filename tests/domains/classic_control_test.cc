@@ -13,6 +13,7 @@
 #include "ggk/domains/domain_spec.h"
 #include "ggk/domains/inverted_pendulum.h"
 #include "ggk/domains/mountain_car.h"
+#include "ggk/domains/pinball.h"
 #include "ggk/domains/puddle_world.h"
 #include "testing/test_support.h"
 
@@ -127,7 +128,10 @@ TEST(Acrobot, DerivativeAndRungeKuttaStepMatchGymnasiumsEquations) {
 }
 
 TEST(ClassicDomains, SamplesAreDeterminedByTheSeed) {
-  for (const std::string spec : {"mountain-car", "puddle-world", "inverted-pendulum", "acrobot"}) {
+  const std::string pinball = "pinball:" + testing::SourcePath("data/classic/pinball-simple.cfg");
+  for (const std::string& spec :
+       {std::string("mountain-car"), std::string("puddle-world"), std::string("inverted-pendulum"),
+        std::string("acrobot"), pinball}) {
     const auto domain = LoadContinuousDomain(spec);
     RandomWalkSampler::Options options;
     options.num_walks = 3;
@@ -186,6 +190,63 @@ TEST(ClassicDomains, ParameterFilesSetTheDomainAndBadOnesAreRefused) {
   refused("acrobot:" + folder.File("missing.json"), "missing.json");
   refused("mountain-car:", "names no file");
   refused("mountain-cart", "not understood");
+}
+
+}  // namespace
+}  // namespace ggk
+
+namespace ggk {
+namespace {
+
+TEST(Pinball, StepsFollowRlpysModel) {
+  const Pinball pinball = Pinball::FromFile(testing::SourcePath("data/classic/pinball-simple.cfg"));
+  Rng rng(1);
+  // At rest in open space, "xdot+": v = (0.2, 0), 20 sub-steps of 0.2 * 0.02 / 20, then the drag.
+  const ContinuousTransition push = pinball.StepFrom(Eigen::Vector4d(0.5, 0.9, 0.0, 0.0), 0, rng);
+  EXPECT_NEAR(push.next[0], 0.504, 1e-12);
+  EXPECT_NEAR(push.next[1], 0.9, 1e-15);
+  EXPECT_NEAR(push.next[2], 0.2 * 0.995, 1e-15);
+  EXPECT_EQ(push.reward, -5.0);
+  const ContinuousTransition coast = pinball.StepFrom(Eigen::Vector4d(0.5, 0.9, 0.0, 0.0), 4, rng);
+  EXPECT_EQ(coast.reward, -1.0);
+  // Towards the left wall (its edge at x = 0.01): the ball bounces back at the same speed.
+  const ContinuousTransition bounce =
+      pinball.StepFrom(Eigen::Vector4d(0.035, 0.5, -1.0, 0.0), 4, rng);
+  EXPECT_GT(bounce.next[2], 0.0);
+  EXPECT_NEAR(Eigen::Vector2d(bounce.next[2], bounce.next[3]).norm(), 0.995, 1e-12);
+  // Next to the target, moving in: +10000 and the episode ends.
+  const ContinuousTransition goal = pinball.StepFrom(Eigen::Vector4d(0.9, 0.25, 0.0, -1.0), 4, rng);
+  EXPECT_TRUE(goal.terminal);
+  EXPECT_EQ(goal.reward, 10000.0);
+  // Without thrust the speed never grows: reflections keep it, the drag shrinks it.
+  for (int k = 0; k < 2000; ++k) {
+    Eigen::Vector4d s(0.03 + 0.94 * rng.UniformDouble(), 0.03 + 0.94 * rng.UniformDouble(),
+                      2.0 * rng.UniformDouble() - 1.0, 2.0 * rng.UniformDouble() - 1.0);
+    if (pinball.IsTerminal(s)) continue;
+    const ContinuousTransition t = pinball.StepFrom(s, 4, rng);
+    EXPECT_LE(Eigen::Vector2d(t.next[2], t.next[3]).norm(),
+              Eigen::Vector2d(s[2], s[3]).norm() + 1e-12);
+  }
+}
+
+TEST(Pinball, ConfigurationsAreRefusedWithTheirPosition) {
+  const testing::TemporaryFolder folder;
+  const auto refused = [&](const std::string& text, const std::string& expected) {
+    try {
+      Pinball::FromFile(folder.Write("p.cfg", text));
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const ParseError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  const std::string head = "ball 0.02\ntarget 0.9 0.2 0.04\n";
+  refused(head + "start 0.2 0.9\nwall 0 0 1 1\n", "p.cfg:4:1");
+  refused(head + "start 0.2 0.9\npolygon 0 0 1 0\n", "at least three corners");
+  refused(head + "start 0.2 1.5\n", "p.cfg:3:11");
+  refused(head + "start 0.2 0.9\npolygon 0.1 0.8 0.3 0.8 0.3 nan\n", "not a finite number");
+  refused(head + "start 0.2 0.9\npolygon 0.1 0.8 0.3 0.8 0.2 0.95\n", "inside an obstacle");
+  refused(head + "start 0.2 0.9\npolygon 0.1 0.8 0.3 0.8 0.2 0.89\n", "touches an obstacle");
+  refused("ball 0.02\nstart 0.2 0.9\n", "needs a 'ball', a 'target' and a 'start'");
 }
 
 }  // namespace

@@ -162,7 +162,7 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
       if (box == nullptr) {
         throw InvalidArgument(fmt::format(
             "config '{}': reference_resolution needs a domain a grid reference exists for "
-            "(mountain-car, puddle-world, inverted-pendulum, acrobot), not {}",
+            "(mountain-car, puddle-world, inverted-pendulum, acrobot, pinball), not {}",
             config.name, config.domain));
       }
       GridReference::Options grid_options;

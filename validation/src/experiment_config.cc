@@ -436,7 +436,7 @@ const std::vector<Key<ExperimentConfig>>& TopKeys() {
        [](const ExperimentConfig& c) { return Json(c.trajectory_steps); },
        [](const ExperimentConfig& c) { return c.continuous(); }},
       {{"reference_resolution", "list of integers", "one per state component, each 2 to 65535",
-        "none", "mountain-car, puddle-world, inverted-pendulum, acrobot", "mse",
+        "none", "mountain-car, puddle-world, inverted-pendulum, acrobot, pinball", "mse",
         "a grid reference V* of this resolution (ggk reference), computed once with gamma; "
         "each run's MSE of V-hat against it on 1000 fixed evaluation states fills mse"},
        [](const JsonField& f, ExperimentConfig& c) {
@@ -598,7 +598,7 @@ ExperimentConfig FromJson(const JsonValue& root_value, const std::string& source
           if (k.doc.key == "test_domain" && !IsContinuousDomainSpec(c.test_domain))
             f.Fail(
                 "must be a continuous domain (khepera:PATH, mountain-car, puddle-world, "
-                "inverted-pendulum, acrobot)");
+                "inverted-pendulum, acrobot, pinball:PATH)");
         } else if (k.doc.key == "methods") {
           std::set<std::string> names;
           for (const JsonField& m : f.List(1)) {

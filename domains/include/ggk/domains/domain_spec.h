@@ -11,6 +11,7 @@
 ///   puddle-world[:PATH]       puddle world (continuous; StateSpaceDomain)
 ///   inverted-pendulum[:PATH]  the LSPI paper's inverted pendulum (continuous; StateSpaceDomain)
 ///   acrobot[:PATH]            acrobot (continuous; StateSpaceDomain)
+///   pinball:PATH              pinball in an rlpy configuration (continuous; StateSpaceDomain)
 
 #include <memory>
 #include <string>
