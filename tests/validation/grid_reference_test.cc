@@ -10,6 +10,7 @@
 
 #include "ggk/core/error.h"
 #include "ggk/domains/mountain_car.h"
+#include "ggk/domains/pinball.h"
 #include "ggk/domains/puddle_world.h"
 #include "testing/test_support.h"
 
@@ -124,6 +125,16 @@ TEST(GridReference, FilesRoundTripAndAreRefusedForAnotherDomainOrWhenCut) {
   } catch (const ParseError& e) {
     EXPECT_NE(std::string(e.what()).find("car.reference:3"), std::string::npos) << e.what();
   }
+  // Settings with commas (pinball's polygons) read back too.
+  const Pinball pinball = Pinball::FromFile(testing::SourcePath("data/classic/pinball-simple.cfg"));
+  ASSERT_NE(pinball.settings().find(','), std::string::npos);
+  GridReference::Options coarse;
+  coarse.resolution = {5, 5, 3, 3};
+  coarse.gamma = 0.9;
+  const GridReference table = GridReference::Compute(pinball, coarse);
+  table.WriteFile(folder.File("pinball.reference"));
+  EXPECT_EQ(GridReference::ReadFile(folder.File("pinball.reference"), pinball).values(),
+            table.values());
   // Cut after a few values.
   std::ifstream in(path);
   std::string text, line;

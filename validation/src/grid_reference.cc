@@ -341,9 +341,12 @@ GridReference GridReference::ReadFile(const std::string& path, const StateSpaceD
   };
   const auto text_matches = [&](std::string_view key, const std::string& expected) {
     row(key, 0);
-    // The text is everything after "key," (settings hold no comma).
+    // The text is everything after "key,", commas included (pinball's settings hold some).
     std::string value;
-    for (int i = 1; i < csv.num_fields(); ++i) value += std::string(csv.field(i));
+    for (int i = 1; i < csv.num_fields(); ++i) {
+      if (i > 1) value += ',';
+      value += std::string(csv.field(i));
+    }
     if (value != expected) {
       csv.Fail(1, fmt::format("this reference was computed for {} '{}', not '{}' (compute one "
                               "with ggk reference)",
