@@ -135,7 +135,15 @@ TEST(Mpi, ARunCutShortByADeadRankResumesWithAnotherNumberOfRanks) {
       Mpirun(3, "experiment " + config + " --out " + out, "-x GGK_MPI_FAULT=1:1:exit");
   EXPECT_NE(cut.status, 0);
   // Issue 31, item 12: ggk printed nothing; now rank 0 says how to go on (mpirun names the rank).
-  EXPECT_THAT(cut.err, HasSubstr("rerun the same command (with any number of ranks)"));
+  // Rank 0 says it from its SIGTERM handler, which only runs if mpirun's SIGKILL (one second
+  // later) has not come first: under a loaded machine it can (CI, 2026-12-21: rank 0 printed
+  // nothing, mpirun's notice named process 1). Then mpirun's notice is what the user gets; the
+  // deterministic path of the message is ARanksErrorReachesTheUserOnceWithItsRank's.
+  const bool ggk_said =
+      cut.err.find("rerun the same command (with any number of ranks)") != std::string::npos;
+  const bool mpirun_said = cut.err.find("exited with non-zero status") != std::string::npos &&
+                           cut.err.find(",1]") != std::string::npos;
+  EXPECT_TRUE(ggk_said || mpirun_said) << cut.err;
   EXPECT_FALSE(std::filesystem::exists(out + "/summary.csv"));
   int kept = 0;
   for (const auto& entry : std::filesystem::directory_iterator(out + "/trials"))
