@@ -55,25 +55,12 @@ void WriteValues(const std::string& path, const StateSpaceDomain& domain,
   WriteFileAtomically(path, [&](std::ostream& out) {
     for (const std::string& name : domain.StateNames()) out << name << ',';
     out << "value,action\n";
-    const std::vector<int>& n = ref.resolution();
-    const Eigen::VectorXd lo = domain.lower();
-    const Eigen::VectorXd hi = domain.upper();
-    const int d = domain.dimension();
-    std::vector<int> i(static_cast<std::size_t>(d), 0);
     for (Eigen::Index node = 0; node < ref.values().size(); ++node) {
-      Eigen::VectorXd s(d);
-      for (int k = 0; k < d; ++k) {
-        const double cells = domain.periodic(k) ? n[k] : n[k] - 1;
-        s[k] = lo[k] + (hi[k] - lo[k]) * i[static_cast<std::size_t>(k)] / cells;
-        out << fmt::format("{},", s[k]);
-      }
-      const bool terminal = domain.IsTerminal(s);
-      out << fmt::format("{},{}\n", ref.values()[node],
-                         terminal ? "" : domain.ActionName(ref.GreedyAction(domain, s)));
-      for (int k = 0; k < d; ++k) {
-        if (++i[static_cast<std::size_t>(k)] < n[k]) break;
-        i[static_cast<std::size_t>(k)] = 0;
-      }
+      const Eigen::VectorXd s = ref.NodeState(node);
+      for (Eigen::Index k = 0; k < s.size(); ++k) out << fmt::format("{},", s[k]);
+      out << fmt::format(
+          "{},{}\n", ref.values()[node],
+          domain.IsTerminal(s) ? "" : domain.ActionName(ref.GreedyAction(domain, s)));
     }
   });
 }
@@ -87,11 +74,12 @@ void Run(const ReferenceFlags& flags) {
   options.tolerance = flags.tolerance;
   options.max_sweeps = flags.max_sweeps;
   options.num_threads = flags.threads;
+  GridReference::Options coarse = options;
+  if (!flags.compare.empty())
+    coarse.resolution = ParseDimensions("--compare", flags.compare, domain->dimension(), 2, 65535);
   GridReference::Memory(*domain, options.resolution)
-      .Add(flags.compare.empty()
-               ? MemoryEstimate()
-               : GridReference::Memory(*domain, ParseDimensions("--compare", flags.compare,
-                                                                domain->dimension(), 2, 65535)))
+      .Add(flags.compare.empty() ? MemoryEstimate()
+                                 : GridReference::Memory(*domain, coarse.resolution))
       .Check("ggk reference");
   const GridReference ref = GridReference::Compute(*domain, options);
   if (!flags.out.empty()) ref.WriteFile(flags.out);
@@ -101,8 +89,6 @@ void Run(const ReferenceFlags& flags) {
   std::optional<GridReference> other;
   RefinementError refinement;
   if (!flags.compare.empty()) {
-    GridReference::Options coarse = options;
-    coarse.resolution = ParseDimensions("--compare", flags.compare, domain->dimension(), 2, 65535);
     other = GridReference::Compute(*domain, coarse);
     refinement = CompareReferences(ref, *other, states);
   }

@@ -25,15 +25,6 @@ double Wrap(double angle) {
   return a - kPi;
 }
 
-ContinuousTestProtocol TestOf(const AcrobotOptions& o) {
-  o.Validate();
-  ContinuousTestProtocol test;
-  test.steps = static_cast<int>(o.test_steps);
-  test.repetitions = 1;
-  test.score = ContinuousTestScore::kRewardSum;
-  return test;
-}
-
 }  // namespace
 
 std::vector<DomainParameter> AcrobotOptions::Parameters() {
@@ -48,7 +39,9 @@ void AcrobotOptions::Validate() const {
     throw InvalidArgument("acrobot: dt must be in (0, 10], test_steps from 1 to 10^7");
 }
 
-Acrobot::Acrobot(const Options& options) : StateSpaceDomain(TestOf(options)), options_(options) {}
+Acrobot::Acrobot(const Options& options)
+    : StateSpaceDomain(ValidatedTest(options, 1, ContinuousTestScore::kRewardSum)),
+      options_(options) {}
 
 std::string Acrobot::ActionName(ActionId a) const {
   static constexpr std::array<const char*, 3> kNames = {"negative", "none", "positive"};

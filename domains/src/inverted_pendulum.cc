@@ -14,15 +14,6 @@ namespace {
 
 constexpr double kFallAngle = std::numbers::pi / 2.0;
 
-ContinuousTestProtocol TestOf(const InvertedPendulumOptions& o) {
-  o.Validate();
-  ContinuousTestProtocol test;
-  test.steps = static_cast<int>(o.test_steps);
-  test.repetitions = static_cast<int>(o.test_repetitions);
-  test.score = ContinuousTestScore::kStepsBeforeFailure;
-  return test;
-}
-
 }  // namespace
 
 std::vector<DomainParameter> InvertedPendulumOptions::Parameters() {
@@ -58,7 +49,9 @@ void InvertedPendulumOptions::Validate() const {
 }
 
 InvertedPendulum::InvertedPendulum(const Options& options)
-    : StateSpaceDomain(TestOf(options)), options_(options) {}
+    : StateSpaceDomain(ValidatedTest(options, options.test_repetitions,
+                                     ContinuousTestScore::kStepsBeforeFailure)),
+      options_(options) {}
 
 std::string InvertedPendulum::ActionName(ActionId a) const {
   static constexpr std::array<const char*, 3> kNames = {"left", "none", "right"};

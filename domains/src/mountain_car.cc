@@ -10,19 +10,6 @@
 #include "ggk/domains/domain_parameters.h"
 
 namespace ggk {
-namespace {
-
-ContinuousTestProtocol TestOf(const MountainCarOptions& o) {
-  o.Validate();
-  ContinuousTestProtocol test;
-  test.steps = static_cast<int>(o.test_steps);
-  test.repetitions = 1;
-  test.score = ContinuousTestScore::kRewardSum;
-  return test;
-}
-
-}  // namespace
-
 std::vector<DomainParameter> MountainCarOptions::Parameters() {
   const NumberRule any{-1e6, 1e6};
   const NumberRule positive{0.0, 1e6, true};
@@ -63,7 +50,8 @@ void MountainCarOptions::Validate() const {
 }
 
 MountainCar::MountainCar(const Options& options)
-    : StateSpaceDomain(TestOf(options)), options_(options) {}
+    : StateSpaceDomain(ValidatedTest(options, 1, ContinuousTestScore::kRewardSum)),
+      options_(options) {}
 
 std::string MountainCar::ActionName(ActionId a) const {
   static constexpr std::array<const char*, 3> kNames = {"reverse", "coast", "forward"};

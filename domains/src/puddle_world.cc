@@ -20,15 +20,6 @@ constexpr std::array<std::array<double, 4>, 2> kPuddles = {{
 // up, down, left, right
 constexpr std::array<std::array<double, 2>, 4> kDirections = {{{0, 1}, {0, -1}, {-1, 0}, {1, 0}}};
 
-ContinuousTestProtocol TestOf(const PuddleWorldOptions& o) {
-  o.Validate();
-  ContinuousTestProtocol test;
-  test.steps = static_cast<int>(o.test_steps);
-  test.repetitions = static_cast<int>(o.test_repetitions);
-  test.score = ContinuousTestScore::kRewardSum;
-  return test;
-}
-
 }  // namespace
 
 std::vector<DomainParameter> PuddleWorldOptions::Parameters() {
@@ -66,7 +57,9 @@ void PuddleWorldOptions::Validate() const {
 }
 
 PuddleWorld::PuddleWorld(const Options& options)
-    : StateSpaceDomain(TestOf(options)), options_(options) {}
+    : StateSpaceDomain(
+          ValidatedTest(options, options.test_repetitions, ContinuousTestScore::kRewardSum)),
+      options_(options) {}
 
 std::string PuddleWorld::ActionName(ActionId a) const {
   static constexpr std::array<const char*, 4> kNames = {"up", "down", "left", "right"};

@@ -282,6 +282,11 @@ double GridReference::Value(const Eigen::VectorXd& s) const {
   return grid.Interpolate(values_, index, fraction);
 }
 
+Eigen::VectorXd GridReference::NodeState(Eigen::Index index) const {
+  GGK_CHECK(index >= 0 && index < values_.size());
+  return Grid(resolution_, lower_, upper_, periodic_).Node(static_cast<std::size_t>(index));
+}
+
 Eigen::VectorXd GridReference::QValues(const StateSpaceDomain& domain,
                                        const Eigen::VectorXd& s) const {
   Eigen::VectorXd q(domain.num_actions());

@@ -70,6 +70,15 @@ class StateSpaceDomain : public ContinuousDomain {
   ContinuousTestProtocol test_;
 };
 
+/// The test protocol of a domain whose options have `test_steps` and `Validate()`: the options
+/// are validated first (the constructors of the testbeds pass it to StateSpaceDomain).
+template <typename Options>
+ContinuousTestProtocol ValidatedTest(const Options& options, double repetitions,
+                                     ContinuousTestScore score) {
+  options.Validate();
+  return {static_cast<int>(options.test_steps), static_cast<int>(repetitions), score};
+}
+
 /// The three-point Gauss quadrature rules the domains' Outcomes use: standard normal noise
 /// (Gauss-Hermite: 0 with weight 2/3, +-sqrt(3) with 1/6 each, exact to the fifth moment) and
 /// uniform noise on [-1, 1] (Gauss-Legendre: 0 with 8/18, +-sqrt(3/5) with 5/18 each).

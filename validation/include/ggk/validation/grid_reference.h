@@ -60,6 +60,8 @@ class GridReference {
   double compute_ms() const { return compute_ms_; }
   /// The node values, first component fastest.
   const Eigen::VectorXd& values() const { return values_; }
+  /// The state of node `index` (the order of values()).
+  Eigen::VectorXd NodeState(Eigen::Index index) const;
 
   /// Writes the reference as text (key,value lines, then one value per line, shortest round-trip
   /// form), atomically. ReadFile(path, domain) gives back the same reference.
