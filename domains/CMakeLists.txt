@@ -17,6 +17,7 @@ ggk_add_module(domains
     src/khepera_arena.cc
     src/khepera_domain.cc
     src/mountain_car.cc
+    src/noisy_domain.cc
     src/pinball.cc
     src/puddle_world.cc
     src/random_maze.cc

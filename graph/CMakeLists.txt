@@ -4,9 +4,11 @@ ggk_add_module(graph
     src/components.cc
     src/dimacs.cc
     src/discretization.cc
+    src/edge_support.cc
     src/fibonacci_heap.cc
     src/graph.cc
     src/graph_file.cc
+    src/graph_method.cc
     src/knn_graph.cc
     src/landmark_index.cc
     src/matrix_market.cc

@@ -34,6 +34,7 @@ struct BasisFlags {
   std::string samples;
   bool samples_unchecked = false;
   std::string weights = "unit";
+  std::string graph_method = "naive";
   std::string basis = "ggk";
   int kernels = 10;
   double sigma = 5.0;
@@ -59,6 +60,7 @@ void Run(const BasisFlags& flags) {
       SampleSet::ReadCsv(flags.samples, domain.get(), !flags.samples_unchecked);
   SampleGraphOptions graph_options;
   graph_options.weights = EdgeWeightsFromString(flags.weights);
+  graph_options.method = GraphMethod::Parse(flags.graph_method);
   const Graph graph = BuildSampleGraph(samples, *domain, graph_options);
 
   BasisOptions options;
@@ -112,6 +114,7 @@ void Run(const BasisFlags& flags) {
                       {"samples_file", flags.samples},
                       {"seed", flags.seed},
                       {"graph_arcs", graph.num_arcs()},
+                      {"graph_method", graph_options.method.ToString()},
                       {"time_ms", time_ms}};
   if (!basis->centers().empty()) {
     j["centers"] = basis->centers();
@@ -170,6 +173,11 @@ void AddBasisCommand(CLI::App& app) {
   command->add_option("--weights", flags->weights, "Sample graph edge weights: unit or euclidean")
       ->capture_default_str()
       ->check(CLI::IsMember(EnumNames(kEdgeWeightsNames)));
+  command
+      ->add_option("--graph-method", flags->graph_method,
+                   "How the sample graph is built: naive, min-count:K, min-share:Q, neg-log-p or "
+                   "prune:R[:K] (docs/robust-graphs.md)")
+      ->capture_default_str();
   command->add_option("--basis", flags->basis, "Family: ogk, ggk, gle or dw")
       ->capture_default_str()
       ->check(CLI::IsMember({"ogk", "ggk", "gle", "dw"}));

@@ -32,6 +32,11 @@ nlohmann::json OptionalNumber(double v) {
 
 void RunContinuousLspi(const LspiFlags& flags) {
   const Stopwatch started;
+  if (flags.given.contains("--graph-method")) {
+    throw InvalidArgument(
+        "--graph-method builds finite domains' sample graphs; continuous states' unit graphs "
+        "have no robust construction yet (docs/robust-graphs.md)");
+  }
   if (flags.basis != "ggk" && flags.basis != "ogk") {
     throw InvalidArgument(
         fmt::format("--basis {}: continuous states take ggk (Eq. 21) or ogk, the kernels on units",

@@ -85,6 +85,7 @@ const std::vector<Reproduction>& Reproductions() {
       {"khepera-factorial", {}, false, true, "scripts/khepera-factorial"},
       {"tuning", {}, false, true, "data/tuning/generate"},
       {"classic", {}, false, true, ""},
+      {"noise", {}, false, true, "scripts/noise-configs"},
   };
   return table;
 }

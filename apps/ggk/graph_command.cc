@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -11,8 +12,10 @@
 #include "command.h"
 #include "domain_flags.h"
 #include "flag_checks.h"
+#include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
 #include "ggk/domains/grid_graph.h"
+#include "ggk/graph/edge_support.h"
 #include "ggk/graph/graph_file.h"
 #include "ggk/graph/knn_graph.h"
 #include "ggk/graph/sample_graph.h"
@@ -32,7 +35,10 @@ struct GraphFlags {
   std::string samples;
   bool samples_unchecked = false;
   std::string weights = "unit";
+  std::string graph_method = "naive";
   bool directed = false;
+  std::string diagnose;
+  double horizon = 32.0;
   std::string out;
   bool json = false;
 };
@@ -57,6 +63,63 @@ Graph GenerateGraph(const GraphFlags& flags) {
   return GenerateKnnGraph(options);
 }
 
+// What a suspected short-cut is in the printed summary: fewer transitions than this, and a
+// short-cut score above kShortcutScore (prune's defaults).
+constexpr int kRareCount = 3;
+constexpr double kShortcutScore = 4.0;
+
+// The per-edge diagnostics of --diagnose: every edge of the naive graph with its support and
+// short-cut score, whether `kept` keeps it, and both ends' coordinates (for plots over the maze).
+// Returns the printed summary's numbers in `j`.
+void Diagnose(const GraphFlags& flags, const Domain& domain, const SampleSet& samples,
+              const SampleGraphOptions& options, const Graph& kept, nlohmann::json& j) {
+  std::vector<EdgeSupport> edges =
+      SampleEdges(samples, domain, options.weights == EdgeWeights::kEuclidean);
+  {
+    std::vector<Arc> arcs;
+    for (const EdgeSupport& e : edges) arcs.push_back({e.u, e.v, e.weight});
+    const Graph naive = Graph::Undirected(domain.num_states(), std::move(arcs), domain.name());
+    ScoreShortcuts(naive, edges, flags.horizon);
+  }
+  const auto in_kept = [&](const EdgeSupport& e) {
+    const auto heads = kept.Neighbors(e.u);
+    return std::binary_search(heads.begin(), heads.end(), e.v) ||
+           std::binary_search(kept.Neighbors(e.v).begin(), kept.Neighbors(e.v).end(), e.u);
+  };
+  std::vector<std::string> names = domain.CoordinateNames();
+  std::string coordinates;
+  for (const char* end : {"u", "v"}) {
+    for (const std::string& name : names) coordinates += fmt::format(",{}_{}", end, name);
+  }
+  int single = 0;
+  int rare = 0;
+  int suspected = 0;
+  int removed = 0;
+  WriteFileAtomically(flags.diagnose, [&](std::ostream& o) {
+    o << "u,v,count_uv,count_vu,count,share,weight,shortcut_score,kept" << coordinates << "\n";
+    for (const EdgeSupport& e : edges) {
+      const bool keep = in_kept(e);
+      single += e.count() == 1 ? 1 : 0;
+      rare += e.count() < kRareCount ? 1 : 0;
+      suspected += e.count() < kRareCount && e.shortcut_score > kShortcutScore ? 1 : 0;
+      removed += keep ? 0 : 1;
+      o << fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", e.u, e.v, e.count_uv, e.count_vu,
+                       e.count(), e.share, e.weight, e.shortcut_score, keep ? 1 : 0,
+                       domain.CoordinateFields(static_cast<StateId>(e.u)),
+                       domain.CoordinateFields(static_cast<StateId>(e.v)));
+    }
+  });
+  j["diagnose"] = {{"file", flags.diagnose},
+                   {"edges", edges.size()},
+                   {"single_transition_edges", single},
+                   {"rare_edges", rare},
+                   {"rare_below", kRareCount},
+                   {"suspected_shortcuts", suspected},
+                   {"shortcut_score_above", kShortcutScore},
+                   {"horizon", flags.horizon},
+                   {"removed_by_method", removed}};
+}
+
 void Run(const GraphFlags& flags) {
   const int inputs = (!flags.domain.spec.empty()) + (!flags.random_grid.empty()) + (flags.knn > 0);
   if (inputs != 1) {
@@ -64,6 +127,9 @@ void Run(const GraphFlags& flags) {
         "give exactly one input: --domain with --samples, --random-grid WxH, or --knn N");
   }
   if (flags.domain.spec.empty()) {
+    if (!flags.diagnose.empty() || flags.graph_method != "naive")
+      throw InvalidArgument("--diagnose and --graph-method need --domain with --samples");
+    if (flags.out.empty()) throw InvalidArgument("a generated graph needs --out FILE.mtx or .gr");
     const Graph graph = GenerateGraph(flags);
     WriteGraphFile(graph, flags.out);
     std::cout << fmt::format("generated {} nodes, {} arcs\nwrote {}\n", graph.num_nodes(),
@@ -71,28 +137,48 @@ void Run(const GraphFlags& flags) {
     return;
   }
   if (flags.samples.empty()) throw InvalidArgument("--domain needs --samples FILE.csv");
+  if (flags.out.empty() && flags.diagnose.empty())
+    throw InvalidArgument("give --out FILE.mtx or .gr, --diagnose FILE.csv, or both");
   const std::unique_ptr<Domain> domain = flags.domain.Load();
   const SampleSet samples =
       SampleSet::ReadCsv(flags.samples, domain.get(), !flags.samples_unchecked);
   SampleGraphOptions options;
   options.weights = EdgeWeightsFromString(flags.weights);
   options.directed = flags.directed;
+  options.method = GraphMethod::Parse(flags.graph_method);
   const Graph graph = BuildSampleGraph(samples, *domain, options);
-  WriteGraphFile(graph, flags.out);
+  if (!flags.out.empty()) WriteGraphFile(graph, flags.out);
   std::size_t isolated = 0;
   for (NodeId u = 0; u < graph.num_nodes(); ++u) isolated += graph.degree(u) == 0 ? 1 : 0;
+  nlohmann::json j{{"nodes", graph.num_nodes()},
+                   {"arcs", graph.num_arcs()},
+                   {"isolated_nodes", isolated},
+                   {"samples", samples.size()},
+                   {"samples_file", flags.samples},
+                   {"weights", flags.weights},
+                   {"graph_method", options.method.ToString()},
+                   {"directed", flags.directed},
+                   {"out", flags.out.empty() ? nlohmann::json() : nlohmann::json(flags.out)}};
+  if (!flags.diagnose.empty()) Diagnose(flags, *domain, samples, options, graph, j);
   if (flags.json) {
-    nlohmann::json j{{"nodes", graph.num_nodes()},    {"arcs", graph.num_arcs()},
-                     {"isolated_nodes", isolated},    {"samples", samples.size()},
-                     {"samples_file", flags.samples}, {"weights", flags.weights},
-                     {"directed", flags.directed},    {"out", flags.out}};
     flags.domain.Record(*domain, j);
     std::cout << j.dump() << '\n';
-  } else {
+    return;
+  }
+  std::cout << fmt::format("{} samples -> {} nodes ({} isolated), {} arcs, {} weights, {}, {}\n",
+                           samples.size(), graph.num_nodes(), isolated, graph.num_arcs(),
+                           flags.weights, flags.directed ? "directed" : "undirected",
+                           options.method.ToString());
+  if (!flags.out.empty()) std::cout << "wrote " << flags.out << '\n';
+  if (!flags.diagnose.empty()) {
+    const nlohmann::json& d = j["diagnose"];
     std::cout << fmt::format(
-        "{} samples -> {} nodes ({} isolated), {} arcs, {} weights, {}\nwrote {}\n", samples.size(),
-        graph.num_nodes(), isolated, graph.num_arcs(), flags.weights,
-        flags.directed ? "directed" : "undirected", flags.out);
+        "{} edges: {} from a single transition, {} from fewer than {}; {} suspected short-cuts "
+        "(fewer than {} transitions and a short-cut score above {}); {} removed by {}\nwrote {}\n",
+        d["edges"].get<std::size_t>(), d["single_transition_edges"].get<int>(),
+        d["rare_edges"].get<int>(), kRareCount, d["suspected_shortcuts"].get<int>(), kRareCount,
+        kShortcutScore, d["removed_by_method"].get<int>(), options.method.ToString(),
+        flags.diagnose);
   }
 }
 
@@ -135,7 +221,22 @@ void AddGraphCommand(CLI::App& app) {
       ->check(CLI::IsMember(EnumNames(kEdgeWeightsNames)));
   command->add_flag("--directed", flags->directed,
                     "Keep only observed directions (default: undirected)");
-  command->add_option("--out", flags->out, "Output graph: FILE.mtx or FILE.gr")->required();
+  command
+      ->add_option("--graph-method", flags->graph_method,
+                   "How the sample graph is built: naive (every observed transition), "
+                   "min-count:K, min-share:Q, neg-log-p or prune:R[:K] (docs/robust-graphs.md)")
+      ->capture_default_str();
+  command->add_option("--diagnose", flags->diagnose,
+                      "Write every edge of the naive sample graph with its transitions, share, "
+                      "short-cut score and whether --graph-method keeps it (CSV), and print a "
+                      "summary");
+  command
+      ->add_option("--horizon", flags->horizon,
+                   "--diagnose: short-cut scores above this are written as inf (the search "
+                   "stops there)")
+      ->capture_default_str()
+      ->check(Between(1.0, 1e6));
+  command->add_option("--out", flags->out, "Output graph: FILE.mtx or FILE.gr");
   command->add_flag("--json", flags->json, "Print the summary as one JSON object");
   command->callback([flags] { Run(*flags); });
 }

@@ -77,6 +77,7 @@ void Run(const LspiFlags& flags) {
   MethodSpec method = MethodForBasis(flags.basis, flags.kernels, flags.sigma, flags.center_strategy,
                                      flags.extension, domain->num_states());
   method.lspi.max_iterations = flags.max_iterations;
+  method.graph.method = GraphMethod::Parse(flags.graph_method);
   if (flags.support > 0.0) method.basis.support = flags.support;
   TrialMemory(method, domain->num_states(), domain->num_actions(), flags.sampling.MaxCount())
       .Add(DeterministicDomain::Memory(domain->num_states(), domain->num_actions()))
@@ -125,6 +126,7 @@ void Run(const LspiFlags& flags) {
     nlohmann::json j{{"method", method.name},
                      {"basis", ToString(method.basis.type)},
                      {"extension", ToString(method.extension)},
+                     {"graph_method", method.graph.method.ToString()},
                      {"kernels", method.basis.num_features},
                      {"features", r.num_features},
                      {"sigma", flags.sigma},
@@ -306,6 +308,12 @@ void AddLspiCommand(CLI::App& app) {
   command->add_option("--form", flags->form, "fixed-point or bellman-residual")
       ->capture_default_str()
       ->check(CLI::IsMember(EnumNames(kLstdFormNames)));
+  command
+      ->add_option("--graph-method", flags->graph_method,
+                   "Finite domains: how the sample graph is built: naive (every observed "
+                   "transition, the paper's), min-count:K, min-share:Q, neg-log-p or prune:R[:K] "
+                   "(docs/robust-graphs.md)")
+      ->capture_default_str();
   command->add_option("--max-iterations", flags->max_iterations, "LSPI iteration cap")
       ->capture_default_str()
       ->check(Rule(Lspi::kMaxIterationsRule));

@@ -27,6 +27,7 @@ struct LspiFlags {
   double ridge = 0.0;
   std::string form = "fixed-point";
   int max_iterations = 20;
+  std::string graph_method = "naive";
   std::string out;
   bool json = false;
   bool history = false;

@@ -2,7 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "ggk/core/error.h"
+#include "ggk/graph/edge_support.h"
 
 namespace ggk {
 
@@ -14,21 +18,60 @@ EdgeWeights EdgeWeightsFromString(std::string_view text) {
 
 Graph BuildSampleGraph(const SampleSet& samples, const Domain& domain,
                        const SampleGraphOptions& options) {
-  samples.Validate(domain);
-  std::vector<Arc> arcs;
-  arcs.reserve(samples.size());
-  for (const Sample& x : samples) {
-    if (x.s == x.s_next) continue;
-    double w = 1.0;
-    if (options.weights == EdgeWeights::kEuclidean) {
-      w = (domain.Coordinates(x.s) - domain.Coordinates(x.s_next)).norm() /
-          domain.coordinate_unit();
-    }
-    arcs.push_back({static_cast<NodeId>(x.s), static_cast<NodeId>(x.s_next), w});
-  }
+  std::vector<EdgeSupport> edges =
+      SampleEdges(samples, domain, options.weights == EdgeWeights::kEuclidean);
   const auto n = static_cast<NodeId>(domain.num_states());
-  return options.directed ? Graph::Directed(n, std::move(arcs), domain.name())
-                          : Graph::Undirected(n, std::move(arcs), domain.name());
+  const GraphMethod& method = options.method;
+  const auto undirected = [&](const std::vector<EdgeSupport>& kept) {
+    std::vector<Arc> arcs;
+    arcs.reserve(kept.size());
+    for (const EdgeSupport& e : kept) arcs.push_back({e.u, e.v, e.weight});
+    return Graph::Undirected(n, std::move(arcs), domain.name());
+  };
+  if (method.kind == GraphMethod::Kind::kPrune) {
+    ScoreShortcuts(undirected(edges), edges, method.max_shortcut, method.prune_below);
+  } else if (method.kind == GraphMethod::Kind::kNegLogP && !edges.empty()) {
+    // -log p-hat, normalised by the median edge's so that a typical move keeps its weight.
+    std::vector<double> cost;
+    cost.reserve(edges.size());
+    for (const EdgeSupport& e : edges) cost.push_back(-std::log(e.share));
+    std::vector<double> sorted = cost;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      // A share of 1 (the only move ever taken from a state) costs nothing: keep a floor so
+      // that no edge has weight 0, at a hundredth of the median.
+      const double scale = median > 0.0 ? std::max(cost[i] / median, 0.01) : 1.0;
+      edges[i].weight *= scale;
+    }
+  }
+  std::vector<EdgeSupport> kept;
+  kept.reserve(edges.size());
+  for (const EdgeSupport& e : edges) {
+    bool keep = true;
+    switch (method.kind) {
+      case GraphMethod::Kind::kNaive:
+      case GraphMethod::Kind::kNegLogP:
+        break;
+      case GraphMethod::Kind::kMinCount:
+        keep = e.count() >= method.min_count;
+        break;
+      case GraphMethod::Kind::kMinShare:
+        keep = e.share >= method.min_share;
+        break;
+      case GraphMethod::Kind::kPrune:
+        keep = e.count() >= method.prune_below || !(e.shortcut_score > method.max_shortcut);
+        break;
+    }
+    if (keep) kept.push_back(e);
+  }
+  if (!options.directed) return undirected(kept);
+  std::vector<Arc> arcs;
+  for (const EdgeSupport& e : kept) {
+    if (e.count_uv > 0) arcs.push_back({e.u, e.v, e.weight});
+    if (e.count_vu > 0) arcs.push_back({e.v, e.u, e.weight});
+  }
+  return Graph::Directed(n, std::move(arcs), domain.name());
 }
 
 Graph BuildSampleGraph(const SampleSet& samples, StateId num_states, bool directed) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "ggk/core/error.h"
+#include "ggk/domains/noisy_domain.h"
 #include "ggk/solvers/exact_solver.h"
 #include "testing/test_support.h"
 
@@ -21,6 +22,28 @@ TEST(EvaluatePolicy, TheExactSolutionScoresPerfectly) {
     EXPECT_LT(m.mse, 1e-20);
     EXPECT_EQ(m.num_states, 91);
   }
+}
+
+TEST(EvaluatePolicy, OnANoisyMazeScoresTheShortestPathPolicyAgainstTheNoiseFreeMoves) {
+  auto maze = std::make_unique<GridWorld>(GridWorld::FromFile(testing::MazePath("three_room")));
+  const ExactSolution clean = SolveExactly(maze->TrueMdp(0.9), ExactSolverOptions());
+  const NoisyDomain noisy(std::move(maze), {0.2, 0.01});
+  const ExactSolution exact = SolveExactly(noisy.TrueMdp(0.9), ExactSolverOptions());
+  // The noise-free optimal policy is the shortest-path policy: fraction_optimal 1 on the noisy
+  // maze too; fraction_locally_optimal is the share of its actions that stay optimal under noise,
+  // counted here against Q* of the noisy model directly.
+  const PolicyMetrics m = EvaluatePolicy(noisy, exact, clean.q, clean.policy);
+  EXPECT_EQ(m.fraction_optimal, 1.0);
+  int locally = 0;
+  for (StateId s = 0; s < noisy.num_states(); ++s) {
+    if (noisy.IsGoal(s)) continue;
+    const ActionId a = clean.policy[s];
+    locally += exact.q(s, a) >= exact.v[s] - 1e-9 * std::max(1.0, std::abs(exact.v[s]));
+  }
+  EXPECT_DOUBLE_EQ(m.fraction_locally_optimal, static_cast<double>(locally) / m.num_states);
+  // The noisy model's own optimal policy is locally optimal everywhere.
+  const PolicyMetrics own = EvaluatePolicy(noisy, exact, exact.q, exact.policy);
+  EXPECT_EQ(own.fraction_locally_optimal, 1.0);
 }
 
 TEST(EvaluatePolicy, CountsRollOutsAndLocalActionsByHand) {

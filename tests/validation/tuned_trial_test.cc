@@ -224,9 +224,7 @@ TrialResult LearnWithWidths(const MethodSpec& method, const GridWorld& maze,
                             const SampleSet& samples, const ExactSolution& exact,
                             const std::vector<double>& widths, std::uint64_t seed,
                             std::uint64_t trial) {
-  SampleGraphOptions graph_options;
-  graph_options.weights = method.weights;
-  const Graph graph = BuildSampleGraph(samples, maze, graph_options);
+  const Graph graph = BuildSampleGraph(samples, maze, method.graph);
   Rng rng = Rng::ForStream(seed, trial, StreamPurpose::kCenters);
   CenterOptions centers = method.basis.centers;
   centers.num_centers = method.basis.num_features;

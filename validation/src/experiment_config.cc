@@ -141,9 +141,22 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
       {{"weights", "string", Choices(kEdgeWeightsNames), "unit", "maze, arm", "",
         "sample-graph edge weights (the Khepera's unit graph has Euclidean weights)"},
        [](const JsonField& f, MethodSweep& m) {
-         m.method.weights = ReadEnum(f, &EdgeWeightsFromString);
+         m.method.graph.weights = ReadEnum(f, &EdgeWeightsFromString);
        },
-       [](const MethodSweep& m) { return Json(ToString(m.method.weights)); },
+       [](const MethodSweep& m) { return Json(ToString(m.method.graph.weights)); },
+       [](const MethodSweep& m) { return !m.continuous; }},
+      {{"graph", "string", std::string(GraphMethod::kForms), "naive", "maze, arm", "",
+        "how the sample graph is built: every observed transition (naive, the paper's), or a "
+        "construction robust to rare short-cut transitions (docs/robust-graphs.md)"},
+       [](const JsonField& f, MethodSweep& m) {
+         const std::string& text = f.String(64);
+         try {
+           m.method.graph.method = GraphMethod::Parse(text);
+         } catch (const InvalidArgument& e) {
+           f.Fail(e.what());
+         }
+       },
+       [](const MethodSweep& m) { return Json(m.method.graph.method.ToString()); },
        [](const MethodSweep& m) { return !m.continuous; }},
       {{"normalized", "boolean", "true or false", "false", "gle", "",
         "GLE on the normalized Laplacian"},
@@ -326,7 +339,8 @@ const std::vector<Key<ExperimentConfig>>& TopKeys() {
        nullptr},
       {{"domain", "string",
         "a --domain spec: maze:PATH, arm:PATH, chain[:PATH], khepera:PATH, mountain-car[:PATH], "
-        "puddle-world[:PATH], inverted-pendulum[:PATH], acrobot[:PATH]",
+        "puddle-world[:PATH], inverted-pendulum[:PATH], acrobot[:PATH], pinball:PATH; maze: and "
+        "arm: may end in @slip=E,teleport=T (transition noise)",
         "required", "", "", "the domain; a relative PATH is relative to the config file"},
        nullptr,  // read by FromText: needs the base folder
        [](const ExperimentConfig& c) { return Json(c.domain); },

@@ -60,6 +60,8 @@ PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact,
         q_hat.rows(), q_hat.cols(), policy.size(), exact.v.size()));
   }
   const auto distance = domain.DistanceToGoal();
+  // Roll-outs follow the noise-free moves (a noisy maze's), or none (the chain walk).
+  const Domain* rollout = domain.noise_free();
   const bool all_states = domain.goal_convention() == GoalConvention::kContinuing;
   PolicyMetrics metrics;
   double squared = 0.0;
@@ -91,7 +93,8 @@ PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact,
       continue;
     }
     ++reachable;
-    const std::vector<StateId> path = FollowPolicy(domain, policy, s, distance[s]);
+    if (rollout == nullptr) continue;
+    const std::vector<StateId> path = FollowPolicy(*rollout, policy, s, distance[s]);
     const int steps = static_cast<int>(path.size()) - 1;
     if (steps == distance[s] && domain.IsGoal(path.back())) {
       ++optimal;
@@ -99,8 +102,8 @@ PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact,
       metrics.not_optimal.push_back(s);
     }
   }
-  if (const TestProtocol* test = domain.test_protocol()) {
-    metrics.success_rate = SuccessRate(domain, policy, *test);
+  if (const TestProtocol* test = domain.test_protocol(); test != nullptr && rollout != nullptr) {
+    metrics.success_rate = SuccessRate(*rollout, policy, *test);
     metrics.test_starts = static_cast<int>(test->starts.size());
   }
   metrics.mse = mse_states > 0 ? squared / mse_states : 0.0;
@@ -108,7 +111,7 @@ PolicyMetrics EvaluatePolicy(const Domain& domain, const ExactSolution& exact,
       metrics.num_states > 0 ? static_cast<double>(optimal) / metrics.num_states : 0.0;
   metrics.fraction_optimal_ceiling =
       metrics.num_states > 0 ? static_cast<double>(reachable) / metrics.num_states : 1.0;
-  if (!domain.deterministic()) {
+  if (rollout == nullptr) {
     // One roll-out of a random domain says nothing about reaching a goal in d(s) steps.
     metrics.fraction_optimal = metrics.fraction_optimal_ceiling =
         std::numeric_limits<double>::quiet_NaN();

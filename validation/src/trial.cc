@@ -77,9 +77,7 @@ TrialResult RunTrial(const MethodSpec& method, const Domain& domain, const Sampl
                      const ExactSolution& exact, double gamma, std::uint64_t seed,
                      std::uint64_t trial) {
   const Stopwatch started;
-  SampleGraphOptions graph_options;
-  graph_options.weights = method.weights;
-  const Graph graph = BuildSampleGraph(samples, domain, graph_options);
+  const Graph graph = BuildSampleGraph(samples, domain, method.graph);
   const double graph_ms = started.ElapsedMs();
 
   const Stopwatch basis_started;

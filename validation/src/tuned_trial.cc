@@ -54,9 +54,7 @@ TunedTrialResult RunTunedTrial(const MethodSpec& method, const WidthTuner::Optio
     if (!(sigma > 0.0)) throw InvalidArgument(fmt::format("scan width {} must be > 0", sigma));
   }
   const Stopwatch started;
-  SampleGraphOptions graph_options;
-  graph_options.weights = method.weights;
-  const Graph graph = BuildSampleGraph(samples, domain, graph_options);
+  const Graph graph = BuildSampleGraph(samples, domain, method.graph);
   const double graph_ms = started.ElapsedMs();
   const Stopwatch basis_started;
   Rng center_rng = Rng::ForStream(seed, trial, StreamPurpose::kCenters);

@@ -80,6 +80,10 @@ class Domain {
   /// chain walk). Metrics that follow one path of the policy (fraction_optimal) are only defined
   /// for deterministic domains.
   virtual bool deterministic() const { return true; }
+  /// The deterministic dynamics that metrics following one path of a policy (fraction_optimal)
+  /// roll out on: the domain itself when it is deterministic, the noise-free domain under slip or
+  /// teleport noise (NoisyDomain), nullptr when there is none (the chain walk).
+  virtual const Domain* noise_free() const { return deterministic() ? this : nullptr; }
   /// Takes allowed action a in s. Deterministic domains ignore rng.
   /// \throws InvalidArgument when s is out of range or a is not allowed in s.
   virtual Transition Step(StateId s, ActionId a, Rng& rng) const = 0;

@@ -12,6 +12,9 @@
 ///   inverted-pendulum[:PATH]  the LSPI paper's inverted pendulum (continuous; StateSpaceDomain)
 ///   acrobot[:PATH]            acrobot (continuous; StateSpaceDomain)
 ///   pinball:PATH              pinball in an rlpy configuration (continuous; StateSpaceDomain)
+///
+/// A finite deterministic spec takes a noise suffix, `maze:PATH@slip=0.1,teleport=0.01`: the
+/// domain under TransitionNoise (NoisyDomain, noisy_domain.h).
 
 #include <memory>
 #include <string>

@@ -10,6 +10,7 @@
 #include "ggk/core/enum_names.h"
 #include "ggk/core/sample_set.h"
 #include "ggk/graph/graph.h"
+#include "ggk/graph/graph_method.h"
 
 namespace ggk {
 
@@ -30,10 +31,13 @@ struct SampleGraphOptions {
   /// The paper's graphs are undirected (an observed s -> s' gives both arcs); true keeps only the
   /// observed direction.
   bool directed = false;
+  /// Which observed transitions become edges, and their weights (naive: all, as the paper).
+  GraphMethod method;
 };
 
 /// One node per domain state (unvisited states are isolated nodes), an edge for every observed
-/// transition s -> s' with s != s'. \throws InvalidArgument when a sample does not fit the domain.
+/// transition s -> s' with s != s' that `options.method` keeps (directed: only the observed
+/// directions of a kept edge). \throws InvalidArgument when a sample does not fit the domain.
 Graph BuildSampleGraph(const SampleSet& samples, const Domain& domain,
                        const SampleGraphOptions& options = SampleGraphOptions());
 

@@ -15,7 +15,10 @@ namespace ggk {
 ///   the non-goal states (absorbing convention) or all states (continuing).
 /// - fraction_optimal (the paper's policy score): the share of non-goal states from which the
 ///   greedy policy, rolled out on the true dynamics for at most d(s) steps, enters a goal in
-///   exactly d(s) steps.
+///   exactly d(s) steps. On a noisy domain (NoisyDomain) the roll-out follows the noise-free
+///   moves (Domain::noise_free) and d(s) is the noise-free distance: the share of states where
+///   the learned policy is the maze's shortest-path policy. NaN on a domain without noise-free
+///   moves (the chain walk).
 /// - fraction_locally_optimal: the share of non-goal states whose action is optimal
 ///   (Q*(s, pi(s)) within 1e-9 relative of V*(s)).
 struct PolicyMetrics {
@@ -34,7 +37,8 @@ struct PolicyMetrics {
   std::vector<StateId> not_optimal;
   std::vector<StateId> not_locally_optimal;
   /// The domain's policy test (Domain::test_protocol): the share of its starts from which the
-  /// greedy policy enters a goal within the step cap. NaN when the domain defines no test.
+  /// greedy policy enters a goal within the step cap, on the noise-free moves as
+  /// fraction_optimal. NaN when the domain defines no test.
   double success_rate = std::numeric_limits<double>::quiet_NaN();
   /// Starts of that test (0 without one).
   int test_starts = 0;

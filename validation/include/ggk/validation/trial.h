@@ -28,8 +28,8 @@ struct MethodSpec {
   /// Family, number of functions p, sigma, centers, GLE / DW options.
   BasisOptions basis;
   ActionExtension extension = ActionExtension::kShift;
-  /// Weights of the sample graph.
-  EdgeWeights weights = EdgeWeights::kUnit;
+  /// How the sample graph is built: its weights and construction (naive, or a robust one).
+  SampleGraphOptions graph;
   Lspi::Options lspi;
   /// Tune the width per trial instead of using basis.sigma (which is then the starting width):
   /// RunTunedTrial with these options. Kernel bases only.

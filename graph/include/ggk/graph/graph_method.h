@@ -1,0 +1,54 @@
+#pragma once
+/// \file
+/// How a sample graph is built from transitions (issue 34, the paper's section 7): today's naive
+/// graph, or one of the constructions that keep rare transitions (teleports, slips across a
+/// wall) from becoming short-cuts. docs/robust-graphs.md explains and measures each.
+
+#include <string>
+#include <string_view>
+
+namespace ggk {
+
+/// One construction with its parameter. The text forms are the contract of `--graph-method` and
+/// the configs' `graph` key:
+///
+///   naive              an edge for every observed s -> s' (s != s'), as the paper builds it
+///   min-count:K        an edge needs at least K transitions, both directions pooled (default 2)
+///   min-share:Q        an edge needs a share of at least Q of the outgoing transitions of one of
+///                      its ends (count(u -> v) / out(u), the larger of the two directions;
+///                      default 0.1)
+///   neg-log-p          every observed edge, weighted -log p-hat (p-hat the larger of the two
+///                      directions' empirical transition probabilities) divided by the median
+///                      edge's -log p-hat, so rare transitions are long and a typical move keeps
+///                      weight 1 (kernel widths stay in moves); times the Euclidean length with
+///                      Euclidean weights
+///   prune:R[:K]        the naive graph without the edges supported by fewer than K transitions
+///                      (default 3) whose short-cut score exceeds R (default 4): the distance
+///                      between the edge's ends without it, over its weight (EdgeSupport)
+///
+/// Every construction but neg-log-p gives a subgraph of the naive graph with its weights;
+/// neg-log-p gives the naive graph's edges with other weights.
+struct GraphMethod {
+  enum class Kind { kNaive, kMinCount, kMinShare, kNegLogP, kPrune };
+  Kind kind = Kind::kNaive;
+  /// min-count's K.
+  int min_count = 2;
+  /// min-share's Q, in (0, 1].
+  double min_share = 0.1;
+  /// prune's R (> 1) and K (>= 1).
+  double max_shortcut = 4.0;
+  int prune_below = 3;
+
+  /// Parses the text forms above.
+  /// \throws InvalidArgument naming the text and the rule it broke.
+  static GraphMethod Parse(std::string_view text);
+  /// The canonical text form ("min-count:2", "prune:4:3"); Parse(ToString()) gives it back.
+  std::string ToString() const;
+  /// The forms, for messages and --help.
+  static constexpr std::string_view kForms =
+      "naive, min-count:K, min-share:Q, neg-log-p or prune:R[:K]";
+
+  friend bool operator==(const GraphMethod&, const GraphMethod&) = default;
+};
+
+}  // namespace ggk
