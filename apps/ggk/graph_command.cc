@@ -63,23 +63,26 @@ Graph GenerateGraph(const GraphFlags& flags) {
   return GenerateKnnGraph(options);
 }
 
-// What a suspected short-cut is in the printed summary: fewer transitions than this, and a
-// short-cut score above kShortcutScore (prune's defaults).
-constexpr int kRareCount = 3;
-constexpr double kShortcutScore = 4.0;
+// What a suspected short-cut is in the printed summary: fewer than kSupportedCount transitions and
+// a supported score above this (prune's defaults).
+constexpr int kRareCount = kSupportedCount;
+constexpr double kShortcutScore = 3.0;
 
-// The per-edge diagnostics of --diagnose: every edge of the naive graph with its support and
-// short-cut score, whether `kept` keeps it, and both ends' coordinates (for plots over the maze).
-// Returns the printed summary's numbers in `j`.
+// The per-edge diagnostics of --diagnose: every edge of the naive graph with its support, its
+// short-cut score (the naive graph without it) and supported score (the well-supported edges'
+// graph), whether `kept` keeps it, and both ends' coordinates (for plots over the maze). Returns
+// the printed summary's numbers in `j`.
 void Diagnose(const GraphFlags& flags, const Domain& domain, const SampleSet& samples,
               const SampleGraphOptions& options, const Graph& kept, nlohmann::json& j) {
   std::vector<EdgeSupport> edges =
       SampleEdges(samples, domain, options.weights == EdgeWeights::kEuclidean);
-  {
-    std::vector<Arc> arcs;
-    for (const EdgeSupport& e : edges) arcs.push_back({e.u, e.v, e.weight});
-    const Graph naive = Graph::Undirected(domain.num_states(), std::move(arcs), domain.name());
-    ScoreShortcuts(naive, edges, flags.horizon);
+  const NodeId n = domain.num_states();
+  const std::vector<double> naive = ShortcutScores(EdgeGraph(n, edges), edges, flags.horizon);
+  const std::vector<double> supported =
+      ShortcutScores(EdgeGraph(n, edges, kSupportedCount), edges, flags.horizon);
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    edges[i].shortcut_score = naive[i];
+    edges[i].supported_score = supported[i];
   }
   const auto in_kept = [&](const EdgeSupport& e) {
     const auto heads = kept.Neighbors(e.u);
@@ -96,16 +99,17 @@ void Diagnose(const GraphFlags& flags, const Domain& domain, const SampleSet& sa
   int suspected = 0;
   int removed = 0;
   WriteFileAtomically(flags.diagnose, [&](std::ostream& o) {
-    o << "u,v,count_uv,count_vu,count,share,weight,shortcut_score,kept" << coordinates << "\n";
+    o << "u,v,count_uv,count_vu,count,share,weight,shortcut_score,supported_score,kept"
+      << coordinates << "\n";
     for (const EdgeSupport& e : edges) {
       const bool keep = in_kept(e);
       single += e.count() == 1 ? 1 : 0;
       rare += e.count() < kRareCount ? 1 : 0;
-      suspected += e.count() < kRareCount && e.shortcut_score > kShortcutScore ? 1 : 0;
+      suspected += e.count() < kRareCount && e.supported_score > kShortcutScore ? 1 : 0;
       removed += keep ? 0 : 1;
-      o << fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", e.u, e.v, e.count_uv, e.count_vu,
-                       e.count(), e.share, e.weight, e.shortcut_score, keep ? 1 : 0,
-                       domain.CoordinateFields(static_cast<StateId>(e.u)),
+      o << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", e.u, e.v, e.count_uv, e.count_vu,
+                       e.count(), e.share, e.weight, e.shortcut_score, e.supported_score,
+                       keep ? 1 : 0, domain.CoordinateFields(static_cast<StateId>(e.u)),
                        domain.CoordinateFields(static_cast<StateId>(e.v)));
     }
   });
@@ -115,7 +119,7 @@ void Diagnose(const GraphFlags& flags, const Domain& domain, const SampleSet& sa
                    {"rare_edges", rare},
                    {"rare_below", kRareCount},
                    {"suspected_shortcuts", suspected},
-                   {"shortcut_score_above", kShortcutScore},
+                   {"supported_score_above", kShortcutScore},
                    {"horizon", flags.horizon},
                    {"removed_by_method", removed}};
 }
@@ -174,7 +178,8 @@ void Run(const GraphFlags& flags) {
     const nlohmann::json& d = j["diagnose"];
     std::cout << fmt::format(
         "{} edges: {} from a single transition, {} from fewer than {}; {} suspected short-cuts "
-        "(fewer than {} transitions and a short-cut score above {}); {} removed by {}\nwrote {}\n",
+        "(fewer than {} transitions, ends more than {} apart through the well-supported edges); "
+        "{} removed by {}\nwrote {}\n",
         d["edges"].get<std::size_t>(), d["single_transition_edges"].get<int>(),
         d["rare_edges"].get<int>(), kRareCount, d["suspected_shortcuts"].get<int>(), kRareCount,
         kShortcutScore, d["removed_by_method"].get<int>(), options.method.ToString(),

@@ -50,20 +50,27 @@ std::vector<EdgeSupport> SampleEdges(const SampleSet& samples, const Domain& dom
   return edges;
 }
 
-void ScoreShortcuts(const Graph& graph, std::span<EdgeSupport> edges, double horizon,
-                    int below_count) {
+Graph EdgeGraph(NodeId num_nodes, std::span<const EdgeSupport> edges, int min_count) {
+  std::vector<Arc> arcs;
+  arcs.reserve(edges.size());
+  for (const EdgeSupport& e : edges) {
+    if (e.count() >= min_count) arcs.push_back({e.u, e.v, e.weight});
+  }
+  return Graph::Undirected(num_nodes, std::move(arcs));
+}
+
+std::vector<double> ShortcutScores(const Graph& graph, std::span<const EdgeSupport> edges,
+                                   double horizon, int below_count) {
+  std::vector<double> scores(edges.size(), std::numeric_limits<double>::quiet_NaN());
   const auto n = static_cast<std::size_t>(graph.num_nodes());
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> distance(n, inf);
   std::vector<NodeId> touched;
   using Entry = std::pair<double, NodeId>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
-  for (EdgeSupport& e : edges) {
-    if (e.count() >= below_count) continue;
-    if (!(e.weight > 0.0)) {
-      e.shortcut_score = std::numeric_limits<double>::quiet_NaN();
-      continue;
-    }
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    const EdgeSupport& e = edges[k];
+    if (e.count() >= below_count || !(e.weight > 0.0)) continue;
     const double cutoff = horizon * e.weight;
     double found = inf;
     distance[e.u] = 0.0;
@@ -90,11 +97,12 @@ void ScoreShortcuts(const Graph& graph, std::span<EdgeSupport> edges, double hor
         }
       }
     }
-    e.shortcut_score = found / e.weight;
+    scores[k] = found / e.weight;
     for (NodeId x : touched) distance[x] = inf;
     touched.clear();
     heap = {};
   }
+  return scores;
 }
 
 }  // namespace ggk

@@ -22,14 +22,11 @@ Graph BuildSampleGraph(const SampleSet& samples, const Domain& domain,
       SampleEdges(samples, domain, options.weights == EdgeWeights::kEuclidean);
   const auto n = static_cast<NodeId>(domain.num_states());
   const GraphMethod& method = options.method;
-  const auto undirected = [&](const std::vector<EdgeSupport>& kept) {
-    std::vector<Arc> arcs;
-    arcs.reserve(kept.size());
-    for (const EdgeSupport& e : kept) arcs.push_back({e.u, e.v, e.weight});
-    return Graph::Undirected(n, std::move(arcs), domain.name());
-  };
   if (method.kind == GraphMethod::Kind::kPrune) {
-    ScoreShortcuts(undirected(edges), edges, method.max_shortcut, method.prune_below);
+    // Distances in the graph of the well-supported edges: rare edges cannot vouch for each other.
+    const std::vector<double> scores = ShortcutScores(
+        EdgeGraph(n, edges, method.prune_below), edges, method.max_shortcut, method.prune_below);
+    for (std::size_t i = 0; i < edges.size(); ++i) edges[i].supported_score = scores[i];
   } else if (method.kind == GraphMethod::Kind::kNegLogP && !edges.empty()) {
     // -log p-hat, normalised by the median edge's so that a typical move keeps its weight.
     std::vector<double> cost;
@@ -60,12 +57,17 @@ Graph BuildSampleGraph(const SampleSet& samples, const Domain& domain,
         keep = e.share >= method.min_share;
         break;
       case GraphMethod::Kind::kPrune:
-        keep = e.count() >= method.prune_below || !(e.shortcut_score > method.max_shortcut);
+        keep = e.count() >= method.prune_below || !(e.supported_score > method.max_shortcut);
         break;
     }
     if (keep) kept.push_back(e);
   }
-  if (!options.directed) return undirected(kept);
+  if (!options.directed) {
+    std::vector<Arc> arcs;
+    arcs.reserve(kept.size());
+    for (const EdgeSupport& e : kept) arcs.push_back({e.u, e.v, e.weight});
+    return Graph::Undirected(n, std::move(arcs), domain.name());
+  }
   std::vector<Arc> arcs;
   for (const EdgeSupport& e : kept) {
     if (e.count_uv > 0) arcs.push_back({e.u, e.v, e.weight});

@@ -4,6 +4,7 @@
 
 #include "ggk/graph/edge_support.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -100,18 +101,38 @@ TEST(SampleEdges, CountsSharesAndWeightsMatchABruteForceCount) {
 TEST(ScoreShortcuts, EqualsFloydWarshallWithoutTheEdgeOverItsWeight) {
   const NoisyDomain room = Room(0.03);
   const SampleSet samples = Walks(room, 4, 120, 9);
-  std::vector<EdgeSupport> edges = SampleEdges(samples, room, true);
+  const std::vector<EdgeSupport> edges = SampleEdges(samples, room, true);
   constexpr double kHorizon = 6.0;
-  ScoreShortcuts(NaiveGraph(room, edges), edges, kHorizon);
+  // The naive graph without each edge, and the graph of the edges of at least 3 transitions.
+  std::vector<EdgeSupport> supported;
+  for (const EdgeSupport& e : edges) {
+    if (e.count() >= 3) supported.push_back(e);
+  }
+  const std::vector<double> naive = ShortcutScores(NaiveGraph(room, edges), edges, kHorizon);
+  const std::vector<double> trusted =
+      ShortcutScores(EdgeGraph(room.num_states(), edges, 3), edges, kHorizon, 3);
+  ASSERT_EQ(naive.size(), edges.size());
+  const Eigen::MatrixXd through_supported =
+      FloydWarshall(room.num_states(), supported, supported.size());
+  int scored = 0;
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const EdgeSupport& e = edges[i];
-    const double d = FloydWarshall(room.num_states(), edges, i)(e.u, e.v);
-    if (d <= kHorizon * e.weight) {
-      EXPECT_NEAR(e.shortcut_score, d / e.weight, 1e-12) << e.u << " - " << e.v;
+    const auto expect = [&](double score, double d) {
+      if (d <= kHorizon * e.weight) {
+        EXPECT_NEAR(score, d / e.weight, 1e-12) << e.u << " - " << e.v;
+      } else {
+        EXPECT_EQ(score, kInf) << e.u << " - " << e.v;
+      }
+    };
+    expect(naive[i], FloydWarshall(room.num_states(), edges, i)(e.u, e.v));
+    if (e.count() >= 3) {
+      EXPECT_TRUE(std::isnan(trusted[i]));
     } else {
-      EXPECT_EQ(e.shortcut_score, kInf) << e.u << " - " << e.v;
+      expect(trusted[i], through_supported(e.u, e.v));
+      ++scored;
     }
   }
+  EXPECT_GT(scored, 0);
 }
 
 TEST(ScoreShortcuts, FindsAPlantedShortCutAcrossTheWallAndPruneRemovesItAlone) {
@@ -131,22 +152,24 @@ TEST(ScoreShortcuts, FindsAPlantedShortCutAcrossTheWallAndPruneRemovesItAlone) {
   const StateId left = maze.StateAt(4, 1);
   const StateId right = maze.StateAt(6, 1);
   samples.push_back({left, GridWorld::kUp, 0.0, right, false});
-  std::vector<EdgeSupport> edges = SampleEdges(samples, room, false);
-  ScoreShortcuts(NaiveGraph(room, edges), edges, 1000.0);
+  const std::vector<EdgeSupport> edges = SampleEdges(samples, room, false);
+  const std::vector<double> scores = ShortcutScores(NaiveGraph(room, edges), edges, 1000.0);
   // In a room every move has its way around a square (score 3); the two door edges are bridges
   // whose only other way is through the short-cut (score 8, like the short-cut's own).
   int above_three = 0;
-  for (const EdgeSupport& e : edges) {
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const EdgeSupport& e = edges[i];
     if (e.u == static_cast<NodeId>(std::min(left, right)) &&
         e.v == static_cast<NodeId>(std::max(left, right))) {
       EXPECT_EQ(e.count(), 1);
-      EXPECT_EQ(e.shortcut_score, 8.0);  // up 3 to the door row, across 2, down 3
+      EXPECT_EQ(scores[i], 8.0);  // up 3 to the door row, across 2, down 3
     } else {
       EXPECT_GE(e.count(), 2);
-      if (e.shortcut_score == 8.0)
+      if (scores[i] == 8.0) {
         ++above_three;
-      else
-        EXPECT_EQ(e.shortcut_score, 3.0) << e.u << " - " << e.v;
+      } else {
+        EXPECT_EQ(scores[i], 3.0) << e.u << " - " << e.v;
+      }
     }
   }
   EXPECT_EQ(above_three, 2);
@@ -203,6 +226,31 @@ TEST(GraphMethod, EveryConstructionIsASubgraphOrAReweightingOfTheNaiveGraph) {
   }
 }
 
+TEST(GraphMethod, PruneKeepsExactlyTheRareEdgesWhoseEndsAreCloseThroughSupportedOnes) {
+  // Teleport 0.05: enough rare edges that they would vouch for each other in the naive graph.
+  const NoisyDomain room = Room(0.05);
+  const SampleSet samples = Walks(room, 5, 200, 8);
+  const std::vector<EdgeSupport> edges = SampleEdges(samples, room, false);
+  for (const auto& [r, k] : {std::pair{4.0, 3}, std::pair{2.5, 2}, std::pair{6.0, 5}}) {
+    std::vector<EdgeSupport> supported;
+    for (const EdgeSupport& e : edges) {
+      if (e.count() >= k) supported.push_back(e);
+    }
+    const Eigen::MatrixXd d = FloydWarshall(room.num_states(), supported, supported.size());
+    std::size_t expected = 0;
+    int removed = 0;
+    for (const EdgeSupport& e : edges) {
+      const bool keep = e.count() >= k || d(e.u, e.v) <= r * e.weight;
+      expected += keep ? 2 : 0;
+      removed += keep ? 0 : 1;
+    }
+    SampleGraphOptions options;
+    options.method = GraphMethod::Parse(fmt::format("prune:{}:{}", r, k));
+    EXPECT_EQ(BuildSampleGraph(samples, room, options).num_arcs(), expected) << r << " " << k;
+    EXPECT_GT(removed, 0);
+  }
+}
+
 TEST(GraphMethod, NegLogPMakesRareTransitionsLongAndTheMedianMoveOne) {
   const NoisyDomain room = Room(0.02);
   const SampleSet samples = Walks(room, 5, 200, 4);
@@ -225,7 +273,7 @@ TEST(GraphMethod, NegLogPMakesRareTransitionsLongAndTheMedianMoveOne) {
 TEST(GraphMethod, ParsesItsFormsAndRefusesOthersByName) {
   for (const char* text : {"naive", "min-count:3", "min-share:0.25", "neg-log-p", "prune:4:3"})
     EXPECT_EQ(GraphMethod::Parse(text).ToString(), text);
-  EXPECT_EQ(GraphMethod::Parse("prune").ToString(), "prune:4:3");
+  EXPECT_EQ(GraphMethod::Parse("prune").ToString(), "prune:3:3");
   EXPECT_EQ(GraphMethod::Parse("min-count").min_count, 2);
   for (const char* text :
        {"", "naive:1", "min-count:0", "min-count:1.5", "min-share:0", "min-share:2", "prune:1",

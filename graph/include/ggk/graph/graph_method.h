@@ -23,8 +23,12 @@ namespace ggk {
 ///                      weight 1 (kernel widths stay in moves); times the Euclidean length with
 ///                      Euclidean weights
 ///   prune:R[:K]        the naive graph without the edges supported by fewer than K transitions
-///                      (default 3) whose short-cut score exceeds R (default 4): the distance
-///                      between the edge's ends without it, over its weight (EdgeSupport)
+///                      (default 3) whose ends are more than R times the edge's weight apart
+///                      (default 3: the way around a square of a 4-neighbour grid, so that a
+///                      rare move inside a room stays) in the graph of the edges with at least K
+///                      transitions
+///                      (EdgeSupport::supported_score): a rare move beside well-travelled ones
+///                      stays, a rare jump between far-apart places goes
 ///
 /// Every construction but neg-log-p gives a subgraph of the naive graph with its weights;
 /// neg-log-p gives the naive graph's edges with other weights.
@@ -35,8 +39,8 @@ struct GraphMethod {
   int min_count = 2;
   /// min-share's Q, in (0, 1].
   double min_share = 0.1;
-  /// prune's R (> 1) and K (>= 1).
-  double max_shortcut = 4.0;
+  /// prune's R (> 1; 3 measured best of 3 and 4 on the three-room design maze) and K (>= 1).
+  double max_shortcut = 3.0;
   int prune_below = 3;
 
   /// Parses the text forms above.
