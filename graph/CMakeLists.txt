@@ -17,6 +17,7 @@ ggk_add_module(graph
     src/sample_graph.cc
     src/shortest_path_engine.cc
     src/shortest_path_tree.cc
+    src/unit_split.cc
   DEPENDS ggk::core Threads::Threads
   PRIVATE_DEPENDS nanoflann::nanoflann)
 # The graph file readers the fuzz harnesses reach (tests/fuzz), not the engines.

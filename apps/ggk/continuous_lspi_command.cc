@@ -32,10 +32,13 @@ nlohmann::json OptionalNumber(double v) {
 
 void RunContinuousLspi(const LspiFlags& flags) {
   const Stopwatch started;
-  if (flags.given.contains("--graph-method")) {
+  const GraphMethod graph_method = GraphMethod::Parse(flags.graph_method);
+  if (graph_method.kind != GraphMethod::Kind::kNaive &&
+      graph_method.kind != GraphMethod::Kind::kSplit) {
     throw InvalidArgument(
-        "--graph-method builds finite domains' sample graphs; continuous states' unit graphs "
-        "have no robust construction yet (docs/robust-graphs.md)");
+        fmt::format("--graph-method {}: continuous states' unit graphs take naive or split "
+                    "(docs/robust-graphs.md)",
+                    flags.graph_method));
   }
   if (flags.basis != "ggk" && flags.basis != "ogk") {
     throw InvalidArgument(
@@ -146,6 +149,7 @@ void RunContinuousLspi(const LspiFlags& flags) {
     pipeline.action_names.push_back(named->ActionName(a));
   if (named != nullptr) pipeline.state_names = named->StateNames();
   pipeline.discretize = flags.discretize;
+  pipeline.split_units = graph_method.kind == GraphMethod::Kind::kSplit;
   pipeline.seed = flags.sampling.seed;
   pipeline.gamma = flags.gamma;
   if (named != nullptr) pipeline.state_scale = DefaultStateScale(*named);
@@ -225,6 +229,8 @@ void RunContinuousLspi(const LspiFlags& flags) {
                        {"rows", z.rows},
                        {"columns", z.columns},
                        {"units", k},
+                       {"graph_method", graph_method.ToString()},
+                       {"split_units", units.splits},
                        {"iterations", z.iterations},
                        {"quantization_error", z.quantization_error},
                        {"topographic_error", OptionalNumber(z.topographic_error)}}},

@@ -16,6 +16,7 @@
 #include "ggk/domains/noisy_domain.h"
 #include "ggk/domains/pinball.h"
 #include "ggk/domains/puddle_world.h"
+#include "ggk/domains/wall_room.h"
 
 namespace ggk {
 namespace {
@@ -125,6 +126,7 @@ const std::vector<DomainKind>& DomainKinds() {
       {"inverted-pendulum", true, false, "inverted-pendulum"},
       {"acrobot", true, false, "acrobot"},
       {"pinball", true, true, "pinball:data/classic/pinball-simple.cfg"},
+      {"wall-room", true, false, "wall-room"},
   };
   return kinds;
 }
@@ -167,7 +169,7 @@ std::unique_ptr<ContinuousDomain> LoadContinuousDomain(std::string_view spec,
   if (!parsed.kind->continuous) {
     throw InvalidArgument(fmt::format(
         "domain '{}' is finite; a continuous domain is khepera:PATH, mountain-car, puddle-world, "
-        "inverted-pendulum, acrobot or pinball:PATH",
+        "inverted-pendulum, acrobot, pinball:PATH or wall-room",
         Printable(spec)));
   }
   if (kind == "khepera") {
@@ -180,6 +182,7 @@ std::unique_ptr<ContinuousDomain> LoadContinuousDomain(std::string_view spec,
     return std::make_unique<PuddleWorld>(OptionsOf<PuddleWorldOptions>(parsed));
   if (kind == "inverted-pendulum")
     return std::make_unique<InvertedPendulum>(OptionsOf<InvertedPendulumOptions>(parsed));
+  if (kind == "wall-room") return std::make_unique<WallRoom>(OptionsOf<WallRoomOptions>(parsed));
   if (kind == "pinball")
     return std::make_unique<Pinball>(Pinball::FromFile(parsed.path.lexically_normal().string()));
   return std::make_unique<Acrobot>(OptionsOf<AcrobotOptions>(parsed));

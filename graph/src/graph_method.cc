@@ -64,6 +64,9 @@ GraphMethod GraphMethod::Parse(std::string_view text) {
   } else if (name == "neg-log-p") {
     arity(0);
     m.kind = Kind::kNegLogP;
+  } else if (name == "split") {
+    arity(0);
+    m.kind = Kind::kSplit;
   } else if (name == "prune") {
     arity(2);
     m.kind = Kind::kPrune;
@@ -89,6 +92,8 @@ std::string GraphMethod::ToString() const {
       return "neg-log-p";
     case Kind::kPrune:
       return fmt::format("prune:{}:{}", max_shortcut, prune_below);
+    case Kind::kSplit:
+      return "split";
   }
   return "naive";
 }

@@ -22,6 +22,11 @@ Graph BuildSampleGraph(const SampleSet& samples, const Domain& domain,
       SampleEdges(samples, domain, options.weights == EdgeWeights::kEuclidean);
   const auto n = static_cast<NodeId>(domain.num_states());
   const GraphMethod& method = options.method;
+  if (method.kind == GraphMethod::Kind::kSplit) {
+    throw InvalidArgument(
+        "graph method split applies to continuous states' unit graphs; a finite domain's sample "
+        "graph takes naive, min-count:K, min-share:Q, neg-log-p or prune:R[:K]");
+  }
   if (method.kind == GraphMethod::Kind::kPrune) {
     // Distances in the graph of the well-supported edges: rare edges cannot vouch for each other.
     const std::vector<double> scores = ShortcutScores(
@@ -49,6 +54,7 @@ Graph BuildSampleGraph(const SampleSet& samples, const Domain& domain,
     switch (method.kind) {
       case GraphMethod::Kind::kNaive:
       case GraphMethod::Kind::kNegLogP:
+      case GraphMethod::Kind::kSplit:
         break;
       case GraphMethod::Kind::kMinCount:
         keep = e.count() >= method.min_count;

@@ -149,7 +149,7 @@ def tune(domain, samples, basis="ggk", kernels=20, sigma=5.0, seed=1, *, objecti
 def lspi_continuous(samples, basis="ggk", kernels=100, sigma=1000.0, seed=1, *,
                     discretize="som", gamma=0.9, max_iterations=20, solver="auto", ridge=0.0,
                     form="fixed-point", rank_tolerance=1e-10, threads=1, action_names=None,
-                    state_names=None, state_scale=None):
+                    state_names=None, state_scale=None, graph_method="naive"):
     """The continuous pipeline of paper section 6.2 on a ContinuousSampleSet: discretise the
     states ('som', 'som:RxC' or 'kmeans:K'), build the unit graph from the transitions, put
     `kernels` kernels on random units, and run LSPI with the continuous GGK (Eq. 21) or the OGK.
@@ -161,10 +161,14 @@ def lspi_continuous(samples, basis="ggk", kernels=100, sigma=1000.0, seed=1, *,
     is env.observation_space.high - env.observation_space.low (sigma is then a fraction of the
     box).
 
+    `graph_method` "split" splits the units that straddle a thin obstacle before the unit graph is
+    built (docs/robust-graphs.md); "naive" is the paper's unit graph.
+
     Returns a ContinuousResult: .model (q(states), act(states), save(path)), the number of
     iterations, flags and warnings (for example samples that never see a reward)."""
     return _ggk._lspi_continuous(samples, basis, int(kernels), float(sigma), discretize, int(seed),
                                  float(gamma), int(max_iterations), solver, float(ridge), form,
                                  float(rank_tolerance), int(threads), list(action_names or []),
                                  list(state_names or []),
-                                 [float(x) for x in (state_scale if state_scale is not None else [])])
+                                 [float(x) for x in (state_scale if state_scale is not None else [])],
+                                 str(graph_method))

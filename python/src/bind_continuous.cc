@@ -10,6 +10,7 @@
 #include "bindings.h"
 #include "ggk/core/error.h"
 #include "ggk/graph/discretization.h"
+#include "ggk/graph/graph_method.h"
 #include "ggk/solvers/continuous_lspi.h"
 #include "ggk/validation/continuous_trial.h"
 
@@ -314,7 +315,14 @@ void BindContinuous(py::module_& m) {
          const std::string& discretize, std::uint64_t seed, double gamma, int max_iterations,
          const std::string& solver, double ridge, const std::string& form, double rank_tolerance,
          int threads, const std::vector<std::string>& action_names,
-         const std::vector<std::string>& state_names, const std::vector<double>& state_scale) {
+         const std::vector<std::string>& state_names, const std::vector<double>& state_scale,
+         const std::string& graph_method) {
+        const GraphMethod graph = GraphMethod::Parse(graph_method);
+        if (graph.kind != GraphMethod::Kind::kNaive && graph.kind != GraphMethod::Kind::kSplit) {
+          throw InvalidArgument(
+              fmt::format("graph_method '{}': continuous states' unit graphs take naive or split",
+                          graph_method));
+        }
         if (basis != "ggk" && basis != "ogk") {
           throw InvalidArgument(fmt::format(
               "basis '{}': continuous states take ggk (Eq. 21) or ogk, the kernels on units",
@@ -335,6 +343,7 @@ void BindContinuous(py::module_& m) {
         method.num_threads = threads;
         ContinuousPipelineOptions options;
         options.discretize = discretize;
+        options.split_units = graph.kind == GraphMethod::Kind::kSplit;
         options.seed = seed;
         options.gamma = gamma;
         options.action_names = action_names;
@@ -368,7 +377,8 @@ void BindContinuous(py::module_& m) {
       py::arg("samples"), py::arg("basis"), py::arg("kernels"), py::arg("sigma"),
       py::arg("discretize"), py::arg("seed"), py::arg("gamma"), py::arg("max_iterations"),
       py::arg("solver"), py::arg("ridge"), py::arg("form"), py::arg("rank_tolerance"),
-      py::arg("threads"), py::arg("action_names"), py::arg("state_names"), py::arg("state_scale"));
+      py::arg("threads"), py::arg("action_names"), py::arg("state_names"), py::arg("state_scale"),
+      py::arg("graph_method"));
 }
 
 }  // namespace ggk::python

@@ -65,6 +65,26 @@ def test_lspi_continuous_equals_the_command_line(tmp_path):
     assert result.iterations >= 1 and "no-reward" not in result.flags
 
 
+def test_split_unit_graph_equals_the_command_line(tmp_path):
+    # The wall room (docs/robust-graphs.md): graph_method="split" is the command line's
+    # --graph-method split, model for model; other methods are refused by name.
+    env = ggk.make("wall-room", seed=4)
+    samples = ggk.collect(env, episodes=300, steps=20, seed=4)
+    path = tmp_path / "samples.csv"
+    samples.write_csv(str(path))
+    run_ggk("lspi", "--continuous-samples", path, "--discretize", "som:12x12", "--kernels", 20,
+            "--sigma", 2, "--seed", 3, "--graph-method", "split", "--model-out", tmp_path / "cli.json")
+    result = ggk.lspi_continuous(samples, kernels=20, sigma=2.0, seed=3, discretize="som:12x12",
+                                 graph_method="split")
+    result.model.save(str(tmp_path / "py.json"))
+    assert (tmp_path / "py.json").read_text() == (tmp_path / "cli.json").read_text()
+    naive = ggk.lspi_continuous(samples, kernels=20, sigma=2.0, seed=3, discretize="som:12x12")
+    naive.model.save(str(tmp_path / "naive.json"))
+    assert (tmp_path / "naive.json").read_text() != (tmp_path / "py.json").read_text()
+    with pytest.raises(ValueError, match="naive or split"):
+        ggk.lspi_continuous(samples, kernels=20, sigma=2.0, graph_method="min-count:2")
+
+
 def test_model_q_is_features_times_weights_and_round_trips(tmp_path):
     samples = ggk.collect(Corridor(), episodes=40, steps=20, seed=2)
     model = ggk.lspi_continuous(samples, kernels=12, sigma=2.0, seed=1).model

@@ -15,6 +15,7 @@
 #include "ggk/core/stopwatch.h"
 #include "ggk/domains/state_space_domain.h"
 #include "ggk/graph/components.h"
+#include "ggk/graph/unit_split.h"
 #include "ggk/solvers/continuous_lspi.h"
 #include "ggk/solvers/lstdq.h"
 #include "ggk/validation/continuous_rollout.h"
@@ -22,8 +23,8 @@
 
 namespace ggk {
 
-UnitGraph BuildUnitGraphOf(const ContinuousSampleSet& samples,
-                           const DiscretizationOptions& options) {
+UnitGraph BuildUnitGraphOf(const ContinuousSampleSet& samples, const DiscretizationOptions& options,
+                           bool split) {
   const auto t = static_cast<Eigen::Index>(samples.size());
   // The SOM sees every observed state: each s and each s'.
   PointIndex::PointMatrix data(2 * t, samples.dimension());
@@ -42,11 +43,25 @@ UnitGraph BuildUnitGraphOf(const ContinuousSampleSet& samples,
   result.discretization = Discretize(distinct, options, &counts);
   result.discretize_ms = watch.ElapsedMs();
   watch.Restart();
-  const PointIndex index(result.discretization.units);
-  const std::vector<int> unit_of = index.NearestAll(distinct, nullptr, options.num_threads);
-  for (Eigen::Index i = 0; i < t; ++i) {
-    result.from.push_back(unit_of[static_cast<std::size_t>(row_of[static_cast<std::size_t>(i)])]);
-    result.to.push_back(unit_of[static_cast<std::size_t>(row_of[static_cast<std::size_t>(t + i)])]);
+  const auto assign = [&] {
+    const PointIndex index(result.discretization.units);
+    const std::vector<int> unit_of = index.NearestAll(distinct, nullptr, options.num_threads);
+    result.from.clear();
+    result.to.clear();
+    for (Eigen::Index i = 0; i < t; ++i) {
+      result.from.push_back(unit_of[static_cast<std::size_t>(row_of[static_cast<std::size_t>(i)])]);
+      result.to.push_back(
+          unit_of[static_cast<std::size_t>(row_of[static_cast<std::size_t>(t + i)])]);
+    }
+  };
+  assign();
+  if (split) {
+    UnitSplit parts = SplitStraddlingUnits(result.discretization.units, samples.states(),
+                                           samples.next_states(), result.from, result.to);
+    result.splits = parts.splits;
+    result.parent = std::move(parts.parent);
+    result.discretization.units = std::move(parts.units);
+    assign();
   }
   result.graph = BuildUnitGraph(result.discretization.units, result.from, result.to);
   for (NodeId u = 0; u < result.graph.num_nodes(); ++u) {
@@ -169,7 +184,7 @@ ContinuousPipelineResult LearnContinuousFromSamples(const ContinuousSampleSet& r
   discretization.num_threads = method.num_threads;
   ContinuousPipelineMemory(samples, method, discretization).Check("the continuous pipeline");
   ContinuousPipelineResult out;
-  out.units = BuildUnitGraphOf(samples, discretization);
+  out.units = BuildUnitGraphOf(samples, discretization, options.split_units);
   const int k = static_cast<int>(out.units.discretization.units.rows());
   Rng center_rng = Rng::ForStream(options.seed, 0, StreamPurpose::kCenters);
   out.centers = RandomUnits(k, method.kernels, center_rng);
@@ -261,6 +276,12 @@ std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
   discretization.seed = config.seed;
   discretization.trial = t;
   const UnitGraph units = BuildUnitGraphOf(samples, discretization);
+  // The split unit graph (graph method split), built once when a method asks for it.
+  std::optional<UnitGraph> split_units;
+  for (const MethodSweep& sweep : config.methods) {
+    if (sweep.method.graph.method.kind == GraphMethod::Kind::kSplit && !split_units)
+      split_units = BuildUnitGraphOf(samples, discretization, true);
+  }
   const double shared_ms = started.ElapsedMs();
   const int k = static_cast<int>(units.discretization.units.rows());
   std::vector<std::string> actions;
@@ -291,11 +312,14 @@ std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
   }
   std::vector<TrialRecord> records;
   for (const MethodSweep& sweep : config.methods) {
+    const bool split = sweep.method.graph.method.kind == GraphMethod::Kind::kSplit;
+    const UnitGraph& graph = split ? *split_units : units;
+    const int units_here = static_cast<int>(graph.discretization.units.rows());
     for (double sigma : sweep.sigmas) {
       for (int kernels : sweep.kernels) {
         const Stopwatch run;
         Rng center_rng = Rng::ForStream(config.seed, t, StreamPurpose::kCenters);
-        const std::vector<int> centers = RandomUnits(k, kernels, center_rng);
+        const std::vector<int> centers = RandomUnits(units_here, kernels, center_rng);
         ContinuousMethodSpec method;
         method.name = sweep.method.name;
         method.basis = sweep.method.basis.type;
@@ -303,7 +327,7 @@ std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
         method.sigma = sigma;
         method.lspi = sweep.method.lspi;
         const ContinuousLearning learned = LearnContinuous(
-            samples, units, method, centers, config.gamma, actions, domain.StateNames(), scale);
+            samples, graph, method, centers, config.gamma, actions, domain.StateNames(), scale);
         Rng test_rng = Rng::ForStream(config.seed, t, StreamPurpose::kTest);
         const ContinuousTestResult test =
             TestContinuousPolicy(*learned.model, test_domain, test_rng);
@@ -320,13 +344,16 @@ std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
             std::numeric_limits<double>::quiet_NaN();
         if (reference != nullptr) r.mse = ReferenceMse(*learned.model, *reference, 1);
         r.test_score = test.score;
+        // The share of test runs that reached a terminal state without failing.
+        r.success_rate =
+            static_cast<double>(test.successes) / std::max<std::size_t>(1, test.scores.size());
         r.iterations = learned.lspi.iterations;
         r.termination = ToString(learned.lspi.termination);
         r.rank = learned.rank;
         r.fallback = learned.fallback_used;
         if (learned.condition_estimate >= 0.0) r.condition = learned.condition_estimate;
         r.flags = JoinFlags(learned.flags);
-        r.graph_ms = units.discretize_ms + units.graph_ms;
+        r.graph_ms = graph.discretize_ms + graph.graph_ms;
         r.basis_ms = learned.basis_ms;
         r.lspi_ms = learned.lspi_ms;
         // The sampling and the SOM are shared by every run of the trial; each run is charged
@@ -335,7 +362,7 @@ std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
         records.push_back(r);
         const std::string label = fmt::format("{}_s{}_p{}", sweep.method.name, sigma, kernels);
         if (save && config.save_states) {
-          const ContinuousKernelBasis::PointMatrix at = unscaled(units.discretization.units);
+          const ContinuousKernelBasis::PointMatrix at = unscaled(graph.discretization.units);
           WriteFileAtomically(
               (fs::path(out_folder) / "states" / (label + ".csv")).string(),
               [&](std::ostream& o) { WriteGreedyTable(o, actions, learned.model->QValues(at)); });

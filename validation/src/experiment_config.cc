@@ -145,9 +145,11 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        },
        [](const MethodSweep& m) { return Json(ToString(m.method.graph.weights)); },
        [](const MethodSweep& m) { return !m.continuous; }},
-      {{"graph", "string", std::string(GraphMethod::kForms), "naive", "maze, arm", "",
-        "how the sample graph is built: every observed transition (naive, the paper's), or a "
-        "construction robust to rare short-cut transitions (docs/robust-graphs.md)"},
+      {{"graph", "string", std::string(GraphMethod::kForms) + "; continuous: naive or split",
+        "naive", "all", "",
+        "how the sample graph is built: every observed transition (naive, the paper's), a "
+        "construction robust to rare short-cut transitions, or on continuous states the unit "
+        "graph with straddling units split (docs/robust-graphs.md)"},
        [](const JsonField& f, MethodSweep& m) {
          const std::string& text = f.String(64);
          try {
@@ -155,9 +157,16 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
          } catch (const InvalidArgument& e) {
            f.Fail(e.what());
          }
+         const bool split = m.method.graph.method.kind == GraphMethod::Kind::kSplit;
+         if (m.continuous && !split && m.method.graph.method.kind != GraphMethod::Kind::kNaive)
+           f.Fail("continuous states' unit graphs take naive or split");
+         if (!m.continuous && split)
+           f.Fail(
+               "split applies to continuous states' unit graphs (finite domains: naive, "
+               "min-count:K, min-share:Q, neg-log-p or prune:R[:K])");
        },
        [](const MethodSweep& m) { return Json(m.method.graph.method.ToString()); },
-       [](const MethodSweep& m) { return !m.continuous; }},
+       nullptr},
       {{"normalized", "boolean", "true or false", "false", "gle", "",
         "GLE on the normalized Laplacian"},
        [](const JsonField& f, MethodSweep& m) { m.method.basis.gle.normalized = f.Boolean(); },

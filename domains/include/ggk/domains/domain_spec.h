@@ -12,6 +12,8 @@
 ///   inverted-pendulum[:PATH]  the LSPI paper's inverted pendulum (continuous; StateSpaceDomain)
 ///   acrobot[:PATH]            acrobot (continuous; StateSpaceDomain)
 ///   pinball:PATH              pinball in an rlpy configuration (continuous; StateSpaceDomain)
+///   wall-room[:PATH]          a room split by a thin wall with a door (continuous;
+///                             StateSpaceDomain; docs/robust-graphs.md)
 ///
 /// A finite deterministic spec takes a noise suffix, `maze:PATH@slip=0.1,teleport=0.01`: the
 /// domain under TransitionNoise (NoisyDomain, noisy_domain.h).

@@ -29,11 +29,14 @@ namespace ggk {
 ///                      transitions
 ///                      (EdgeSupport::supported_score): a rare move beside well-travelled ones
 ///                      stays, a rare jump between far-apart places goes
+///   split              continuous states only: the unit graph after splitting every unit that
+///                      straddles a thin obstacle (SplitStraddlingUnits, unit_split.h; new)
 ///
-/// Every construction but neg-log-p gives a subgraph of the naive graph with its weights;
-/// neg-log-p gives the naive graph's edges with other weights.
+/// On finite domains every construction but neg-log-p gives a subgraph of the naive graph with its
+/// weights; neg-log-p gives the naive graph's edges with other weights. Continuous states take
+/// naive and split.
 struct GraphMethod {
-  enum class Kind { kNaive, kMinCount, kMinShare, kNegLogP, kPrune };
+  enum class Kind { kNaive, kMinCount, kMinShare, kNegLogP, kPrune, kSplit };
   Kind kind = Kind::kNaive;
   /// min-count's K.
   int min_count = 2;
@@ -50,7 +53,7 @@ struct GraphMethod {
   std::string ToString() const;
   /// The forms, for messages and --help.
   static constexpr std::string_view kForms =
-      "naive, min-count:K, min-share:Q, neg-log-p or prune:R[:K]";
+      "naive, min-count:K, min-share:Q, neg-log-p, prune:R[:K] or split";
 
   friend bool operator==(const GraphMethod&, const GraphMethod&) = default;
 };

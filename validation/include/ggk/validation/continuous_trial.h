@@ -44,6 +44,10 @@ struct UnitGraph {
   /// The unit of each sample's s and s'.
   std::vector<int> from;
   std::vector<int> to;
+  /// With split units (BuildUnitGraphOf's `split`): the discretisation's unit each unit came
+  /// from (empty without), and how many units were split.
+  std::vector<int> parent;
+  int splits = 0;
   /// Connected components of the graph and the size of the largest.
   int components = 0;
   int largest_component = 0;
@@ -51,9 +55,11 @@ struct UnitGraph {
   double graph_ms = 0.0;
 };
 
-/// Discretises the states and next states of `samples` together and builds the unit graph.
-UnitGraph BuildUnitGraphOf(const ContinuousSampleSet& samples,
-                           const DiscretizationOptions& options);
+/// Discretises the states and next states of `samples` together and builds the unit graph; with
+/// `split`, first splits the units that straddle a thin obstacle (SplitStraddlingUnits, the graph
+/// method split) and maps every state to its nearest unit again.
+UnitGraph BuildUnitGraphOf(const ContinuousSampleSet& samples, const DiscretizationOptions& options,
+                           bool split = false);
 
 /// p distinct units drawn uniformly (the paper's "kernels randomly on the graph").
 /// \throws InvalidArgument when p is outside [1, units].
@@ -102,6 +108,8 @@ ContinuousSampleSet ScaleStates(const ContinuousSampleSet& samples, const Eigen:
 struct ContinuousPipelineOptions {
   /// DiscretizationFromString: "som", "som:ROWSxCOLUMNS" or "kmeans:K".
   std::string discretize = "som";
+  /// Split the units that straddle a thin obstacle (the graph method split).
+  bool split_units = false;
   /// Seeds k-means and the centers (Rng::ForStream(seed, 0, kCenters)).
   std::uint64_t seed = 1;
   double gamma = 0.9;
