@@ -15,6 +15,7 @@
 #include "ggk/domains/mountain_car.h"
 #include "ggk/domains/pinball.h"
 #include "ggk/domains/puddle_world.h"
+#include "ggk/domains/wall_room.h"
 #include "testing/test_support.h"
 
 namespace ggk {
@@ -75,6 +76,48 @@ TEST(PuddleWorld, RewardsAndNoiseFollowBoyanAndMoore) {
   EXPECT_NEAR(std::sqrt(squares / n), 0.01, 5 * 0.01 / std::sqrt(2.0 * n));
   EXPECT_TRUE(world.IsTerminal(Eigen::Vector2d(0.95, 0.96)));
   EXPECT_FALSE(world.IsTerminal(Eigen::Vector2d(0.9, 0.9)));
+}
+
+TEST(WallRoom, TheThinWallBlocksEveryCrossingBelowTheDoorAndNoneAbove) {
+  const WallRoom room;
+  Rng rng(5);
+  int blocked = 0;
+  int through_door = 0;
+  for (int k = 0; k < 20000; ++k) {
+    // Starts within one step left of the wall, pushed right.
+    const Eigen::Vector2d s(4.6 + 0.4 * rng.UniformDouble(), 10.0 * rng.UniformDouble());
+    const ContinuousTransition t = room.StepFrom(s, 3, rng);
+    const Eigen::Vector2d p = t.next;
+    ASSERT_FALSE(room.Crosses(s, p)) << s.transpose() << " -> " << p.transpose();
+    if (p == s) ++blocked;
+    if (p[0] >= 5.0) {
+      ++through_door;
+      // Crossed the wall's line, so above its top (the straight way's height there).
+      const double f = (5.0 - s[0]) / (p[0] - s[0]);
+      EXPECT_GE(s[1] + f * (p[1] - s[1]), 7.0);
+    }
+  }
+  EXPECT_GT(blocked, 1000);
+  EXPECT_GT(through_door, 1000);
+  // The quadrature: weights sum to 1, the mean move is the noise-free one in open space.
+  const Eigen::Vector2d open(2.0, 8.0);
+  double total = 0.0;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const WeightedTransition& o : room.Outcomes(open, 0)) {
+    total += o.weight;
+    mean += o.weight * o.transition.next;
+  }
+  EXPECT_NEAR(total, 1.0, 1e-15);
+  EXPECT_NEAR(mean[0], 2.0, 1e-12);
+  EXPECT_NEAR(mean[1], 8.5, 1e-12);
+  // The goal disc ends the episode with reward 1; nothing else is rewarded.
+  EXPECT_TRUE(room.IsTerminal(Eigen::Vector2d(9.5, 1.5)));
+  EXPECT_FALSE(room.IsTerminal(Eigen::Vector2d(7.0, 1.0)));
+  const ContinuousTransition in = room.StepFrom(Eigen::Vector2d(8.0, 1.0), 3, rng);
+  EXPECT_EQ(in.reward, in.terminal ? 1.0 : 0.0);
+  WallRoomOptions bad;
+  bad.wall_x = 10.0;
+  EXPECT_THROW(WallRoom{bad}, InvalidArgument);
 }
 
 TEST(InvertedPendulum, AccelerationAndStepsFollowLagoudakisAndParr) {
