@@ -19,6 +19,7 @@
 #include "ggk/graph/graph_file.h"
 #include "ggk/graph/knn_graph.h"
 #include "ggk/graph/sample_graph.h"
+#include "ggk/validation/continuous_trial.h"
 
 namespace ggk::cli {
 namespace {
@@ -34,6 +35,8 @@ struct GraphFlags {
   std::uint64_t seed = 1;
   std::string samples;
   bool samples_unchecked = false;
+  std::string continuous_samples;
+  std::string discretize = "som";
   std::string weights = "unit";
   std::string graph_method = "naive";
   bool directed = false;
@@ -124,11 +127,103 @@ void Diagnose(const GraphFlags& flags, const Domain& domain, const SampleSet& sa
                    {"removed_by_method", removed}};
 }
 
+// Continuous samples: the unit graph of a discretisation, naive or with straddling units split;
+// --diagnose writes one row per unit (its parent unit, whether a split made it, its degree and
+// vector) and the summary lists every split with its plane.
+void RunContinuous(const GraphFlags& flags) {
+  const GraphMethod method = GraphMethod::Parse(flags.graph_method);
+  if (method.kind != GraphMethod::Kind::kNaive && method.kind != GraphMethod::Kind::kSplit) {
+    throw InvalidArgument(
+        fmt::format("--graph-method {}: continuous states' unit graphs take naive or split",
+                    flags.graph_method));
+  }
+  if (flags.out.empty() && flags.diagnose.empty())
+    throw InvalidArgument("give --out FILE.mtx or .gr, --diagnose FILE.csv, or both");
+  const ContinuousSampleSet samples = ContinuousSampleSet::ReadCsv(flags.continuous_samples);
+  DiscretizationOptions discretization = DiscretizationFromString(flags.discretize);
+  discretization.seed = flags.seed;
+  // The diagnosis looks for straddling units whatever the method; the graph written is the
+  // method's.
+  const bool split = method.kind == GraphMethod::Kind::kSplit;
+  const UnitGraph naive = BuildUnitGraphOf(samples, discretization, false);
+  const UnitGraph splitted = BuildUnitGraphOf(samples, discretization, true);
+  const UnitGraph& chosen = split ? splitted : naive;
+  if (!flags.out.empty()) WriteGraphFile(chosen.graph, flags.out);
+  nlohmann::json j{{"samples", samples.size()},
+                   {"samples_file", flags.continuous_samples},
+                   {"discretize", flags.discretize},
+                   {"graph_method", method.ToString()},
+                   {"units", chosen.discretization.units.rows()},
+                   {"edges", chosen.edges.size()},
+                   {"components", chosen.components},
+                   {"out", flags.out.empty() ? nlohmann::json() : nlohmann::json(flags.out)}};
+  nlohmann::json splits = nlohmann::json::array();
+  for (const SplitRecord& r : splitted.split_records) {
+    splits.push_back(
+        {{"unit", r.unit},
+         {"normal", std::vector<double>(r.normal.data(), r.normal.data() + r.normal.size())},
+         {"offset", r.offset},
+         {"near_transitions", r.near},
+         {"states_below", r.below},
+         {"states_above", r.above}});
+  }
+  j["straddling_units"] = splits;
+  if (!flags.diagnose.empty()) {
+    const PointIndex::PointMatrix& units = chosen.discretization.units;
+    // A unit came from a split when its parent unit has more than one part.
+    std::vector<int> parts(static_cast<std::size_t>(naive.discretization.units.rows()), 0);
+    for (int parent : chosen.parent) ++parts[static_cast<std::size_t>(parent)];
+    WriteFileAtomically(flags.diagnose, [&](std::ostream& o) {
+      o << "unit,parent,from_split,degree";
+      for (Eigen::Index c = 0; c < units.cols(); ++c) o << ",s" << c;
+      o << '\n';
+      for (Eigen::Index u = 0; u < units.rows(); ++u) {
+        const int parent = chosen.parent.empty() ? static_cast<int>(u)
+                                                 : chosen.parent[static_cast<std::size_t>(u)];
+        const bool part = !chosen.parent.empty() && parts[static_cast<std::size_t>(parent)] > 1;
+        o << fmt::format("{},{},{},{}", u, parent, part ? 1 : 0,
+                         chosen.graph.degree(static_cast<NodeId>(u)));
+        for (Eigen::Index c = 0; c < units.cols(); ++c) o << fmt::format(",{}", units(u, c));
+        o << '\n';
+      }
+    });
+    j["diagnose"] = flags.diagnose;
+  }
+  if (flags.json) {
+    std::cout << j.dump() << '\n';
+    return;
+  }
+  std::cout << fmt::format(
+      "{} samples -> {} units ({}), {} edges, {} component(s), {}\n{} straddling unit(s) split\n",
+      samples.size(), chosen.discretization.units.rows(), flags.discretize, chosen.edges.size(),
+      chosen.components, method.ToString(), splitted.splits);
+  for (const SplitRecord& r : splitted.split_records) {
+    std::cout << fmt::format(
+        "  unit {}: plane {:.4g} . s = {:.4g}, {} transitions near it, none "
+        "crossing; {} states below, {} above\n",
+        r.unit, fmt::join(r.normal.data(), r.normal.data() + r.normal.size(), " "), r.offset,
+        r.near, r.below, r.above);
+  }
+  if (!flags.out.empty()) std::cout << "wrote " << flags.out << '\n';
+  if (!flags.diagnose.empty()) std::cout << "wrote " << flags.diagnose << '\n';
+}
+
 void Run(const GraphFlags& flags) {
+  if (!flags.continuous_samples.empty()) {
+    if (!flags.domain.spec.empty() || !flags.samples.empty() || !flags.random_grid.empty() ||
+        flags.knn > 0) {
+      throw InvalidArgument(
+          "--continuous-samples is an input of its own: drop --domain, --samples, "
+          "--random-grid and --knn");
+    }
+    RunContinuous(flags);
+    return;
+  }
   const int inputs = (!flags.domain.spec.empty()) + (!flags.random_grid.empty()) + (flags.knn > 0);
   if (inputs != 1) {
     throw InvalidArgument(
-        "give exactly one input: --domain with --samples, --random-grid WxH, or --knn N");
+        "give exactly one input: --domain with --samples, --continuous-samples, --random-grid "
+        "WxH, or --knn N");
   }
   if (flags.domain.spec.empty()) {
     if (!flags.diagnose.empty() || flags.graph_method != "naive")
@@ -201,6 +296,13 @@ void AddGraphCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::IsMember(EnumNames(kGoalConventionNames)));
   command->add_option("--samples", flags->samples, "Sample CSV (s,a,r,s_next,absorbing)");
+  command->add_option("--continuous-samples", flags->continuous_samples,
+                      "Instead: continuous samples (s0..,a,r,t0..,terminal): their unit graph; "
+                      "--graph-method naive or split, --diagnose lists the straddling units");
+  command
+      ->add_option("--discretize", flags->discretize,
+                   "Continuous samples: som (5 sqrt(n) units), som:ROWSxCOLUMNS or kmeans:K")
+      ->capture_default_str();
   command->add_flag("--samples-unchecked", flags->samples_unchecked,
                     "Do not check that the domain can make each sampled transition");
   command->add_option("--random-grid", flags->random_grid,

@@ -175,6 +175,11 @@ UnitSplit SplitStraddlingUnits(const PointMatrix& units, const PointMatrix& stat
       continue;
     }
     ++result.splits;
+    SplitRecord record;
+    record.unit = part.parent;
+    record.normal = plane->normal;
+    record.offset = plane->offset;
+    record.near = static_cast<int>(plane->near);
     // The two new vectors: the unit's foot on the plane, moved to each side by the mean distance
     // of that side's states; their bisector is the plane.
     const double gap = 0.5 * (plane->mean_below + plane->mean_above);
@@ -190,6 +195,9 @@ UnitSplit SplitStraddlingUnits(const PointMatrix& units, const PointMatrix& stat
       if (a_below || b_below) below.moves.push_back(m);
       if (!a_below || !b_below) above.moves.push_back(m);
     }
+    record.below = static_cast<int>(below.points.size());
+    record.above = static_cast<int>(above.points.size());
+    result.records.push_back(std::move(record));
     pending.push_back(std::move(below));
     pending.push_back(std::move(above));
   }

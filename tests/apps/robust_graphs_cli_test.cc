@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "ggk/graph/graph_file.h"
@@ -97,6 +98,52 @@ TEST(GgkRobustGraphs, LspiWithAGraphMethodEqualsTheExperimentsTrial) {
   ASSERT_EQ(trials.size(), 2u);
   EXPECT_EQ(trials[0][9], "fraction_optimal");
   EXPECT_EQ(std::stod(trials[1][9]), j["fraction_optimal"].get<double>());
+}
+
+TEST(GgkRobustGraphs, ContinuousDiagnoseListsTheStraddlingUnitsItSplits) {
+  const testing::TemporaryFolder folder;
+  const CommandResult sample =
+      Ggk("sample --domain wall-room --walks 1000 --length 20 --seed 7 "
+          "--out " +
+          folder.File("w.csv"));
+  ASSERT_EQ(sample.status, 0) << sample.err;
+  const std::string common = "graph --continuous-samples " + folder.File("w.csv") +
+                             " --discretize som:12x12 --json --graph-method ";
+  const CommandResult naive = Ggk(common + "naive --out " + folder.File("naive.mtx"));
+  ASSERT_EQ(naive.status, 0) << naive.err;
+  const CommandResult split = Ggk(common + "split --out " + folder.File("split.mtx") +
+                                  " --diagnose " + folder.File("units.csv"));
+  ASSERT_EQ(split.status, 0) << split.err;
+  const nlohmann::json a = nlohmann::json::parse(naive.out);
+  const nlohmann::json b = nlohmann::json::parse(split.out);
+  EXPECT_EQ(a["units"].get<int>(), 144);
+  const auto& records = b["straddling_units"];
+  ASSERT_GT(records.size(), 0u);
+  // Both runs diagnose the same units; the split graph has one more unit per split.
+  EXPECT_EQ(a["straddling_units"], records);
+  EXPECT_EQ(b["units"].get<std::size_t>(), 144 + records.size());
+  EXPECT_EQ(ReadGraphFile(folder.File("split.mtx")).num_nodes(), 144 + records.size());
+  for (const auto& r : records) {
+    double norm = 0.0;
+    for (double x : r["normal"]) norm += x * x;
+    EXPECT_NEAR(norm, 1.0, 1e-12);
+    EXPECT_GE(r["near_transitions"].get<int>(), 30);
+    EXPECT_GE(r["states_below"].get<int>(), 3);
+    EXPECT_GE(r["states_above"].get<int>(), 3);
+  }
+  // One row per unit; the rows that came from a split are the parts of the split units.
+  const auto rows = Rows(folder.File("units.csv"));
+  ASSERT_EQ(rows.size(), 145 + records.size());
+  EXPECT_EQ(rows[0][0], "unit");
+  std::set<int> split_units;
+  for (const auto& r : records) split_units.insert(r["unit"].get<int>());
+  std::size_t parts = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const bool part = rows[i][2] == "1";
+    parts += part ? 1 : 0;
+    EXPECT_EQ(part, split_units.contains(std::stoi(rows[i][1]))) << i;
+  }
+  EXPECT_EQ(parts, split_units.size() + records.size());
 }
 
 TEST(GgkRobustGraphs, RefusesBadNoiseAndMethodsWithOneLine) {

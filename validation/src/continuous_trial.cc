@@ -60,6 +60,7 @@ UnitGraph BuildUnitGraphOf(const ContinuousSampleSet& samples, const Discretizat
                                            samples.next_states(), result.from, result.to);
     result.splits = parts.splits;
     result.parent = std::move(parts.parent);
+    result.split_records = std::move(parts.records);
     result.discretization.units = std::move(parts.units);
     assign();
   }

@@ -34,6 +34,18 @@ struct UnitSplitOptions {
   int rounds = 2;
 };
 
+/// One split: the unit (a row of the input, or a part made by an earlier split of it, named by
+/// its original unit), the plane normal . x = offset, the transitions near it (none crossing),
+/// and how many of the unit's states lie below and above it.
+struct SplitRecord {
+  int unit = 0;
+  Eigen::VectorXd normal;
+  double offset = 0.0;
+  int near = 0;
+  int below = 0;
+  int above = 0;
+};
+
 /// What SplitStraddlingUnits did.
 struct UnitSplit {
   /// The units after splitting (k' x d): the untouched ones first, in their order, then the
@@ -41,8 +53,9 @@ struct UnitSplit {
   PointIndex::PointMatrix units;
   /// The original unit of each row of `units`.
   std::vector<int> parent;
-  /// How many units were split.
+  /// How many units were split, and each split (in the order they were made).
   int splits = 0;
+  std::vector<SplitRecord> records;
 };
 
 /// Splits the straddling units of `units` (k x d), given every sample's state and next state

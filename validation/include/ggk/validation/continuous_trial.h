@@ -15,6 +15,7 @@
 #include "ggk/core/random.h"
 #include "ggk/graph/discretization.h"
 #include "ggk/graph/graph.h"
+#include "ggk/graph/unit_split.h"
 #include "ggk/solvers/continuous_model.h"
 #include "ggk/solvers/lspi.h"
 #include "ggk/validation/experiment_config.h"
@@ -48,6 +49,8 @@ struct UnitGraph {
   /// from (empty without), and how many units were split.
   std::vector<int> parent;
   int splits = 0;
+  /// Each split, with its plane (SplitRecord), in the scaled coordinates of the samples.
+  std::vector<SplitRecord> split_records;
   /// Connected components of the graph and the size of the largest.
   int components = 0;
   int largest_component = 0;
