@@ -18,6 +18,7 @@ ggk_add_module(domains
     src/khepera_domain.cc
     src/mountain_car.cc
     src/noisy_domain.cc
+    src/noisy_observations.cc
     src/pinball.cc
     src/puddle_world.cc
     src/random_maze.cc

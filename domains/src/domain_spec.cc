@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
 
 #include "ggk/core/error.h"
@@ -14,6 +15,7 @@
 #include "ggk/domains/khepera_domain.h"
 #include "ggk/domains/mountain_car.h"
 #include "ggk/domains/noisy_domain.h"
+#include "ggk/domains/noisy_observations.h"
 #include "ggk/domains/pinball.h"
 #include "ggk/domains/puddle_world.h"
 #include "ggk/domains/wall_room.h"
@@ -25,9 +27,32 @@ struct ParsedSpec {
   const DomainKind* kind;
   /// Empty for a kind named without a file.
   std::filesystem::path path;
-  /// The @slip=E,teleport=T suffix (all zero without one).
+  /// The @slip=E,teleport=T suffix of a finite kind (all zero without one).
   TransitionNoise noise;
+  /// The @observation=X suffix of a continuous kind (0 without one).
+  double observation = 0.0;
 };
+
+// "observation=X", X in [0, 1]: a continuous kind's noise suffix.
+double ParseObservationNoise(std::string_view text, std::string_view spec) {
+  const std::size_t equals = text.find('=');
+  const std::string_view key = text.substr(0, std::min(equals, text.size()));
+  if (key != "observation" || text.find(',') != std::string_view::npos) {
+    throw InvalidArgument(fmt::format(
+        "domain '{}': a continuous domain's noise suffix is @observation=X (a fraction of each "
+        "component's range); slip and teleport apply to finite domains (maze:, arm:)",
+        Printable(spec)));
+  }
+  const std::string_view value = text.substr(equals + 1);
+  double x = 0.0;
+  const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), x);
+  if (value.empty() || error != std::errc() || end != value.data() + value.size() ||
+      !(x >= 0.0 && x <= 1.0)) {
+    throw InvalidArgument(fmt::format("domain '{}': observation={} must be a number from 0 to 1",
+                                      Printable(spec), Printable(value)));
+  }
+  return x;
+}
 
 [[noreturn]] void UnknownKind(std::string_view spec) {
   std::string kinds;
@@ -44,11 +69,11 @@ struct ParsedSpec {
 ParsedSpec Parse(std::string_view full_spec, const std::string& base_folder) {
   // A noise suffix: the text after the last '@', when it holds a key=value.
   std::string_view spec = full_spec;
-  TransitionNoise noise;
+  std::string_view suffix;
   bool has_noise = false;
   if (const std::size_t at = spec.rfind('@');
       at != std::string_view::npos && spec.find('=', at) != std::string_view::npos) {
-    noise = TransitionNoise::Parse(spec.substr(at + 1), full_spec);
+    suffix = spec.substr(at + 1);
     has_noise = true;
     spec = spec.substr(0, at);
   }
@@ -58,12 +83,11 @@ ParsedSpec Parse(std::string_view full_spec, const std::string& base_folder) {
   const auto kind =
       std::find_if(kinds.begin(), kinds.end(), [&](const DomainKind& k) { return k.name == name; });
   if (kind == kinds.end()) UnknownKind(spec);
-  ParsedSpec parsed{&*kind, {}, noise};
+  ParsedSpec parsed{&*kind, {}, {}, 0.0};
   if (has_noise && kind->continuous) {
-    throw InvalidArgument(fmt::format(
-        "domain '{}': slip and teleport noise apply to finite domains (maze:, arm:); {} is "
-        "continuous",
-        Printable(full_spec), kind->name));
+    parsed.observation = ParseObservationNoise(suffix, full_spec);
+  } else if (has_noise) {
+    parsed.noise = TransitionNoise::Parse(suffix, full_spec);
   }
   if (colon == std::string_view::npos) {
     if (kind->file_required) {
@@ -133,15 +157,18 @@ const std::vector<DomainKind>& DomainKinds() {
 
 std::string ResolveDomainSpec(std::string_view spec, const std::string& base_folder) {
   const ParsedSpec parsed = Parse(spec, base_folder);
-  const std::string noise =
-      parsed.noise.any() ? fmt::format("@{}", parsed.noise.ToString()) : std::string();
+  const std::string noise = parsed.noise.any() ? fmt::format("@{}", parsed.noise.ToString())
+                            : parsed.observation > 0
+                                ? fmt::format("@observation={}", parsed.observation)
+                                : std::string();
   if (parsed.path.empty()) return std::string(parsed.kind->name) + noise;
   return fmt::format("{}:{}{}", parsed.kind->name,
                      std::filesystem::absolute(parsed.path).lexically_normal().string(), noise);
 }
 
 bool IsContinuousDomainSpec(std::string_view spec) {
-  const std::string_view name = spec.substr(0, spec.find(':'));
+  // The kind: up to a file's colon or a noise suffix's '@'.
+  const std::string_view name = spec.substr(0, spec.find_first_of(":@"));
   for (const DomainKind& k : DomainKinds()) {
     if (k.name == name) return k.continuous;
   }
@@ -173,19 +200,33 @@ std::unique_ptr<ContinuousDomain> LoadContinuousDomain(std::string_view spec,
         Printable(spec)));
   }
   if (kind == "khepera") {
+    if (parsed.observation > 0.0) {
+      throw InvalidArgument(fmt::format(
+          "domain '{}': observation noise applies to the state-space testbeds (mountain-car, "
+          "puddle-world, inverted-pendulum, acrobot, pinball, wall-room); the Khepera's sensors "
+          "have the simulator's sensor_noise",
+          Printable(spec)));
+    }
     return std::make_unique<KheperaDomain>(
         KheperaDomain::FromFile(parsed.path.lexically_normal().string(), khepera));
   }
-  if (kind == "mountain-car")
-    return std::make_unique<MountainCar>(OptionsOf<MountainCarOptions>(parsed));
-  if (kind == "puddle-world")
-    return std::make_unique<PuddleWorld>(OptionsOf<PuddleWorldOptions>(parsed));
-  if (kind == "inverted-pendulum")
-    return std::make_unique<InvertedPendulum>(OptionsOf<InvertedPendulumOptions>(parsed));
-  if (kind == "wall-room") return std::make_unique<WallRoom>(OptionsOf<WallRoomOptions>(parsed));
-  if (kind == "pinball")
-    return std::make_unique<Pinball>(Pinball::FromFile(parsed.path.lexically_normal().string()));
-  return std::make_unique<Acrobot>(OptionsOf<AcrobotOptions>(parsed));
+  std::unique_ptr<StateSpaceDomain> domain;
+  if (kind == "mountain-car") {
+    domain = std::make_unique<MountainCar>(OptionsOf<MountainCarOptions>(parsed));
+  } else if (kind == "puddle-world") {
+    domain = std::make_unique<PuddleWorld>(OptionsOf<PuddleWorldOptions>(parsed));
+  } else if (kind == "inverted-pendulum") {
+    domain = std::make_unique<InvertedPendulum>(OptionsOf<InvertedPendulumOptions>(parsed));
+  } else if (kind == "wall-room") {
+    domain = std::make_unique<WallRoom>(OptionsOf<WallRoomOptions>(parsed));
+  } else if (kind == "pinball") {
+    domain = std::make_unique<Pinball>(Pinball::FromFile(parsed.path.lexically_normal().string()));
+  } else {
+    domain = std::make_unique<Acrobot>(OptionsOf<AcrobotOptions>(parsed));
+  }
+  if (parsed.observation > 0.0)
+    return std::make_unique<NoisyObservations>(std::move(domain), parsed.observation);
+  return domain;
 }
 
 }  // namespace ggk

@@ -3,6 +3,7 @@
 
 #include "ggk/domains/noisy_domain.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +13,8 @@
 #include "ggk/domains/chain_walk.h"
 #include "ggk/domains/domain_spec.h"
 #include "ggk/domains/grid_world.h"
+#include "ggk/domains/mountain_car.h"
+#include "ggk/domains/noisy_observations.h"
 #include "testing/test_support.h"
 
 namespace ggk {
@@ -130,6 +133,50 @@ TEST(NoisyDomain, TheSpecSuffixNamesTheNoiseAndResolvesWithIt) {
   }
   EXPECT_THROW(LoadDomain("chain@slip=0.1", GoalConvention::kContinuing), InvalidArgument);
   EXPECT_THROW(LoadContinuousDomain("mountain-car@slip=0.1"), InvalidArgument);
+}
+
+TEST(NoisyObservations, ObservationsAreTheTrueStatePlusScaledGaussianNoise) {
+  const std::unique_ptr<ContinuousDomain> loaded =
+      LoadContinuousDomain("mountain-car@observation=0.02");
+  const auto* noisy = dynamic_cast<const NoisyObservations*>(loaded.get());
+  ASSERT_NE(noisy, nullptr);
+  EXPECT_EQ(noisy->name(), "mountain-car@observation=0.02");
+  EXPECT_THAT(noisy->settings(), ::testing::EndsWith(" observation=0.02"));
+  const Eigen::VectorXd extent = noisy->upper() - noisy->lower();
+  // A state well inside the box: no clipping, so observation - state is N(0, (0.02 extent)^2).
+  const Eigen::Vector2d s(-0.5, 0.0);
+  Rng rng(9);
+  const int n = 20000;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  Eigen::Vector2d squares = Eigen::Vector2d::Zero();
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Vector2d e = noisy->Observe(s, rng) - s;
+    sum += e;
+    squares += e.cwiseProduct(e);
+  }
+  for (int i = 0; i < 2; ++i) {
+    const double sd = 0.02 * extent[i];
+    EXPECT_NEAR(sum[i] / n, 0.0, 5 * sd / std::sqrt(n)) << i;
+    EXPECT_NEAR(std::sqrt(squares[i] / n), sd, 5 * sd / std::sqrt(2.0 * n)) << i;
+  }
+  // Episodes: the reported next state is the state the next step reports, inside the box, and
+  // the dynamics are the base's (the quadrature and the box unchanged).
+  std::unique_ptr<ContinuousEpisode> episode = noisy->Reset(rng);
+  for (int k = 0; k < 50; ++k) {
+    const ContinuousTransition t = episode->Step(k % 3, rng);
+    EXPECT_EQ(t.next, episode->state());
+    EXPECT_TRUE((t.next.array() >= noisy->lower().array()).all());
+    EXPECT_TRUE((t.next.array() <= noisy->upper().array()).all());
+    if (t.terminal) break;
+  }
+  EXPECT_EQ(noisy->Outcomes(s, 1).size(), noisy->base().Outcomes(s, 1).size());
+  for (const std::string spec : {"mountain-car@observation=2", "mountain-car@observation=x",
+                                 "mountain-car@slip=0.1", "acrobot@observation=0.1,slip=0"}) {
+    EXPECT_THROW(LoadContinuousDomain(spec), InvalidArgument) << spec;
+  }
+  EXPECT_EQ(ResolveDomainSpec("puddle-world@observation=0.05"), "puddle-world@observation=0.05");
+  EXPECT_TRUE(IsContinuousDomainSpec("puddle-world@observation=0.05"));
+  EXPECT_FALSE(IsContinuousDomainSpec("chain@slip=0.1"));
 }
 
 }  // namespace

@@ -349,7 +349,8 @@ const std::vector<Key<ExperimentConfig>>& TopKeys() {
       {{"domain", "string",
         "a --domain spec: maze:PATH, arm:PATH, chain[:PATH], khepera:PATH, mountain-car[:PATH], "
         "puddle-world[:PATH], inverted-pendulum[:PATH], acrobot[:PATH], pinball:PATH; maze: and "
-        "arm: may end in @slip=E,teleport=T (transition noise)",
+        "arm: may end in @slip=E,teleport=T (transition noise), the state-space testbeds in "
+        "@observation=X (observation noise)",
         "required", "", "", "the domain; a relative PATH is relative to the config file"},
        nullptr,  // read by FromText: needs the base folder
        [](const ExperimentConfig& c) { return Json(c.domain); },

@@ -16,7 +16,9 @@
 ///                             StateSpaceDomain; docs/robust-graphs.md)
 ///
 /// A finite deterministic spec takes a noise suffix, `maze:PATH@slip=0.1,teleport=0.01`: the
-/// domain under TransitionNoise (NoisyDomain, noisy_domain.h).
+/// domain under TransitionNoise (NoisyDomain, noisy_domain.h); a state-space testbed takes
+/// `@observation=X`: Gaussian observation noise of X times each component's range
+/// (NoisyObservations, noisy_observations.h).
 
 #include <memory>
 #include <string>
