@@ -24,6 +24,7 @@ ggk_add_module(domains
     src/random_maze.cc
     src/room_maze.cc
     src/state_space_domain.cc
+    src/true_model_memory.cc
     src/wall_room.cc
   DEPENDS ggk::core ggk::graph)
 ggk_fuzz_coverage(ggk_domains)

@@ -14,7 +14,7 @@
 #include "flag_checks.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
-#include "ggk/domains/deterministic_domain.h"
+#include "ggk/domains/true_model_memory.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/policy_metrics.h"
 #include "ggk/validation/state_table.h"
@@ -80,7 +80,7 @@ void Run(const LspiFlags& flags) {
   method.graph.method = GraphMethod::Parse(flags.graph_method);
   if (flags.support > 0.0) method.basis.support = flags.support;
   TrialMemory(method, domain->num_states(), domain->num_actions(), flags.sampling.MaxCount())
-      .Add(DeterministicDomain::Memory(domain->num_states(), domain->num_actions()))
+      .Add(TrueModelMemory(*domain))
       .Check("ggk lspi");
   const SampleSet samples = flags.sampling.Load(*domain);
   method.basis.dw.construction = DiffusionWaveletConstructionFromString(flags.dw_construction);

@@ -13,7 +13,7 @@
 #include "command.h"
 #include "domain_flags.h"
 #include "flag_checks.h"
-#include "ggk/domains/deterministic_domain.h"
+#include "ggk/domains/true_model_memory.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/tuned_trial.h"
 
@@ -52,7 +52,7 @@ void Run(const TuneFlags& flags) {
   if (flags.support > 0.0) method.basis.support = flags.support;
   method.extension = DefaultExtension(method.basis.type);
   TrialMemory(method, domain->num_states(), domain->num_actions(), flags.sampling.MaxCount())
-      .Add(DeterministicDomain::Memory(domain->num_states(), domain->num_actions()))
+      .Add(TrueModelMemory(*domain))
       .Check("ggk tune");
   const SampleSet samples = flags.sampling.Load(*domain);
   WidthTuner::Options tuning;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -161,6 +162,14 @@ TEST(GgkRobustGraphs, RefusesBadNoiseAndMethodsWithOneLine) {
     EXPECT_THAT(r.err, HasSubstr(message)) << command;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
+  // The dense teleport rows count against the memory budget before anything is built: exit 3.
+  ::setenv("GGK_MEMORY_LIMIT", "20000000", 1);
+  const CommandResult big =
+      Ggk("solve --domain 'maze:" + testing::SourcePath("data/tuning/layouts/layout_13.txt") +
+          "@teleport=0.01'");
+  ::unsetenv("GGK_MEMORY_LIMIT");
+  EXPECT_EQ(big.status, 3) << big.err;
+  EXPECT_THAT(big.err, HasSubstr("the teleport rows of the true model"));
   // The exact model of a noisy maze solves.
   const CommandResult solve = Ggk("solve --domain '" + maze + "@slip=0.2,teleport=0.01' --json");
   ASSERT_EQ(solve.status, 0) << solve.err;

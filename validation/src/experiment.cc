@@ -20,9 +20,9 @@
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
 #include "ggk/core/stopwatch.h"
-#include "ggk/domains/deterministic_domain.h"
 #include "ggk/domains/domain_spec.h"
 #include "ggk/domains/state_space_domain.h"
+#include "ggk/domains/true_model_memory.h"
 #include "ggk/solvers/exact_solver.h"
 #include "ggk/validation/continuous_trial.h"
 #include "ggk/validation/grid_reference.h"
@@ -132,7 +132,7 @@ void CheckExperimentMemory(const ExperimentConfig& config, const Domain& domain,
   }
   const int side_by_side = std::min(options.jobs, std::max(config.trials, 1));
   MemoryEstimate memory;
-  memory.Add(DeterministicDomain::Memory(n, m), static_cast<double>(config.goals.size()))
+  memory.Add(TrueModelMemory(domain), static_cast<double>(config.goals.size()))
       .Add(largest, side_by_side);
   memory.Check(
       fmt::format("the experiment ({} trial(s) side by side, the largest method's)", side_by_side));
