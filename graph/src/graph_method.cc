@@ -64,6 +64,9 @@ GraphMethod GraphMethod::Parse(std::string_view text) {
   } else if (name == "neg-log-p") {
     arity(0);
     m.kind = Kind::kNegLogP;
+  } else if (name == "inverse-count") {
+    arity(0);
+    m.kind = Kind::kInverseCount;
   } else if (name == "split") {
     arity(0);
     m.kind = Kind::kSplit;
@@ -90,6 +93,8 @@ std::string GraphMethod::ToString() const {
       return fmt::format("min-share:{}", min_share);
     case Kind::kNegLogP:
       return "neg-log-p";
+    case Kind::kInverseCount:
+      return "inverse-count";
     case Kind::kPrune:
       return fmt::format("prune:{}:{}", max_shortcut, prune_below);
     case Kind::kSplit:

@@ -32,6 +32,13 @@ Graph BuildSampleGraph(const SampleSet& samples, const Domain& domain,
     const std::vector<double> scores = ShortcutScores(
         EdgeGraph(n, edges, method.prune_below), edges, method.max_shortcut, method.prune_below);
     for (std::size_t i = 0; i < edges.size(); ++i) edges[i].supported_score = scores[i];
+  } else if (method.kind == GraphMethod::Kind::kInverseCount && !edges.empty()) {
+    std::vector<int> counts;
+    counts.reserve(edges.size());
+    for (const EdgeSupport& e : edges) counts.push_back(e.count());
+    std::nth_element(counts.begin(), counts.begin() + counts.size() / 2, counts.end());
+    const double median = counts[counts.size() / 2];
+    for (EdgeSupport& e : edges) e.weight *= median / e.count();
   } else if (method.kind == GraphMethod::Kind::kNegLogP && !edges.empty()) {
     // -log p-hat, normalised by the median edge's so that a typical move keeps its weight.
     std::vector<double> cost;
@@ -54,6 +61,7 @@ Graph BuildSampleGraph(const SampleSet& samples, const Domain& domain,
     switch (method.kind) {
       case GraphMethod::Kind::kNaive:
       case GraphMethod::Kind::kNegLogP:
+      case GraphMethod::Kind::kInverseCount:
       case GraphMethod::Kind::kSplit:
         break;
       case GraphMethod::Kind::kMinCount:

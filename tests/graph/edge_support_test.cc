@@ -208,11 +208,13 @@ TEST(GraphMethod, EveryConstructionIsASubgraphOrAReweightingOfTheNaiveGraph) {
     SampleGraphOptions options;
     options.directed = directed;
     const Graph naive = BuildSampleGraph(samples, room, options);
-    for (const char* text :
-         {"min-count:2", "min-count:4", "min-share:0.1", "prune", "prune:3:5", "neg-log-p"}) {
+    for (const char* text : {"min-count:2", "min-count:4", "min-share:0.1", "prune", "prune:3:5",
+                             "neg-log-p", "inverse-count"}) {
       options.method = GraphMethod::Parse(text);
       const Graph g = BuildSampleGraph(samples, room, options);
-      ExpectSubgraph(g, naive, options.method.kind == GraphMethod::Kind::kNegLogP);
+      ExpectSubgraph(g, naive,
+                     options.method.kind == GraphMethod::Kind::kNegLogP ||
+                         options.method.kind == GraphMethod::Kind::kInverseCount);
       if (options.method.kind == GraphMethod::Kind::kMinCount) {
         // Exactly the edges with at least K transitions.
         std::size_t expected = 0;
@@ -270,8 +272,28 @@ TEST(GraphMethod, NegLogPMakesRareTransitionsLongAndTheMedianMoveOne) {
   }
 }
 
+TEST(GraphMethod, InverseCountWeighsEachEdgeByTheMedianCountOverItsOwn) {
+  const NoisyDomain room = Room(0.02);
+  const SampleSet samples = Walks(room, 5, 200, 6);
+  const std::vector<EdgeSupport> edges = SampleEdges(samples, room, true);
+  SampleGraphOptions options;
+  options.weights = EdgeWeights::kEuclidean;
+  options.method = GraphMethod::Parse("inverse-count");
+  const Graph g = BuildSampleGraph(samples, room, options);
+  std::vector<int> counts;
+  for (const EdgeSupport& e : edges) counts.push_back(e.count());
+  std::sort(counts.begin(), counts.end());
+  const double median = counts[counts.size() / 2];
+  for (const EdgeSupport& e : edges) {
+    const auto heads = g.Neighbors(e.u);
+    const auto at = std::find(heads.begin(), heads.end(), e.v) - heads.begin();
+    EXPECT_NEAR(g.Weights(e.u)[at], e.weight * median / e.count(), 1e-12);
+  }
+}
+
 TEST(GraphMethod, ParsesItsFormsAndRefusesOthersByName) {
-  for (const char* text : {"naive", "min-count:3", "min-share:0.25", "neg-log-p", "prune:4:3"})
+  for (const char* text : {"naive", "min-count:3", "min-share:0.25", "neg-log-p", "inverse-count",
+                           "prune:4:3", "split"})
     EXPECT_EQ(GraphMethod::Parse(text).ToString(), text);
   EXPECT_EQ(GraphMethod::Parse("prune").ToString(), "prune:3:3");
   EXPECT_EQ(GraphMethod::Parse("min-count").min_count, 2);

@@ -22,6 +22,10 @@ namespace ggk {
 ///                      edge's -log p-hat, so rare transitions are long and a typical move keeps
 ///                      weight 1 (kernel widths stay in moves); times the Euclidean length with
 ///                      Euclidean weights
+///   inverse-count      every observed edge, its weight times median count / count (the median
+///                      edge's transitions over this edge's): a move seen as often as most keeps
+///                      its weight, a teleport seen once becomes as long as the median edge's
+///                      count of moves
 ///   prune:R[:K]        the naive graph without the edges supported by fewer than K transitions
 ///                      (default 3) whose ends are more than R times the edge's weight apart
 ///                      (default 3: the way around a square of a 4-neighbour grid, so that a
@@ -32,11 +36,11 @@ namespace ggk {
 ///   split              continuous states only: the unit graph after splitting every unit that
 ///                      straddles a thin obstacle (SplitStraddlingUnits, unit_split.h; new)
 ///
-/// On finite domains every construction but neg-log-p gives a subgraph of the naive graph with its
-/// weights; neg-log-p gives the naive graph's edges with other weights. Continuous states take
-/// naive and split.
+/// On finite domains every construction but neg-log-p and inverse-count gives a subgraph of the
+/// naive graph with its weights; those two give the naive graph's edges with other weights.
+/// Continuous states take naive and split.
 struct GraphMethod {
-  enum class Kind { kNaive, kMinCount, kMinShare, kNegLogP, kPrune, kSplit };
+  enum class Kind { kNaive, kMinCount, kMinShare, kNegLogP, kInverseCount, kPrune, kSplit };
   Kind kind = Kind::kNaive;
   /// min-count's K.
   int min_count = 2;
@@ -53,7 +57,7 @@ struct GraphMethod {
   std::string ToString() const;
   /// The forms, for messages and --help.
   static constexpr std::string_view kForms =
-      "naive, min-count:K, min-share:Q, neg-log-p, prune:R[:K] or split";
+      "naive, min-count:K, min-share:Q, neg-log-p, inverse-count, prune:R[:K] or split";
 
   friend bool operator==(const GraphMethod&, const GraphMethod&) = default;
 };
