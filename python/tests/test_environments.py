@@ -38,6 +38,25 @@ def test_mountain_car_steps_follow_the_equations_and_the_convention():
             break
 
 
+def test_observation_noise_has_the_stated_spread_and_keeps_samples_consistent():
+    # mountain-car@observation=0.05: observations are the true state plus N(0, (0.05 range)^2),
+    # clipped to the box; the start state is uniform in [-0.6, -0.4] with velocity 0, so the
+    # velocity the first observation reports is pure noise (clipped at +-0.07).
+    spread = 0.05 * (0.07 - -0.07)
+    velocities = [ggk.make("mountain-car@observation=0.05", seed=s).reset()[0][1] for s in range(400)]
+    assert abs(np.mean(velocities)) < 5 * spread / math.sqrt(400)
+    assert abs(np.std(velocities) - spread) < 5 * spread / math.sqrt(2 * 400)
+    env = ggk.make("mountain-car@observation=0.05", seed=2)
+    samples = ggk.collect(env, episodes=5, steps=40, seed=2)
+    s, s_next = samples.s, samples.s_next
+    assert np.all(s >= env.observation_space.low) and np.all(s <= env.observation_space.high)
+    for i in range(len(s) - 1):
+        if not samples.terminal[i] and (i + 1) % 40:
+            np.testing.assert_array_equal(s_next[i], s[i + 1])
+    with pytest.raises(ValueError, match="observation"):
+        ggk.make("mountain-car@observation=3")
+
+
 def test_one_seed_determines_the_episodes_and_reset_restarts_the_stream():
     def run(env, seed):
         obs, _ = env.reset(seed=seed)
