@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <tuple>
 
@@ -145,9 +146,10 @@ void RunContinuous(const GraphFlags& flags) {
   // The diagnosis looks for straddling units whatever the method; the graph written is the
   // method's.
   const bool split = method.kind == GraphMethod::Kind::kSplit;
-  const UnitGraph naive = BuildUnitGraphOf(samples, discretization, false);
   const UnitGraph splitted = BuildUnitGraphOf(samples, discretization, true);
-  const UnitGraph& chosen = split ? splitted : naive;
+  std::optional<UnitGraph> naive;
+  if (!split) naive = BuildUnitGraphOf(samples, discretization, false);
+  const UnitGraph& chosen = split ? splitted : *naive;
   if (!flags.out.empty()) WriteGraphFile(chosen.graph, flags.out);
   nlohmann::json j{{"samples", samples.size()},
                    {"samples_file", flags.continuous_samples},
@@ -171,7 +173,7 @@ void RunContinuous(const GraphFlags& flags) {
   if (!flags.diagnose.empty()) {
     const PointIndex::PointMatrix& units = chosen.discretization.units;
     // A unit came from a split when its parent unit has more than one part.
-    std::vector<int> parts(static_cast<std::size_t>(naive.discretization.units.rows()), 0);
+    std::vector<int> parts(static_cast<std::size_t>(units.rows() - chosen.splits), 0);
     for (int parent : chosen.parent) ++parts[static_cast<std::size_t>(parent)];
     WriteFileAtomically(flags.diagnose, [&](std::ostream& o) {
       o << "unit,parent,from_split,degree";

@@ -115,15 +115,8 @@ ContinuousTransition PuddleWorld::StepFrom(const Eigen::VectorXd& s, ActionId a,
 
 std::vector<WeightedTransition> PuddleWorld::Outcomes(const Eigen::VectorXd& s, ActionId a) const {
   CheckStep(s, a);
-  std::vector<WeightedTransition> out;
-  out.reserve(9);
-  for (const NoiseQuadrature& qx : kStandardNormal3) {
-    for (const NoiseQuadrature& qy : kStandardNormal3) {
-      out.push_back(
-          {qx.weight * qy.weight, Move(s, a, options_.noise * qx.node, options_.noise * qy.node)});
-    }
-  }
-  return out;
+  return GaussianOutcomes2(options_.noise,
+                           [&](double nx, double ny) { return Move(s, a, nx, ny); });
 }
 
 }  // namespace ggk

@@ -91,4 +91,18 @@ inline constexpr NoiseQuadrature kStandardNormal3[3] = {
 inline constexpr NoiseQuadrature kUniform3[3] = {
     {-0.7745966692414834, 5.0 / 18.0}, {0.0, 8.0 / 18.0}, {0.7745966692414834, 5.0 / 18.0}};
 
+/// The nine outcomes of a move with independent N(0, sd^2) noise on two components: the
+/// three-point Gauss-Hermite rule per component; `move(nx, ny)` is the transition of one noise
+/// draw (puddle world, the wall room).
+template <typename Move>
+std::vector<WeightedTransition> GaussianOutcomes2(double sd, const Move& move) {
+  std::vector<WeightedTransition> out;
+  out.reserve(9);
+  for (const NoiseQuadrature& qx : kStandardNormal3) {
+    for (const NoiseQuadrature& qy : kStandardNormal3)
+      out.push_back({qx.weight * qy.weight, move(sd * qx.node, sd * qy.node)});
+  }
+  return out;
+}
+
 }  // namespace ggk
