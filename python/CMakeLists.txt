@@ -11,13 +11,14 @@ pybind11_add_module(ggk_python MODULE NO_EXTRAS
   src/bind_bases.cc
   src/bind_learning.cc
   src/bind_continuous.cc
+  src/bind_continuous_bases.cc
   src/bind_environments.cc)
 target_link_libraries(ggk_python PRIVATE ggk::ggk ggk_build_flags)
 set_target_properties(ggk_python PROPERTIES
   OUTPUT_NAME _ggk
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/ggk)
 
-set(_ggk_python_files __init__.py _environments.py _graphs.py)
+set(_ggk_python_files __init__.py _bases.py _environments.py _graphs.py)
 set(_ggk_python_copies "")
 foreach(file ${_ggk_python_files})
   add_custom_command(

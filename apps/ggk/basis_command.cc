@@ -83,7 +83,7 @@ void Run(const BasisFlags& flags) {
   options.dw.order = DiffusionWaveletOrderFromString(flags.dw_order);
   options.dw.construction = DiffusionWaveletConstructionFromString(flags.dw_construction);
   if (!flags.quiet) options.dw.progress = DiffusionWaveletProgress(1000.0 * flags.progress_after);
-  options.Memory(domain->num_states()).Check("ggk basis");
+  options.Memory(domain->num_states(), domain->coordinate_dimension()).Check("ggk basis");
   Rng rng = Rng::ForStream(flags.seed, 0, StreamPurpose::kCenters);
   const std::unique_ptr<StateBasis> basis = CreateStateBasis(options, *domain, graph, rng);
   const double time_ms = started.ElapsedMs();

@@ -40,10 +40,21 @@ void RunContinuousLspi(const LspiFlags& flags) {
                     "(docs/robust-graphs.md)",
                     flags.graph_method));
   }
-  if (flags.basis != "ggk" && flags.basis != "ogk") {
+  const bool peer = PeerBasisSpec::IsPeerSpec(flags.basis);
+  if (flags.basis != "ggk" && flags.basis != "ogk" && !peer) {
     throw InvalidArgument(
-        fmt::format("--basis {}: continuous states take ggk (Eq. 21) or ogk, the kernels on units",
+        fmt::format("--basis {}: continuous states take ggk (Eq. 21) or ogk, the kernels on units, "
+                    "or a peer basis (fourier, tiles, poly, rbf-grid)",
                     flags.basis));
+  }
+  if (peer) {
+    for (const char* option : {"--discretize", "--graph-method"}) {
+      if (flags.given.contains(option)) {
+        throw InvalidArgument(
+            fmt::format("{} applies to ggk and ogk (kernels on units), not to --basis {}", option,
+                        Printable(flags.basis, 40)));
+      }
+    }
   }
   if (!flags.extension.empty() && flags.extension != "copy") {
     throw InvalidArgument(
@@ -154,10 +165,18 @@ void RunContinuousLspi(const LspiFlags& flags) {
   pipeline.gamma = flags.gamma;
   if (named != nullptr) pipeline.state_scale = DefaultStateScale(*named);
   ContinuousMethodSpec method;
-  method.name = flags.basis == "ggk" ? "GGK" : "OGK";
-  method.basis = BasisTypeFromString(flags.basis);
-  method.kernels = flags.kernels;
-  method.sigma = flags.sigma;
+  if (peer) {
+    method.peer = PeerBasisSpec::Parse(flags.basis);
+    method.basis = method.peer.type;
+    method.name = method.peer.ToString();
+    // A testbed's own box (in the scaled coordinates); else the samples' range.
+    if (named != nullptr) method.box = DomainBox(*named, pipeline.state_scale);
+  } else {
+    method.name = flags.basis == "ggk" ? "GGK" : "OGK";
+    method.basis = BasisTypeFromString(flags.basis);
+    method.kernels = flags.kernels;
+    method.sigma = flags.sigma;
+  }
   method.lspi.max_iterations = flags.max_iterations;
   method.lspi.lstd.solver = LinearSolverTypeFromString(flags.solver);
   method.lspi.lstd.ridge = flags.ridge;
@@ -208,57 +227,65 @@ void RunContinuousLspi(const LspiFlags& flags) {
   const double total_ms = started.ElapsedMs();
   const Lspi::Summary& s = learned.lspi;
   if (flags.json) {
-    nlohmann::json j{{"method", method.name},
-                     {"basis", flags.basis},
-                     {"extension", "copy"},
-                     {"kernels", flags.kernels},
-                     {"features", flags.kernels * samples.num_actions()},
-                     {"sigma", flags.sigma},
-                     {"samples", samples.size()},
-                     {"samples_file", flags.continuous_samples.empty()
-                                          ? nlohmann::json()
-                                          : nlohmann::json(flags.continuous_samples)},
-                     {"domain", flags.domain.spec.empty() ? nlohmann::json()
-                                                          : nlohmann::json(flags.domain.spec)},
-                     {"dimension", samples.dimension()},
-                     {"actions", action_names},
-                     {"seed", flags.sampling.seed},
-                     {"gamma", flags.gamma},
-                     {"discretization",
-                      {{"method", EnumToString(kDiscretizationMethodNames, z.method)},
-                       {"rows", z.rows},
-                       {"columns", z.columns},
-                       {"units", k},
-                       {"graph_method", graph_method.ToString()},
-                       {"split_units", units.splits},
-                       {"iterations", z.iterations},
-                       {"quantization_error", z.quantization_error},
-                       {"topographic_error", OptionalNumber(z.topographic_error)}}},
-                     {"graph",
-                      {{"edges", units.edges.size()},
-                       {"components", units.components},
-                       {"largest_component", units.largest_component}}},
-                     {"centers", centers},
-                     {"rewarded_samples", learned.rewarded_samples},
-                     {"unreachable_fraction", learned.unreachable_fraction},
-                     {"iterations", s.iterations},
-                     {"termination", ToString(s.termination)},
-                     {"rank", learned.rank},
-                     {"condition_estimate", learned.condition_estimate},
-                     {"fallback_used", learned.fallback_used},
-                     {"flags", learned.flags},
-                     {"max_abs_weight", learned.model->weights().cwiseAbs().maxCoeff()},
-                     {"solver", ToString(method.lspi.lstd.solver)},
-                     {"rank_tolerance", flags.rank_tolerance},
-                     {"warnings", warnings},
-                     {"sampling_ms", sampling_ms},
-                     {"discretize_ms", units.discretize_ms},
-                     {"graph_ms", units.graph_ms},
-                     {"basis_ms", learned.basis_ms},
-                     {"lspi_ms", learned.lspi_ms},
-                     {"total_ms", total_ms},
-                     {"model_out", flags.model_out.empty() ? nlohmann::json()
-                                                           : nlohmann::json(flags.model_out)}};
+    const nlohmann::json null;
+    nlohmann::json j{
+        {"method", method.name},
+        {"basis", learned.model->basis().name()},
+        {"basis_spec", learned.model->basis().Describe()},
+        {"extension", "copy"},
+        {"kernels", peer ? null : nlohmann::json(flags.kernels)},
+        {"state_features", learned.num_features},
+        {"features", learned.num_features * samples.num_actions()},
+        {"feature_nonzeros", learned.feature_nonzeros},
+        {"sigma", peer ? null : nlohmann::json(flags.sigma)},
+        {"samples", samples.size()},
+        {"samples_file", flags.continuous_samples.empty()
+                             ? nlohmann::json()
+                             : nlohmann::json(flags.continuous_samples)},
+        {"domain",
+         flags.domain.spec.empty() ? nlohmann::json() : nlohmann::json(flags.domain.spec)},
+        {"dimension", samples.dimension()},
+        {"actions", action_names},
+        {"seed", flags.sampling.seed},
+        {"gamma", flags.gamma},
+        {"discretization",
+         peer ? null
+              : nlohmann::json{{"method", EnumToString(kDiscretizationMethodNames, z.method)},
+                               {"rows", z.rows},
+                               {"columns", z.columns},
+                               {"units", k},
+                               {"graph_method", graph_method.ToString()},
+                               {"split_units", units.splits},
+                               {"iterations", z.iterations},
+                               {"quantization_error", z.quantization_error},
+                               {"topographic_error", OptionalNumber(z.topographic_error)}}},
+        {"graph", peer ? null
+                       : nlohmann::json{{"edges", units.edges.size()},
+                                        {"components", units.components},
+                                        {"largest_component", units.largest_component}}},
+        {"centers", peer ? null : nlohmann::json(centers)},
+        {"rewarded_samples", learned.rewarded_samples},
+        {"unreachable_fraction", learned.unreachable_fraction},
+        {"iterations", s.iterations},
+        {"termination", ToString(s.termination)},
+        {"rank", learned.rank},
+        {"condition_estimate", learned.condition_estimate},
+        {"fallback_used", learned.fallback_used},
+        {"flags", learned.flags},
+        {"max_abs_weight", learned.model->weights().cwiseAbs().maxCoeff()},
+        {"solver", ToString(method.lspi.lstd.solver)},
+        {"solver_used", s.history.empty() ? ToString(method.lspi.lstd.solver)
+                                          : ToString(s.history.back().lstd.solver)},
+        {"rank_tolerance", flags.rank_tolerance},
+        {"warnings", warnings},
+        {"sampling_ms", sampling_ms},
+        {"discretize_ms", units.discretize_ms},
+        {"graph_ms", units.graph_ms},
+        {"basis_ms", learned.basis_ms},
+        {"lspi_ms", learned.lspi_ms},
+        {"total_ms", total_ms},
+        {"model_out",
+         flags.model_out.empty() ? nlohmann::json() : nlohmann::json(flags.model_out)}};
     if (testing) {
       j["test_domain"] = tester->name();
       j["test_score"] = test.score;
@@ -280,22 +307,36 @@ void RunContinuousLspi(const LspiFlags& flags) {
     std::cout << j.dump() << '\n';
     return;
   }
-  std::cout << fmt::format(
-      "{} on {} continuous samples ({}-dimensional, {} actions): {} kernels on {} units ({}, "
-      "{} x {}), sigma {}\n"
-      "units: quantisation error {:.4g}, topographic error {}; graph: {} edges, {} components "
-      "(largest {})\n"
-      "LSPI {} after {} iterations (rank {}, condition {:.3g}{})\n"
-      "time: sampling {:.1f} ms, discretisation {:.1f} ms, graph {:.1f} ms, basis {:.1f} ms, "
-      "LSPI {:.1f} ms, total {:.1f} ms\n",
-      method.name, samples.size(), samples.dimension(), samples.num_actions(), flags.kernels, k,
-      EnumToString(kDiscretizationMethodNames, z.method), z.rows, z.columns, flags.sigma,
-      z.quantization_error,
-      std::isfinite(z.topographic_error) ? fmt::format("{:.4f}", z.topographic_error) : "-",
-      units.edges.size(), units.components, units.largest_component, ToString(s.termination),
-      s.iterations, learned.rank, learned.condition_estimate,
-      learned.fallback_used ? ", minimum-norm fallback used" : "", sampling_ms, units.discretize_ms,
-      units.graph_ms, learned.basis_ms, learned.lspi_ms, total_ms);
+  if (peer) {
+    std::cout << fmt::format(
+        "{} on {} continuous samples ({}-dimensional, {} actions): {} functions per action, {} "
+        "stored feature entries\n"
+        "LSPI {} after {} iterations (rank {}, condition {:.3g}{}, solver {})\n"
+        "time: sampling {:.1f} ms, basis {:.1f} ms, LSPI {:.1f} ms, total {:.1f} ms\n",
+        method.name, samples.size(), samples.dimension(), samples.num_actions(),
+        learned.num_features, learned.feature_nonzeros, ToString(s.termination), s.iterations,
+        learned.rank, learned.condition_estimate,
+        learned.fallback_used ? ", minimum-norm fallback used" : "",
+        s.history.empty() ? "-" : ToString(s.history.back().lstd.solver), sampling_ms,
+        learned.basis_ms, learned.lspi_ms, total_ms);
+  } else {
+    std::cout << fmt::format(
+        "{} on {} continuous samples ({}-dimensional, {} actions): {} kernels on {} units ({}, "
+        "{} x {}), sigma {}\n"
+        "units: quantisation error {:.4g}, topographic error {}; graph: {} edges, {} components "
+        "(largest {})\n"
+        "LSPI {} after {} iterations (rank {}, condition {:.3g}{})\n"
+        "time: sampling {:.1f} ms, discretisation {:.1f} ms, graph {:.1f} ms, basis {:.1f} ms, "
+        "LSPI {:.1f} ms, total {:.1f} ms\n",
+        method.name, samples.size(), samples.dimension(), samples.num_actions(), flags.kernels, k,
+        EnumToString(kDiscretizationMethodNames, z.method), z.rows, z.columns, flags.sigma,
+        z.quantization_error,
+        std::isfinite(z.topographic_error) ? fmt::format("{:.4f}", z.topographic_error) : "-",
+        units.edges.size(), units.components, units.largest_component, ToString(s.termination),
+        s.iterations, learned.rank, learned.condition_estimate,
+        learned.fallback_used ? ", minimum-norm fallback used" : "", sampling_ms,
+        units.discretize_ms, units.graph_ms, learned.basis_ms, learned.lspi_ms, total_ms);
+  }
   if (testing) {
     std::cout << fmt::format(
         "test in {}: mean score {:.2f} over {} runs of at most {} steps ({} failed, {} reached "

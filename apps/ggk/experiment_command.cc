@@ -86,6 +86,7 @@ const std::vector<Reproduction>& Reproductions() {
       {"tuning", {}, false, true, "data/tuning/generate"},
       {"classic", {}, false, true, ""},
       {"noise", {}, false, true, "scripts/noise-configs"},
+      {"bases", {}, false, true, "scripts/bases-configs"},
   };
   return table;
 }

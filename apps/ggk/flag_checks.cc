@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ggk/bases/diffusion_wavelet_basis.h"
+#include "ggk/bases/peer_basis_spec.h"
 #include "ggk/core/error.h"
 #include "ggk/core/mdp.h"
 
@@ -93,6 +94,28 @@ CLI::Validator Positive() { return Rule({0.0, std::numeric_limits<double>::infin
 
 CLI::Validator Between(double min, double max) { return Rule({min, max}); }
 
+CLI::Validator BasisChoice() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        for (const char* name : {"ggk", "ggk-copy", "ogk", "gle", "dw", "tabular"}) {
+          if (text == name) return "";
+        }
+        if (!PeerBasisSpec::IsPeerSpec(text)) {
+          return fmt::format(
+              "'{}' must be ggk, ggk-copy, ogk, gle, dw, tabular, fourier, poly, tiles or "
+              "rbf-grid (with :KEY=VALUE,... parameters for the last four)",
+              Printable(text, 40));
+        }
+        try {
+          PeerBasisSpec::Parse(text);
+        } catch (const InvalidArgument& e) {
+          return e.what();
+        }
+        return "";
+      },
+      "BASIS");
+}
+
 std::set<std::string> GivenOptions(const CLI::App& command) {
   std::set<std::string> given;
   for (const CLI::Option* option : command.get_options()) {
@@ -113,9 +136,15 @@ void RefuseOptionsNotFor(const std::string& basis, const std::set<std::string>& 
        "ogk, ggk and ggk-copy"},
       {{"gle"}, {"--normalized"}, "gle"},
       {{"dw"}, {"--levels", "--precision", "--dw-order", "--dw-construction"}, "dw"},
+      {{"ogk", "ggk", "ggk-copy", "gle", "dw", "tabular"},
+       {"--kernels"},
+       "ogk, ggk, ggk-copy, gle and dw (a peer basis' size is in its spec: fourier:order=5)"},
   };
+  // A peer basis is named by its family before the ':' of its parameters.
+  const std::string family_name = basis.substr(0, basis.find(':'));
   for (const Family& family : kFamilies) {
-    if (std::find(family.bases.begin(), family.bases.end(), basis) != family.bases.end()) continue;
+    if (std::find(family.bases.begin(), family.bases.end(), family_name) != family.bases.end())
+      continue;
     for (const std::string& option : family.options) {
       if (given.contains(option)) {
         throw InvalidArgument(fmt::format("{} applies to {}, not to --basis {}", option,

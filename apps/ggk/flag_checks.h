@@ -35,12 +35,17 @@ bool ParseNumber(const std::string& text, double& value);
 /// constant): "must be RULE, not X".
 CLI::Validator Rule(const NumberRule& rule);
 
+/// --basis: ggk, ggk-copy, ogk, gle, dw, tabular, or a peer spec that PeerBasisSpec::Parse
+/// reads ("fourier:order=5"); refusals name the rule the spec broke.
+CLI::Validator BasisChoice();
+
 /// The options of `command` given on its command line, by their long names ("--sigma").
 std::set<std::string> GivenOptions(const CLI::App& command);
 
 /// Refuses, by name, a given option that does not apply to `--basis BASIS`: --sigma, --support,
 /// --center-strategy and --centers belong to ogk, ggk and ggk-copy; --normalized to gle;
-/// --levels, --precision, --dw-order and --dw-construction to dw.
+/// --levels, --precision, --dw-order and --dw-construction to dw; --kernels to every family but
+/// the peer bases (whose size is in their spec).
 /// \throws InvalidArgument "--sigma applies to ogk, ggk and ggk-copy, not to --basis gle".
 void RefuseOptionsNotFor(const std::string& basis, const std::set<std::string>& given);
 

@@ -79,7 +79,8 @@ void Run(const LspiFlags& flags) {
   method.lspi.max_iterations = flags.max_iterations;
   method.graph.method = GraphMethod::Parse(flags.graph_method);
   if (flags.support > 0.0) method.basis.support = flags.support;
-  TrialMemory(method, domain->num_states(), domain->num_actions(), flags.sampling.MaxCount())
+  TrialMemory(method, domain->num_states(), domain->num_actions(), flags.sampling.MaxCount(),
+              domain->coordinate_dimension())
       .Add(TrueModelMemory(*domain))
       .Check("ggk lspi");
   const SampleSet samples = flags.sampling.Load(*domain);
@@ -256,9 +257,13 @@ void AddLspiCommand(CLI::App& app) {
                       "coordinates, is_goal, and the domain's pose columns");
   command
       ->add_option("--basis", flags->basis,
-                   "ggk, ggk-copy (GGK': uniform centers, copy), ogk, gle, dw or tabular")
+                   "ggk, ggk-copy (GGK': uniform centers, copy), ogk, gle, dw, tabular, or a peer "
+                   "basis with its parameters: fourier[:order=3,coupling=full|independent], "
+                   "poly[:degree=2], tiles[:tilings=8,tiles=8,offsets=asymmetric|uniform,"
+                   "hash_size=0], rbf-grid[:grid=5,sigma=0.2,constant=true] (on continuous "
+                   "states only ggk, ogk and the peer bases)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"ggk", "ggk-copy", "ogk", "gle", "dw", "tabular"}));
+      ->check(BasisChoice());
   command->add_option("--kernels", flags->kernels, "Number of state functions p (k = 4 p features)")
       ->capture_default_str()
       ->check(Rule(BasisOptions::kKernelsRule));

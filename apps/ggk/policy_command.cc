@@ -45,7 +45,7 @@ void Run(const PolicyFlags& flags) {
     std::cout << nlohmann::json{{"model", flags.model},
                                 {"states", q.rows()},
                                 {"kernels", model.basis().num_features()},
-                                {"basis", ToString(model.basis().type())},
+                                {"basis", model.basis().name()},
                                 {"threads", flags.threads},
                                 {"ms", ms},
                                 {"states_per_second", per_second},
@@ -55,8 +55,7 @@ void Run(const PolicyFlags& flags) {
   } else {
     std::cout << fmt::format(
         "{} states, {} model with {} kernels: {:.2f} ms ({:.3g} states per second)\nwrote {}\n",
-        q.rows(), ToString(model.basis().type()), model.basis().num_features(), ms, per_second,
-        flags.out);
+        q.rows(), model.basis().name(), model.basis().num_features(), ms, per_second, flags.out);
   }
 }
 

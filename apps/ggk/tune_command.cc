@@ -51,7 +51,8 @@ void Run(const TuneFlags& flags) {
   method.basis.sigma = flags.sigma;
   if (flags.support > 0.0) method.basis.support = flags.support;
   method.extension = DefaultExtension(method.basis.type);
-  TrialMemory(method, domain->num_states(), domain->num_actions(), flags.sampling.MaxCount())
+  TrialMemory(method, domain->num_states(), domain->num_actions(), flags.sampling.MaxCount(),
+              domain->coordinate_dimension())
       .Add(TrueModelMemory(*domain))
       .Check("ggk tune");
   const SampleSet samples = flags.sampling.Load(*domain);

@@ -88,19 +88,9 @@ void ContinuousKernelBasis::DistancesOf(const double* s, double* out) const {
 }
 
 Eigen::MatrixXd ContinuousKernelBasis::Distances(const PointMatrix& states, int num_threads) const {
-  if (states.cols() != dimension()) {
-    throw InvalidArgument(
-        fmt::format("ContinuousKernelBasis: states have {} components, the "
-                    "units {}",
-                    states.cols(), dimension()));
-  }
-  // Beyond the bound, squared distances overflow and the nearest unit is not defined (NaN fails
-  // the comparison too).
-  if (!(states.array().abs() <= ContinuousSampleSet::kMaxCoordinate).all()) {
-    throw InvalidArgument(
-        fmt::format("ContinuousKernelBasis: a state component is not finite or outside {}",
-                    ContinuousSampleSet::kCoordinateRule));
-  }
+  // Beyond the coordinate bound, squared distances overflow and the nearest unit is not defined
+  // (NaN fails the comparison too).
+  CheckStates(states, "ContinuousKernelBasis");
   const auto t = static_cast<std::size_t>(states.rows());
   const int p = num_features();
   // Row-major, so each state's p distances are contiguous; returned column-major.
@@ -113,6 +103,10 @@ Eigen::MatrixXd ContinuousKernelBasis::Distances(const PointMatrix& states, int 
   };
   ParallelFor(t, num_threads, run);
   return out;
+}
+
+std::string ContinuousKernelBasis::Describe() const {
+  return fmt::format("{}:sigma={},kernels={}", name(), sigma_, num_features());
 }
 
 Eigen::MatrixXd ContinuousKernelBasis::Features(const PointMatrix& states, int num_threads) const {

@@ -4,19 +4,31 @@
 
 #include <cmath>
 
+#include "ggk/bases/coordinate_basis.h"
 #include "ggk/bases/ordinary_gaussian_basis.h"
 #include "ggk/bases/tabular_basis.h"
 #include "ggk/core/error.h"
 
 namespace ggk {
 
-MemoryEstimate BasisOptions::Memory(double num_states) const {
+double BasisOptions::FunctionCount(int dimension) const {
+  return PeerBasisSpec::IsPeer(type) ? peer.NumFeatures(dimension) : num_features;
+}
+
+MemoryEstimate BasisOptions::Memory(double num_states, int dimension) const {
+  if (type == BasisType::kTileCoding)
+    return MemoryEstimate().Add("the tile-coding state basis", num_states * peer.tilings, 12);
   if (sparse()) return MemoryEstimate().Add("the sparse state basis", num_states, 16);
-  return MemoryEstimate().Add("the state basis", num_states * num_features, sizeof(double));
+  return MemoryEstimate().Add("the state basis", num_states * FunctionCount(dimension),
+                              sizeof(double));
 }
 
 void BasisOptions::Validate() const {
-  if (type == BasisType::kTabular) {
+  if (PeerBasisSpec::IsPeer(type) && peer.type != type) {
+    throw InvalidArgument(fmt::format("basis: the {} basis has the parameters of {}",
+                                      ToString(type), ToString(peer.type)));
+  }
+  if (type == BasisType::kTabular || PeerBasisSpec::IsPeer(type)) {
     if (num_features < 1)
       throw InvalidArgument(
           fmt::format("basis: number of functions p = {} must be >= 1", num_features));
@@ -68,6 +80,11 @@ std::unique_ptr<StateBasis> CreateStateBasis(const BasisOptions& options, const 
       dw.num_features = options.num_features;
       return std::make_unique<DiffusionWaveletBasis>(graph, dw);
     }
+    case BasisType::kFourier:
+    case BasisType::kTileCoding:
+    case BasisType::kPolynomial:
+    case BasisType::kRbfGrid:
+      return std::make_unique<CoordinateBasis>(options.peer, domain);
   }
   GGK_CHECK(false);
   return nullptr;

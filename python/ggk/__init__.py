@@ -16,6 +16,7 @@ ArithmeticError (ggk.NumericalError). Long calls release the GIL. docs/python.md
 
 from . import _ggk
 from ._ggk import (  # noqa: F401
+    ContinuousBasis,
     ContinuousKernels,
     ContinuousModel,
     ContinuousResult,
@@ -36,14 +37,15 @@ from ._ggk import (  # noqa: F401
     shortest_paths,
     solve,
 )
+from ._bases import FourierBasis, PolynomialBasis, RbfGrid, TileCoding, _as_basis  # noqa: F401
 from ._environments import Box, Discrete, Env, Policy, collect, make  # noqa: F401
 from ._graphs import _from_scipy, _to_scipy
 
 __all__ = [
-    "Box", "ContinuousKernels", "ContinuousModel", "ContinuousResult", "ContinuousSampleSet",
-    "DiffusionWavelets", "Discrete", "Discretization", "Domain", "Env", "GeodesicGaussian",
-    "Graph", "LaplacianEigen", "LspiResult", "NumericalError", "OrdinaryGaussian", "ParseError",
-    "Policy", "SampleSet", "Solution", "StateBasis", "collect", "discretize", "load_domain",
+    "Box", "ContinuousBasis", "ContinuousKernels", "ContinuousModel", "ContinuousResult", "ContinuousSampleSet",
+    "DiffusionWavelets", "Discrete", "Discretization", "Domain", "Env", "FourierBasis",
+    "GeodesicGaussian", "Graph", "LaplacianEigen", "LspiResult", "NumericalError",
+    "OrdinaryGaussian", "ParseError", "Policy", "PolynomialBasis", "RbfGrid", "SampleSet", "Solution", "StateBasis", "TileCoding", "collect", "discretize", "load_domain",
     "load_maze", "lspi", "lspi_continuous", "make", "run_experiment", "sample", "shortest_paths",
     "solve", "tune",
 ]
@@ -164,8 +166,23 @@ def lspi_continuous(samples, basis="ggk", kernels=100, sigma=1000.0, seed=1, *,
     `graph_method` "split" splits the units that straddle a thin obstacle before the unit graph is
     built (docs/robust-graphs.md); "naive" is the paper's unit graph.
 
+    `basis` is "ggk" or "ogk" (kernels on units), a peer spec string ("fourier:order=5",
+    "tiles:tilings=8,tiles=10": the family on the samples' range), a basis object
+    (ggk.FourierBasis, ggk.TileCoding, ggk.PolynomialBasis, ggk.RbfGrid on its own [low, high]), or
+    a callable features(X) returning a t x p array or scipy.sparse matrix: a user's own basis.
+    Basis objects and callables see the states as they are (state_scale does not apply), and
+    kernels, sigma, discretize and graph_method apply to ggk and ogk only.
+
     Returns a ContinuousResult: .model (q(states), act(states), save(path)), the number of
     iterations, flags and warnings (for example samples that never see a reward)."""
+    if not isinstance(basis, str):
+        if state_scale is not None:
+            raise ValueError("state_scale applies to 'ggk', 'ogk' and spec strings; a basis object "
+                             "or callable scales states itself")
+        return _ggk._lspi_with_basis(samples, _as_basis(basis, samples), float(gamma),
+                                     int(max_iterations), solver, float(ridge), form,
+                                     float(rank_tolerance), int(threads),
+                                     list(action_names or []), list(state_names or []))
     return _ggk._lspi_continuous(samples, basis, int(kernels), float(sigma), discretize, int(seed),
                                  float(gamma), int(max_iterations), solver, float(ridge), form,
                                  float(rank_tolerance), int(threads), list(action_names or []),

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bindings.h"
+#include "ggk/bases/peer_basis_spec.h"
 #include "ggk/core/error.h"
 #include "ggk/graph/discretization.h"
 #include "ggk/graph/graph_method.h"
@@ -95,6 +96,35 @@ struct ContinuousRun {
   double discretize_ms = 0.0, graph_ms = 0.0, basis_ms = 0.0, lspi_ms = 0.0;
 };
 
+ContinuousRun RunOf(const ContinuousLearning& learning) {
+  ContinuousRun out;
+  out.model = std::const_pointer_cast<ContinuousModel>(learning.model);
+  out.iterations = learning.lspi.iterations;
+  out.termination = ToString(learning.lspi.termination);
+  out.rewarded_samples = learning.rewarded_samples;
+  out.unreachable_fraction = learning.unreachable_fraction;
+  out.rank = learning.rank;
+  out.condition_estimate = learning.condition_estimate;
+  out.fallback_used = learning.fallback_used;
+  out.flags = learning.flags;
+  out.warnings = learning.warnings;
+  out.basis_ms = learning.basis_ms;
+  out.lspi_ms = learning.lspi_ms;
+  return out;
+}
+
+Lspi::Options LspiOptionsOf(int max_iterations, const std::string& solver, double ridge,
+                            const std::string& form, double rank_tolerance) {
+  Lspi::Options lspi;
+  lspi.max_iterations = max_iterations;
+  lspi.lstd.solver = LinearSolverTypeFromString(solver);
+  lspi.lstd.ridge = ridge;
+  lspi.lstd.form = LstdFormFromString(form);
+  lspi.lstd.rank_tolerance = rank_tolerance;
+  lspi.Validate();
+  return lspi;
+}
+
 }  // namespace
 
 void BindContinuous(py::module_& m) {
@@ -168,7 +198,7 @@ void BindContinuous(py::module_& m) {
       "A self-organising map ('som', 'som:ROWSxCOLUMNS') or k-means ('kmeans:K') of the points; "
       "the default SOM size is 5 sqrt(t) units. Deterministic for any thread count.");
 
-  py::class_<ContinuousKernelBasis, std::shared_ptr<ContinuousKernelBasis>>(
+  py::class_<ContinuousKernelBasis, ContinuousBasis, std::shared_ptr<ContinuousKernelBasis>>(
       m, "ContinuousKernels",
       "Kernels on the units of a map, evaluated at any state vector: Eq. 21's geodesic Gaussian "
       "(the Euclidean distance to the nearest unit plus that unit's shortest path to the center "
@@ -235,20 +265,33 @@ void BindContinuous(py::module_& m) {
       .def_property_readonly("state_names", &ContinuousModel::state_names,
                              "One name per state component.")
       .def_property_readonly(
-          "basis", [](const ContinuousModel& x) { return ToString(x.basis().type()); },
-          "'ggk' (Eq. 21) or 'ogk'.")
+          "basis", [](const ContinuousModel& x) { return x.basis().name(); },
+          "'ggk' (Eq. 21), 'ogk', or a peer family: 'fourier', 'tiles', 'poly', 'rbf-grid'.")
       .def_property_readonly(
-          "sigma", [](const ContinuousModel& x) { return x.basis().sigma(); }, "The kernel width.")
+          "spec", [](const ContinuousModel& x) { return x.basis().Describe(); },
+          "The basis with its parameters ('fourier:order=3,coupling=full', 'ggk:sigma=...').")
       .def_property_readonly(
-          "units", [](const ContinuousModel& x) { return x.basis().units(); },
-          "k x d unit vectors of the SOM or k-means map.")
+          "sigma",
+          [](const ContinuousModel& x) -> py::object {
+            if (const ContinuousKernelBasis* k = x.kernel_basis()) return py::float_(k->sigma());
+            return py::none();
+          },
+          "The kernel width (None for a peer basis).")
+      .def_property_readonly(
+          "units",
+          [](const ContinuousModel& x) -> py::object {
+            if (const ContinuousKernelBasis* k = x.kernel_basis()) return py::cast(k->units());
+            return py::none();
+          },
+          "k x d unit vectors of the SOM or k-means map (None for a peer basis).")
       .def_property_readonly(
           "centers",
-          [](const ContinuousModel& x) {
-            return ToNumpy(
-                std::vector<std::int32_t>(x.basis().centers().begin(), x.basis().centers().end()));
+          [](const ContinuousModel& x) -> py::object {
+            const ContinuousKernelBasis* k = x.kernel_basis();
+            if (k == nullptr) return py::none();
+            return ToNumpy(std::vector<std::int32_t>(k->centers().begin(), k->centers().end()));
           },
-          "The kernels' units (int32).")
+          "The kernels' units (int32; None for a peer basis).")
       .def_property_readonly("weights", &ContinuousModel::weights,
                              "k = m p weights, index a + j m.")
       .def(
@@ -323,23 +366,26 @@ void BindContinuous(py::module_& m) {
               fmt::format("graph_method '{}': continuous states' unit graphs take naive or split",
                           graph_method));
         }
-        if (basis != "ggk" && basis != "ogk") {
+        const bool peer = PeerBasisSpec::IsPeerSpec(basis);
+        if (basis != "ggk" && basis != "ogk" && !peer) {
           throw InvalidArgument(fmt::format(
-              "basis '{}': continuous states take ggk (Eq. 21) or ogk, the kernels on units",
+              "basis '{}': continuous states take ggk (Eq. 21) or ogk, the kernels on units, a "
+              "peer basis spec (fourier, tiles, poly, rbf-grid) or a basis object",
               basis));
         }
         CheckGamma(gamma);
         ContinuousMethodSpec method;
-        method.name = basis == "ggk" ? "GGK" : "OGK";
-        method.basis = BasisTypeFromString(basis);
+        if (peer) {
+          method.peer = PeerBasisSpec::Parse(basis);
+          method.basis = method.peer.type;
+          method.name = method.peer.ToString();
+        } else {
+          method.name = basis == "ggk" ? "GGK" : "OGK";
+          method.basis = BasisTypeFromString(basis);
+        }
         method.kernels = kernels;
         method.sigma = sigma;
-        method.lspi.max_iterations = max_iterations;
-        method.lspi.lstd.solver = LinearSolverTypeFromString(solver);
-        method.lspi.lstd.ridge = ridge;
-        method.lspi.lstd.form = LstdFormFromString(form);
-        method.lspi.lstd.rank_tolerance = rank_tolerance;
-        method.lspi.Validate();
+        method.lspi = LspiOptionsOf(max_iterations, solver, ridge, form, rank_tolerance);
         method.num_threads = threads;
         ContinuousPipelineOptions options;
         options.discretize = discretize;
@@ -355,23 +401,11 @@ void BindContinuous(py::module_& m) {
           py::gil_scoped_release release;
           r = LearnContinuousFromSamples(samples, method, options);
         }
-        ContinuousRun out;
-        out.model = std::const_pointer_cast<ContinuousModel>(r.learning.model);
-        out.iterations = r.learning.lspi.iterations;
-        out.termination = ToString(r.learning.lspi.termination);
-        out.rewarded_samples = r.learning.rewarded_samples;
-        out.unreachable_fraction = r.learning.unreachable_fraction;
-        out.rank = r.learning.rank;
-        out.condition_estimate = r.learning.condition_estimate;
-        out.fallback_used = r.learning.fallback_used;
-        out.flags = r.learning.flags;
-        out.warnings = r.learning.warnings;
+        ContinuousRun out = RunOf(r.learning);
         out.centers = r.centers;
         out.components = r.units.components;
         out.discretize_ms = r.units.discretize_ms;
         out.graph_ms = r.units.graph_ms;
-        out.basis_ms = r.learning.basis_ms;
-        out.lspi_ms = r.learning.lspi_ms;
         return out;
       },
       py::arg("samples"), py::arg("basis"), py::arg("kernels"), py::arg("sigma"),
@@ -379,6 +413,41 @@ void BindContinuous(py::module_& m) {
       py::arg("solver"), py::arg("ridge"), py::arg("form"), py::arg("rank_tolerance"),
       py::arg("threads"), py::arg("action_names"), py::arg("state_names"), py::arg("state_scale"),
       py::arg("graph_method"));
+
+  m.def(
+      "_lspi_with_basis",
+      [](const ContinuousSampleSet& samples, std::shared_ptr<ContinuousBasis> basis, double gamma,
+         int max_iterations, const std::string& solver, double ridge, const std::string& form,
+         double rank_tolerance, int threads, std::vector<std::string> action_names,
+         std::vector<std::string> state_names) {
+        CheckGamma(gamma);
+        const Lspi::Options lspi =
+            LspiOptionsOf(max_iterations, solver, ridge, form, rank_tolerance);
+        if (basis->dimension() != samples.dimension()) {
+          throw InvalidArgument(
+              fmt::format("the basis takes {}-dimensional states, the samples "
+                          "have {}",
+                          basis->dimension(), samples.dimension()));
+        }
+        if (action_names.empty()) {
+          for (ActionId a = 0; a < samples.num_actions(); ++a)
+            action_names.push_back(fmt::format("a{}", a));
+        }
+        if (state_names.empty()) {
+          for (int k = 0; k < samples.dimension(); ++k)
+            state_names.push_back(fmt::format("s{}", k));
+        }
+        ContinuousLearning learning;
+        {
+          py::gil_scoped_release release;
+          learning = LearnWithBasis(samples, std::move(basis), lspi, threads, gamma,
+                                    std::move(action_names), std::move(state_names));
+        }
+        return RunOf(learning);
+      },
+      py::arg("samples"), py::arg("basis"), py::arg("gamma"), py::arg("max_iterations"),
+      py::arg("solver"), py::arg("ridge"), py::arg("form"), py::arg("rank_tolerance"),
+      py::arg("threads"), py::arg("action_names"), py::arg("state_names"));
 }
 
 }  // namespace ggk::python

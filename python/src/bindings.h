@@ -21,6 +21,7 @@ void BindDomains(py::module_& m);
 void BindGraphs(py::module_& m);
 void BindBases(py::module_& m);
 void BindLearning(py::module_& m);
+void BindContinuousBases(py::module_& m);
 void BindContinuous(py::module_& m);
 void BindEnvironments(py::module_& m);
 

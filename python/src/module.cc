@@ -13,6 +13,7 @@ PYBIND11_MODULE(_ggk, m) {
   ggk::python::BindGraphs(m);
   ggk::python::BindBases(m);
   ggk::python::BindLearning(m);
+  ggk::python::BindContinuousBases(m);
   ggk::python::BindContinuous(m);
   ggk::python::BindEnvironments(m);
 }

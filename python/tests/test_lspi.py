@@ -126,7 +126,7 @@ def test_run_experiment_writes_the_command_lines_tables(tmp_path):
 def test_errors_carry_the_command_lines_message(setup):
     maze, samples, _ = setup
     with pytest.raises(ValueError, match="basis"):
-        ggk.lspi(maze, samples, basis="fourier")
+        ggk.lspi(maze, samples, basis="wavelets")
     with pytest.raises(ValueError, match="gamma"):
         ggk.lspi(maze, samples, gamma=1.5)
     outside = ggk.SampleSet(s=[0], a=[0], r=[0.0], s_next=[99], absorbing=[False])

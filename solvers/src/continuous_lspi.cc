@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <type_traits>
+
 #include "ggk/core/error.h"
 #include "ggk/solvers/greedy_policy.h"
 #include "lspi_iterations.h"
@@ -24,6 +26,17 @@ Eigen::MatrixXd ContinuousLspi::QValues(const Eigen::MatrixXd& features,
   return features * w.transpose();
 }
 
+Eigen::MatrixXd ContinuousLspi::QValues(const SparseBasisValues& features,
+                                        const Eigen::VectorXd& weights, int num_actions) {
+  const auto p = features.cols();
+  if (weights.size() != p * num_actions) {
+    throw InvalidArgument(fmt::format("QValues: {} weights for {} features x {} actions",
+                                      weights.size(), p, num_actions));
+  }
+  const Eigen::Map<const Eigen::MatrixXd> w(weights.data(), num_actions, p);
+  return features * w.transpose();
+}
+
 std::vector<ActionId> ContinuousLspi::Greedy(const Eigen::MatrixXd& q, double tie_tolerance) {
   std::vector<ActionId> policy(static_cast<std::size_t>(q.rows()));
   const auto m = static_cast<int>(q.cols());
@@ -38,6 +51,22 @@ ContinuousLspi::Result ContinuousLspi::Run(const Eigen::MatrixXd& features,
                                            const Eigen::MatrixXd& next_features,
                                            const ContinuousSampleSet& samples, double gamma,
                                            Lspi::Summary* summary) const {
+  return RunWith(features, next_features, samples, gamma, summary);
+}
+
+ContinuousLspi::Result ContinuousLspi::Run(const SparseBasisValues& features,
+                                           const SparseBasisValues& next_features,
+                                           const ContinuousSampleSet& samples, double gamma,
+                                           Lspi::Summary* summary) const {
+  return RunWith(features, next_features, samples, gamma, summary);
+}
+
+template <typename Features>
+ContinuousLspi::Result ContinuousLspi::RunWith(const Features& features,
+                                               const Features& next_features,
+                                               const ContinuousSampleSet& samples, double gamma,
+                                               Lspi::Summary* summary) const {
+  constexpr bool kSparse = std::is_same_v<Features, SparseBasisValues>;
   const auto t = static_cast<Eigen::Index>(samples.size());
   if (t == 0) throw InvalidArgument("ContinuousLspi: the sample set is empty");
   if (features.rows() != t || next_features.rows() != t ||
@@ -49,13 +78,23 @@ ContinuousLspi::Result ContinuousLspi::Run(const Eigen::MatrixXd& features,
   const int m = samples.num_actions();
   const double tie = options_.tie_tolerance;
   BlockFeatures phi;
-  phi.blocks = features;
+  if constexpr (kSparse) {
+    phi.sparse = true;
+    phi.sparse_blocks = features;
+  } else {
+    phi.blocks = features;
+  }
   phi.actions = samples.actions();
   phi.num_actions = m;
   const Eigen::VectorXd rewards = Eigen::Map<const Eigen::VectorXd>(samples.rewards().data(), t);
   // The next-state blocks never change; only the actions they sit in do.
   BlockFeatures phi_next;
-  phi_next.blocks = next_features;
+  if constexpr (kSparse) {
+    phi_next.sparse = true;
+    phi_next.sparse_blocks = next_features;
+  } else {
+    phi_next.blocks = next_features;
+  }
   phi_next.actions.assign(static_cast<std::size_t>(t), 0);
   phi_next.num_actions = m;
   const auto mask_terminal = [&](std::vector<ActionId> policy) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "fuzz_target.h"
+#include "ggk/bases/state_box.h"
 #include "ggk/core/continuous_sample_set.h"
 #include "ggk/core/error.h"
 #include "ggk/domains/khepera_arena.h"
@@ -38,7 +39,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     model.WriteFile(copy);
     const ggk::ContinuousModel back = ggk::ContinuousModel::FromFile(copy);
     // Q-hat at the units themselves and at the origin.
-    ggk::ContinuousKernelBasis::PointMatrix states = model.basis().units();
+    ggk::ContinuousBasis::PointMatrix states;
+    if (const ggk::ContinuousKernelBasis* kernels = model.kernel_basis()) {
+      states = kernels->units();
+    } else {
+      const ggk::StateBox& box = *model.basis().scaling_box();
+      states.resize(2, box.dimension());
+      states.row(0) = box.low.transpose().cwiseProduct(model.state_scale().transpose());
+      states.row(1) = box.high.transpose().cwiseProduct(model.state_scale().transpose());
+    }
     const Eigen::MatrixXd a = model.QValues(states);
     const Eigen::MatrixXd b = back.QValues(states);
     FUZZ_CHECK(a.rows() == b.rows() && a.cols() == b.cols());

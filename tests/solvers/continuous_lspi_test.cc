@@ -59,6 +59,22 @@ TEST(ContinuousLspi, OneHotFeaturesReachTheExactOptimalQ) {
           ContinuousLspi::QValues(Eigen::MatrixXd::Identity(n, n), r.weights, m);
       EXPECT_LT((q - exact.q).cwiseAbs().maxCoeff(), 1e-8) << seed << " " << ToString(solver);
     }
+    // The sparse path (tile coding's): the same features as sparse rows, every sparse back-end.
+    const SparseBasisValues sparse_features = features.sparseView();
+    const SparseBasisValues sparse_next = next.sparseView();
+    for (LinearSolverType solver :
+         {LinearSolverType::kAuto, LinearSolverType::kSparseQr, LinearSolverType::kIterative}) {
+      options.lstd.solver = solver;
+      Lspi::Summary summary;
+      const ContinuousLspi::Result r =
+          ContinuousLspi(options).Run(sparse_features, sparse_next, samples, gamma, &summary);
+      EXPECT_EQ(summary.termination, Lspi::Termination::kConverged) << seed;
+      ASSERT_FALSE(summary.history.empty());
+      EXPECT_NE(summary.history.back().lstd.solver, LinearSolverType::kDenseQr);
+      const Eigen::MatrixXd q = ContinuousLspi::QValues(
+          SparseBasisValues(Eigen::MatrixXd::Identity(n, n).sparseView()), r.weights, m);
+      EXPECT_LT((q - exact.q).cwiseAbs().maxCoeff(), 1e-8) << seed << " " << ToString(solver);
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "ggk/bases/peer_basis_spec.h"
 #include "ggk/core/error.h"
 #include "ggk/core/random.h"
 #include "testing/cli_runner.h"
@@ -52,8 +53,8 @@ TEST(ContinuousModel, FileRoundTripGivesTheSameQValuesBitForBit) {
     model.WriteFile(folder.File("m.json"));
     const ContinuousModel back = ContinuousModel::FromFile(folder.File("m.json"));
     EXPECT_EQ(back.weights(), model.weights());
-    EXPECT_EQ(back.basis().units(), model.basis().units());
-    EXPECT_EQ(back.basis().center_distances(), model.basis().center_distances());
+    EXPECT_EQ(back.kernel_basis()->units(), model.kernel_basis()->units());
+    EXPECT_EQ(back.kernel_basis()->center_distances(), model.kernel_basis()->center_distances());
     EXPECT_EQ(back.action_names(), model.action_names());
     EXPECT_EQ(back.discretization().topographic_error, 0.0625);
     Rng rng(2);
@@ -66,6 +67,87 @@ TEST(ContinuousModel, FileRoundTripGivesTheSameQValuesBitForBit) {
     if (type == BasisType::kGeodesicGaussian) {
       EXPECT_THAT(testing::ReadAll(folder.File("m.json")), HasSubstr("null"));
     }
+  }
+}
+
+// Every peer family: the file holds its spec and box, and reads back to the same Q-hat bit for bit
+// (tile coding through its sparse features).
+TEST(ContinuousModel, PeerBasisModelsRoundTripBitForBit) {
+  testing::TemporaryFolder folder;
+  StateBox box;
+  box.low = Eigen::Vector2d(-1.2, -0.07);
+  box.high = Eigen::Vector2d(0.5, 0.07);
+  for (const char* spec : {"fourier:order=3,coupling=independent", "poly:degree=3",
+                           "tiles:tilings=4,tiles=5x3,hash_size=64", "rbf-grid:grid=3,sigma=0.3"}) {
+    std::shared_ptr<const ContinuousBasis> basis = PeerBasisSpec::Parse(spec).Create(box);
+    Rng rng(7);
+    Eigen::VectorXd weights(3 * basis->num_features());
+    for (Eigen::Index i = 0; i < weights.size(); ++i) weights[i] = rng.UniformDouble() - 0.5;
+    const ContinuousModel model(basis, weights, {"left", "none", "right"}, {"x", "v"}, {},
+                                Discretization(), 0.95, Eigen::Vector2d(2.0, 1.0));
+    model.WriteFile(folder.File("peer.json"));
+    const ContinuousModel back = ContinuousModel::FromFile(folder.File("peer.json"));
+    EXPECT_EQ(back.basis().Describe(), basis->Describe());
+    EXPECT_EQ(back.kernel_basis(), nullptr);
+    PointMatrix states(300, 2);
+    for (Eigen::Index i = 0; i < states.rows(); ++i) {
+      states(i, 0) = 2.0 * (-1.3 + 1.9 * rng.UniformDouble());
+      states(i, 1) = -0.08 + 0.16 * rng.UniformDouble();
+    }
+    EXPECT_EQ(back.QValues(states), model.QValues(states)) << spec;
+    // Q-hat is the features of s / scale times the weights (the oracle, by hand).
+    PointMatrix divided = states;
+    divided.col(0) /= 2.0;
+    const Eigen::MatrixXd f = basis->Features(divided);
+    const Eigen::Map<const Eigen::MatrixXd> w(weights.data(), 3, basis->num_features());
+    EXPECT_LT((model.QValues(states) - f * w.transpose()).cwiseAbs().maxCoeff(), 1e-12) << spec;
+    back.WriteFile(folder.File("again.json"));
+    EXPECT_EQ(testing::ReadAll(folder.File("peer.json")),
+              testing::ReadAll(folder.File("again.json")));
+  }
+  // A peer model with a kernel key, or a spec of another family, is a field error.
+  const std::string good = testing::ReadAll(folder.File("peer.json"));
+  std::string text = good;
+  text.replace(text.find("\"gamma\""), 7, "\"sigma\": 1, \"gamma\"");
+  try {
+    ContinuousModel::FromFile(folder.Write("bad.json", text));
+    ADD_FAILURE() << "a sigma in a peer model was accepted";
+  } catch (const ParseError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("only for ggk and ogk models"));
+  }
+  text = good;
+  text.replace(text.find("\"spec\": \"rbf-grid"), 17, "\"spec\": \"poly:degree=2\", \"x\": \"");
+  EXPECT_THROW(ContinuousModel::FromFile(folder.Write("bad2.json", text)), ParseError);
+}
+
+// A user's own basis learns and answers Q-hat, but has no file form: refused by name.
+class Linear final : public ContinuousBasis {
+ public:
+  std::string name() const override { return "mine"; }
+  int dimension() const override { return 1; }
+  int num_features() const override { return 2; }
+  Eigen::MatrixXd Features(const PointMatrix& states, int) const override {
+    CheckStates(states, "mine");
+    Eigen::MatrixXd f(states.rows(), 2);
+    f.col(0).setOnes();
+    f.col(1) = states.col(0);
+    return f;
+  }
+  std::string Describe() const override { return "mine"; }
+};
+
+TEST(ContinuousModel, AUsersOwnBasisAnswersButIsNotWritten) {
+  testing::TemporaryFolder folder;
+  const ContinuousModel model(std::make_shared<const Linear>(), Eigen::Vector2d(1.0, 2.0), {"a"},
+                              {"x"}, {}, Discretization(), 0.9);
+  PointMatrix s(1, 1);
+  s << 3.0;
+  EXPECT_EQ(model.QValues(s)(0, 0), 1.0 + 2.0 * 3.0);
+  try {
+    model.WriteFile(folder.File("mine.json"));
+    ADD_FAILURE() << "written";
+  } catch (const InvalidArgument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("'mine' has no file form"));
   }
 }
 

@@ -109,6 +109,20 @@ MemoryEstimate ContinuousPipelineMemory(const ContinuousSampleSet& samples,
       : discretization.method == DiscretizationMethod::kKMeans && discretization.clusters > 0
           ? discretization.clusters
           : 5.0 * std::sqrt(t);
+  if (PeerBasisSpec::IsPeer(method.basis)) {
+    const double p = method.peer.NumFeatures(samples.dimension());
+    const double k = p * samples.num_actions();
+    if (method.basis == BasisType::kTileCoding) {
+      const double tilings = method.peer.tilings;
+      // A's rows couple a tile with the tiles its samples and successors share a row with.
+      return MemoryEstimate()
+          .Add("the sparse features at s and s_next", 2 * t * tilings, 12)
+          .Add(LstdQ::Memory(k, true, std::min(k * k, 4.0 * tilings * k)));
+    }
+    return MemoryEstimate()
+        .Add("the features at s and s_next", t * p, 2 * sizeof(double))
+        .Add(LstdQ::Memory(k, false));
+  }
   const double p = method.kernels;
   const double k = p * samples.num_actions();
   return MemoryEstimate()
@@ -137,6 +151,24 @@ double ReferenceMse(const ContinuousModel& model, const ReferenceValues& referen
   const Eigen::VectorXd error = q.rowwise().maxCoeff() - reference.values;
   if (max_error != nullptr) *max_error = error.size() > 0 ? error.cwiseAbs().maxCoeff() : 0.0;
   return error.size() > 0 ? error.squaredNorm() / static_cast<double>(error.size()) : 0.0;
+}
+
+StateBox SampleBox(const ContinuousSampleSet& samples) {
+  PointIndex::PointMatrix all(2 * static_cast<Eigen::Index>(samples.size()), samples.dimension());
+  all.topRows(static_cast<Eigen::Index>(samples.size())) = samples.states();
+  all.bottomRows(static_cast<Eigen::Index>(samples.size())) = samples.next_states();
+  return StateBox::Of(all);
+}
+
+std::optional<StateBox> DomainBox(const ContinuousDomain& domain, const Eigen::VectorXd& scale) {
+  const auto* box = dynamic_cast<const StateSpaceDomain*>(&domain);
+  if (box == nullptr) return std::nullopt;
+  StateBox out{box->lower(), box->upper()};
+  if (scale.size() > 0) {
+    out.low = out.low.cwiseQuotient(scale);
+    out.high = out.high.cwiseQuotient(scale);
+  }
+  return out;
 }
 
 Eigen::VectorXd DefaultStateScale(const ContinuousDomain& domain) {
@@ -185,6 +217,11 @@ ContinuousPipelineResult LearnContinuousFromSamples(const ContinuousSampleSet& r
   discretization.num_threads = method.num_threads;
   ContinuousPipelineMemory(samples, method, discretization).Check("the continuous pipeline");
   ContinuousPipelineResult out;
+  if (PeerBasisSpec::IsPeer(method.basis)) {
+    out.learning = LearnContinuous(samples, out.units, method, out.centers, options.gamma,
+                                   std::move(actions), std::move(states), options.state_scale);
+    return out;
+  }
   out.units = BuildUnitGraphOf(samples, discretization, options.split_units);
   const int k = static_cast<int>(out.units.discretization.units.rows());
   Rng center_rng = Rng::ForStream(options.seed, 0, StreamPurpose::kCenters);
@@ -194,39 +231,43 @@ ContinuousPipelineResult LearnContinuousFromSamples(const ContinuousSampleSet& r
   return out;
 }
 
-ContinuousLearning LearnContinuous(const ContinuousSampleSet& samples, const UnitGraph& units,
-                                   const ContinuousMethodSpec& method,
-                                   const std::vector<int>& centers, double gamma,
-                                   std::vector<std::string> action_names,
-                                   std::vector<std::string> state_names,
-                                   const Eigen::VectorXd& state_scale) {
+ContinuousLearning LearnWithBasis(const ContinuousSampleSet& samples,
+                                  std::shared_ptr<const ContinuousBasis> basis,
+                                  const Lspi::Options& lspi_options, int num_threads, double gamma,
+                                  std::vector<std::string> action_names,
+                                  std::vector<std::string> state_names,
+                                  const Eigen::VectorXd& state_scale, const UnitGraph* units) {
+  GGK_CHECK(basis != nullptr);
   if (static_cast<int>(action_names.size()) != samples.num_actions()) {
     throw InvalidArgument(
         fmt::format("{} action names for {} actions", action_names.size(), samples.num_actions()));
   }
   ContinuousLearning result;
+  result.num_features = basis->num_features();
   Stopwatch watch;
-  const PointIndex::PointMatrix& u = units.discretization.units;
-  auto basis = std::make_shared<const ContinuousKernelBasis>(
-      method.basis == BasisType::kGeodesicGaussian
-          ? ContinuousKernelBasis::Geodesic(units.graph, u, centers, method.sigma)
-          : ContinuousKernelBasis::Ordinary(u, centers, method.sigma));
-  const Eigen::MatrixXd features = basis->Features(samples.states(), method.num_threads);
-  const Eigen::MatrixXd next_features = basis->Features(samples.next_states(), method.num_threads);
-  result.basis_ms = watch.ElapsedMs();
-  if (method.basis == BasisType::kGeodesicGaussian) {
-    const Eigen::MatrixXd& d = basis->center_distances();
-    Eigen::Index unreachable = 0;
-    for (Eigen::Index i = 0; i < d.size(); ++i) unreachable += std::isinf(d.data()[i]) ? 1 : 0;
-    result.unreachable_fraction = static_cast<double>(unreachable) / static_cast<double>(d.size());
+  const ContinuousLspi lspi(lspi_options);
+  ContinuousLspi::Result learned;
+  if (basis->is_sparse()) {
+    const SparseBasisValues features = basis->SparseFeatures(samples.states(), num_threads);
+    const SparseBasisValues next_features =
+        basis->SparseFeatures(samples.next_states(), num_threads);
+    result.basis_ms = watch.ElapsedMs();
+    result.feature_nonzeros = features.nonZeros();
+    watch.Restart();
+    learned = lspi.Run(features, next_features, samples, gamma, &result.lspi);
+    result.lspi_ms = watch.ElapsedMs();
+    result.sample_q = ContinuousLspi::QValues(features, learned.weights, samples.num_actions());
+  } else {
+    const Eigen::MatrixXd features = basis->Features(samples.states(), num_threads);
+    const Eigen::MatrixXd next_features = basis->Features(samples.next_states(), num_threads);
+    result.basis_ms = watch.ElapsedMs();
+    result.feature_nonzeros = features.size();
+    watch.Restart();
+    learned = lspi.Run(features, next_features, samples, gamma, &result.lspi);
+    result.lspi_ms = watch.ElapsedMs();
+    result.sample_q = ContinuousLspi::QValues(features, learned.weights, samples.num_actions());
   }
   for (double r : samples.rewards()) result.rewarded_samples += r != 0.0 ? 1 : 0;
-  watch.Restart();
-  const ContinuousLspi lspi(method.lspi);
-  const ContinuousLspi::Result learned =
-      lspi.Run(features, next_features, samples, gamma, &result.lspi);
-  result.lspi_ms = watch.ElapsedMs();
-  result.sample_q = ContinuousLspi::QValues(features, learned.weights, samples.num_actions());
   if (!result.lspi.history.empty()) {
     result.rank = result.lspi.history.back().lstd.rank;
     result.condition_estimate = result.lspi.history.back().lstd.condition_estimate;
@@ -239,18 +280,62 @@ ContinuousLearning LearnContinuous(const ContinuousSampleSet& samples, const Uni
     diagnostics.Add("no-reward",
                     "no sample has a non-zero reward: Q-hat is 0 and the policy arbitrary");
   }
-  if (units.components > 1) {
-    diagnostics.Add(
-        "graph-disconnected",
-        fmt::format("the unit graph has {} components (largest {} of {} units): GGK "
-                    "kernels are 0 across them",
-                    units.components, units.largest_component, units.discretization.units.rows()));
+  if (units != nullptr && units->components > 1) {
+    diagnostics.Add("graph-disconnected",
+                    fmt::format("the unit graph has {} components (largest {} of {} units): GGK "
+                                "kernels are 0 across them",
+                                units->components, units->largest_component,
+                                units->discretization.units.rows()));
   }
   result.flags = std::move(diagnostics.flags);
   result.warnings = std::move(diagnostics.warnings);
   result.model = std::make_shared<const ContinuousModel>(
       std::move(basis), learned.weights, std::move(action_names), std::move(state_names),
-      units.edges, units.discretization, gamma, state_scale);
+      units != nullptr ? units->edges : std::vector<Arc>(),
+      units != nullptr ? units->discretization : Discretization(), gamma, state_scale);
+  return result;
+}
+
+ContinuousLearning LearnContinuous(const ContinuousSampleSet& samples, const UnitGraph& units,
+                                   const ContinuousMethodSpec& method,
+                                   const std::vector<int>& centers, double gamma,
+                                   std::vector<std::string> action_names,
+                                   std::vector<std::string> state_names,
+                                   const Eigen::VectorXd& state_scale) {
+  if (PeerBasisSpec::IsPeer(method.basis)) {
+    if (method.peer.type != method.basis) {
+      throw InvalidArgument(fmt::format("the {} method has the parameters of {}",
+                                        ToString(method.basis), ToString(method.peer.type)));
+    }
+    const Stopwatch watch;
+    std::shared_ptr<const ContinuousBasis> basis =
+        method.peer.Create(method.box ? *method.box : SampleBox(samples));
+    const double create_ms = watch.ElapsedMs();
+    ContinuousLearning result =
+        LearnWithBasis(samples, std::move(basis), method.lspi, method.num_threads, gamma,
+                       std::move(action_names), std::move(state_names), state_scale);
+    result.basis_ms += create_ms;
+    return result;
+  }
+  const Stopwatch watch;
+  const PointIndex::PointMatrix& u = units.discretization.units;
+  auto basis = std::make_shared<const ContinuousKernelBasis>(
+      method.basis == BasisType::kGeodesicGaussian
+          ? ContinuousKernelBasis::Geodesic(units.graph, u, centers, method.sigma)
+          : ContinuousKernelBasis::Ordinary(u, centers, method.sigma));
+  const double create_ms = watch.ElapsedMs();
+  double unreachable_fraction = 0.0;
+  if (method.basis == BasisType::kGeodesicGaussian) {
+    const Eigen::MatrixXd& d = basis->center_distances();
+    Eigen::Index unreachable = 0;
+    for (Eigen::Index i = 0; i < d.size(); ++i) unreachable += std::isinf(d.data()[i]) ? 1 : 0;
+    unreachable_fraction = static_cast<double>(unreachable) / static_cast<double>(d.size());
+  }
+  ContinuousLearning result =
+      LearnWithBasis(samples, std::move(basis), method.lspi, method.num_threads, gamma,
+                     std::move(action_names), std::move(state_names), state_scale, &units);
+  result.basis_ms += create_ms;
+  result.unreachable_fraction = unreachable_fraction;
   return result;
 }
 
@@ -276,7 +361,12 @@ std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
   DiscretizationOptions discretization = DiscretizationFromString(config.discretize);
   discretization.seed = config.seed;
   discretization.trial = t;
-  const UnitGraph units = BuildUnitGraphOf(samples, discretization);
+  // Units only when a kernel method puts kernels on them.
+  const bool any_kernels = std::any_of(
+      config.methods.begin(), config.methods.end(),
+      [](const MethodSweep& sweep) { return !PeerBasisSpec::IsPeer(sweep.method.basis.type); });
+  const UnitGraph units = any_kernels ? BuildUnitGraphOf(samples, discretization) : UnitGraph();
+  const std::optional<StateBox> box = DomainBox(domain, scale);
   // The split unit graph (graph method split), built once when a method asks for it.
   std::optional<UnitGraph> split_units;
   for (const MethodSweep& sweep : config.methods) {
@@ -288,7 +378,7 @@ std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
   std::vector<std::string> actions;
   for (ActionId a = 0; a < domain.num_actions(); ++a) actions.push_back(domain.ActionName(a));
   const bool save = trial == 0 && !out_folder.empty();
-  if (save && config.save_states) {
+  if (save && config.save_states && any_kernels) {
     fs::create_directories(fs::path(out_folder) / "states");
     WriteFileAtomically((fs::path(out_folder) / "states" / "units.csv").string(),
                         [&](std::ostream& o) {
@@ -316,16 +406,20 @@ std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
     const bool split = sweep.method.graph.method.kind == GraphMethod::Kind::kSplit;
     const UnitGraph& graph = split ? *split_units : units;
     const int units_here = static_cast<int>(graph.discretization.units.rows());
+    const bool peer = PeerBasisSpec::IsPeer(sweep.method.basis.type);
     for (double sigma : sweep.sigmas) {
       for (int kernels : sweep.kernels) {
         const Stopwatch run;
         Rng center_rng = Rng::ForStream(config.seed, t, StreamPurpose::kCenters);
-        const std::vector<int> centers = RandomUnits(units_here, kernels, center_rng);
+        const std::vector<int> centers =
+            peer ? std::vector<int>() : RandomUnits(units_here, kernels, center_rng);
         ContinuousMethodSpec method;
         method.name = sweep.method.name;
         method.basis = sweep.method.basis.type;
         method.kernels = kernels;
         method.sigma = sigma;
+        method.peer = sweep.method.basis.peer;
+        method.box = box;
         method.lspi = sweep.method.lspi;
         const ContinuousLearning learned = LearnContinuous(
             samples, graph, method, centers, config.gamma, actions, domain.StateNames(), scale);
@@ -339,8 +433,9 @@ std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
         r.basis = ToString(method.basis);
         r.extension = ToString(ActionExtension::kCopy);
         r.sigma = sigma;
-        r.kernels = kernels;
-        r.features = kernels * domain.num_actions();
+        // A peer basis' p follows from its parameters: the kernels column holds it.
+        r.kernels = peer ? learned.num_features : kernels;
+        r.features = learned.num_features * domain.num_actions();
         r.mse = r.fraction_optimal = r.fraction_locally_optimal =
             std::numeric_limits<double>::quiet_NaN();
         if (reference != nullptr) r.mse = ReferenceMse(*learned.model, *reference, 1);
@@ -354,7 +449,7 @@ std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
         r.fallback = learned.fallback_used;
         if (learned.condition_estimate >= 0.0) r.condition = learned.condition_estimate;
         r.flags = JoinFlags(learned.flags);
-        r.graph_ms = graph.discretize_ms + graph.graph_ms;
+        r.graph_ms = peer ? 0.0 : graph.discretize_ms + graph.graph_ms;
         r.basis_ms = learned.basis_ms;
         r.lspi_ms = learned.lspi_ms;
         // The sampling and the SOM are shared by every run of the trial; each run is charged
@@ -362,7 +457,7 @@ std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
         r.total_ms = shared_ms + run.ElapsedMs();
         records.push_back(r);
         const std::string label = fmt::format("{}_s{}_p{}", sweep.method.name, sigma, kernels);
-        if (save && config.save_states) {
+        if (save && config.save_states && !peer) {
           const ContinuousKernelBasis::PointMatrix at = unscaled(graph.discretization.units);
           WriteFileAtomically(
               (fs::path(out_folder) / "states" / (label + ".csv")).string(),

@@ -126,7 +126,7 @@ void CheckExperimentMemory(const ExperimentConfig& config, const Domain& domain,
     for (int kernels : sweep.kernels) {
       MethodSpec method = sweep.method;
       method.basis.num_features = std::max(kernels, 1);
-      MemoryEstimate trial = TrialMemory(method, n, m, samples);
+      MemoryEstimate trial = TrialMemory(method, n, m, samples, domain.coordinate_dimension());
       if (trial.bytes() > largest.bytes()) largest = std::move(trial);
     }
   }
@@ -319,7 +319,11 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
                                       .trial
                                 : RunTrial(method, domain, samples, exact[g], config.gamma,
                                            config.seed, static_cast<std::uint64_t>(t));
-                records.push_back(TrialRecord::Of(t, goal, method, sigma, kernels, r));
+                // A peer basis' p follows from its parameters: the kernels column holds it.
+                const int p = PeerBasisSpec::IsPeer(method.basis.type)
+                                  ? r.num_features / domain.num_actions()
+                                  : kernels;
+                records.push_back(TrialRecord::Of(t, goal, method, sigma, p, r));
                 if (config.policy_errors) {
                   errors.push_back(
                       PolicyErrorRecord::Of(t, goal, method.name, sigma, kernels, r.metrics));

@@ -71,6 +71,7 @@ bool IsKernel(const MethodSweep& m) {
   return m.method.basis.type == BasisType::kGeodesicGaussian ||
          m.method.basis.type == BasisType::kOrdinaryGaussian;
 }
+bool IsPeer(const MethodSweep& m) { return PeerBasisSpec::IsPeer(m.method.basis.type); }
 bool IsTuned(const MethodSweep& m) { return m.method.tune; }
 bool IsGle(const MethodSweep& m) { return m.method.basis.type == BasisType::kLaplacianEigen; }
 bool IsDw(const MethodSweep& m) { return m.method.basis.type == BasisType::kDiffusionWavelet; }
@@ -78,7 +79,10 @@ bool IsExplicit(const MethodSweep& m) {
   return IsKernel(m) && m.method.basis.centers.strategy == CenterStrategy::kExplicit;
 }
 
-const std::string kBasisChoices = Choices(kBasisTypeNames);
+const std::string kBasisChoices =
+    Choices(kBasisTypeNames) +
+    "; the last four take parameters as NAME:KEY=VALUE,... (fourier:order=5; "
+    "docs/bases-comparison.md)";
 
 const std::vector<Key<MethodSweep>>& MethodKeys() {
   using K = Key<MethodSweep>;
@@ -95,9 +99,20 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        nullptr},
       {{"basis", "string", kBasisChoices, "ggk", "", "basis", "the state-basis family"},
        [](const JsonField& f, MethodSweep& m) {
-         m.method.basis.type = ReadEnum(f, &BasisTypeFromString);
+         if (PeerBasisSpec::IsPeerSpec(f.String())) {
+           try {
+             m.method.basis.peer = PeerBasisSpec::Parse(f.String());
+           } catch (const InvalidArgument& e) {
+             f.Fail(e.what());
+           }
+           m.method.basis.type = m.method.basis.peer.type;
+         } else {
+           m.method.basis.type = ReadEnum(f, &BasisTypeFromString);
+         }
        },
-       [](const MethodSweep& m) { return Json(ToString(m.method.basis.type)); },
+       [](const MethodSweep& m) {
+         return Json(IsPeer(m) ? m.method.basis.peer.ToString() : ToString(m.method.basis.type));
+       },
        nullptr},
       {{"extension", "string", Choices(kActionExtensionNames), "shift for ggk, else copy", "",
         "extension", "Eq. 14 (copy) or Eq. 17 (shift)"},
@@ -146,7 +161,7 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        [](const MethodSweep& m) { return Json(ToString(m.method.graph.weights)); },
        [](const MethodSweep& m) { return !m.continuous; }},
       {{"graph", "string", std::string(GraphMethod::kForms) + "; continuous: naive or split",
-        "naive", "all", "",
+        "naive", "all but peer bases on continuous states", "",
         "how the sample graph is built: every observed transition (naive, the paper's), a "
         "construction robust to rare short-cut transitions, or on continuous states the unit "
         "graph with straddling units split (docs/robust-graphs.md)"},
@@ -166,7 +181,7 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
                "min-count:K, min-share:Q, neg-log-p or prune:R[:K])");
        },
        [](const MethodSweep& m) { return Json(m.method.graph.method.ToString()); },
-       nullptr},
+       [](const MethodSweep& m) { return !(m.continuous && IsPeer(m)); }},
       {{"normalized", "boolean", "true or false", "false", "gle", "",
         "GLE on the normalized Laplacian"},
        [](const JsonField& f, MethodSweep& m) { m.method.basis.gle.normalized = f.Boolean(); },
@@ -314,14 +329,18 @@ const std::vector<Key<MethodSweep>>& MethodKeys() {
        [](const MethodSweep& m) { return Json(m.sigmas); },
        IsKernel},
       {{"kernels", "list of integers", "distinct, each " + BasisOptions::kKernelsRule.Text(), "10",
-        "all but tabular", "kernels, features", "numbers of state functions p to sweep"},
+        "all but tabular and the peer bases", "kernels, features",
+        "numbers of state functions p to sweep (a peer basis' p follows from its parameters and "
+        "fills the kernels column)"},
        [](const JsonField& f, MethodSweep& m) {
          m.kernels = ReadDistinct<int>(f, [](const JsonField& e) {
            return static_cast<int>(e.Number(BasisOptions::kKernelsRule));
          });
        },
        [](const MethodSweep& m) { return Json(m.kernels); },
-       [](const MethodSweep& m) { return m.method.basis.type != BasisType::kTabular; }},
+       [](const MethodSweep& m) {
+         return m.method.basis.type != BasisType::kTabular && !IsPeer(m);
+       }},
   };
   return keys;
 }
@@ -531,9 +550,11 @@ void ReadObject(const JsonField& object, const std::vector<Key<Target>>& keys, T
 // Continuous domains (khepera): kernels on SOM units, copied over actions, centers drawn
 // uniformly over units; everything that needs a finite model is refused by name.
 void CheckContinuousMethod(const JsonField& f, MethodSweep& m) {
-  if (!IsKernel(m)) {
+  if (!IsKernel(m) && !IsPeer(m)) {
     (f.value().Find("basis") != nullptr ? f.Required("basis") : f)
-        .Fail("continuous domains take ggk (Eq. 21) or ogk kernels on units");
+        .Fail(
+            "continuous domains take ggk (Eq. 21) or ogk kernels on units, or a peer basis "
+            "(fourier, poly, tiles, rbf-grid)");
   }
   if (f.value().Find("extension") == nullptr) {
     m.method.extension = ActionExtension::kCopy;
@@ -568,7 +589,8 @@ MethodSweep ReadMethod(const JsonField& f, std::uint64_t seed, bool continuous) 
   if (f.value().Find("extension") == nullptr && !continuous)
     m.method.extension = DefaultExtension(m.method.basis.type);
   if (!IsKernel(m)) m.sigmas = {0.0};
-  if (m.method.basis.type == BasisType::kTabular) m.kernels = {0};  // p is the number of states
+  // p is the number of states (tabular) or follows from the peer basis' parameters.
+  if (m.method.basis.type == BasisType::kTabular || IsPeer(m)) m.kernels = {0};
   if (IsExplicit(m)) {
     f.Required("center_states");
     const int count = static_cast<int>(m.method.basis.centers.centers.size());

@@ -53,15 +53,15 @@ TrialResult LearnAndScore(const MethodSpec& method, const StateActionBasis& feat
 }
 
 MemoryEstimate TrialMemory(const MethodSpec& method, double num_states, int num_actions,
-                           double num_samples) {
+                           double num_samples, int coordinate_dimension) {
   const BasisOptions& basis = method.basis;
-  const double p = basis.num_features;
+  const double p = basis.FunctionCount(coordinate_dimension);
   const double k = p * num_actions;  // state-action features, copy and shift alike
   MemoryEstimate memory;
   memory.Add("samples", num_samples, sizeof(Sample))
       .Add("the sample graph and merged transitions", num_samples, 32)
       .Add("graph nodes, distances and per-state results", num_states, 136);
-  memory.Add(basis.Memory(num_states));
+  memory.Add(basis.Memory(num_states, coordinate_dimension));
   if (basis.sparse()) {
     memory.Add("the sparse state-action rows", num_states * (num_actions - 1), 16)
         .Add(LstdQ::Memory(k, true, k * num_actions));
@@ -102,8 +102,16 @@ TrialResult RunTrial(const MethodSpec& method, const Domain& domain, const Sampl
 
 MethodSpec MethodForBasis(std::string_view basis, int kernels, double sigma,
                           std::string_view centers, std::string_view extension, int num_states) {
-  const bool ggk_prime = basis == "ggk-copy";
   MethodSpec method;
+  if (PeerBasisSpec::IsPeerSpec(basis)) {
+    method.basis.peer = PeerBasisSpec::Parse(basis);
+    method.basis.type = method.basis.peer.type;
+    method.name = ToString(method.basis.type);
+    method.extension = !extension.empty() ? ActionExtensionFromString(extension)
+                                          : DefaultExtension(method.basis.type);
+    return method;
+  }
+  const bool ggk_prime = basis == "ggk-copy";
   method.name = ggk_prime ? "GGK'" : std::string(basis);
   method.basis.type = BasisTypeFromString(ggk_prime ? "ggk" : basis);
   method.basis.num_features = method.basis.type == BasisType::kTabular ? num_states : kernels;

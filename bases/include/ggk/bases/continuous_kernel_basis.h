@@ -8,8 +8,11 @@
 #include <Eigen/Core>
 #include <memory>
 #include <span>
+#include <string>
+#include <type_traits>
 #include <vector>
 
+#include "ggk/bases/continuous_basis.h"
 #include "ggk/bases/kernel_distances.h"
 #include "ggk/bases/state_basis.h"
 #include "ggk/graph/graph.h"
@@ -18,9 +21,9 @@
 namespace ggk {
 
 /// p state functions of a state vector s in R^d. Immutable; safe to share between threads.
-class ContinuousKernelBasis {
+class ContinuousKernelBasis final : public ContinuousBasis {
  public:
-  using PointMatrix = PointIndex::PointMatrix;
+  static_assert(std::is_same_v<PointMatrix, PointIndex::PointMatrix>);
 
   /// The basis from its parts (how a saved model is loaded).
   /// \param type kGeodesicGaussian (Eq. 21) or kOrdinaryGaussian.
@@ -40,8 +43,12 @@ class ContinuousKernelBasis {
   static ContinuousKernelBasis Ordinary(PointMatrix units, std::vector<int> centers, double sigma);
 
   BasisType type() const { return type_; }
-  int num_features() const { return static_cast<int>(centers_.size()); }
-  int dimension() const { return static_cast<int>(units().cols()); }
+  /// "ggk" or "ogk".
+  std::string name() const override { return ToString(type_); }
+  int num_features() const override { return static_cast<int>(centers_.size()); }
+  int dimension() const override { return static_cast<int>(units().cols()); }
+  /// "ggk:sigma=S,kernels=P" (or ogk).
+  std::string Describe() const override;
   double sigma() const { return sigma_; }
   const PointMatrix& units() const { return index_->points(); }
   const std::vector<int>& centers() const { return centers_; }
@@ -54,7 +61,7 @@ class ContinuousKernelBasis {
   ///   finite or above ContinuousSampleSet::kMaxCoordinate in magnitude.
   Eigen::MatrixXd Distances(const PointMatrix& states, int num_threads = 1) const;
   /// The t x p features GaussianKernel(D(s_i, c_j), sigma).
-  Eigen::MatrixXd Features(const PointMatrix& states, int num_threads = 1) const;
+  Eigen::MatrixXd Features(const PointMatrix& states, int num_threads = 1) const override;
 
  private:
   void DistancesOf(const double* s, double* out) const;

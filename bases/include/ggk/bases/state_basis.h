@@ -21,23 +21,38 @@ namespace ggk {
 /// - kLaplacianEigen (GLE): the smoothest eigenvectors of the graph Laplacian.
 /// - kDiffusionWavelet (DW): Coifman-Maggioni diffusion wavelets, the most global first.
 /// - kTabular: one indicator per state (p = n), the exact-representation baseline.
+/// The bases researchers compare with (issue 35, peer_basis_spec.h), functions of a state's
+/// coordinates scaled into a box: on continuous states directly, on finite domains at each
+/// state's Coordinates (CoordinateBasis).
+/// - kFourier: cos(pi c . x~) (Konidaris, Osentoski and Thomas 2011).
+/// - kTileCoding: T offset tilings, one binary feature per tile (tiles3), sparse.
+/// - kPolynomial: monomials of total degree at most n.
+/// - kRbfGrid: Gaussians on a regular grid of centers, with a constant.
 enum class BasisType {
   kOrdinaryGaussian,
   kGeodesicGaussian,
   kLaplacianEigen,
   kDiffusionWavelet,
-  kTabular
+  kTabular,
+  kFourier,
+  kTileCoding,
+  kPolynomial,
+  kRbfGrid
 };
 /// The names of BasisType, in the order the command line and configs list them.
-inline constexpr std::array<EnumName<BasisType>, 5> kBasisTypeNames = {{
+inline constexpr std::array<EnumName<BasisType>, 9> kBasisTypeNames = {{
     {BasisType::kOrdinaryGaussian, "ogk"},
     {BasisType::kGeodesicGaussian, "ggk"},
     {BasisType::kLaplacianEigen, "gle"},
     {BasisType::kDiffusionWavelet, "dw"},
     {BasisType::kTabular, "tabular"},
+    {BasisType::kFourier, "fourier"},
+    {BasisType::kTileCoding, "tiles"},
+    {BasisType::kPolynomial, "poly"},
+    {BasisType::kRbfGrid, "rbf-grid"},
 }};
 
-/// "ogk", "ggk", "gle", "dw", "tabular".
+/// "ogk", "ggk", "gle", "dw", "tabular", "fourier", "tiles", "poly", "rbf-grid".
 std::string ToString(BasisType type);
 BasisType BasisTypeFromString(std::string_view text);
 

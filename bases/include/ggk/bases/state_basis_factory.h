@@ -8,6 +8,7 @@
 #include "ggk/bases/diffusion_wavelet_basis.h"
 #include "ggk/bases/geodesic_gaussian_basis.h"
 #include "ggk/bases/laplacian_eigen_basis.h"
+#include "ggk/bases/peer_basis_spec.h"
 #include "ggk/bases/state_basis.h"
 #include "ggk/core/domain.h"
 #include "ggk/core/memory_estimate.h"
@@ -37,13 +38,23 @@ struct BasisOptions {
   LaplacianEigenBasis::Options gle;
   /// DW options (num_features above wins).
   DiffusionWaveletBasis::Options dw;
+  /// Fourier, tile coding, polynomial and RBF-grid parameters (type above must equal
+  /// peer.type); p follows from them, num_features is unused.
+  PeerBasisSpec peer;
   /// Throws InvalidArgument naming the field, value and rule.
   void Validate() const;
-  /// Whether the basis is stored sparse: tabular, or a kernel basis with a compact support.
-  bool sparse() const { return type == BasisType::kTabular || support != kFullSupport; }
-  /// The memory of the basis on `num_states` states: n x p doubles when dense; when sparse
+  /// Whether the basis is stored sparse: tabular, tile coding, or a kernel basis with a compact
+  /// support.
+  bool sparse() const {
+    return type == BasisType::kTabular || type == BasisType::kTileCoding || support != kFullSupport;
+  }
+  /// p on a domain whose coordinates have `dimension` components: num_features, or the peer
+  /// family's count.
+  double FunctionCount(int dimension) const;
+  /// The memory of the basis on `num_states` states with coordinates of `dimension` components:
+  /// n x p doubles when dense; tile coding's T entries per state; for other sparse bases
   /// (tabular, a compact support) one entry per state, a lower bound.
-  MemoryEstimate Memory(double num_states) const;
+  MemoryEstimate Memory(double num_states, int dimension) const;
 };
 
 /// Builds the basis of `options.type` on `graph` (one node per state of `domain`). Random center

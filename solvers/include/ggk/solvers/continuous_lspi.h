@@ -32,15 +32,26 @@ class ContinuousLspi {
   Result Run(const Eigen::MatrixXd& features, const Eigen::MatrixXd& next_features,
              const ContinuousSampleSet& samples, double gamma,
              Lspi::Summary* summary = nullptr) const;
+  /// Run for sparse features (ContinuousBasis::SparseFeatures, tile coding): LSTD-Q's sparse
+  /// path (LstdQ's kAuto picks a sparse back-end), the same loop and stopping rules.
+  Result Run(const SparseBasisValues& features, const SparseBasisValues& next_features,
+             const ContinuousSampleSet& samples, double gamma,
+             Lspi::Summary* summary = nullptr) const;
 
   /// Q-hat(s_i, a) = sum_j w[a + j m] f_j(s_i) for the t x p features: t x m.
   static Eigen::MatrixXd QValues(const Eigen::MatrixXd& features, const Eigen::VectorXd& weights,
+                                 int num_actions);
+  static Eigen::MatrixXd QValues(const SparseBasisValues& features, const Eigen::VectorXd& weights,
                                  int num_actions);
   /// The greedy action of each row of q (ties: the lowest index within tie_tolerance).
   static std::vector<ActionId> Greedy(const Eigen::MatrixXd& q,
                                       double tie_tolerance = kDefaultTieTolerance);
 
  private:
+  template <typename Features>
+  Result RunWith(const Features& features, const Features& next_features,
+                 const ContinuousSampleSet& samples, double gamma, Lspi::Summary* summary) const;
+
   Lspi::Options options_;
 };
 

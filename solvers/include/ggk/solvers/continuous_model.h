@@ -32,9 +32,17 @@ namespace ggk {
 /// - "state_scale" (optional, d positive numbers, 1 when absent): the model works on s / scale,
 ///   component by component, so units, distances and sigma are in those scaled coordinates.
 /// Q-hat(s, a) = sum_j weights[a][j] K_j(s / scale), K_j the kernel of ContinuousKernelBasis.
+///
+/// A model of a peer basis (Fourier, tile coding, polynomial, RBF grid: peer_basis_spec.h) has
+/// no units, edges, discretization, sigma, centers or distances; instead
+/// - "basis": the family's name, "spec": its PeerBasisSpec (every parameter), "low" and "high":
+///   d numbers each, the box it scales s / scale into;
+/// and Q-hat(s, a) = sum_j weights[a][j] f_j(s / scale) for that family's functions f_j.
+/// A user's own ContinuousBasis has no file form (WriteFile refuses it).
 class ContinuousModel {
  public:
-  ContinuousModel(std::shared_ptr<const ContinuousKernelBasis> basis, Eigen::VectorXd weights,
+  /// `edges` and `discretization` describe a kernel basis' units (empty for other bases).
+  ContinuousModel(std::shared_ptr<const ContinuousBasis> basis, Eigen::VectorXd weights,
                   std::vector<std::string> action_names, std::vector<std::string> state_names,
                   std::vector<Arc> edges, Discretization discretization, double gamma,
                   Eigen::VectorXd state_scale = Eigen::VectorXd());
@@ -43,10 +51,15 @@ class ContinuousModel {
   ///   (unknown or missing keys, sizes that disagree, ids out of range, non-finite numbers).
   static ContinuousModel FromFile(const std::string& path);
   /// Writes the file atomically (temporary file, fsync, rename).
+  /// \throws InvalidArgument for a basis without a file form (a user's own).
   void WriteFile(const std::string& path) const;
 
-  const ContinuousKernelBasis& basis() const { return *basis_; }
-  const std::shared_ptr<const ContinuousKernelBasis>& basis_ptr() const { return basis_; }
+  const ContinuousBasis& basis() const { return *basis_; }
+  const std::shared_ptr<const ContinuousBasis>& basis_ptr() const { return basis_; }
+  /// The kernel basis (ggk, ogk), or nullptr for another family.
+  const ContinuousKernelBasis* kernel_basis() const {
+    return dynamic_cast<const ContinuousKernelBasis*>(basis_.get());
+  }
   const Eigen::VectorXd& weights() const { return weights_; }
   int num_actions() const { return static_cast<int>(action_names_.size()); }
   const std::vector<std::string>& action_names() const { return action_names_; }
@@ -63,7 +76,7 @@ class ContinuousModel {
                           int num_threads = 1) const;
 
  private:
-  std::shared_ptr<const ContinuousKernelBasis> basis_;
+  std::shared_ptr<const ContinuousBasis> basis_;
   Eigen::VectorXd weights_;
   std::vector<std::string> action_names_;
   std::vector<std::string> state_names_;

@@ -6,10 +6,13 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "ggk/bases/continuous_kernel_basis.h"
+#include "ggk/bases/peer_basis_spec.h"
+#include "ggk/bases/state_box.h"
 #include "ggk/core/continuous_sample_set.h"
 #include "ggk/core/memory_estimate.h"
 #include "ggk/core/random.h"
@@ -24,13 +27,18 @@
 
 namespace ggk {
 
-/// One continuous method: the kernel family, the number of kernels and their width.
+/// One continuous method: the kernel family, the number of kernels and their width, or a peer
+/// basis (Fourier, tile coding, polynomial, RBF grid) with its parameters.
 struct ContinuousMethodSpec {
   std::string name = "GGK";
-  /// kGeodesicGaussian (Eq. 21) or kOrdinaryGaussian.
+  /// kGeodesicGaussian (Eq. 21), kOrdinaryGaussian, or a peer family (PeerBasisSpec::IsPeer).
   BasisType basis = BasisType::kGeodesicGaussian;
   int kernels = 100;
   double sigma = 1000.0;
+  /// The peer family's parameters (peer.type == basis) and the box it scales the (possibly
+  /// scaled) states into; no box: the samples' range.
+  PeerBasisSpec peer;
+  std::optional<StateBox> box;
   Lspi::Options lspi;
   /// Threads of the feature and nearest-unit computations; results do not depend on it.
   int num_threads = 1;
@@ -85,13 +93,29 @@ struct ContinuousLearning {
   double lspi_ms = 0.0;
   /// Q-hat at every sample's s (t x m), from the training features and the final weights.
   Eigen::MatrixXd sample_q;
+  /// p and the stored entries of the t x p training features (t p when dense).
+  int num_features = 0;
+  std::int64_t feature_nonzeros = 0;
   /// Diagnostic flags and sentences (trial_diagnostics.h): ill-conditioned, rank-deficient,
   /// no-reward, graph-disconnected.
   std::vector<std::string> flags;
   std::vector<std::string> warnings;
 };
 
-/// Learns a model on `samples` with `method`, the units and graph of `units`, and `centers`.
+/// Learns a model on `samples` with any basis (a user's own ContinuousBasis included): the
+/// features at every s and s' (sparse when the basis is), ContinuousLspi with `lspi`, and the
+/// numerics' flags; with `units` (kernel bases) also the graph's. The one learning step of the
+/// continuous pipeline, which LearnContinuous calls.
+ContinuousLearning LearnWithBasis(const ContinuousSampleSet& samples,
+                                  std::shared_ptr<const ContinuousBasis> basis,
+                                  const Lspi::Options& lspi, int num_threads, double gamma,
+                                  std::vector<std::string> action_names,
+                                  std::vector<std::string> state_names,
+                                  const Eigen::VectorXd& state_scale = Eigen::VectorXd(),
+                                  const UnitGraph* units = nullptr);
+
+/// Learns a model on `samples` with `method`, the units and graph of `units`, and `centers`
+/// (a peer basis ignores both).
 /// `action_names` (one per action) and `state_names` (one per component) go into the model, and
 /// `state_scale` (empty: none) when `samples` and `units` are in scaled coordinates, so that the
 /// model takes states in the domain's units. \throws InvalidArgument for sizes that disagree.
@@ -139,12 +163,18 @@ ReferenceValues ReferenceValuesOf(const GridReference& reference, const StateSpa
 double ReferenceMse(const ContinuousModel& model, const ReferenceValues& reference, int threads,
                     double* max_error = nullptr);
 
+/// The range of a sample set's states and next states (the peer bases' box without a domain).
+StateBox SampleBox(const ContinuousSampleSet& samples);
+/// A StateSpaceDomain's box divided by `scale` (empty: none), the box peer bases scale into;
+/// nullopt for other domains (the Khepera's sensors: the samples' range is used).
+std::optional<StateBox> DomainBox(const ContinuousDomain& domain, const Eigen::VectorXd& scale);
+
 /// The scale a continuous domain's states are learned in: a StateSpaceDomain's box extent
 /// (upper - lower, so sigma is a fraction of the box), nothing (empty) for other domains, whose
 /// components share one unit (the Khepera's sensors).
 Eigen::VectorXd DefaultStateScale(const ContinuousDomain& domain);
 
-/// The units and graph, the centers and the learned model.
+/// The units and graph, the centers and the learned model (a peer basis: no units, no centers).
 struct ContinuousPipelineResult {
   UnitGraph units;
   std::vector<int> centers;

@@ -86,7 +86,9 @@ TrialResult LearnAndScore(const MethodSpec& method, const StateActionBasis& feat
 /// The method `ggk lspi --basis NAME` (and Python's ggk.lspi) runs, with the command line's
 /// defaults: "ggk-copy" is the paper's GGK' (uniform centers, copy extension); "tabular" takes
 /// p = `num_states`; an empty `centers` or `extension` takes the family's default (goals-uniform;
-/// DefaultExtension). The name is the basis name ("GGK'" for ggk-copy). LSPI keeps its defaults.
+/// DefaultExtension). The name is the basis name ("GGK'" for ggk-copy). A peer spec
+/// ("fourier:order=5", peer_basis_spec.h) takes its family on the domain's coordinates and
+/// ignores kernels, sigma and centers. LSPI keeps its defaults.
 /// \throws InvalidArgument for an unknown basis, center strategy or extension.
 MethodSpec MethodForBasis(std::string_view basis, int kernels, double sigma,
                           std::string_view centers, std::string_view extension, int num_states);
@@ -98,8 +100,9 @@ MethodSpec MethodForBasis(std::string_view basis, int kernels, double sigma,
 /// per state for a sparse basis, a lower bound), LSTD-Q's system (LstdQ::Memory) and the
 /// per-state results. The constants are ggk lspi's measured peaks on room
 /// mazes (docs/reliability.md). ggk lspi, tune and experiment check it before they sample.
+/// `coordinate_dimension` is the domain's (the peer bases' p depends on it).
 MemoryEstimate TrialMemory(const MethodSpec& method, double num_states, int num_actions,
-                           double num_samples);
+                           double num_samples, int coordinate_dimension);
 
 /// Runs `method` on `samples` of `domain` and scores it against `exact`. Centers are drawn from
 /// Rng::ForStream(seed, trial, kCenters), so two methods of one trial with the same center options
