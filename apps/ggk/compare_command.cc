@@ -28,6 +28,7 @@ struct CompareFlags {
   std::string metric = "fraction_optimal";
   std::string metric_b;
   std::string goal;
+  int walks = 0;
   std::string expect;
   std::string margin;
   double confidence = 0.95;
@@ -102,6 +103,7 @@ void Run(const CompareFlags& flags) {
   MethodSelector a = MethodSelector::Parse(flags.a);
   MethodSelector b = MethodSelector::Parse(flags.b);
   a.goal = b.goal = flags.goal;
+  if (flags.walks > 0) a.walks = b.walks = flags.walks;
   const std::vector<KernelComparison> rows =
       CompareMethods(records, a, b, flags.metric, {flags.confidence, flags.pool, flags.metric_b});
   const std::string metric_b = flags.metric_b.empty() ? flags.metric : flags.metric_b;
@@ -209,6 +211,11 @@ void AddCompareCommand(CLI::App& app) {
   command->add_option("--metric-b", flags->metric_b,
                       "B's metric when it is not A's (basis_ms against lspi_ms of one method)");
   command->add_option("--goal", flags->goal, "Only rows of this goal convention (absorbing, ...)");
+  command
+      ->add_option("--walks", flags->walks,
+                   "Only rows of this learning-curve budget (the walks column of a config with "
+                   "budgets)")
+      ->check(IntegerIn(1, 1000000));
   command
       ->add_option("--expect", flags->expect,
                    "The claim to judge: greater (A > B), less (A < B) or equivalent (|A - B| "

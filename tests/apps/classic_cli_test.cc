@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -25,13 +26,20 @@ const std::string kCar =
 // trials.csv's mse of trial 0 for `method`.
 double TrialMse(const std::string& trials, const std::string& method) {
   std::istringstream in(ReadAll(trials));
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
+  const auto split = [](const std::string& line) {
     std::vector<std::string> f;
     std::stringstream fields(line);
     for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
-    if (f.size() > 8 && f[0] == "0" && f[2] == method) return std::stod(f[8]);
+    return f;
+  };
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  const auto mse =
+      static_cast<std::size_t>(std::find(header.begin(), header.end(), "mse") - header.begin());
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = split(line);
+    if (f.size() > mse && f[0] == "0" && f[2] == method) return std::stod(f[mse]);
   }
   ADD_FAILURE() << "no trial 0 of " << method << " in " << trials;
   return 0.0;

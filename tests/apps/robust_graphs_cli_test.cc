@@ -97,8 +97,8 @@ TEST(GgkRobustGraphs, LspiWithAGraphMethodEqualsTheExperimentsTrial) {
   EXPECT_EQ(j["graph_method"], "min-count:2");
   const auto trials = Rows(folder.File("out/trials.csv"));
   ASSERT_EQ(trials.size(), 2u);
-  EXPECT_EQ(trials[0][9], "fraction_optimal");
-  EXPECT_EQ(std::stod(trials[1][9]), j["fraction_optimal"].get<double>());
+  EXPECT_EQ(trials[0][10], "fraction_optimal");
+  EXPECT_EQ(std::stod(trials[1][10]), j["fraction_optimal"].get<double>());
 }
 
 TEST(GgkRobustGraphs, ContinuousDiagnoseListsTheStraddlingUnitsItSplits) {

@@ -148,7 +148,7 @@ TEST_F(ContinuousExperiment, SameTablesForAnyJobsAndAfterResume) {
   // The summary leaves the exact-solution columns empty and fills test_score.
   const std::string summary = ReadAll(folder_.File("one/summary.csv"));
   EXPECT_THAT(summary, HasSubstr("test_score_mean,test_score_std,test_score_se"));
-  EXPECT_THAT(summary, HasSubstr("none,GGK,1000,4,3,,,,,,,,,,,"));
+  EXPECT_THAT(summary, HasSubstr("none,GGK,1000,4,10,3,,,,,,,,,,,"));
   // Resume: a quick run (2 trials) extended to the full 3 keeps its trials.
   ExperimentOptions quick = Options("resume", 1);
   quick.quick = true;

@@ -19,6 +19,7 @@
 #include "ggk/core/random_walk_sampler.h"
 #include "ggk/domains/domain_spec.h"
 #include "ggk/solvers/exact_solver.h"
+#include "ggk/validation/method_comparison.h"
 #include "ggk/validation/policy_error_record.h"
 #include "ggk/validation/trial_queue.h"
 #include "testing/cli_runner.h"
@@ -70,6 +71,57 @@ TEST_F(Experiment, ResultsDoNotDependOnTheNumberOfJobs) {
   // 1 header + 4 trials x 5 runs.
   const std::string trials = ReadAll(folder_.File("one/trials.csv"));
   EXPECT_EQ(std::count(trials.begin(), trials.end(), '\n'), 21);
+}
+
+// Learning curves: each budget's rows are the rows of a run with that many walks and no budgets
+// (the samples are the first walks of the trial's stream), so a curve is nested by construction.
+TEST_F(Experiment, BudgetsRepeatEveryRunOnTheFirstWalks) {
+  const std::string peers = methods_ + ",{\"name\": \"Poly\", \"basis\": \"poly:degree=3\"}";
+  const ExperimentConfig curves =
+      ExperimentConfig::FromFile(WriteConfig(peers, ", \"budgets\": [2, 4]"));
+  EXPECT_EQ(curves.RunsPerTrial(), 12);
+  const std::vector<SummaryRow> summary = RunExperiment(curves, Options("curves", 2));
+  ASSERT_EQ(summary.size(), 12u);
+  const std::vector<TrialRecord> rows = ReadTrialFile(folder_.File("curves/trials.csv"));
+  ASSERT_EQ(rows.size(), 48u);
+  for (int walks : {2, 4}) {
+    const std::string text = ReadAll(WriteConfig(peers));
+    std::string with = text;
+    with.replace(with.find("\"walks\": 4"), 10, fmt::format("\"walks\": {}", walks));
+    RunExperiment(ExperimentConfig::FromText(with, "config.json", folder_.File("")),
+                  Options(fmt::format("walks{}", walks), 1));
+    const std::vector<TrialRecord> alone =
+        ReadTrialFile(folder_.File(fmt::format("walks{}/trials.csv", walks)));
+    std::vector<TrialRecord> at_budget;
+    for (const TrialRecord& r : rows) {
+      if (r.walks == walks) at_budget.push_back(r);
+    }
+    ASSERT_EQ(at_budget.size(), alone.size());
+    for (std::size_t i = 0; i < alone.size(); ++i) {
+      EXPECT_EQ(alone[i].walks, walks);
+      EXPECT_EQ(at_budget[i].method, alone[i].method);
+      EXPECT_EQ(at_budget[i].kernels, alone[i].kernels);
+      EXPECT_EQ(at_budget[i].mse, alone[i].mse) << alone[i].method << " at " << walks;
+      EXPECT_EQ(at_budget[i].fraction_optimal, alone[i].fraction_optimal);
+    }
+  }
+  // The peer basis' p is its number of functions: C(3 + 2, 2) monomials of the maze's (x, y).
+  for (const TrialRecord& r : rows) {
+    if (r.method == "Poly") {
+      EXPECT_EQ(r.kernels, 10);
+    }
+  }
+  // ggk compare needs the budget once the table has several.
+  try {
+    CompareMethods(rows, MethodSelector::Parse("GGK:2@4"), MethodSelector::Parse("GLE"),
+                   "fraction_optimal");
+    ADD_FAILURE() << "two budgets were mixed";
+  } catch (const InvalidArgument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("--walks"));
+  }
+  // A budget above walks is a field error.
+  EXPECT_THROW(ExperimentConfig::FromFile(WriteConfig(methods_, ", \"budgets\": [2, 5]")),
+               ParseError);
 }
 
 // A queue shared by `processes` RunExperiment calls on threads, standing in for processes that

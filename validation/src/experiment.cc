@@ -296,48 +296,62 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
         }
         std::vector<TrialRecord> records;
         std::vector<PolicyErrorRecord> errors;
-        if (continuous) {
-          records = RunContinuousTrial(config, *continuous, *continuous_test, t, out.string(),
-                                       reference ? &*reference : nullptr);
-        }
-        for (std::size_t g = 0; g < domains.size(); ++g) {
-          const Domain& domain = *domains[g];
-          const std::string goal = ToString(config.goals[g]);
-          Rng sampling =
-              Rng::ForStream(config.seed, static_cast<std::uint64_t>(t), StreamPurpose::kSampling);
-          const SampleSet samples = RandomWalkSampler(config.sampling).Sample(domain, sampling);
-          for (const MethodSweep& sweep : config.methods) {
-            for (double sigma : sweep.sigmas) {
-              for (int kernels : sweep.kernels) {
-                MethodSpec method = sweep.method;
-                method.basis.sigma = sigma > 0 ? sigma : 5.0;
-                method.basis.num_features = std::max(kernels, 1);
-                const TrialResult r =
-                    method.tune ? RunTunedTrial(method, method.tuning, domain, samples, exact[g],
-                                                config.gamma, config.seed,
-                                                static_cast<std::uint64_t>(t), method.tune_rounds)
-                                      .trial
-                                : RunTrial(method, domain, samples, exact[g], config.gamma,
-                                           config.seed, static_cast<std::uint64_t>(t));
-                // A peer basis' p follows from its parameters: the kernels column holds it.
-                const int p = PeerBasisSpec::IsPeer(method.basis.type)
-                                  ? r.num_features / domain.num_actions()
-                                  : kernels;
-                records.push_back(TrialRecord::Of(t, goal, method, sigma, p, r));
-                if (config.policy_errors) {
-                  errors.push_back(
-                      PolicyErrorRecord::Of(t, goal, method.name, sigma, kernels, r.metrics));
-                }
-                if (config.save_states && t == 0) {
-                  const std::string label =
-                      fmt::format("{}_{}_s{}_p{}", goal, sweep.method.name, sigma, kernels);
-                  fs::create_directories(out / "states");
-                  WriteStateTable((out / "states" / (label + ".csv")).string(), domain, exact[g],
-                                  r.lspi.q, r.lspi.policy);
+        // Learning curves: each budget learns from the first `budget` walks of the trial's
+        // stream; per-state files, trajectories and policy errors come from the largest.
+        const std::vector<int> budgets = config.WalkBudgets();
+        const int largest = *std::max_element(budgets.begin(), budgets.end());
+        for (const int budget : budgets) {
+          const std::size_t first = records.size();
+          ExperimentConfig at_budget = config;
+          at_budget.sampling.num_walks = budget;
+          const bool keep_files = budget == largest;
+          if (continuous) {
+            std::vector<TrialRecord> part = RunContinuousTrial(
+                at_budget, *continuous, *continuous_test, t,
+                keep_files ? out.string() : std::string(), reference ? &*reference : nullptr);
+            records.insert(records.end(), part.begin(), part.end());
+          }
+          for (std::size_t g = 0; g < domains.size(); ++g) {
+            const Domain& domain = *domains[g];
+            const std::string goal = ToString(config.goals[g]);
+            Rng sampling = Rng::ForStream(config.seed, static_cast<std::uint64_t>(t),
+                                          StreamPurpose::kSampling);
+            const SampleSet samples =
+                RandomWalkSampler(at_budget.sampling).Sample(domain, sampling);
+            for (const MethodSweep& sweep : config.methods) {
+              for (double sigma : sweep.sigmas) {
+                for (int kernels : sweep.kernels) {
+                  MethodSpec method = sweep.method;
+                  method.basis.sigma = sigma > 0 ? sigma : 5.0;
+                  method.basis.num_features = std::max(kernels, 1);
+                  const TrialResult r =
+                      method.tune ? RunTunedTrial(method, method.tuning, domain, samples, exact[g],
+                                                  config.gamma, config.seed,
+                                                  static_cast<std::uint64_t>(t), method.tune_rounds)
+                                        .trial
+                                  : RunTrial(method, domain, samples, exact[g], config.gamma,
+                                             config.seed, static_cast<std::uint64_t>(t));
+                  // A peer basis' p follows from its parameters: the kernels column holds it.
+                  const int p = PeerBasisSpec::IsPeer(method.basis.type)
+                                    ? r.num_features / domain.num_actions()
+                                    : kernels;
+                  records.push_back(TrialRecord::Of(t, goal, method, sigma, p, r));
+                  if (config.policy_errors && keep_files) {
+                    errors.push_back(
+                        PolicyErrorRecord::Of(t, goal, method.name, sigma, kernels, r.metrics));
+                  }
+                  if (config.save_states && t == 0 && keep_files) {
+                    const std::string label =
+                        fmt::format("{}_{}_s{}_p{}", goal, sweep.method.name, sigma, kernels);
+                    fs::create_directories(out / "states");
+                    WriteStateTable((out / "states" / (label + ".csv")).string(), domain, exact[g],
+                                    r.lspi.q, r.lspi.policy);
+                  }
                 }
               }
             }
           }
+          for (std::size_t i = first; i < records.size(); ++i) records[i].walks = budget;
         }
         if (config.policy_errors) {
           WriteFileAtomically(errors_file(t), [&](std::ostream& o) {

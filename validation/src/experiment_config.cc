@@ -493,6 +493,17 @@ const std::vector<Key<ExperimentConfig>>& TopKeys() {
          return list;
        },
        [](const ExperimentConfig& c) { return c.continuous() && !c.reference_resolution.empty(); }},
+      {{"budgets", "list of integers", "distinct, each from 1 to walks", "none (all the walks)", "",
+        "walks",
+        "learning curves: every run repeated on the first b walks of the trial's samples for each "
+        "budget b (nested samples; scripts/plot curves draws them)"},
+       [](const JsonField& f, ExperimentConfig& c) {
+         const int walks = c.sampling.num_walks;
+         c.budgets = ReadDistinct<int>(
+             f, [walks](const JsonField& e) { return static_cast<int>(e.Integer(1, walks)); });
+       },
+       [](const ExperimentConfig& c) { return Json(c.budgets); },
+       [](const ExperimentConfig& c) { return !c.budgets.empty(); }},
       {{"methods", "list of objects", "at least one; distinct names", "required", "", "",
         "the methods and their sweeps (keys below)"},
        nullptr,  // read by FromText: nested schema
@@ -685,7 +696,12 @@ std::int64_t ExperimentConfig::RunsPerTrial() const {
   for (const MethodSweep& m : methods)
     runs +=
         static_cast<std::int64_t>(m.sigmas.size()) * static_cast<std::int64_t>(m.kernels.size());
-  return runs * (continuous() ? 1 : static_cast<std::int64_t>(goals.size()));
+  return runs * (continuous() ? 1 : static_cast<std::int64_t>(goals.size())) *
+         static_cast<std::int64_t>(WalkBudgets().size());
+}
+
+std::vector<int> ExperimentConfig::WalkBudgets() const {
+  return budgets.empty() ? std::vector<int>{sampling.num_walks} : budgets;
 }
 
 ExperimentConfig ExperimentConfig::FromText(std::string_view text, const std::string& source,

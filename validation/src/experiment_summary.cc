@@ -43,11 +43,11 @@ const std::vector<SummaryMetric>& SummaryMetrics() {
 }
 
 std::vector<SummaryRow> Summarize(const std::vector<TrialRecord>& records) {
-  using GroupKey = std::tuple<std::string, std::string, double, int>;
+  using GroupKey = std::tuple<std::string, std::string, double, int, int>;
   std::map<GroupKey, std::vector<const TrialRecord*>> groups;
   std::vector<GroupKey> order;
   for (const TrialRecord& r : records) {
-    const GroupKey key{r.goal, r.method, r.sigma, r.kernels};
+    const GroupKey key{r.goal, r.method, r.sigma, r.kernels, r.walks};
     auto [it, inserted] = groups.try_emplace(key);
     if (inserted) order.push_back(key);
     it->second.push_back(&r);
@@ -61,7 +61,7 @@ std::vector<SummaryRow> Summarize(const std::vector<TrialRecord>& records) {
       return x;
     };
     SummaryRow row;
-    std::tie(row.goal, row.method, row.sigma, row.kernels) = key;
+    std::tie(row.goal, row.method, row.sigma, row.kernels, row.walks) = key;
     row.trials = static_cast<int>(group.size());
     for (const SummaryMetric& m : SummaryMetrics()) row.*m.summary = Describe(column(m.record));
     for (const TrialRecord* r : group) row.flagged += r->flags.empty() ? 0 : 1;
@@ -76,14 +76,15 @@ std::vector<SummaryRow> Summarize(const std::vector<TrialRecord>& records) {
 }
 
 std::string SummaryCsv(const std::vector<SummaryRow>& rows) {
-  std::string out = "goal,method,sigma,kernels,trials";
+  std::string out = "goal,method,sigma,kernels,walks,trials";
   for (const SummaryMetric& m : SummaryMetrics()) {
     for (const char* stat : {"mean", "std", "se", "median", "p10", "p90"})
       out += fmt::format(",{}_{}", m.name, stat);
   }
   out += ",flagged,total_ms_mean,basis_ms_mean,lspi_ms_mean,tuned_sigma_mean,tune_ms_mean\n";
   for (const SummaryRow& r : rows) {
-    out += fmt::format("{},{},{},{},{}", r.goal, r.method, r.sigma, r.kernels, r.trials);
+    out +=
+        fmt::format("{},{},{},{},{},{}", r.goal, r.method, r.sigma, r.kernels, r.walks, r.trials);
     for (const SummaryMetric& m : SummaryMetrics()) {
       const MetricSummary& s = r.*m.summary;
       for (double v : {s.mean, s.std, s.se, s.median, s.p10, s.p90}) {

@@ -91,12 +91,15 @@ std::vector<KernelComparison> CompareMethods(const std::vector<TrialRecord>& rec
     std::map<int, std::map<int, double>> out;
     std::set<double> sigmas;
     std::set<std::string> goals;
+    std::set<int> walks;
     for (const TrialRecord& r : records) {
       if (r.method != s.method || (!s.goal.empty() && r.goal != s.goal)) continue;
       if (s.sigma && r.sigma != *s.sigma) continue;
       if (s.kernels && r.kernels != *s.kernels) continue;
+      if (s.walks && r.walks != *s.walks) continue;
       sigmas.insert(r.sigma);
       goals.insert(r.goal);
+      walks.insert(r.walks);
       const double v = r.*column->record;
       if (std::isnan(v)) {
         throw InvalidArgument(
@@ -113,6 +116,11 @@ std::vector<KernelComparison> CompareMethods(const std::vector<TrialRecord>& rec
           fmt::format("{} ran under {} goal conventions: give one with --goal, "
                       "for example --goal {}",
                       s.ToString(), goals.size(), *goals.begin()));
+    }
+    if (walks.size() > 1) {
+      throw InvalidArgument(fmt::format(
+          "{} ran at {} learning-curve budgets: give one with --walks, for example --walks {}",
+          s.ToString(), walks.size(), *walks.begin()));
     }
     if (sigmas.size() > 1) {
       throw InvalidArgument(fmt::format("{} ran at {} widths: give one, for example {}:{}",

@@ -105,6 +105,7 @@ const std::vector<Column>& Columns() {
       Real("sigma", &TrialRecord::sigma, kNonNegative),
       Integer("kernels", &TrialRecord::kernels),
       Integer("features", &TrialRecord::features),
+      Integer("walks", &TrialRecord::walks),
       // Empty for continuous domains, which have no exact solution to compare with.
       OptionalReal("mse", &TrialRecord::mse, kNonNegative),
       OptionalReal("fraction_optimal", &TrialRecord::fraction_optimal, kFraction),

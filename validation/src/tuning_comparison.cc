@@ -48,8 +48,8 @@ std::vector<TuningComparison> CompareTunedWithGrid(const ExperimentConfig& confi
       c.share = best->fraction_optimal.mean > 0
                     ? t.fraction_optimal.mean / best->fraction_optimal.mean
                     : 0.0;
-      MethodSelector a{t.method, std::nullopt, t.kernels, t.goal};
-      MethodSelector b{grid->method.name, best->sigma, t.kernels, t.goal};
+      MethodSelector a{t.method, std::nullopt, t.kernels, t.goal, std::nullopt};
+      MethodSelector b{grid->method.name, best->sigma, t.kernels, t.goal, std::nullopt};
       if (t.trials >= 2) {
         c.difference = CompareMethods(records, a, b, "fraction_optimal").front().comparison;
       } else {  // one trial has no interval: the fields stay NaN (empty in tuning.csv)

@@ -69,12 +69,20 @@ struct ExperimentConfig {
   /// column. Empty: none (the column stays empty).
   std::vector<int> reference_resolution;
   static constexpr int kReferenceStates = 1000;
+  /// Learning curves: numbers of walks (episodes) to learn from, distinct, each at most
+  /// sampling.num_walks. Every run of a trial is repeated at each budget b on the first b of the
+  /// trial's walks (RandomWalkSampler draws walk by walk from one stream, so the samples are
+  /// nested), and the `walks` column says which. Empty: one budget, all the walks.
+  std::vector<int> budgets;
+  /// The budgets the runner uses: `budgets`, or {sampling.num_walks} when it is empty.
+  std::vector<int> WalkBudgets() const;
 
   /// Whether the domain has continuous states (khepera:PATH, mountain-car, ...).
   bool continuous() const;
   std::vector<MethodSweep> methods;
 
-  /// Runs of one trial: goals x sum over methods of |sigmas| x |kernels| (at most 100,000 in a
+  /// Runs of one trial: budgets x goals x sum over methods of |sigmas| x |kernels| (at most
+  /// 100,000 in a
   /// parsed config; 64 bits so the parser can bound it before it trusts it).
   std::int64_t RunsPerTrial() const;
 

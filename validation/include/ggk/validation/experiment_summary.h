@@ -24,6 +24,8 @@ struct SummaryRow {
   std::string method;
   double sigma = 0.0;
   int kernels = 0;
+  /// The walks learned from (a learning-curve budget, or the config's walks).
+  int walks = 0;
   int trials = 0;
   MetricSummary mse, fraction_optimal, fraction_locally_optimal, success_rate, test_score;
   /// Trials with at least one diagnostic flag (TrialRecord::flags): read the means beside it.

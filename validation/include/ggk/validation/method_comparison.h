@@ -22,6 +22,9 @@ struct MethodSelector {
   /// Only the rows of this number of kernels p.
   std::optional<int> kernels;
   std::string goal;
+  /// Only the rows of this learning-curve budget (the walks column); required when the table
+  /// holds several.
+  std::optional<int> walks;
   /// "GGK", "GGK:5" (method, width), "GGK@10" (method, p) or "GGK:5@10".
   /// \throws InvalidArgument for an empty name, a width that is not a positive number or a p
   ///   that is not a positive integer.

@@ -25,6 +25,9 @@ struct TrialRecord {
   int kernels = 0;
   /// k = m p state-action features.
   int features = 0;
+  /// The random walks (episodes) the run learned from: the config's walks, or one of its
+  /// learning-curve budgets (ExperimentConfig::budgets).
+  int walks = 0;
   /// Against the exact solution; NaN, written empty, for continuous domains.
   double mse = 0.0;
   double fraction_optimal = 0.0;
