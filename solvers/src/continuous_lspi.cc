@@ -58,7 +58,49 @@ ContinuousLspi::Result ContinuousLspi::Run(const SparseBasisValues& features,
                                            const SparseBasisValues& next_features,
                                            const ContinuousSampleSet& samples, double gamma,
                                            Lspi::Summary* summary) const {
-  return RunWith(features, next_features, samples, gamma, summary);
+  if (features.cols() != next_features.cols())
+    return RunWith(features, next_features, samples, gamma, summary);  // refused there
+  // The columns some s_i uses, renumbered in order.
+  const auto p = static_cast<int>(features.cols());
+  std::vector<int> column(static_cast<std::size_t>(p), -1);
+  for (Eigen::Index k = 0; k < features.outerSize(); ++k) {
+    for (SparseBasisValues::InnerIterator it(features, k); it; ++it) {
+      if (it.value() != 0.0) column[static_cast<std::size_t>(it.col())] = 0;
+    }
+  }
+  std::vector<int> kept;
+  for (int j = 0; j < p; ++j) {
+    if (column[static_cast<std::size_t>(j)] == 0) {
+      column[static_cast<std::size_t>(j)] = static_cast<int>(kept.size());
+      kept.push_back(j);
+    }
+  }
+  if (static_cast<int>(kept.size()) == p || kept.empty())
+    return RunWith(features, next_features, samples, gamma, summary);
+  const auto reduce = [&](const SparseBasisValues& f) {
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(static_cast<std::size_t>(f.nonZeros()));
+    for (Eigen::Index k = 0; k < f.outerSize(); ++k) {
+      for (SparseBasisValues::InnerIterator it(f, k); it; ++it) {
+        const int c = column[static_cast<std::size_t>(it.col())];
+        if (c >= 0) entries.emplace_back(static_cast<int>(it.row()), c, it.value());
+      }
+    }
+    SparseBasisValues out(f.rows(), static_cast<Eigen::Index>(kept.size()));
+    out.setFromTriplets(entries.begin(), entries.end());
+    return out;
+  };
+  Result reduced = RunWith(reduce(features), reduce(next_features), samples, gamma, summary);
+  const int m = samples.num_actions();
+  Result result;
+  result.weights = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(p) * m);
+  for (std::size_t j = 0; j < kept.size(); ++j) {
+    for (int a = 0; a < m; ++a)
+      result.weights[a + kept[j] * m] = reduced.weights[a + static_cast<Eigen::Index>(j) * m];
+  }
+  result.next_policy = std::move(reduced.next_policy);
+  result.unvisited_features = p - static_cast<int>(kept.size());
+  return result;
 }
 
 template <typename Features>

@@ -78,6 +78,46 @@ TEST(ContinuousLspi, OneHotFeaturesReachTheExactOptimalQ) {
   }
 }
 
+// A function no sampled state uses (a tile no sample visits, though next states may reach it):
+// LSPI runs without it, its weights are 0, and the others are those of the basis without it.
+TEST(ContinuousLspi, SparseFunctionsNoStateUsesGetWeightZero) {
+  Rng rng(4);
+  const int t = 60;
+  const int m = 2;
+  ContinuousSampleSet samples(1, m);
+  Eigen::MatrixXd f = Eigen::MatrixXd::Zero(t, 5);
+  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(t, 5);
+  for (int i = 0; i < t; ++i) {
+    const int s = static_cast<int>(rng.UniformInt(4));     // states use functions 0, 1, 3, 4
+    const int next = static_cast<int>(rng.UniformInt(5));  // next states reach 2 as well
+    const int col = s < 2 ? s : s + 1;
+    f(i, col) = 1.0;
+    f(i, 4) = 0.5;
+    g(i, next) = 1.0;
+    samples.Add(Eigen::VectorXd::Constant(1, s), static_cast<ActionId>(i % m), s == 3 ? 1.0 : 0.0,
+                Eigen::VectorXd::Constant(1, next), false);
+  }
+  Lspi::Options options;
+  options.lstd.ridge = 1e-6;
+  const ContinuousLspi lspi(options);
+  const ContinuousLspi::Result full =
+      lspi.Run(SparseBasisValues(f.sparseView()), SparseBasisValues(g.sparseView()), samples, 0.9);
+  EXPECT_EQ(full.unvisited_features, 1);
+  EXPECT_EQ(full.weights[2 * m], 0.0);
+  EXPECT_EQ(full.weights[2 * m + 1], 0.0);
+  // The oracle: the dense run on the basis without function 2.
+  Eigen::MatrixXd f4(t, 4), g4(t, 4);
+  f4 << f.leftCols(2), f.rightCols(2);
+  g4 << g.leftCols(2), g.rightCols(2);
+  const ContinuousLspi::Result reduced = lspi.Run(f4, g4, samples, 0.9);
+  for (int j = 0; j < 4; ++j) {
+    const int column = j < 2 ? j : j + 1;
+    for (int a = 0; a < m; ++a)
+      EXPECT_NEAR(full.weights[a + column * m], reduced.weights[a + j * m], 1e-9) << j << a;
+  }
+  EXPECT_EQ(full.next_policy, reduced.next_policy);
+}
+
 TEST(ContinuousLspi, TerminalSamplesDoNotBootstrap) {
   // One state, one action, reward 1, terminal: Q = 1 whatever gamma (no next-state term).
   ContinuousSampleSet samples(1, 1);

@@ -257,6 +257,7 @@ ContinuousLearning LearnWithBasis(const ContinuousSampleSet& samples,
     learned = lspi.Run(features, next_features, samples, gamma, &result.lspi);
     result.lspi_ms = watch.ElapsedMs();
     result.sample_q = ContinuousLspi::QValues(features, learned.weights, samples.num_actions());
+    result.unvisited_features = learned.unvisited_features;
   } else {
     const Eigen::MatrixXd features = basis->Features(samples.states(), num_threads);
     const Eigen::MatrixXd next_features = basis->Features(samples.next_states(), num_threads);
@@ -279,6 +280,12 @@ ContinuousLearning LearnWithBasis(const ContinuousSampleSet& samples,
   if (result.rewarded_samples == 0) {
     diagnostics.Add("no-reward",
                     "no sample has a non-zero reward: Q-hat is 0 and the policy arbitrary");
+  }
+  if (result.unvisited_features > 0) {
+    diagnostics.Add("unvisited-features",
+                    fmt::format("{} of the {} state functions are 0 at every sampled state (tiles "
+                                "no sample visits): LSPI ran without them and their weights are 0",
+                                result.unvisited_features, result.num_features));
   }
   if (units != nullptr && units->components > 1) {
     diagnostics.Add("graph-disconnected",

@@ -21,6 +21,9 @@ class ContinuousLspi {
     /// The greedy action at each sample's next state under the final weights (kNoAction after a
     /// terminal step).
     std::vector<ActionId> next_policy;
+    /// Sparse features only: state functions that are 0 at every sampled state s (tiles no
+    /// sample visits). LSPI runs on the basis without them and their weights are 0.
+    int unvisited_features = 0;
   };
 
   explicit ContinuousLspi(const Lspi::Options& options);
@@ -33,7 +36,11 @@ class ContinuousLspi {
              const ContinuousSampleSet& samples, double gamma,
              Lspi::Summary* summary = nullptr) const;
   /// Run for sparse features (ContinuousBasis::SparseFeatures, tile coding): LSTD-Q's sparse
-  /// path (LstdQ's kAuto picks a sparse back-end), the same loop and stopping rules.
+  /// path (LstdQ's kAuto picks a sparse back-end), the same loop and stopping rules. A state
+  /// function that is 0 at every s_i (a tile no sample visits) has an empty row in LSTD-Q's A
+  /// whatever the policy; LSPI then runs on the basis without those functions (their values at
+  /// the s'_i dropped too) and gives them weight 0, the tile-coding convention for unvisited
+  /// tiles, so that the system is not singular by construction (Result::unvisited_features).
   Result Run(const SparseBasisValues& features, const SparseBasisValues& next_features,
              const ContinuousSampleSet& samples, double gamma,
              Lspi::Summary* summary = nullptr) const;

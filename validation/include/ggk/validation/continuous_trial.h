@@ -96,6 +96,8 @@ struct ContinuousLearning {
   /// p and the stored entries of the t x p training features (t p when dense).
   int num_features = 0;
   std::int64_t feature_nonzeros = 0;
+  /// Sparse bases: state functions 0 at every sampled state, weight 0 (flag unvisited-features).
+  int unvisited_features = 0;
   /// Diagnostic flags and sentences (trial_diagnostics.h): ill-conditioned, rank-deficient,
   /// no-reward, graph-disconnected.
   std::vector<std::string> flags;
