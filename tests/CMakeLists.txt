@@ -121,6 +121,7 @@ ggk_add_test(apps classic_cli nlohmann_json::nlohmann_json)
 ggk_add_test(apps tuning_benchmark_cli)
 ggk_add_test(apps hardening_cli)
 ggk_add_test(apps robust_graphs_cli)
+ggk_add_test(apps peer_bases_cli)
 # ggk experiment under mpirun (built with MPI only; the sanitizer build has none).
 if(GGK_MPI)
   ggk_add_test(apps mpi_cli)

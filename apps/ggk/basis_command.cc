@@ -14,6 +14,7 @@
 #include "domain_flags.h"
 #include "flag_checks.h"
 #include "ggk/bases/geodesic_gaussian_basis.h"
+#include "ggk/bases/peer_basis_spec.h"
 #include "ggk/bases/state_basis_factory.h"
 #include "ggk/core/atomic_file.h"
 #include "ggk/core/error.h"
@@ -64,7 +65,12 @@ void Run(const BasisFlags& flags) {
   const Graph graph = BuildSampleGraph(samples, *domain, graph_options);
 
   BasisOptions options;
-  options.type = BasisTypeFromString(flags.basis);
+  if (PeerBasisSpec::IsPeerSpec(flags.basis)) {
+    options.peer = PeerBasisSpec::Parse(flags.basis);
+    options.type = options.peer.type;
+  } else {
+    options.type = BasisTypeFromString(flags.basis);
+  }
   options.num_features = flags.kernels;
   options.sigma = flags.sigma;
   options.centers.strategy = CenterStrategyFromString(flags.center_strategy);
@@ -106,7 +112,8 @@ void Run(const BasisFlags& flags) {
       }
     });
   }
-  nlohmann::json j = {{"basis", ToString(basis->type())},
+  nlohmann::json j = {{"basis", PeerBasisSpec::IsPeer(basis->type()) ? options.peer.ToString()
+                                                                     : ToString(basis->type())},
                       {"states", n},
                       {"kernels", p},
                       {"domain", flags.domain.spec},
@@ -178,9 +185,25 @@ void AddBasisCommand(CLI::App& app) {
                    "How the sample graph is built: naive, min-count:K, min-share:Q, neg-log-p or "
                    "prune:R[:K] (docs/robust-graphs.md)")
       ->capture_default_str();
-  command->add_option("--basis", flags->basis, "Family: ogk, ggk, gle or dw")
+  command
+      ->add_option("--basis", flags->basis,
+                   "Family: ogk, ggk, gle, dw, or a peer basis on the domain's coordinates "
+                   "(fourier[:order=3,...], poly[:degree=2], tiles[:tilings=8,tiles=8], "
+                   "rbf-grid[:grid=5,sigma=0.2]; docs/bases-comparison.md)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"ogk", "ggk", "gle", "dw"}));
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            if (text == "ogk" || text == "ggk" || text == "gle" || text == "dw") return "";
+            if (!PeerBasisSpec::IsPeerSpec(text)) {
+              return fmt::format(
+                  "'{}' must be ogk, ggk, gle, dw, fourier, poly, tiles or rbf-grid (the last "
+                  "four with :KEY=VALUE,... parameters)",
+                  Printable(text, 40));
+            }
+            std::string checked = text;
+            return BasisChoice()(checked);
+          },
+          "BASIS"));
   command
       ->add_option("--kernels", flags->kernels,
                    "Number of functions p (kernels, eigenvectors or wavelets)")

@@ -158,3 +158,17 @@ def test_peer_models_round_trip(tmp_path):
     X = states(200, 7, margin=0.1)
     np.testing.assert_array_equal(back.q(X), run.model.q(X))
     assert back.spec == run.model.spec
+
+
+def test_the_own_basis_example_runs(source):
+    import re
+    import subprocess
+    import sys
+
+    done = subprocess.run([sys.executable, str(source / "docs" / "examples" / "own_basis.py")],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    for name in ("fourier (ggk)", "fourier (mine)", "tiles", "ggk"):
+        assert name in done.stdout
+    difference = float(re.search(r"against mine: (\S+)", done.stdout).group(1))
+    assert difference < 1e-6, done.stdout
