@@ -47,7 +47,7 @@ __all__ = [
     "GeodesicGaussian", "Graph", "LaplacianEigen", "LspiResult", "NumericalError",
     "OrdinaryGaussian", "ParseError", "Policy", "PolynomialBasis", "RbfGrid", "SampleSet", "Solution", "StateBasis", "TileCoding", "collect", "discretize", "load_domain",
     "load_maze", "lspi", "lspi_continuous", "make", "run_experiment", "sample", "shortest_paths",
-    "solve", "tune",
+    "run_basis", "solve", "tune",
 ]
 
 Graph.from_scipy = staticmethod(_from_scipy)
@@ -189,3 +189,32 @@ def lspi_continuous(samples, basis="ggk", kernels=100, sigma=1000.0, seed=1, *,
                                  list(state_names or []),
                                  [float(x) for x in (state_scale if state_scale is not None else [])],
                                  str(graph_method))
+
+
+def run_basis(config, name, basis, quick=False, out=None, ridge=None, max_iterations=20):
+    """A basis of your own through a continuous experiment config's protocol, so that it joins
+    that config's tables (docs/bases-comparison.md): every trial's samples, test and reference MSE
+    are the runner's. `basis` is a peer basis object, a ggk.ContinuousBasis or a callable
+    features(X) (states in the domain's own units). `ridge` defaults to the config's first
+    method's. Returns the rows as CSV text with trials.csv's columns; with `out`, also writes them
+    there (atomically). scripts/bases-table merges a task's extra-*.csv files into its table."""
+    import json
+    import os
+
+    if ridge is None:
+        with open(config) as f:
+            ridge = float(json.load(f)["methods"][0].get("ridge", 0.0))
+
+    def factory(samples):
+        return _as_basis(basis, samples)
+
+    csv = _ggk._run_basis_trials(str(config), str(name), factory, bool(quick), float(ridge),
+                                 int(max_iterations))
+    if out is not None:
+        temporary = str(out) + ".tmp"
+        with open(temporary, "w") as f:
+            f.write(csv)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(temporary, str(out))
+    return csv

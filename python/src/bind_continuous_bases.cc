@@ -14,6 +14,8 @@
 #include "ggk/core/error.h"
 #include "ggk/solvers/continuous_lspi.h"
 #include "ggk/validation/continuous_trial.h"
+#include "ggk/validation/experiment_config.h"
+#include "ggk/validation/trial_table.h"
 
 namespace ggk::python {
 namespace {
@@ -171,6 +173,31 @@ void BindContinuousBases(py::module_& m) {
         return std::shared_ptr<ContinuousBasis>(PeerBasisSpec::Parse(spec).Create(box));
       },
       py::arg("spec"), py::arg("low"), py::arg("high"));
+
+  m.def(
+      "_run_basis_trials",
+      [](const std::string& config_path, const std::string& name, py::object factory, bool quick,
+         double ridge, int max_iterations) {
+        const ExperimentConfig config = ExperimentConfig::FromFile(config_path);
+        Lspi::Options lspi;
+        lspi.max_iterations = max_iterations;
+        lspi.lstd.ridge = ridge;
+        lspi.Validate();
+        const auto make = [&factory](const ContinuousSampleSet& samples) {
+          py::gil_scoped_acquire gil;
+          return factory(samples).cast<std::shared_ptr<ContinuousBasis>>();
+        };
+        std::vector<TrialRecord> rows;
+        {
+          py::gil_scoped_release release;
+          rows = RunBasisTrials(config, name, make, quick, lspi);
+        }
+        std::string csv = TrialHeader() + "\n";
+        for (const TrialRecord& r : rows) csv += FormatTrialRecord(r);
+        return csv;
+      },
+      py::arg("config"), py::arg("name"), py::arg("factory"), py::arg("quick"), py::arg("ridge"),
+      py::arg("max_iterations"));
 
   m.def(
       "_callable_basis",

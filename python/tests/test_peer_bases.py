@@ -172,3 +172,34 @@ def test_the_own_basis_example_runs(source):
         assert name in done.stdout
     difference = float(re.search(r"against mine: (\S+)", done.stdout).group(1))
     assert difference < 1e-6, done.stdout
+
+
+def test_run_basis_rows_join_the_configs_table(source, tmp_path):
+    """A user's callable through a config's protocol: the same rows as the runner's own peer
+    basis of the same functions (samples, test and MSE are the runner's)."""
+    import csv
+    import io
+    import json
+
+    config = json.load(open(source / "data" / "experiments" / "bases" / "mountain-car.json"))
+    config["domain"] = "mountain-car:" + str(source / "data" / "classic" / "mountain-car-anywhere.json")
+    config["methods"] = [{"name": "Fourier", "basis": "fourier:order=2", "ridge": 0.001}]
+    config["walks"], config["trials"], config["quick_trials"] = 40, 2, 2
+    config["reference_resolution"] = [41, 41]
+    path = tmp_path / "c.json"
+    path.write_text(json.dumps(config))
+    ggk.run_experiment(str(path), out=str(tmp_path / "out"), quick=True)
+    theirs = list(csv.DictReader(open(tmp_path / "out" / "trials.csv")))
+    env = ggk.make("mountain-car", seed=0)
+    low, high = env.observation_space.low, env.observation_space.high
+    C = np.array(list(itertools.product(range(3), repeat=2)))
+    text = ggk.run_basis(path, "Mine", lambda X: np.cos(np.pi * ((X - low) / (high - low)) @ C.T),
+                         quick=True, out=tmp_path / "extra-Mine.csv")
+    ours = list(csv.DictReader(io.StringIO(text)))
+    assert (tmp_path / "extra-Mine.csv").read_text() == text
+    assert len(ours) == len(theirs) == 2
+    for a, b in zip(ours, theirs):
+        assert a["method"] == "Mine" and a["kernels"] == b["kernels"] == "9"
+        assert a["trial"] == b["trial"] and a["walks"] == b["walks"]
+        assert abs(float(a["test_score"]) - float(b["test_score"])) <= 1e-9 * abs(float(b["test_score"])) + 1e-9
+        assert abs(float(a["mse"]) - float(b["mse"])) <= 1e-6 * float(b["mse"])

@@ -13,6 +13,7 @@
 #include "ggk/core/error.h"
 #include "ggk/core/random_walk_sampler.h"
 #include "ggk/core/stopwatch.h"
+#include "ggk/domains/domain_spec.h"
 #include "ggk/domains/state_space_domain.h"
 #include "ggk/graph/components.h"
 #include "ggk/graph/unit_split.h"
@@ -346,6 +347,119 @@ ContinuousLearning LearnContinuous(const ContinuousSampleSet& samples, const Uni
   return result;
 }
 
+namespace {
+
+// A continuous run's row: what every continuous table shows of a learning and its test.
+TrialRecord ContinuousRecord(int trial, const std::string& method, const std::string& basis,
+                             double sigma, int kernels, int num_actions,
+                             const ContinuousLearning& learned, const ContinuousTestResult& test,
+                             const ReferenceValues* reference) {
+  TrialRecord r;
+  r.trial = trial;
+  r.goal = "none";
+  r.method = method;
+  r.basis = basis;
+  r.extension = ToString(ActionExtension::kCopy);
+  r.sigma = sigma;
+  r.kernels = kernels;
+  r.features = learned.num_features * num_actions;
+  r.mse = r.fraction_optimal = r.fraction_locally_optimal =
+      std::numeric_limits<double>::quiet_NaN();
+  if (reference != nullptr) r.mse = ReferenceMse(*learned.model, *reference, 1);
+  r.test_score = test.score;
+  // The share of test runs that reached a terminal state without failing.
+  r.success_rate =
+      static_cast<double>(test.successes) / std::max<std::size_t>(1, test.scores.size());
+  r.iterations = learned.lspi.iterations;
+  r.termination = ToString(learned.lspi.termination);
+  r.rank = learned.rank;
+  r.fallback = learned.fallback_used;
+  if (learned.condition_estimate >= 0.0) r.condition = learned.condition_estimate;
+  r.flags = JoinFlags(learned.flags);
+  r.basis_ms = learned.basis_ms;
+  r.lspi_ms = learned.lspi_ms;
+  return r;
+}
+
+}  // namespace
+
+std::optional<ReferenceValues> ConfigReference(const ExperimentConfig& config,
+                                               const ContinuousDomain& domain, int threads) {
+  if (config.reference_resolution.empty()) return std::nullopt;
+  const auto* box = dynamic_cast<const StateSpaceDomain*>(&domain);
+  if (box == nullptr) {
+    throw InvalidArgument(
+        fmt::format("config '{}': reference_resolution needs a domain a grid reference exists for "
+                    "(mountain-car, puddle-world, inverted-pendulum, acrobot, pinball), not {}",
+                    config.name, config.domain));
+  }
+  GridReference::Options grid_options;
+  grid_options.resolution = config.reference_resolution;
+  grid_options.gamma = config.gamma;
+  grid_options.num_threads = threads;
+  const GridReference grid = GridReference::Compute(*box, grid_options);
+  if (!grid.converged()) {
+    throw NumericalError(fmt::format(
+        "config '{}': the grid reference did not converge in {} sweeps (last change {:.3g})",
+        config.name, grid.sweeps(), grid.residual()));
+  }
+  return ReferenceValuesOf(grid, *box, ExperimentConfig::kReferenceStates);
+}
+
+std::vector<TrialRecord> RunBasisTrials(
+    const ExperimentConfig& config, const std::string& name,
+    const std::function<std::shared_ptr<const ContinuousBasis>(const ContinuousSampleSet&)>& make,
+    bool quick, const Lspi::Options& lspi) {
+  if (!config.continuous()) {
+    throw InvalidArgument(fmt::format(
+        "config '{}': a basis of your own runs on continuous configs (finite domains: a peer "
+        "spec or a family in the config)",
+        config.name));
+  }
+  if (name.empty() || name.find_first_of(",\n\r\"") != std::string::npos)
+    throw InvalidArgument("a method name must be non-empty, without commas, quotes or newlines");
+  const std::unique_ptr<ContinuousDomain> domain =
+      LoadContinuousDomain(config.domain, "", config.simulator);
+  const std::unique_ptr<ContinuousDomain> test_domain =
+      LoadContinuousDomain(config.test_domain, "", config.simulator);
+  const std::optional<ReferenceValues> reference = ConfigReference(config, *domain, 1);
+  std::vector<std::string> actions;
+  for (ActionId a = 0; a < domain->num_actions(); ++a) actions.push_back(domain->ActionName(a));
+  std::vector<TrialRecord> records;
+  const int trials = quick ? config.quick_trials : config.trials;
+  for (int trial = 0; trial < trials; ++trial) {
+    const auto t = static_cast<std::uint64_t>(trial);
+    for (const int budget : config.WalkBudgets()) {
+      const Stopwatch run;
+      RandomWalkSampler::Options sampling = config.sampling;
+      sampling.num_walks = budget;
+      Rng sampling_rng = Rng::ForStream(config.seed, t, StreamPurpose::kSampling);
+      const ContinuousSampleSet samples = RandomWalkSampler(sampling).Sample(*domain, sampling_rng);
+      const Stopwatch build;
+      std::shared_ptr<const ContinuousBasis> basis = make(samples);
+      if (basis == nullptr || basis->dimension() != samples.dimension()) {
+        throw InvalidArgument(fmt::format("the basis of {} must take {}-dimensional states", name,
+                                          samples.dimension()));
+      }
+      const double build_ms = build.ElapsedMs();
+      const std::string basis_name = basis->name();
+      ContinuousLearning learned = LearnWithBasis(samples, std::move(basis), lspi, 1, config.gamma,
+                                                  actions, domain->StateNames());
+      learned.basis_ms += build_ms;
+      Rng test_rng = Rng::ForStream(config.seed, t, StreamPurpose::kTest);
+      const ContinuousTestResult test =
+          TestContinuousPolicy(*learned.model, *test_domain, test_rng);
+      TrialRecord r =
+          ContinuousRecord(trial, name, basis_name, 0.0, learned.num_features,
+                           domain->num_actions(), learned, test, reference ? &*reference : nullptr);
+      r.walks = budget;
+      r.total_ms = run.ElapsedMs();
+      records.push_back(std::move(r));
+    }
+  }
+  return records;
+}
+
 std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
                                             const ContinuousDomain& domain,
                                             const ContinuousDomain& test_domain, int trial,
@@ -433,32 +547,11 @@ std::vector<TrialRecord> RunContinuousTrial(const ExperimentConfig& config,
         Rng test_rng = Rng::ForStream(config.seed, t, StreamPurpose::kTest);
         const ContinuousTestResult test =
             TestContinuousPolicy(*learned.model, test_domain, test_rng);
-        TrialRecord r;
-        r.trial = trial;
-        r.goal = "none";
-        r.method = sweep.method.name;
-        r.basis = ToString(method.basis);
-        r.extension = ToString(ActionExtension::kCopy);
-        r.sigma = sigma;
         // A peer basis' p follows from its parameters: the kernels column holds it.
-        r.kernels = peer ? learned.num_features : kernels;
-        r.features = learned.num_features * domain.num_actions();
-        r.mse = r.fraction_optimal = r.fraction_locally_optimal =
-            std::numeric_limits<double>::quiet_NaN();
-        if (reference != nullptr) r.mse = ReferenceMse(*learned.model, *reference, 1);
-        r.test_score = test.score;
-        // The share of test runs that reached a terminal state without failing.
-        r.success_rate =
-            static_cast<double>(test.successes) / std::max<std::size_t>(1, test.scores.size());
-        r.iterations = learned.lspi.iterations;
-        r.termination = ToString(learned.lspi.termination);
-        r.rank = learned.rank;
-        r.fallback = learned.fallback_used;
-        if (learned.condition_estimate >= 0.0) r.condition = learned.condition_estimate;
-        r.flags = JoinFlags(learned.flags);
+        TrialRecord r = ContinuousRecord(trial, sweep.method.name, ToString(method.basis), sigma,
+                                         peer ? learned.num_features : kernels,
+                                         domain.num_actions(), learned, test, reference);
         r.graph_ms = peer ? 0.0 : graph.discretize_ms + graph.graph_ms;
-        r.basis_ms = learned.basis_ms;
-        r.lspi_ms = learned.lspi_ms;
         // The sampling and the SOM are shared by every run of the trial; each run is charged
         // them once, so total_ms is what one run from scratch costs.
         r.total_ms = shared_ms + run.ElapsedMs();

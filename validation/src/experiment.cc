@@ -157,26 +157,7 @@ std::vector<SummaryRow> RunExperiment(const ExperimentConfig& config,
     continuous = LoadContinuousDomain(config.domain, "", config.simulator);
     continuous_test = LoadContinuousDomain(config.test_domain, "", config.simulator);
     CheckContinuousConfig(config, *continuous, *continuous_test);
-    if (!config.reference_resolution.empty()) {
-      const auto* box = dynamic_cast<const StateSpaceDomain*>(continuous.get());
-      if (box == nullptr) {
-        throw InvalidArgument(fmt::format(
-            "config '{}': reference_resolution needs a domain a grid reference exists for "
-            "(mountain-car, puddle-world, inverted-pendulum, acrobot, pinball), not {}",
-            config.name, config.domain));
-      }
-      GridReference::Options grid_options;
-      grid_options.resolution = config.reference_resolution;
-      grid_options.gamma = config.gamma;
-      grid_options.num_threads = std::max(1, options.jobs);
-      const GridReference grid = GridReference::Compute(*box, grid_options);
-      if (!grid.converged()) {
-        throw NumericalError(fmt::format(
-            "config '{}': the grid reference did not converge in {} sweeps (last change {:.3g})",
-            config.name, grid.sweeps(), grid.residual()));
-      }
-      reference = ReferenceValuesOf(grid, *box, ExperimentConfig::kReferenceStates);
-    }
+    reference = ConfigReference(config, *continuous, std::max(1, options.jobs));
   } else {
     for (GoalConvention g : config.goals) {
       domains.push_back(LoadDomain(config.domain, g));

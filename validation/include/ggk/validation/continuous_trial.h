@@ -5,6 +5,7 @@
 /// LSPI with the continuous GGK (Eq. 21) or OGK copied over actions (Eq. 14).
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -197,6 +198,27 @@ MemoryEstimate ContinuousPipelineMemory(const ContinuousSampleSet& samples,
 ContinuousPipelineResult LearnContinuousFromSamples(const ContinuousSampleSet& samples,
                                                     const ContinuousMethodSpec& method,
                                                     const ContinuousPipelineOptions& options);
+
+/// The reference of a continuous config with reference_resolution: a GridReference of that
+/// resolution with the config's gamma on `threads` threads, at the domain's first
+/// ExperimentConfig::kReferenceStates evaluation states; nullopt without reference_resolution.
+/// \throws InvalidArgument when the domain has no box; NumericalError when the grid does not
+///   converge.
+std::optional<ReferenceValues> ConfigReference(const ExperimentConfig& config,
+                                               const ContinuousDomain& domain, int threads);
+
+/// A continuous config's protocol with a basis of the caller's (a user's own, from C++ or Python:
+/// docs/bases-comparison.md), so that its rows join the config's trials.csv and ggk compare pairs
+/// them with the config's methods: for each trial (quick_trials with `quick`) and budget, the
+/// same samples as RunContinuousTrial (Rng::ForStream(seed, trial, kSampling)) in the domain's
+/// own units, `make(samples)` builds the basis, LearnWithBasis learns with the config's gamma,
+/// the same test (kTest) and, with reference_resolution, the same MSE. Rows have method `name`,
+/// basis the basis' name, kernels its p, sigma 0.
+/// \throws InvalidArgument for a finite-domain config or an empty name.
+std::vector<TrialRecord> RunBasisTrials(
+    const ExperimentConfig& config, const std::string& name,
+    const std::function<std::shared_ptr<const ContinuousBasis>(const ContinuousSampleSet&)>& make,
+    bool quick, const Lspi::Options& lspi = Lspi::Options());
 
 /// One trial of a continuous experiment config (ExperimentConfig::continuous): random walks in
 /// `domain` from Rng::ForStream(seed, trial, kSampling), the unit graph of config.discretize
