@@ -48,11 +48,12 @@ void RunContinuousLspi(const LspiFlags& flags) {
                     flags.basis));
   }
   if (peer) {
-    for (const char* option : {"--discretize", "--graph-method"}) {
+    for (const char* option : {"--discretize", "--graph-method", "--kernels", "--sigma"}) {
       if (flags.given.contains(option)) {
-        throw InvalidArgument(
-            fmt::format("{} applies to ggk and ogk (kernels on units), not to --basis {}", option,
-                        Printable(flags.basis, 40)));
+        throw InvalidArgument(fmt::format(
+            "{} applies to ggk and ogk (kernels on units), not to --basis {} (a peer basis' "
+            "size and width are in its spec)",
+            option, Printable(flags.basis, 40)));
       }
     }
   }

@@ -258,7 +258,7 @@ ContinuousModel ContinuousModel::FromFile(const std::string& path) {
     ReadNumbers(f.Required("low"), static_cast<std::size_t>(d), false, box.low.data());
     ReadNumbers(f.Required("high"), static_cast<std::size_t>(d), false, box.high.data());
     try {
-      const PeerBasisSpec spec = PeerBasisSpec::Parse(spec_field.String(256));
+      const PeerBasisSpec spec = PeerBasisSpec::Parse(spec_field.String(1 << 20));
       if (spec.type != type) spec_field.Fail(fmt::format("is not a {} basis", basis_name));
       basis = spec.Create(box);
     } catch (const InvalidArgument& e) {

@@ -73,6 +73,8 @@ TEST(GgkPeerBases, BadSpecsAreOneLineAndExitTwo) {
         std::string("lspi --domain chain --basis poly:power=2"),
         std::string("lspi --domain chain --basis rbf-grid --kernels 5"),
         std::string("lspi --domain mountain-car --basis fourier --discretize kmeans:10"),
+        std::string("lspi --domain mountain-car --basis fourier --kernels 5"),
+        std::string("lspi --domain mountain-car --basis rbf-grid --sigma 0.3"),
         std::string("lspi --domain mountain-car --basis tiles:tiles=3x3x3"),
         std::string("lspi --domain mountain-car --basis tiles:hash_size=12")}) {
     const CommandResult r = Ggk(args);
