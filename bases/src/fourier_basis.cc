@@ -6,7 +6,6 @@
 #include <numbers>
 
 #include "ggk/core/error.h"
-#include "ggk/core/parallel_for.h"
 
 namespace ggk {
 
@@ -51,22 +50,15 @@ FourierBasis::FourierBasis(int order, FourierCoupling coupling, StateBox box)
 Eigen::MatrixXd FourierBasis::Features(const PointMatrix& states, int num_threads) const {
   CheckStates(states, "fourier");
   const PointMatrix x = box_.Scaled(states);
-  const int p = num_features();
   const int d = dimension();
-  Eigen::MatrixXd out(states.rows(), p);
-  ParallelFor(static_cast<std::size_t>(states.rows()), num_threads,
-              [&](std::size_t begin, std::size_t end) {
-                for (auto i = static_cast<Eigen::Index>(begin); i < static_cast<Eigen::Index>(end);
-                     ++i) {
-                  for (int j = 0; j < p; ++j) {
-                    const std::vector<int>& c = frequencies_[static_cast<std::size_t>(j)];
-                    double dot = 0.0;
-                    for (int k = 0; k < d; ++k) dot += c[static_cast<std::size_t>(k)] * x(i, k);
-                    out(i, j) = std::cos(std::numbers::pi * dot);
-                  }
-                }
-              });
-  return out;
+  return EvaluateRows(states.rows(), num_features(), num_threads, [&](Eigen::Index i, auto& f) {
+    for (Eigen::Index j = 0; j < f.size(); ++j) {
+      const std::vector<int>& c = frequencies_[static_cast<std::size_t>(j)];
+      double dot = 0.0;
+      for (int k = 0; k < d; ++k) dot += c[static_cast<std::size_t>(k)] * x(i, k);
+      f[j] = std::cos(std::numbers::pi * dot);
+    }
+  });
 }
 
 std::string FourierBasis::Describe() const {

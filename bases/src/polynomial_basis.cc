@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "ggk/core/error.h"
-#include "ggk/core/parallel_for.h"
 
 namespace ggk {
 
@@ -44,28 +43,21 @@ PolynomialBasis::PolynomialBasis(int degree, StateBox box) : degree_(degree), bo
 Eigen::MatrixXd PolynomialBasis::Features(const PointMatrix& states, int num_threads) const {
   CheckStates(states, "poly");
   const PointMatrix x = box_.Scaled(states);
-  const int p = num_features();
   const int d = dimension();
-  Eigen::MatrixXd out(states.rows(), p);
-  ParallelFor(static_cast<std::size_t>(states.rows()), num_threads,
-              [&](std::size_t begin, std::size_t end) {
-                // powers(k, e) = x~_k^e, by repeated products (exact for e <= 1).
-                Eigen::MatrixXd powers(d, degree_ + 1);
-                for (auto i = static_cast<Eigen::Index>(begin); i < static_cast<Eigen::Index>(end);
-                     ++i) {
-                  for (int k = 0; k < d; ++k) {
-                    powers(k, 0) = 1.0;
-                    for (int e = 1; e <= degree_; ++e) powers(k, e) = powers(k, e - 1) * x(i, k);
-                  }
-                  for (int j = 0; j < p; ++j) {
-                    const std::vector<int>& alpha = exponents_[static_cast<std::size_t>(j)];
-                    double v = 1.0;
-                    for (int k = 0; k < d; ++k) v *= powers(k, alpha[static_cast<std::size_t>(k)]);
-                    out(i, j) = v;
-                  }
-                }
-              });
-  return out;
+  return EvaluateRows(states.rows(), num_features(), num_threads, [&](Eigen::Index i, auto& f) {
+    // powers(k, e) = x~_k^e, by repeated products (exact for e <= 1).
+    Eigen::MatrixXd powers(d, degree_ + 1);
+    for (int k = 0; k < d; ++k) {
+      powers(k, 0) = 1.0;
+      for (int e = 1; e <= degree_; ++e) powers(k, e) = powers(k, e - 1) * x(i, k);
+    }
+    for (Eigen::Index j = 0; j < f.size(); ++j) {
+      const std::vector<int>& alpha = exponents_[static_cast<std::size_t>(j)];
+      double v = 1.0;
+      for (int k = 0; k < d; ++k) v *= powers(k, alpha[static_cast<std::size_t>(k)]);
+      f[j] = v;
+    }
+  });
 }
 
 std::string PolynomialBasis::Describe() const { return fmt::format("poly:degree={}", degree_); }

@@ -6,7 +6,6 @@
 
 #include "ggk/bases/gaussian_kernel_basis.h"
 #include "ggk/core/error.h"
-#include "ggk/core/parallel_for.h"
 
 namespace ggk {
 
@@ -48,19 +47,11 @@ Eigen::MatrixXd RbfGrid::Features(const PointMatrix& states, int num_threads) co
   const PointMatrix x = box_.Scaled(states);
   const int offset = constant_ ? 1 : 0;
   const auto c = static_cast<int>(centers_.rows());
-  Eigen::MatrixXd out(states.rows(), num_features());
-  ParallelFor(static_cast<std::size_t>(states.rows()), num_threads,
-              [&](std::size_t begin, std::size_t end) {
-                for (auto i = static_cast<Eigen::Index>(begin); i < static_cast<Eigen::Index>(end);
-                     ++i) {
-                  if (constant_) out(i, 0) = 1.0;
-                  for (int j = 0; j < c; ++j) {
-                    const double distance = (x.row(i) - centers_.row(j)).norm();
-                    out(i, offset + j) = GaussianKernel(distance, sigma_);
-                  }
-                }
-              });
-  return out;
+  return EvaluateRows(states.rows(), num_features(), num_threads, [&](Eigen::Index i, auto& f) {
+    if (constant_) f[0] = 1.0;
+    for (int j = 0; j < c; ++j)
+      f[offset + j] = GaussianKernel((x.row(i) - centers_.row(j)).norm(), sigma_);
+  });
 }
 
 std::string RbfGrid::Describe() const {

@@ -63,17 +63,7 @@ class CallableBasis final : public ContinuousBasis {
   Eigen::MatrixXd Features(const PointMatrix& states, int /*num_threads*/) const override {
     CheckStates(states, name_.c_str());
     py::gil_scoped_acquire gil;
-    py::object out = Call(states);
-    if (py::hasattr(out, "toarray")) out = out.attr("toarray")();
-    const auto array = py::array_t<double, py::array::c_style | py::array::forcecast>(out);
-    Check(array.ndim() == 2 ? array.shape(0) : -1, array.ndim() == 2 ? array.shape(1) : -1,
-          states.rows());
-    Eigen::MatrixXd f =
-        Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-            array.data(), array.shape(0), array.shape(1));
-    if (!f.allFinite())
-      throw NumericalError(fmt::format("basis {}: a feature is not finite", name_));
-    return f;
+    return Dense(Call(states), states.rows());
   }
 
   SparseBasisValues SparseFeatures(const PointMatrix& states, int num_threads) const override {
@@ -81,7 +71,7 @@ class CallableBasis final : public ContinuousBasis {
     CheckStates(states, name_.c_str());
     py::gil_scoped_acquire gil;
     py::object out = Call(states);
-    if (!py::hasattr(out, "tocsr")) return Features(states, num_threads).sparseView(0.0, 0.0);
+    if (!py::hasattr(out, "tocsr")) return Dense(out, states.rows()).sparseView(0.0, 0.0);
     py::object csr = out.attr("tocsr")();
     csr.attr("sort_indices")();
     const py::tuple shape = csr.attr("shape");
@@ -104,6 +94,18 @@ class CallableBasis final : public ContinuousBasis {
   }
 
  private:
+  // A dense t x p matrix from what the function returned (an array, or anything with toarray).
+  Eigen::MatrixXd Dense(py::object out, Eigen::Index t) const {
+    if (py::hasattr(out, "toarray")) out = out.attr("toarray")();
+    const auto array = py::array_t<double, py::array::c_style | py::array::forcecast>(out);
+    Check(array.ndim() == 2 ? array.shape(0) : -1, array.ndim() == 2 ? array.shape(1) : -1, t);
+    Eigen::MatrixXd f =
+        Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+            array.data(), array.shape(0), array.shape(1));
+    if (!f.allFinite())
+      throw NumericalError(fmt::format("basis {}: a feature is not finite", name_));
+    return f;
+  }
   py::object Call(const PointMatrix& states) const {
     py::array_t<double> x({states.rows(), states.cols()});
     std::copy(states.data(), states.data() + states.size(), x.mutable_data());

@@ -14,8 +14,12 @@ ContinuousLspi::ContinuousLspi(const Lspi::Options& options) : options_(options)
   options_.Validate();
 }
 
-Eigen::MatrixXd ContinuousLspi::QValues(const Eigen::MatrixXd& features,
-                                        const Eigen::VectorXd& weights, int num_actions) {
+namespace {
+
+// Q-hat = F W^T for dense or sparse features F.
+template <typename Features>
+Eigen::MatrixXd QValuesOf(const Features& features, const Eigen::VectorXd& weights,
+                          int num_actions) {
   const auto p = features.cols();
   if (weights.size() != p * num_actions) {
     throw InvalidArgument(fmt::format("QValues: {} weights for {} features x {} actions",
@@ -26,15 +30,16 @@ Eigen::MatrixXd ContinuousLspi::QValues(const Eigen::MatrixXd& features,
   return features * w.transpose();
 }
 
+}  // namespace
+
+Eigen::MatrixXd ContinuousLspi::QValues(const Eigen::MatrixXd& features,
+                                        const Eigen::VectorXd& weights, int num_actions) {
+  return QValuesOf(features, weights, num_actions);
+}
+
 Eigen::MatrixXd ContinuousLspi::QValues(const SparseBasisValues& features,
                                         const Eigen::VectorXd& weights, int num_actions) {
-  const auto p = features.cols();
-  if (weights.size() != p * num_actions) {
-    throw InvalidArgument(fmt::format("QValues: {} weights for {} features x {} actions",
-                                      weights.size(), p, num_actions));
-  }
-  const Eigen::Map<const Eigen::MatrixXd> w(weights.data(), num_actions, p);
-  return features * w.transpose();
+  return QValuesOf(features, weights, num_actions);
 }
 
 std::vector<ActionId> ContinuousLspi::Greedy(const Eigen::MatrixXd& q, double tie_tolerance) {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "ggk/bases/state_basis.h"
+#include "ggk/core/parallel_for.h"
 
 namespace ggk {
 
@@ -48,6 +49,20 @@ class ContinuousBasis {
  protected:
   /// The check every Features implementation starts with (the \throws above), naming `owner`.
   void CheckStates(const PointMatrix& states, const char* owner) const;
+  /// The rows x p features, `row(i, f)` writing the p values of row i into `f` (a row of the
+  /// result), parallel over rows with num_threads: the loop every dense family shares.
+  template <typename Row>
+  static Eigen::MatrixXd EvaluateRows(Eigen::Index rows, int p, int num_threads, const Row& row) {
+    Eigen::MatrixXd out(rows, p);
+    ParallelFor(
+        static_cast<std::size_t>(rows), num_threads, [&](std::size_t begin, std::size_t end) {
+          for (auto i = static_cast<Eigen::Index>(begin); i < static_cast<Eigen::Index>(end); ++i) {
+            auto f = out.row(i);
+            row(i, f);
+          }
+        });
+    return out;
+  }
 };
 
 }  // namespace ggk
